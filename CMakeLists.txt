@@ -1,0 +1,88 @@
+cmake_minimum_required(VERSION 3.25)
+project(standoff VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Cooperative target geolocalization under orbit coordination")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(STANDOFF_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(STANDOFF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(STANDOFF_BUILD_PYTHON "Build the pybind11 module" ON)
+option(STANDOFF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(STANDOFF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tomlplusplus 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+
+add_library(standoff_warnings INTERFACE)
+target_compile_options(standoff_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
+                       $<$<BOOL:${STANDOFF_WARNINGS_AS_ERRORS}>:-Werror>)
+if(STANDOFF_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# ---- library ---------------------------------------------------------------
+file(GLOB_RECURSE STANDOFF_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
+add_library(standoff ${STANDOFF_SOURCES})
+add_library(standoff::standoff ALIAS standoff)
+set_target_properties(standoff PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME standoff)
+target_include_directories(standoff PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+# nlohmann_json is public (artifact parameters are JSON); fmt is compiled, so an installed
+# static standoff needs it at link time; toml++ is header-only and private.
+target_link_libraries(standoff PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt
+                      $<BUILD_INTERFACE:tomlplusplus::tomlplusplus> $<BUILD_INTERFACE:standoff_warnings>)
+configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/standoff/version.hpp @ONLY)
+
+# ---- command-line tool -----------------------------------------------------
+file(GLOB STANDOFF_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/standoff/*.cpp)
+add_executable(standoff_cli ${STANDOFF_APP_SOURCES})
+set_target_properties(standoff_cli PROPERTIES OUTPUT_NAME standoff)
+target_link_libraries(standoff_cli PRIVATE standoff fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11
+                      standoff_warnings)
+# Where `standoff reproduce` finds the Python figure package (build tree, then install tree).
+target_compile_definitions(standoff_cli PRIVATE
+  STANDOFF_PYTHON_BUILD_DIR="${PROJECT_BINARY_DIR}/python"
+  STANDOFF_PYTHON_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/lib/standoff/python")
+
+# ---- Python ------------------------------------------------------------------
+if(STANDOFF_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
+# ---- install -----------------------------------------------------------------
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(TARGETS standoff EXPORT standoffTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS standoff_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY include/standoff DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(FILES ${PROJECT_BINARY_DIR}/include/standoff/version.hpp
+        DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/standoff)
+install(EXPORT standoffTargets NAMESPACE standoff:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
+configure_package_config_file(cmake/standoffConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/standoffConfig.cmake INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/standoffConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/standoffConfig.cmake ${PROJECT_BINARY_DIR}/standoffConfigVersion.cmake
+        DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
+
+# ---- tests and benchmarks ----------------------------------------------------
+if(STANDOFF_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(STANDOFF_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

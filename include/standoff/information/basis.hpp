@@ -1,0 +1,37 @@
+#pragma once
+// The information basis (DESIGN.md, fact 2). Without process noise the Fisher information is
+// linear in the sensor weights: J_k(σ_R, σ_θ) = C_k + A_k/σ_R² + B_k/σ_θ², with C_k the
+// propagated prior and A_k, B_k the propagated range and bearing channels. A sweep over sensor
+// noise accumulates C, A, B once per trajectory and evaluates each sensor with one small sum.
+#include <Eigen/Core>
+#include <vector>
+
+#include "standoff/information/criteria.hpp"
+#include "standoff/information/fisher.hpp"
+
+namespace standoff {
+
+class InformationBasis {
+ public:
+  // Throws InputError if options carry a non-zero process noise (the basis does not exist then).
+  InformationBasis(const SensingGeometry& geometry, const InformationOptions& options);
+
+  int epochs() const;
+  int dimension() const;
+  // J_k for epoch k in 1..epochs().
+  Eigen::MatrixXd information(int k, const RangeBearingSensor& sensor) const;
+  const Eigen::MatrixXd& prior_part(int k) const;    // C_k
+  const Eigen::MatrixXd& range_part(int k) const;    // A_k (per 1/σ_R²)
+  const Eigen::MatrixXd& bearing_part(int k) const;  // B_k (per 1/σ_θ²)
+
+  // η̂_k = det J_k / det J_k^ideal (Eq. 33 for the static model; the ideal normalisation of
+  // DESIGN.md for the constant-velocity model) at one epoch k for each σ̂ of the array, with
+  // σ_θ = bearing_sigma_rad and σ_R = r_min σ_θ / σ̂. Computed in log space: no overflow.
+  Eigen::VectorXd eta_hat(int k, const Eigen::VectorXd& sigma_hat, double standoff_m,
+                          double bearing_sigma_rad) const;
+
+ private:
+  std::vector<Eigen::MatrixXd> prior_, range_, bearing_;
+};
+
+}  // namespace standoff

@@ -1,0 +1,73 @@
+#pragma once
+// Fisher information of range–bearing measurements over time (Sec. III, Eqs. 15–16, 34–36) and
+// the posterior Cramér–Rao recursion with process noise:
+//   J_k = (Φ J_{k-1}⁻¹ Φᵀ + Q)⁻¹ + Σ_i H_{k,i}ᵀ R⁻¹ H_{k,i}.
+// Without Q this is J_k = Φ⁻ᵀ J_{k-1} Φ⁻¹ + M_k, computed without any inverse of J.
+#include <Eigen/Core>
+#include <optional>
+#include <vector>
+
+#include "standoff/sensing/range_bearing.hpp"
+
+namespace standoff {
+
+enum class TargetModel {
+  static_position,    // state [x, y], Φ = I₂
+  constant_velocity,  // state [x, y, ẋ, ẏ], Φ of Eq. 34
+};
+
+// Number of target states of a model (2 or 4).
+int state_dimension(TargetModel model);
+
+// Relative geometry of every sensing epoch: row j holds epoch k = j + 1 (the target is first
+// sensed at k = 1), column i aircraft i. range_m > 0; bearing_rad is θ_i = atan2(y_i − y_t,
+// x_i − x_t), the polar angle of the aircraft seen from the target.
+struct SensingGeometry {
+  Eigen::MatrixXd range_m;
+  Eigen::MatrixXd bearing_rad;
+  int epochs() const { return static_cast<int>(range_m.rows()); }
+  int aircraft() const { return static_cast<int>(range_m.cols()); }
+  void validate() const;  // same shape, finite, range > 0
+};
+
+struct InformationOptions {
+  TargetModel model = TargetModel::static_position;
+  double step_s = 1.0;  // T_s of Eq. 34 (used by the constant-velocity model)
+  // Prior J_0 = P_0⁻¹. Unset: the model's default — J_0 = 0 for the static model (Sec. V.A),
+  // P_0 = diag(1000², 1000², 100², 100²) for the constant-velocity model (Eq. 36).
+  std::optional<Eigen::MatrixXd> prior_covariance;
+  // Process noise Q per step (state_dimension square, symmetric positive semidefinite).
+  // Unset or zero: the deterministic recursion of the paper.
+  std::optional<Eigen::MatrixXd> process_noise;
+
+  void validate() const;  // throws InputError naming the field
+  Eigen::MatrixXd transition() const;         // Φ
+  Eigen::MatrixXd prior_information() const;  // J_0 (zero matrix when there is no prior)
+};
+
+// Φ of Eq. 34 (identity for the static model).
+Eigen::MatrixXd transition_matrix(TargetModel model, double step_s);
+// Default P_0 of Eq. 36: diag(p², p², v², v²) for the constant-velocity model.
+Eigen::MatrixXd default_prior_covariance(double position_sigma_m = 1000.0,
+                                         double velocity_sigma_mps = 100.0);
+
+// J_1 … J_K for every epoch of the geometry (element j is J_{j+1}), by the direct recursion.
+// Works for any number of aircraft, with or without process noise; stable for badly scaled
+// problems (P_0 = diag(1000²,1000²,100²,100²) with σ_R of a few centimetres).
+std::vector<Eigen::MatrixXd> fisher_information(const SensingGeometry& geometry,
+                                                const RangeBearingSensor& sensor,
+                                                const InformationOptions& options);
+
+// J_K only (no per-epoch storage).
+Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
+                                         const RangeBearingSensor& sensor,
+                                         const InformationOptions& options);
+
+// The information an "ideal" team collects: at every epoch measurement information
+// w·I on the position, w = 1/σ_R² + 1/(r_min² σ_θ²) (DESIGN.md: the normalisation of Eq. 37).
+// Element j is J_{j+1}^ideal, with the same prior and model as `options`.
+std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standoff_m,
+                                                      const RangeBearingSensor& sensor,
+                                                      const InformationOptions& options);
+
+}  // namespace standoff

@@ -1,0 +1,29 @@
+# The Python package `standoff`: pure-Python figure/report code from python/standoff/ plus the
+# compiled module standoff._core. Both are assembled in ${PROJECT_BINARY_DIR}/python, so
+#   PYTHONPATH=<build>/python /usr/bin/python3 -c "import standoff"
+# works right after the build.
+set(STANDOFF_PYTHON_OUT ${PROJECT_BINARY_DIR}/python/standoff)
+file(GLOB STANDOFF_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.py)
+set(copied)
+foreach(py IN LISTS STANDOFF_PY_FILES)
+  get_filename_component(name ${py} NAME)
+  add_custom_command(OUTPUT ${STANDOFF_PYTHON_OUT}/${name}
+                     COMMAND ${CMAKE_COMMAND} -E copy_if_different ${py} ${STANDOFF_PYTHON_OUT}/${name}
+                     DEPENDS ${py} COMMENT "Copying python/standoff/${name}")
+  list(APPEND copied ${STANDOFF_PYTHON_OUT}/${name})
+endforeach()
+add_custom_target(standoff_python_files ALL DEPENDS ${copied})
+add_dependencies(standoff_cli standoff_python_files)
+
+file(GLOB STANDOFF_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bindings/*.cpp)
+if(STANDOFF_BINDING_SOURCES)
+  set(PYBIND11_FINDPYTHON ON)
+  find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
+  find_package(pybind11 CONFIG REQUIRED)
+  pybind11_add_module(_core ${STANDOFF_BINDING_SOURCES})
+  target_link_libraries(_core PRIVATE standoff fmt::fmt standoff_warnings)
+  set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${STANDOFF_PYTHON_OUT})
+  add_dependencies(_core standoff_python_files)
+endif()
+install(DIRECTORY ${PROJECT_BINARY_DIR}/python/standoff DESTINATION lib/standoff/python
+        PATTERN "__pycache__" EXCLUDE)

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Installs what standoff needs on a Debian 12 machine, from Debian's archive only.
+# Idempotent: when everything is present it checks and returns in well under a second.
+set -euo pipefail
+packages=(
+  build-essential cmake pkg-config git
+  libeigen3-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
+  googletest libgtest-dev libgmock-dev libbenchmark-dev
+  pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
+)
+missing=()
+for package in "${packages[@]}"; do
+  status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
+  [[ "$status" == "install ok installed" ]] || missing+=("$package")
+done
+if ((${#missing[@]} == 0)); then
+  exit 0
+fi
+echo "setup: installing ${missing[*]}" >&2
+sudo_cmd=()
+if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+export DEBIAN_FRONTEND=noninteractive
+if ! "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" >/tmp/standoff-apt.log 2>&1; then
+  "${sudo_cmd[@]}" apt-get update -q >>/tmp/standoff-apt.log 2>&1
+  "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" >>/tmp/standoff-apt.log 2>&1 \
+    || { echo "setup: apt-get failed; see /tmp/standoff-apt.log" >&2; tail -20 /tmp/standoff-apt.log >&2; exit 1; }
+fi
