@@ -29,4 +29,26 @@ struct AircraftCommand {
   double turn_rate_radps = 0.0;  // u₂
 };
 
+// Wraps an angle to (−π, π]. Domain: finite angle_rad.
+double wrap_angle_rad(double angle_rad);
+
+// sin(x)/x, with its Taylor series near 0 (no singularity at x = 0).
+double sinc(double x);
+
+// Exact zero-order-hold step of Eqs. 1–4 in the inertial frame: over [0, step_s] the aircraft
+// holds airspeed u = command.speed_mps and turn rate ω = command.turn_rate_radps, so
+//   ψ(t) = ψ₀ + ω t,   ṗ = u [cos ψ, sin ψ] + v_w,
+//   p(T) = p₀ + u T sinc(ωT/2) [cos(ψ₀ + ωT/2), sin(ψ₀ + ωT/2)] + v_w T.
+// The sinc form has no singularity at ω = 0. The returned heading is wrapped to (−π, π].
+// Domain: step_s ≥ 0, finite inputs. Limits are not applied here (see saturate()).
+AircraftState propagate(const AircraftState& state, const AircraftCommand& command,
+                        const Eigen::Vector2d& wind_velocity_mps, double step_s);
+
+// The command clamped to the limits: v_min ≤ u₁ ≤ v_max, |u₂| ≤ ω_max (Eq. 1).
+AircraftCommand saturate(const AircraftCommand& command, const AircraftLimits& limits);
+
+// Ground velocity u [cos ψ, sin ψ] + v_w of Eq. 1 in the inertial frame.
+Eigen::Vector2d ground_velocity(double heading_rad, double speed_mps,
+                                const Eigen::Vector2d& wind_velocity_mps);
+
 }  // namespace standoff

@@ -1,0 +1,20 @@
+#pragma once
+// Subcommands of the `standoff` tool. Each registers its options on the CLI11 app and returns
+// the function that runs it (exit status).
+#include <CLI/CLI.hpp>
+#include <functional>
+#include <string>
+
+namespace standoff::cli {
+
+using Runner = std::function<int()>;
+
+Runner add_reproduce_command(CLI::App& app);
+Runner add_simulate_command(CLI::App& app);
+
+// One line on stderr, prefixed with "standoff: ".
+void print_error(const std::string& message);
+// Progress line on stderr (long runs), prefixed with "standoff: ".
+void print_progress(const std::string& message);
+
+}  // namespace standoff::cli

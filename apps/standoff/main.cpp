@@ -1,0 +1,73 @@
+// The `standoff` command-line tool: reproduce the paper, simulate a scenario file.
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <iostream>
+#include <map>
+
+#include "commands.hpp"
+#include "standoff/error.hpp"
+#include "standoff/version.hpp"
+
+namespace standoff::cli {
+
+void print_error(const std::string& message) { std::cerr << "standoff: " << message << '\n'; }
+void print_progress(const std::string& message) {
+  std::cerr << "standoff: " << message << '\n' << std::flush;
+}
+
+}  // namespace standoff::cli
+
+int main(int argc, char** argv) {
+  using namespace standoff;
+  CLI::App app{
+      "standoff: how well can a team of aircraft geolocate a ground target under a given\n"
+      "orbit-coordination policy? Computes Cramer-Rao (Fisher-information) bounds of range-bearing\n"
+      "geolocalization for aircraft orbiting a static or constant-velocity target, after\n"
+      "'Sensitivity of Cooperative Target Geolocalization to Orbit Coordination'.\n\n"
+      "Units: metres, seconds, radians inside; degrees only where a name says _deg.\n"
+      "Nondimensional: sigma_hat = r_min*sigma_theta/sigma_R, r_hat = (r - r_min)/r_min,\n"
+      "gamma_hat = gamma - pi/2, t_hat = k*T_s*u_nom/r_min, eta_hat = det J / det J_ideal.\n\n"
+      "Examples:\n"
+      "  standoff reproduce --out out/paper            every figure and table, and a report\n"
+      "  standoff reproduce --out out --only fig5,fig7 some artifacts\n"
+      "  standoff simulate examples/fig3_gvf.toml --out out/gvf\n",
+      "standoff"};
+  app.set_version_flag("--version", std::string(kVersion));
+  app.require_subcommand(1);
+  app.fallthrough();
+  std::map<CLI::App*, cli::Runner> runners;
+  {
+    auto* reproduce = app.add_subcommand("reproduce", "");
+    runners[reproduce] = cli::add_reproduce_command(*reproduce);
+    auto* simulate = app.add_subcommand("simulate", "");
+    runners[simulate] = cli::add_simulate_command(*simulate);
+  }
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForAllHelp& help) {
+    return app.exit(help);
+  } catch (const CLI::CallForVersion& version) {
+    return app.exit(version);
+  } catch (const CLI::ParseError& error) {
+    cli::print_error(std::string(error.what()) + " (see standoff --help)");
+    return 2;
+  }
+  try {
+    for (auto& [command, run] : runners) {
+      if (command->parsed()) return run();
+    }
+  } catch (const NotYetError& error) {
+    cli::print_error(fmt::format("not yet: {}", error.what()));
+    return 3;
+  } catch (const Error& error) {
+    cli::print_error(error.what());
+    return 2;
+  } catch (const std::exception& error) {
+    cli::print_error(fmt::format("internal error: {}", error.what()));
+    return 1;
+  }
+  return 0;
+}

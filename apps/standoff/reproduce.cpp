@@ -1,0 +1,117 @@
+// `standoff reproduce`: every figure and table of the paper as CSV + JSON, rendered to PNG/SVG
+// with a report by the Python package.
+#include <fmt/format.h>
+
+#include <chrono>
+#include <sstream>
+
+#include "commands.hpp"
+#include "python_runner.hpp"
+#include "standoff/error.hpp"
+#include "standoff/paper/artifacts.hpp"
+
+namespace standoff::cli {
+namespace {
+
+struct ReproduceArguments {
+  std::string out;
+  std::string only;
+  bool no_render = false;
+  paper::ReproduceOptions options;
+};
+
+std::vector<std::string> parse_only(const std::string& only) {
+  std::vector<std::string> names;
+  if (only.empty()) {
+    for (const auto& info : paper::artifact_catalog()) names.push_back(info.name);
+    return names;
+  }
+  std::stringstream stream(only);
+  std::string name;
+  while (std::getline(stream, name, ',')) {
+    if (name.empty()) continue;
+    if (!paper::is_artifact(name)) {
+      std::string allowed;
+      for (const auto& info : paper::artifact_catalog())
+        allowed += (allowed.empty() ? "" : ", ") + info.name;
+      throw InputError("--only", name, "unknown artifact; one of " + allowed);
+    }
+    if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  }
+  if (names.empty()) throw InputError("--only", "\"" + only + "\"", "names no artifact");
+  return names;
+}
+
+std::string artifact_help() {
+  std::string text =
+      "Reproduce the paper's figures and tables. For each artifact writes DIR/<artifact>.csv\n"
+      "(one row per point, units in column names) and DIR/<artifact>.json (every parameter and\n"
+      "standoff's version), then renders DIR/<artifact>.png and .svg and DIR/report.html +\n"
+      "DIR/report.md (figures, Table 1 beside the paper, a checklist of the paper's statements\n"
+      "with verdicts computed from the data) with /usr/bin/python3 ($STANDOFF_PYTHON overrides).\n"
+      "Files are written whole or not at all. Artifacts:\n";
+  for (const auto& info : paper::artifact_catalog())
+    text += fmt::format("  {:<7} {}\n", info.name, info.description);
+  text += "Exit status: 0 done, 2 bad argument or input, 3 artifact not built yet.";
+  return text;
+}
+
+}  // namespace
+
+Runner add_reproduce_command(CLI::App& app) {
+  auto arguments = std::make_shared<ReproduceArguments>();
+  app.description(artifact_help());
+  app.add_option("--out", arguments->out, "output folder (created if missing)")
+      ->required()
+      ->type_name("DIR");
+  app.add_option("--only", arguments->only,
+                 "comma-separated artifacts to produce (default: all), e.g. fig5,fig6,fig7")
+      ->type_name("LIST");
+  app.add_flag("--no-render", arguments->no_render, "write CSV + JSON only; no figures, no report");
+  app.add_option("--surface-points", arguments->options.surface_points,
+                 "fig5 grid points per axis (r_hat in [0, 2], gamma_hat in [0, pi] rad)")
+      ->capture_default_str();
+  app.add_option("--curve-points", arguments->options.curve_points,
+                 "fig6 samples of x in [0, pi]; fig7 samples of sigma_hat in [1e-2, 1e2]")
+      ->capture_default_str();
+  app.add_option("--sigma-points", arguments->options.sigma_points,
+                 "fig11 samples of sigma_hat in [1e-2, 1e2] (log-spaced)")
+      ->capture_default_str();
+  app.add_option("--settling-grid-points", arguments->options.settling_grid_points,
+                 "fig9 settling-time grid points per axis (r_hat x gamma_hat)")
+      ->capture_default_str();
+
+  return [arguments]() {
+    const std::vector<std::string> names = parse_only(arguments->only);
+    arguments->options.validate();
+    prepare_output_directory(arguments->out);
+    arguments->options.progress = [](const std::string& message) { print_progress(message); };
+    std::vector<std::string> written;
+    for (const std::string& name : names) {
+      const auto start = std::chrono::steady_clock::now();
+      print_progress(fmt::format("{}: computing", name));
+      for (const Artifact& artifact : paper::compute_artifact(name, arguments->options)) {
+        write_artifact(arguments->out, artifact);
+        written.push_back(artifact.name);
+      }
+      const double seconds =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      print_progress(fmt::format("{}: written ({:.2f} s)", name, seconds));
+    }
+    if (!arguments->no_render) {
+      print_progress("rendering figures and report");
+      std::string list;
+      for (const auto& name : names) list += (list.empty() ? "" : ",") + name;
+      const int status = run_python_module("standoff.render", {arguments->out, "--only", list});
+      if (status != 0) {
+        throw Error(fmt::format("rendering failed (python exit status {}); the CSV and JSON "
+                                "tables in {} are complete",
+                                status, arguments->out));
+      }
+      print_progress(fmt::format("report: {}/report.html", arguments->out));
+    }
+    return 0;
+  };
+}
+
+}  // namespace standoff::cli

@@ -1,0 +1,28 @@
+#pragma once
+// The information a team collects along a trajectory, epoch by epoch, with every criterion and
+// the normalised η̂_k = det J_k / det J_k^ideal (Eq. 33 for the static model; DESIGN.md's ideal
+// normalisation of Eq. 37 for the constant-velocity model).
+#include <Eigen/Core>
+
+#include "standoff/information/criteria.hpp"
+#include "standoff/information/fisher.hpp"
+
+namespace standoff {
+
+struct InformationHistory {
+  Eigen::VectorXi epoch;           // k = 1..K
+  Eigen::VectorXd log_det;         // log det J_k (−inf when singular)
+  Eigen::VectorXd eta_hat;         // det J_k / det J_k^ideal (0 when singular)
+  Eigen::VectorXd rho_max_m;       // √λ_max of (J_k⁻¹)_pos (inf when singular)
+  Eigen::VectorXd a_criterion;     // trace J_k⁻¹
+  Eigen::VectorXd e_criterion;     // λ_min(J_k)
+  Eigen::Matrix<bool, Eigen::Dynamic, 1> singular;
+  int epochs() const { return static_cast<int>(epoch.size()); }
+};
+
+// standoff_m is r_min of the ideal configuration used for η̂.
+InformationHistory information_history(const SensingGeometry& geometry,
+                                       const RangeBearingSensor& sensor,
+                                       const InformationOptions& options, double standoff_m);
+
+}  // namespace standoff

@@ -1,0 +1,48 @@
+#pragma once
+// One function per artifact of the paper (Figs. 3, 5–11, Table 1 and the Sec. IV statements),
+// each returning tables (CSV) with a JSON record of the parameters that made them.
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "standoff/io/table.hpp"
+
+namespace standoff::paper {
+
+// Knobs of the reproduction; defaults are the paper's set-up (DESIGN.md).
+struct ReproduceOptions {
+  int surface_points = 101;     // fig5: r̂ × γ̂ grid is surface_points²  (2 … 2001)
+  int curve_points = 201;       // fig6 x samples and fig7 σ̂ samples (≥ 2 … 100001)
+  int sigma_points = 101;       // fig11 σ̂ samples (≥ 2 … 100001)
+  int settling_grid_points = 21;  // fig9 settling grid per axis (2 … 401)
+  // Called with a short progress message for long computations (may be empty).
+  std::function<void(const std::string&)> progress;
+
+  void validate() const;  // InputError naming the option (--surface-points, ...)
+};
+
+struct ArtifactInfo {
+  std::string name;         // "fig5"
+  std::string description;  // one line for --help
+};
+
+// Every artifact, in report order.
+const std::vector<ArtifactInfo>& artifact_catalog();
+bool is_artifact(const std::string& name);
+
+// Computes one artifact (some produce two tables, e.g. fig9 and fig9_settling).
+// Throws InputError for an unknown name.
+std::vector<Artifact> compute_artifact(const std::string& name, const ReproduceOptions& options);
+
+// The individual artifacts.
+Artifact sec4_statements();                               // crossings and threshold
+Artifact fig5_surfaces(const ReproduceOptions& options);  // Eq. 28 surfaces
+Artifact fig6_projections(const ReproduceOptions& options);
+Artifact fig7_minima(const ReproduceOptions& options);
+std::vector<Artifact> fig3_and_table1(const ReproduceOptions& options);
+std::vector<Artifact> fig8_static_offsets(const ReproduceOptions& options);
+std::vector<Artifact> fig9_uncertainty(const ReproduceOptions& options);
+std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options);
+std::vector<Artifact> fig11_final_information(const ReproduceOptions& options);
+
+}  // namespace standoff::paper

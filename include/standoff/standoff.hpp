@@ -1,0 +1,17 @@
+#pragma once
+// Umbrella header: everything a user of the standoff library needs.
+#include "standoff/analysis/sensitivity.hpp"
+#include "standoff/error.hpp"
+#include "standoff/information/basis.hpp"
+#include "standoff/information/criteria.hpp"
+#include "standoff/information/fisher.hpp"
+#include "standoff/information/history.hpp"
+#include "standoff/io/run_tables.hpp"
+#include "standoff/io/scenario.hpp"
+#include "standoff/io/table.hpp"
+#include "standoff/kinematics.hpp"
+#include "standoff/paper/artifacts.hpp"
+#include "standoff/policies/policy.hpp"
+#include "standoff/sensing/range_bearing.hpp"
+#include "standoff/simulation.hpp"
+#include "standoff/version.hpp"

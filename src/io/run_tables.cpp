@@ -1,0 +1,98 @@
+#include "standoff/io/run_tables.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace standoff {
+namespace {
+
+template <typename Derived>
+std::vector<double> to_vector(const Eigen::DenseBase<Derived>& values) {
+  std::vector<double> out(static_cast<std::size_t>(values.size()));
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    out[static_cast<std::size_t>(i)] = static_cast<double>(values(i));
+  }
+  return out;
+}
+
+}  // namespace
+
+Table trajectory_table(const Trajectory& trajectory) {
+  Table table;
+  const int rows = trajectory.rows();
+  std::vector<double> k(static_cast<std::size_t>(rows));
+  for (int i = 0; i < rows; ++i) k[static_cast<std::size_t>(i)] = i;
+  table.add("k", k).add("t_s", to_vector(trajectory.time_s));
+  for (int i = 0; i < trajectory.aircraft(); ++i) {
+    const int n = i + 1;
+    table.add(fmt::format("x{}_m", n), to_vector(trajectory.x_m.col(i)))
+        .add(fmt::format("y{}_m", n), to_vector(trajectory.y_m.col(i)))
+        .add(fmt::format("psi{}_rad", n), to_vector(trajectory.heading_rad.col(i)))
+        .add(fmt::format("speed{}_mps", n), to_vector(trajectory.speed_mps.col(i)))
+        .add(fmt::format("turn_rate{}_radps", n), to_vector(trajectory.turn_rate_radps.col(i)))
+        .add(fmt::format("placed{}", n), to_vector(trajectory.placed.col(i).cast<double>()));
+  }
+  table.add("target_x_m", to_vector(trajectory.target_x_m))
+      .add("target_y_m", to_vector(trajectory.target_y_m));
+  for (int i = 0; i < trajectory.aircraft(); ++i) {
+    table.add(fmt::format("r{}_m", i + 1), to_vector(trajectory.range_m.col(i)))
+        .add(fmt::format("theta{}_rad", i + 1), to_vector(trajectory.theta_rad.col(i)));
+  }
+  if (trajectory.aircraft() == 2) table.add("gamma_rad", to_vector(trajectory.gamma_rad));
+  return table;
+}
+
+Table information_table(const InformationHistory& history, double step_s, double nominal_speed_mps,
+                        double standoff_m) {
+  std::vector<double> k, t_s, t_hat;
+  for (int j = 0; j < history.epochs(); ++j) {
+    const double epoch = history.epoch[j];
+    k.push_back(epoch);
+    t_s.push_back(epoch * step_s);
+    t_hat.push_back(epoch * step_s * nominal_speed_mps / standoff_m);
+  }
+  Table table;
+  table.add("k", k)
+      .add("t_s", t_s)
+      .add("t_hat", t_hat)
+      .add("log_det_J", to_vector(history.log_det))
+      .add("eta_hat", to_vector(history.eta_hat))
+      .add("rho_max_m", to_vector(history.rho_max_m))
+      .add("a_criterion", to_vector(history.a_criterion))
+      .add("e_criterion", to_vector(history.e_criterion));
+  return table;
+}
+
+InformationHistory scenario_information(const Scenario& scenario, const Trajectory& trajectory) {
+  return information_history(trajectory.sensing_geometry(), scenario.sensor,
+                             scenario.estimation.information_options(scenario.time.step_s),
+                             scenario.policy.standoff_m);
+}
+
+nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history) {
+  nlohmann::json summary;
+  constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;
+  if (trajectory.aircraft() == 2 && trajectory.gamma_rad.size() > 0) {
+    summary["min_gamma_deg"] = trajectory.gamma_rad.minCoeff() * kDegreesPerRadian;
+    summary["max_gamma_deg"] = trajectory.gamma_rad.maxCoeff() * kDegreesPerRadian;
+  }
+  std::vector<double> max_range;
+  for (int i = 0; i < trajectory.aircraft(); ++i) {
+    max_range.push_back(trajectory.range_m.col(i).maxCoeff());
+  }
+  summary["max_range_m"] = max_range;
+  summary["placed_steps"] = trajectory.placed.count();
+  if (history.epochs() > 0) {
+    const int last = history.epochs() - 1;
+    summary["final_eta_hat"] = history.eta_hat[last];
+    const double rho = history.rho_max_m[last];
+    summary["final_rho_max_m"] = std::isfinite(rho) ? nlohmann::json(rho) : nlohmann::json("inf");
+    summary["final_singular"] = static_cast<bool>(history.singular[last]);
+  }
+  return summary;
+}
+
+}  // namespace standoff
