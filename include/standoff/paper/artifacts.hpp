@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "standoff/information/fisher.hpp"
 #include "standoff/io/table.hpp"
 
 namespace standoff::paper {
@@ -25,6 +26,13 @@ struct ArtifactInfo {
   std::string name;         // "fig5"
   std::string description;  // one line for --help
 };
+
+// Sec. V.A set-up: aircraft 1 orbits a static target at r_min with angular step v T_s / r_min
+// (θ₁ = k v T_s / r_min at epoch k = 1..epochs); aircraft 2 holds the rigid offset
+// r₂ = r_min (1 + r̂), θ₂ = θ₁ + π/2 + γ̂ (DESIGN.md). Throws InputError for r_min ≤ 0,
+// speed ≤ 0, step ≤ 0, r̂ ≤ −1 or epochs < 1.
+SensingGeometry fixed_offset_geometry(int epochs, double standoff_m, double speed_mps,
+                                      double step_s, double r_hat, double gamma_hat_rad);
 
 // Every artifact, in report order.
 const std::vector<ArtifactInfo>& artifact_catalog();

@@ -23,7 +23,10 @@ struct RangeBearingSensor {
 };
 
 // Eq. 18: Jacobian of [r, θ] with respect to the target position, for an aircraft at polar
-// position (range_m, theta_rad) seen from the target. Domain: range_m > 0.
+// position (range_m, theta_rad) seen from the target: [[−cos θ, −sin θ], [sin θ, −cos θ]/r].
+// This is the true derivative; Eq. 18 prints the range row with the opposite sign (that row is
+// the derivative with respect to the aircraft position), which leaves Hᵀ R⁻¹ H unchanged.
+// Domain: range_m finite and > 0, theta_rad finite (InputError otherwise).
 Eigen::Matrix2d measurement_jacobian_position(double range_m, double theta_rad);
 // Eq. 35: the same for the constant-velocity state [x, y, ẋ, ẏ] (velocity columns zero).
 Eigen::Matrix<double, 2, 4> measurement_jacobian_constant_velocity(double range_m,

@@ -1,0 +1,85 @@
+"""Sweep the desired phase separation gamma_des over [0, 90] deg for mu_gvf and mu_rad and plot
+the final information eta_hat_450 at three sensor ratios sigma_hat.
+
+Run after the build (see README):
+    PYTHONPATH=build/python /usr/bin/python3 examples/sweep_separation.py --out out/sweep.png
+
+Each (policy, gamma_des) trajectory is simulated once; the information basis then evaluates
+every sigma_hat at the cost of a 4x4 determinant (DESIGN.md, fact 2).
+"""
+import argparse
+import math
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+import numpy as np  # noqa: E402
+
+import standoff  # noqa: E402
+from standoff import _core  # noqa: E402
+
+STANDOFF_M = 300.0
+BEARING_SIGMA_RAD = math.radians(1.0)
+SIGMA_HATS = np.array([0.01, 1.0, 100.0])
+
+
+def scenario(policy: str, separation_deg: float) -> "_core.Scenario":
+    """Sec. V.B set-up: both aircraft on the 300 m circle at theta_1 = 0, theta_2 = gamma_des."""
+    aircraft = []
+    for theta in (0.0, math.radians(separation_deg)):
+        aircraft.append({"position_m": [STANDOFF_M * math.cos(theta), STANDOFF_M * math.sin(theta)],
+                         # heading along the orbit; the vector field corrects it in a step or two
+                         "heading_rad": theta + math.pi / 2})
+    return _core.Scenario.from_dict({
+        "time": {"step_s": 1.0, "steps": 450},
+        "target": {"position_m": [0.0, 0.0], "velocity_mps": [10.0, 0.0]},
+        "aircraft": aircraft,
+        "policy": {"name": policy, "standoff_m": STANDOFF_M, "separation_deg": separation_deg},
+        "estimation": {"target_model": "constant_velocity"},
+    })
+
+
+def sweep(separations_deg):
+    results = {}
+    for policy in ("gvf", "rad"):
+        eta = np.empty((len(separations_deg), len(SIGMA_HATS)))
+        for i, separation in enumerate(separations_deg):
+            case = scenario(policy, float(separation))
+            trajectory = _core.simulate(case)
+            options = _core.InformationOptions(_core.TargetModel.constant_velocity, case.step_s)
+            basis = _core.InformationBasis(trajectory.sensing_geometry(), options)
+            eta[i] = basis.eta_hat(basis.epochs, SIGMA_HATS, STANDOFF_M, BEARING_SIGMA_RAD)
+            print(f"{policy:>4} gamma_des = {separation:5.1f} deg: eta_hat_450 = "
+                  + ", ".join(f"{v:.4f}" for v in eta[i]), file=sys.stderr)
+        results[policy] = eta
+    return results
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    parser.add_argument("--out", default="sweep_separation.png", help="figure file (PNG or SVG)")
+    parser.add_argument("--points", type=int, default=19, help="gamma_des samples in [0, 90] deg")
+    args = parser.parse_args()
+    if args.points < 2:
+        print("sweep_separation: --points must be >= 2", file=sys.stderr)
+        return 2
+    separations = np.linspace(0.0, 90.0, args.points)
+    results = sweep(separations)
+    figure, axes = plt.subplots(1, len(SIGMA_HATS), figsize=(10, 3.4), sharey=True, constrained_layout=True)
+    for j, (axis, sigma_hat) in enumerate(zip(axes, SIGMA_HATS)):
+        for policy, style in (("gvf", "-o"), ("rad", "--s")):
+            axis.plot(separations, results[policy][:, j], style, markersize=3, label=rf"$\mu_{{\rm {policy}}}$")
+        axis.set_title(rf"$\hat\sigma = {sigma_hat:g}$")
+        axis.set_xlabel(r"$\gamma_{des}$ [deg]")
+        axis.grid(alpha=0.3)
+    axes[0].set_ylabel(r"$\hat\eta_{450}$")
+    axes[0].legend()
+    figure.savefig(args.out, dpi=150)
+    print(f"wrote {args.out} (standoff {standoff.__version__})", file=sys.stderr)
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

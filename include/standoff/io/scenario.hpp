@@ -1,0 +1,52 @@
+#pragma once
+// Scenario files (docs/scenario-files.md): TOML in, JSON out, one validating parser.
+//
+// TOML is converted in memory, node by node, into nlohmann::json (so `inf` and `nan` survive:
+// the in-memory tree holds them, only JSON text cannot) and read by the same parser that
+// Python dictionaries reach through parse_scenario_json. Every problem is reported before
+// anything runs, as an InputError whose message names the key path ("aircraft[2].
+// speed_limits_mps", 1-based aircraft index), the value and what is allowed; unknown keys get
+// a "did you mean" suggestion. Range checks are Scenario::validate()'s, so a C++ struct, a
+// Python dict and a TOML file with the same mistake get the same message.
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "standoff/simulation.hpp"
+
+namespace standoff {
+
+// Upper bound on TimeOptions::steps: every step stores each aircraft's state, so a typo such as
+// steps = 4500000000 is refused up front instead of exhausting memory.
+inline constexpr int max_time_steps = 10'000'000;
+
+// Parses and validates a scenario written in TOML. Messages start with "<source_name>:<line>:
+// <column>: " pointing at the offending key (or its section when the key is missing); broken
+// TOML gives "<source_name>:<line>:<column>: <toml++ description>". Throws InputError, or
+// InfeasibleError when the target (relative to the wind) is at least as fast as an aircraft can
+// fly.
+Scenario parse_scenario_toml(std::string_view text, std::string_view source_name = "scenario");
+
+// Reads and parses a TOML scenario file; the path is the source name of the messages. An
+// unreadable file throws InputError naming the path.
+Scenario load_scenario(const std::filesystem::path& path);
+
+// The same parser over a JSON tree (what Python dictionaries are converted to): same keys, same
+// defaults, same messages. Sigmas may be +inf as a number or as the string "inf". Messages
+// start with "<source_name>: " (nothing when source_name is empty).
+Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source_name = "scenario");
+
+// The scenario as resolved: every default filled in, the file's key names, degrees where the
+// file uses degrees; an infinite sigma is written as the string "inf". parse_scenario_json
+// accepts it back and gives the same scenario (degrees are written so that they convert back
+// to the same radians whenever a double allows it). Does not validate.
+nlohmann::json scenario_to_json(const Scenario& scenario);
+
+// The candidate nearest to `word` by edit distance (case-insensitive), or "" when none is close
+// enough to be a plausible typo (distance <= max(2, length / 3), or one is a prefix of the other).
+// For the "did you mean" part of messages.
+std::string closest_name(std::string_view word, std::span<const std::string_view> candidates);
+
+}  // namespace standoff

@@ -1,0 +1,149 @@
+#include "bindings.hpp"
+#include "standoff/information/basis.hpp"
+#include "standoff/information/criteria.hpp"
+#include "standoff/information/fisher.hpp"
+#include "standoff/information/history.hpp"
+
+namespace standoff::python {
+namespace {
+
+// A stack of square matrices as one (K, n, n) array.
+py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& matrices) {
+  const auto count = static_cast<py::ssize_t>(matrices.size());
+  const py::ssize_t n = matrices.empty() ? 0 : matrices.front().rows();
+  py::array_t<double> out({count, n, n});
+  auto view = out.mutable_unchecked<3>();
+  for (py::ssize_t k = 0; k < count; ++k)
+    for (py::ssize_t i = 0; i < n; ++i)
+      for (py::ssize_t j = 0; j < n; ++j) view(k, i, j) = matrices[static_cast<std::size_t>(k)](i, j);
+  return out;
+}
+
+}  // namespace
+
+void bind_information(py::module_& module) {
+  py::enum_<TargetModel>(module, "TargetModel", "Target motion model of the estimator.")
+      .value("static_position", TargetModel::static_position, "state [x, y] (m), Phi = I")
+      .value("constant_velocity", TargetModel::constant_velocity,
+             "state [x, y, vx, vy] (m, m/s), Phi of Eq. 34");
+  module.def("state_dimension", &state_dimension, py::arg("model"));
+
+  py::class_<SensingGeometry>(module, "SensingGeometry",
+                              "Relative geometry of each sensing epoch: row j is epoch k = j + 1, "
+                              "column i aircraft i. range_m (m) > 0; bearing_rad (rad) is the "
+                              "polar angle of the aircraft seen from the target.")
+      .def(py::init([](Eigen::MatrixXd range_m, Eigen::MatrixXd bearing_rad) {
+             SensingGeometry geometry{std::move(range_m), std::move(bearing_rad)};
+             geometry.validate();
+             return geometry;
+           }),
+           py::arg("range_m"), py::arg("bearing_rad"))
+      .def_readwrite("range_m", &SensingGeometry::range_m)
+      .def_readwrite("bearing_rad", &SensingGeometry::bearing_rad)
+      .def_property_readonly("epochs", &SensingGeometry::epochs)
+      .def_property_readonly("aircraft", &SensingGeometry::aircraft)
+      .def("validate", &SensingGeometry::validate);
+
+  py::class_<InformationOptions>(module, "InformationOptions",
+                                 "Target model, step T_s (s), prior covariance P_0 (None: the "
+                                 "model's default) and process noise Q per step (None: none).")
+      .def(py::init([](TargetModel model, double step_s, std::optional<Eigen::MatrixXd> prior,
+                       std::optional<Eigen::MatrixXd> noise) {
+             InformationOptions options{model, step_s, std::move(prior), std::move(noise)};
+             options.validate();
+             return options;
+           }),
+           py::arg("model") = TargetModel::static_position, py::arg("step_s") = 1.0,
+           py::arg("prior_covariance") = py::none(), py::arg("process_noise") = py::none())
+      .def_readwrite("model", &InformationOptions::model)
+      .def_readwrite("step_s", &InformationOptions::step_s)
+      .def_readwrite("prior_covariance", &InformationOptions::prior_covariance)
+      .def_readwrite("process_noise", &InformationOptions::process_noise)
+      .def("validate", &InformationOptions::validate)
+      .def("transition", &InformationOptions::transition, "Phi (Eq. 34)")
+      .def("prior_information", &InformationOptions::prior_information, "J_0 = P_0^-1");
+
+  module.def("transition_matrix", &transition_matrix, py::arg("model"), py::arg("step_s"));
+  module.def("default_prior_covariance", &default_prior_covariance,
+             py::arg("position_sigma_m") = 1000.0, py::arg("velocity_sigma_mps") = 100.0,
+             "Eq. 36: diag(p^2, p^2, v^2, v^2).");
+  module.def(
+      "fisher_information",
+      [](const SensingGeometry& geometry, const RangeBearingSensor& sensor,
+         const InformationOptions& options) {
+        return stack(fisher_information(geometry, sensor, options));
+      },
+      py::arg("geometry"), py::arg("sensor"), py::arg("options"),
+      "J_1 ... J_K (Eqs. 15-16, with process noise the posterior CRLB recursion) as a "
+      "(K, n, n) array.");
+  module.def("final_fisher_information", &final_fisher_information, py::arg("geometry"),
+             py::arg("sensor"), py::arg("options"), "J_K only.");
+  module.def(
+      "ideal_fisher_information",
+      [](int epochs, double standoff_m, const RangeBearingSensor& sensor,
+         const InformationOptions& options) {
+        return stack(ideal_fisher_information(epochs, standoff_m, sensor, options));
+      },
+      py::arg("epochs"), py::arg("standoff_m"), py::arg("sensor"), py::arg("options"),
+      "The ideal team's J_1 ... J_K, (K, n, n): measurement information "
+      "(1/sigma_R^2 + 1/(r_min^2 sigma_theta^2)) I on the position at every epoch.");
+
+  py::class_<Criteria>(module, "Criteria",
+                       "det, log_det, a_criterion (trace J^-1), e_criterion (smallest eigenvalue "
+                       "of J), rho_max_m (sqrt of the largest eigenvalue of the position block "
+                       "of J^-1, m), singular.")
+      .def_readonly("det", &Criteria::det)
+      .def_readonly("log_det", &Criteria::log_det)
+      .def_readonly("a_criterion", &Criteria::a_criterion)
+      .def_readonly("e_criterion", &Criteria::e_criterion)
+      .def_readonly("rho_max_m", &Criteria::rho_max_m)
+      .def_readonly("singular", &Criteria::singular)
+      .def("__repr__", [](const Criteria& c) {
+        return "Criteria(det=" + format_value(c.det) + ", log_det=" + format_value(c.log_det) +
+               ", a_criterion=" + format_value(c.a_criterion) + ", e_criterion=" +
+               format_value(c.e_criterion) + ", rho_max_m=" + format_value(c.rho_max_m) +
+               ", singular=" + (c.singular ? "True" : "False") + ")";
+      });
+  module.def("evaluate_criteria", &evaluate_criteria, py::arg("information"),
+             "Criteria of a 2x2 or 4x4 Fisher information matrix; singular -> det 0, rho inf.");
+  module.def("log_determinant", &log_determinant, py::arg("information"));
+  module.def("position_covariance_bound", &position_covariance_bound, py::arg("information"),
+             "(J^-1) on the position (m^2); ValueError when J is singular.");
+
+  py::class_<InformationBasis>(module, "InformationBasis",
+                               "J_k(sigma_R, sigma_theta) = C_k + A_k/sigma_R^2 + B_k/sigma_theta^2 "
+                               "accumulated once per trajectory (no process noise).")
+      .def(py::init<const SensingGeometry&, const InformationOptions&>(), py::arg("geometry"),
+           py::arg("options"))
+      .def_property_readonly("epochs", &InformationBasis::epochs)
+      .def_property_readonly("dimension", &InformationBasis::dimension)
+      .def("information", &InformationBasis::information, py::arg("k"), py::arg("sensor"),
+           "J_k for epoch k in 1..epochs.")
+      .def("prior_part", &InformationBasis::prior_part, py::arg("k"))
+      .def("range_part", &InformationBasis::range_part, py::arg("k"))
+      .def("bearing_part", &InformationBasis::bearing_part, py::arg("k"))
+      .def("eta_hat", &InformationBasis::eta_hat, py::arg("k"), py::arg("sigma_hat"),
+           py::arg("standoff_m"), py::arg("bearing_sigma_rad"),
+           "eta_hat_k = det J_k / det J_k^ideal for each sigma_hat of the array "
+           "(sigma_theta = bearing_sigma_rad, sigma_R = r_min sigma_theta / sigma_hat).",
+           py::call_guard<py::gil_scoped_release>());
+
+  py::class_<InformationHistory>(module, "InformationHistory",
+                                 "Criteria epoch by epoch, k = 1..K; arrays named like the "
+                                 "columns of information.csv.")
+      .def_readonly("epoch", &InformationHistory::epoch)
+      .def_readonly("log_det", &InformationHistory::log_det)
+      .def_readonly("eta_hat", &InformationHistory::eta_hat)
+      .def_readonly("rho_max_m", &InformationHistory::rho_max_m)
+      .def_readonly("a_criterion", &InformationHistory::a_criterion)
+      .def_readonly("e_criterion", &InformationHistory::e_criterion)
+      .def_readonly("singular", &InformationHistory::singular)
+      .def_property_readonly("epochs", &InformationHistory::epochs);
+  module.def("information_history", &information_history, py::arg("geometry"), py::arg("sensor"),
+             py::arg("options"), py::arg("standoff_m"),
+             "Criteria and eta_hat (normalised by the ideal team at r_min = standoff_m) at every "
+             "epoch.",
+             py::call_guard<py::gil_scoped_release>());
+}
+
+}  // namespace standoff::python

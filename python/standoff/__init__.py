@@ -1,0 +1,35 @@
+"""standoff: sensitivity of cooperative target geolocalization to orbit coordination.
+
+The pure-Python part renders the tables of ``standoff reproduce --out DIR`` into figures and a
+report::
+
+    python3 -m standoff.render DIR [--only fig5,fig6]
+
+Submodules (imported on demand, so ``import standoff`` stays light):
+
+* :mod:`standoff.tables`  -- CSV + JSON sidecar reading into dicts of NumPy arrays;
+* :mod:`standoff.figures` -- one matplotlib figure per paper artifact, ``save_figure``;
+* :mod:`standoff.report`  -- the checklist of the paper's statements, ``report.html``/``.md``;
+* :mod:`standoff.render`  -- the command-line entry point.
+
+When the compiled module ``standoff._core`` (pybind11) is present, its names are re-exported
+here; without it the package imports fine and :data:`HAVE_CORE` is ``False``.
+"""
+from __future__ import annotations
+
+__all__ = ["HAVE_CORE", "CORE_IMPORT_ERROR"]
+
+try:
+    from ._core import *  # noqa: F401,F403  (re-export the compiled API when it is built)
+    from . import _core as _core_module
+except ImportError as _error:  # not built, or built for another interpreter
+    HAVE_CORE = False
+    #: Why ``standoff._core`` could not be imported (``None`` when it was).
+    CORE_IMPORT_ERROR: str | None = str(_error)
+else:
+    HAVE_CORE = True
+    CORE_IMPORT_ERROR = None
+    __all__ += [name for name in getattr(_core_module, "__all__", dir(_core_module))
+                if not name.startswith("_")]
+    if hasattr(_core_module, "__version__"):
+        __version__ = _core_module.__version__

@@ -1,0 +1,107 @@
+"""Render standoff's tables into figures and the report.
+
+    python3 -m standoff.render DIR [--only fig5,fig6]
+
+Draws every figure whose table is in DIR (or only those listed; an artifact name such as
+``fig9_settling`` selects the figure that draws it), saves DIR/<figure>.png and .svg, and writes
+DIR/report.html, DIR/report.md and DIR/checklist.csv from every table present.  Progress goes to
+stderr.  Exit status: 0 on success, 1 if a table could not be read or a figure failed, 2 (one
+line on stderr) for a missing DIR or an unknown artifact name.
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+from typing import Sequence
+
+PROG = "standoff.render"
+
+
+class _Parser(argparse.ArgumentParser):
+    def error(self, message: str):  # one line, exit 2
+        sys.stderr.write(f"{PROG}: error: {message} (usage: python3 -m {PROG} DIR "
+                         "[--only fig5,fig6])\n")
+        raise SystemExit(2)
+
+
+def _fail(message: str) -> int:
+    sys.stderr.write(f"{PROG}: error: {message}\n")
+    return 2
+
+
+def _progress(message: str) -> None:
+    sys.stderr.write(f"{PROG}: {message}\n")
+    sys.stderr.flush()
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    parser = _Parser(prog=PROG, description=__doc__.split("\n\n")[0])
+    parser.add_argument("directory", metavar="DIR", help="folder written by standoff reproduce")
+    parser.add_argument("--only", metavar="NAMES", default=None,
+                        help="comma-separated figures/artifacts to render (default: all present)")
+    args = parser.parse_args(argv)
+
+    directory = Path(args.directory)
+    if not directory.is_dir():
+        return _fail(f"folder '{directory}' does not exist" if not directory.exists()
+                     else f"'{directory}' is not a folder")
+
+    from .tables import ARTIFACTS, load_all  # numpy only
+    from . import figures, report  # matplotlib
+
+    selected: list[str] | None = None
+    if args.only is not None:
+        names = [n.strip() for n in args.only.split(",") if n.strip()]
+        if not names:
+            return _fail("--only needs at least one name")
+        known = list(figures.FIGURES) + [a for a in ARTIFACTS if a not in figures.FIGURES]
+        unknown = [n for n in names if n not in known]
+        if unknown:
+            return _fail(f"unknown artifact '{unknown[0]}' (known: {', '.join(known)})")
+        selected = []
+        for name in names:
+            if name in figures.FIGURES:
+                selected.append(name)
+            else:  # an artifact without a figure of its own name
+                selected += [f for f, (_fn, arts) in figures.FIGURES.items() if name in arts]
+        selected = list(dict.fromkeys(selected))
+
+    errors: dict[str, str] = {}
+    tables = load_all(directory, errors=errors)
+    for name, message in errors.items():
+        _progress(f"cannot read {name}.csv: {message}")
+    failures = len(errors)
+
+    for name, (function, sources) in figures.FIGURES.items():
+        if selected is not None and name not in selected:
+            continue
+        present = [s for s in sources if s in tables]
+        if not present:
+            if selected is not None:
+                _progress(f"{name}: skipped, {' / '.join(s + '.csv' for s in sources)} missing")
+            continue
+        start = time.perf_counter()
+        try:
+            source = {s: tables[s] for s in present}
+            fig = function(source if len(sources) > 1 else tables[present[0]])
+            paths = figures.save_figure(fig, directory, name)
+        except Exception as error:  # keep going: one bad table must not lose the others
+            failures += 1
+            _progress(f"{name}: failed: {type(error).__name__}: {error}")
+            continue
+        _progress(f"{name}: wrote {', '.join(p.name for p in paths)} "
+                  f"({time.perf_counter() - start:.1f} s)")
+
+    result = report.write_report(directory, tables, errors)
+    _progress(f"report: wrote {result['html'].name}, {result['markdown'].name}, "
+              f"{result['checklist'].name}")
+    _progress(report.summary_text(result["summary"]))
+    if result["missing"]:
+        _progress(f"missing artifacts: {', '.join(result['missing'])}")
+    return 1 if failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

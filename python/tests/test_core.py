@@ -1,0 +1,162 @@
+"""The compiled module standoff._core: equal to the CLI, same errors, no needless copies."""
+import csv
+import math
+import os
+import pathlib
+import subprocess
+
+import numpy as np
+import pytest
+
+import standoff
+from standoff import _core
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+EXAMPLES = REPO / "examples"
+
+
+def cli_path() -> pathlib.Path:
+    if "STANDOFF_CLI" in os.environ:
+        return pathlib.Path(os.environ["STANDOFF_CLI"])
+    # build/python/standoff/__init__.py -> build/standoff
+    return pathlib.Path(standoff.__file__).resolve().parents[2] / "standoff"
+
+
+def read_csv(path):
+    with open(path, newline="") as handle:
+        rows = list(csv.reader(handle))
+    header, body = rows[0], rows[1:]
+    return {name: np.array([float(row[i]) for row in body]) for i, name in enumerate(header)}
+
+
+def fig3_dict(policy="gvf"):
+    return {
+        "time": {"step_s": 1.0, "steps": 450},
+        "target": {"position_m": [0.0, 0.0], "velocity_mps": [10.0, 0.0]},
+        "aircraft": [
+            {"position_m": [300.0, 0.0], "heading_rad": 1.05},
+            {"position_m": [0.0, 300.0], "heading_rad": 3.14},
+        ],
+        "policy": {"name": policy, "standoff_m": 300.0, "separation_deg": 90.0},
+        "sensor": {"range_sigma_m": 52.35, "bearing_sigma_deg": 1.0},
+    }
+
+
+@pytest.mark.parametrize("example", ["fig3_gvf.toml", "fig3_rad.toml"])
+def test_simulate_equals_cli(tmp_path, example):
+    scenario = _core.load_scenario(str(EXAMPLES / example))
+    trajectory = _core.simulate(scenario)
+    columns = trajectory.columns()
+    result = subprocess.run([str(cli_path()), "simulate", str(EXAMPLES / example), "--out", str(tmp_path)],
+                            capture_output=True, text=True)
+    assert result.returncode == 0, result.stderr
+    written = read_csv(tmp_path / "trajectory.csv")
+    assert list(written) == list(columns)
+    for name, values in written.items():
+        # The CSV holds shortest round-trip decimals, so equality is exact.
+        np.testing.assert_array_equal(columns[name], values, err_msg=name)
+    history = _core.scenario_information(scenario, trajectory)
+    info = _core.information_columns(history, 1.0, 20.0, 300.0)
+    written_info = read_csv(tmp_path / "information.csv")
+    for name, values in written_info.items():
+        np.testing.assert_array_equal(info[name], values, err_msg=name)
+
+
+def test_dict_and_toml_scenarios_agree():
+    from_dict = _core.simulate(_core.Scenario.from_dict(fig3_dict("gvf")))
+    from_file = _core.simulate(_core.load_scenario(str(EXAMPLES / "fig3_gvf.toml")))
+    np.testing.assert_array_equal(from_dict.x_m, from_file.x_m)
+    np.testing.assert_array_equal(from_dict.gamma_rad, from_file.gamma_rad)
+
+
+def test_bad_file_raises_value_error_with_cli_message(tmp_path):
+    bad = tmp_path / "bad.toml"
+    text = (EXAMPLES / "fig3_gvf.toml").read_text().replace("standoff_m = 300", "standoff_m = -300")
+    assert text != (EXAMPLES / "fig3_gvf.toml").read_text()
+    bad.write_text(text)
+    with pytest.raises(ValueError) as raised:
+        _core.load_scenario(str(bad))
+    result = subprocess.run([str(cli_path()), "simulate", str(bad), "--out", str(tmp_path / "o")],
+                            capture_output=True, text=True)
+    assert result.returncode == 2
+    assert result.stderr.strip() == "standoff: " + str(raised.value)
+    assert "policy.standoff_m" in str(raised.value)
+
+
+def test_bad_dict_names_the_key():
+    tree = fig3_dict()
+    tree["policy"]["standoff_m"] = -1.0
+    with pytest.raises(ValueError, match="policy.standoff_m"):
+        _core.Scenario.from_dict(tree)
+    tree = fig3_dict()
+    tree["policy"]["nmae"] = "gvf"
+    with pytest.raises(ValueError, match="nmae"):
+        _core.Scenario.from_dict(tree)
+
+
+def test_target_outrunning_aircraft_is_reported():
+    tree = fig3_dict()
+    tree["target"]["velocity_mps"] = [30.0, 0.0]
+    with pytest.raises(ValueError, match="velocity_mps"):
+        _core.simulate(_core.Scenario.from_dict(tree))
+
+
+def test_trajectory_arrays_are_views_not_copies():
+    trajectory = _core.simulate(_core.Scenario.from_dict(fig3_dict()))
+    first, second = trajectory.x_m, trajectory.x_m
+    assert first.shape == (451, 2)
+    assert not first.flags.owndata  # a view of the C++ matrix
+    assert np.shares_memory(first, second)
+
+
+def test_closed_forms_vectorise():
+    r_hat = np.linspace(0.0, 2.0, 7)
+    gamma_hat = np.linspace(0.0, math.pi, 7)
+    surface = _core.eta_hat_d(r_hat[:, None], gamma_hat[None, :], 0.1)
+    assert surface.shape == (7, 7)
+    for i, r in enumerate(r_hat):
+        for j, g in enumerate(gamma_hat):
+            assert surface[i, j] == _core.eta_hat_d(float(r), float(g), 0.1)
+    assert _core.eta_hat_d(0.0, 0.0, 0.3) == pytest.approx(1.0, abs=1e-15)
+    np.testing.assert_allclose(_core.j_r_min(np.array([1.0])), [0.5], rtol=1e-15)
+    assert _core.phase_versus_range_threshold() == pytest.approx(math.sqrt(3.0), rel=1e-12)
+
+
+def test_basis_matches_direct_recursion():
+    # Reference: the information basis must equal the direct recursion (second derivation).
+    scenario = _core.load_scenario(str(EXAMPLES / "fig3_gvf.toml"))
+    trajectory = _core.simulate(scenario)
+    geometry = trajectory.sensing_geometry()
+    options = _core.InformationOptions(_core.TargetModel.constant_velocity, 1.0)
+    basis = _core.InformationBasis(geometry, options)
+    sigma_hat = np.array([0.01, 1.0, 100.0])
+    eta = basis.eta_hat(basis.epochs, sigma_hat, 300.0, math.radians(1.0))
+    for s, value in zip(sigma_hat, eta):
+        sensor = _core.RangeBearingSensor.from_sigma_hat(float(s), 300.0, math.radians(1.0))
+        history = _core.information_history(geometry, sensor, options, 300.0)
+        assert value == pytest.approx(history.eta_hat[-1], rel=1e-9)
+
+
+def test_criteria_of_singular_matrix_are_flagged():
+    criteria = _core.evaluate_criteria(np.array([[1.0, 0.0], [0.0, 0.0]]))
+    assert criteria.singular
+    assert criteria.det == 0.0
+    assert math.isinf(criteria.rho_max_m)
+    with pytest.raises(ValueError):
+        _core.position_covariance_bound(np.zeros((2, 2)))
+
+
+def test_paper_artifact_tables():
+    tables = _core.compute_artifact("fig7", curve_points=11)
+    fig7 = tables["fig7"]
+    assert list(fig7) == ["sigma_hat", "J_r_min", "J_gamma_min"]
+    np.testing.assert_allclose(fig7["J_r_min"], _core.j_r_min(fig7["sigma_hat"]), rtol=1e-15)
+    with pytest.raises(ValueError, match="fig99"):
+        _core.compute_artifact("fig99")
+    assert "fig11" in _core.artifact_catalog()
+
+
+def test_help_is_worth_reading():
+    assert "sigma_hat" in _core.__doc__
+    assert "m/s" in _core.AircraftLimits.__doc__
+    assert "Eq. 28" in _core.eta_hat_d.__doc__

@@ -1,0 +1,255 @@
+#include "standoff/information/fisher.hpp"
+
+#include <fmt/format.h>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
+#include <cmath>
+#include <string>
+
+#include "recursion.hpp"
+#include "spd.hpp"
+#include "standoff/error.hpp"
+
+namespace standoff {
+namespace {
+
+std::string shape_of(const Eigen::MatrixXd& matrix) {
+  return fmt::format("{}x{} matrix", matrix.rows(), matrix.cols());
+}
+
+void check_square(std::string_view field, const Eigen::MatrixXd& matrix, int dimension) {
+  if (matrix.rows() != dimension || matrix.cols() != dimension) {
+    throw InputError(field, shape_of(matrix),
+                     fmt::format("must be {0}x{0} (the state dimension of the target model)",
+                                 dimension));
+  }
+  if (!matrix.allFinite()) {
+    throw InputError(field, "a matrix with a non-finite entry", "every entry must be finite");
+  }
+  const double scale = matrix.cwiseAbs().maxCoeff();
+  const double asymmetry = (matrix - matrix.transpose()).cwiseAbs().maxCoeff();
+  if (asymmetry > 1e-12 * scale) {
+    throw InputError(field, fmt::format("a matrix with max |M - M^T| = {}", format_value(asymmetry)),
+                     "must be symmetric");
+  }
+}
+
+double smallest_eigenvalue(const Eigen::MatrixXd& symmetric) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> solver(
+      0.5 * (symmetric + symmetric.transpose()), Eigen::EigenvaluesOnly);
+  return solver.eigenvalues()(0);
+}
+
+template <int N>
+detail::Square<N> prior_information_fixed(const InformationOptions& options) {
+  return detail::Square<N>(options.prior_information());
+}
+
+// The recursion of Eqs. 15–16 with optional process noise, calling visit(J_k) for k = 1..K:
+//   J_k = (Φ J_{k-1}⁻¹ Φᵀ + Q)⁻¹ + M_k,
+// computed as Ĵ = Φ⁻ᵀ J_{k-1} Φ⁻¹ followed (only when Q ≠ 0) by the Woodbury update of
+// recursion.hpp — no inverse of J is ever formed.
+template <int N, typename Measurement, typename Visit>
+detail::Square<N> run_recursion(int epochs, const InformationOptions& options,
+                                Measurement&& measurement, Visit&& visit) {
+  detail::Square<N> information = prior_information_fixed<N>(options);
+  detail::ProcessNoiseFactor<N> noise;
+  if (options.process_noise) noise = detail::factor_process_noise<N>(*options.process_noise);
+  for (int row = 0; row < epochs; ++row) {
+    information = detail::predict<N>(information, options.step_s, noise);
+    detail::add_to_position<N>(information, measurement(row));
+    visit(information);
+  }
+  return information;
+}
+
+template <int N>
+std::vector<Eigen::MatrixXd> fisher_information_fixed(const SensingGeometry& geometry,
+                                                      const RangeBearingSensor& sensor,
+                                                      const InformationOptions& options,
+                                                      bool keep_all) {
+  const double range_weight = sensor.range_weight();
+  const double bearing_weight = sensor.bearing_weight();
+  std::vector<Eigen::MatrixXd> history;
+  if (keep_all) history.reserve(static_cast<std::size_t>(geometry.epochs()));
+  const detail::Square<N> last = run_recursion<N>(
+      geometry.epochs(), options,
+      [&](int row) {
+        return detail::epoch_information(detail::epoch_channels(geometry, row), range_weight,
+                                         bearing_weight);
+      },
+      [&](const detail::Square<N>& information) {
+        if (keep_all) history.emplace_back(information);
+      });
+  if (!keep_all) history.emplace_back(last);
+  return history;
+}
+
+}  // namespace
+
+int state_dimension(TargetModel model) {
+  switch (model) {
+    case TargetModel::static_position:
+      return 2;
+    case TargetModel::constant_velocity:
+      return 4;
+  }
+  throw InputError("model", std::to_string(static_cast<int>(model)),
+                   "must be static_position or constant_velocity");
+}
+
+void SensingGeometry::validate() const {
+  if (range_m.rows() != bearing_rad.rows() || range_m.cols() != bearing_rad.cols()) {
+    throw InputError("geometry.bearing_rad", shape_of(bearing_rad),
+                     fmt::format("must have the shape of geometry.range_m ({})", shape_of(range_m)));
+  }
+  for (Eigen::Index j = 0; j < range_m.rows(); ++j) {
+    for (Eigen::Index i = 0; i < range_m.cols(); ++i) {
+      const double range = range_m(j, i);
+      if (!(range > 0.0) || !std::isfinite(range)) {
+        throw InputError(fmt::format("geometry.range_m({}, {})", j, i), format_value(range),
+                         "must be finite and > 0");
+      }
+      if (!std::isfinite(bearing_rad(j, i))) {
+        throw InputError(fmt::format("geometry.bearing_rad({}, {})", j, i),
+                         format_value(bearing_rad(j, i)), "must be finite");
+      }
+    }
+  }
+}
+
+void InformationOptions::validate() const {
+  if (!(step_s > 0.0) || !std::isfinite(step_s)) {
+    throw InputError("options.step_s", format_value(step_s), "must be finite and > 0");
+  }
+  const int dimension = state_dimension(model);
+  if (prior_covariance) {
+    check_square("options.prior_covariance", *prior_covariance, dimension);
+    const Eigen::MatrixXd symmetric = 0.5 * (*prior_covariance + prior_covariance->transpose());
+    bool regular = false;
+    if (dimension == 2) {
+      regular = !detail::factor_spd<2>(detail::Square<2>(symmetric)).singular;
+    } else {
+      regular = !detail::factor_spd<4>(detail::Square<4>(symmetric)).singular;
+    }
+    if (!regular) {
+      throw InputError("options.prior_covariance",
+                       fmt::format("a matrix with smallest eigenvalue {}",
+                                   format_value(smallest_eigenvalue(symmetric))),
+                       "must be symmetric positive definite (P_0; leave unset for no prior)");
+    }
+  }
+  if (process_noise) {
+    check_square("options.process_noise", *process_noise, dimension);
+    const double smallest = smallest_eigenvalue(*process_noise);
+    const double scale = process_noise->cwiseAbs().maxCoeff();
+    if (smallest < -1e-12 * scale) {
+      throw InputError("options.process_noise",
+                       fmt::format("a matrix with smallest eigenvalue {}", format_value(smallest)),
+                       "must be symmetric positive semidefinite");
+    }
+  }
+}
+
+Eigen::MatrixXd InformationOptions::transition() const { return transition_matrix(model, step_s); }
+
+Eigen::MatrixXd InformationOptions::prior_information() const {
+  validate();
+  const int dimension = state_dimension(model);
+  if (prior_covariance) {
+    const Eigen::MatrixXd symmetric = 0.5 * (*prior_covariance + prior_covariance->transpose());
+    const Eigen::LLT<Eigen::MatrixXd> cholesky(symmetric);
+    Eigen::MatrixXd information =
+        cholesky.solve(Eigen::MatrixXd::Identity(dimension, dimension));
+    return 0.5 * (information + information.transpose());
+  }
+  if (model == TargetModel::static_position) return Eigen::MatrixXd::Zero(2, 2);
+  // Eq. 36 inverted exactly: diag(1/p², 1/p², 1/v², 1/v²).
+  return default_prior_covariance().diagonal().cwiseInverse().asDiagonal();
+}
+
+// Eq. 34 (identity for the static model). Domain: step_s finite and > 0.
+Eigen::MatrixXd transition_matrix(TargetModel model, double step_s) {
+  if (!(step_s > 0.0) || !std::isfinite(step_s)) {
+    throw InputError("step_s", format_value(step_s), "must be finite and > 0");
+  }
+  const int dimension = state_dimension(model);
+  Eigen::MatrixXd transition = Eigen::MatrixXd::Identity(dimension, dimension);
+  if (model == TargetModel::constant_velocity) {
+    transition(0, 2) = step_s;
+    transition(1, 3) = step_s;
+  }
+  return transition;
+}
+
+// Eq. 36: P_0 = diag(p_max², p_max², v_max², v_max²).
+Eigen::MatrixXd default_prior_covariance(double position_sigma_m, double velocity_sigma_mps) {
+  if (!(position_sigma_m > 0.0) || !std::isfinite(position_sigma_m)) {
+    throw InputError("position_sigma_m", format_value(position_sigma_m), "must be finite and > 0");
+  }
+  if (!(velocity_sigma_mps > 0.0) || !std::isfinite(velocity_sigma_mps)) {
+    throw InputError("velocity_sigma_mps", format_value(velocity_sigma_mps),
+                     "must be finite and > 0");
+  }
+  const double p2 = position_sigma_m * position_sigma_m;
+  const double v2 = velocity_sigma_mps * velocity_sigma_mps;
+  return Eigen::Vector4d(p2, p2, v2, v2).asDiagonal();
+}
+
+std::vector<Eigen::MatrixXd> fisher_information(const SensingGeometry& geometry,
+                                                const RangeBearingSensor& sensor,
+                                                const InformationOptions& options) {
+  geometry.validate();
+  sensor.validate();
+  options.validate();
+  if (state_dimension(options.model) == 2) {
+    return fisher_information_fixed<2>(geometry, sensor, options, true);
+  }
+  return fisher_information_fixed<4>(geometry, sensor, options, true);
+}
+
+Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
+                                         const RangeBearingSensor& sensor,
+                                         const InformationOptions& options) {
+  geometry.validate();
+  sensor.validate();
+  options.validate();
+  if (state_dimension(options.model) == 2) {
+    return fisher_information_fixed<2>(geometry, sensor, options, false).front();
+  }
+  return fisher_information_fixed<4>(geometry, sensor, options, false).front();
+}
+
+// The ideal team of DESIGN.md: measurement information w·I₂ on the position at every epoch,
+// w = 1/σ_R² + 1/(r_min² σ_θ²) (two aircraft at [r_min, r_min, π/2]), same prior, model and Q.
+std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standoff_m,
+                                                      const RangeBearingSensor& sensor,
+                                                      const InformationOptions& options) {
+  if (epochs < 0) {
+    throw InputError("epochs", std::to_string(epochs), "must be >= 0");
+  }
+  if (!(standoff_m > 0.0) || !std::isfinite(standoff_m)) {
+    throw InputError("standoff_m", format_value(standoff_m), "must be finite and > 0");
+  }
+  sensor.validate();
+  options.validate();
+  const double weight =
+      sensor.range_weight() + sensor.bearing_weight() / (standoff_m * standoff_m);
+  const Eigen::Matrix2d measurement = weight * Eigen::Matrix2d::Identity();
+  std::vector<Eigen::MatrixXd> history;
+  history.reserve(static_cast<std::size_t>(epochs));
+  auto run = [&]<int N>() {
+    run_recursion<N>(
+        epochs, options, [&](int) { return measurement; },
+        [&](const detail::Square<N>& information) { history.emplace_back(information); });
+  };
+  if (state_dimension(options.model) == 2) {
+    run.template operator()<2>();
+  } else {
+    run.template operator()<4>();
+  }
+  return history;
+}
+
+}  // namespace standoff

@@ -1,0 +1,735 @@
+// Scenario files: TOML → nlohmann::json (node by node, keeping inf/nan and each node's line and
+// column) → one validating reader → Scenario. The reader checks structure and types (unknown
+// keys, missing keys, wrong types, array lengths) and the degree-valued keys; the ranges of
+// everything else are Scenario::validate()'s, so messages match those C++ and Python users get.
+// The format is documented in docs/scenario-files.md.
+
+// toml++ is compiled into this translation unit (header-only mode) so that an installed static
+// standoff library does not need libtomlplusplus at link time. The Debian package's CMake target
+// asks for the shared library; override it here only.
+#undef TOML_SHARED_LIB
+#undef TOML_HEADER_ONLY
+#define TOML_HEADER_ONLY 1
+#include "standoff/io/scenario.hpp"
+
+#include <fmt/format.h>
+#include <toml++/toml.h>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+#include <limits>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <unordered_map>
+#include <vector>
+
+#include "standoff/error.hpp"
+
+namespace standoff {
+namespace {
+
+using json = nlohmann::json;
+
+constexpr double radians_per_degree = M_PI / 180.0;
+constexpr double degrees_per_radian = 180.0 / M_PI;
+
+// Where each node of a TOML document starts, keyed by its key path ("aircraft[2].position_m").
+struct SourceLocation {
+  std::uint32_t line = 0;
+  std::uint32_t column = 0;
+};
+using LocationMap = std::unordered_map<std::string, SourceLocation>;
+
+std::string join(std::string_view parent, std::string_view key) {
+  return parent.empty() ? std::string(key) : fmt::format("{}.{}", parent, key);
+}
+
+std::string element(std::string_view parent, std::size_t zero_based_index) {
+  return fmt::format("{}[{}]", parent, zero_based_index + 1);  // 1-based, as users count
+}
+
+// "source:line:column: ", or "line:column: " without a source name.
+std::string location_prefix(std::string_view source_name, std::uint32_t line,
+                            std::uint32_t column) {
+  return source_name.empty() ? fmt::format("{}:{}: ", line, column)
+                             : fmt::format("{}:{}:{}: ", source_name, line, column);
+}
+
+// ---- TOML → JSON ------------------------------------------------------------------------------
+
+json toml_to_json(const toml::node& node, const std::string& path, LocationMap& locations) {
+  if (!path.empty()) {
+    const toml::source_region& source = node.source();
+    locations[path] = SourceLocation{source.begin.line, source.begin.column};
+  }
+  switch (node.type()) {
+    case toml::node_type::table: {
+      json object = json::object();
+      for (const auto& [key, child] : *node.as_table()) {
+        object[std::string(key.str())] = toml_to_json(child, join(path, key.str()), locations);
+      }
+      return object;
+    }
+    case toml::node_type::array: {
+      json array = json::array();
+      const toml::array& items = *node.as_array();
+      for (std::size_t index = 0; index < items.size(); ++index) {
+        array.push_back(toml_to_json(*items.get(index), element(path, index), locations));
+      }
+      return array;
+    }
+    case toml::node_type::string:
+      return node.as_string()->get();
+    case toml::node_type::integer:
+      return node.as_integer()->get();
+    case toml::node_type::floating_point:
+      return node.as_floating_point()->get();  // inf and nan survive in memory
+    case toml::node_type::boolean:
+      return node.as_boolean()->get();
+    default: {
+      // Dates and times: kept as their TOML text; every scenario key rejects them as a string.
+      std::ostringstream text;
+      if (const auto* date = node.as_date()) text << date->get();
+      if (const auto* time = node.as_time()) text << time->get();
+      if (const auto* date_time = node.as_date_time()) text << date_time->get();
+      return text.str();
+    }
+  }
+}
+
+// ---- describing values in messages -----------------------------------------------------------
+
+std::string describe(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return value.get<bool>() ? "true" : "false";
+    case json::value_t::number_integer:
+      return std::to_string(value.get<std::int64_t>());
+    case json::value_t::number_unsigned:
+      return std::to_string(value.get<std::uint64_t>());
+    case json::value_t::number_float:
+      return format_value(value.get<double>());
+    case json::value_t::string:
+      return fmt::format("\"{}\"", value.get<std::string>());
+    case json::value_t::array: {
+      constexpr std::size_t shown = 6;
+      std::string text = "[";
+      for (std::size_t index = 0; index < value.size() && index < shown; ++index) {
+        if (index > 0) text += ", ";
+        text += describe(value[index]);
+      }
+      if (value.size() > shown) text += fmt::format(", ... ({} elements)", value.size());
+      return text + "]";
+    }
+    case json::value_t::object: {
+      if (value.empty()) return "an empty table";
+      std::string keys;
+      for (const auto& item : value.items()) keys += (keys.empty() ? "" : ", ") + item.key();
+      return fmt::format("a table (keys: {})", keys);
+    }
+    default:
+      return "an unsupported value";
+  }
+}
+
+std::string type_name(const json& value) {
+  switch (value.type()) {
+    case json::value_t::null:
+      return "null";
+    case json::value_t::boolean:
+      return "a boolean";
+    case json::value_t::number_integer:
+    case json::value_t::number_unsigned:
+      return "an integer";
+    case json::value_t::number_float:
+      return "a float";
+    case json::value_t::string:
+      return "a string";
+    case json::value_t::array:
+      return "an array";
+    case json::value_t::object:
+      return "a table";
+    default:
+      return "an unsupported value";
+  }
+}
+
+std::string key_list(std::span<const std::string_view> keys) {
+  std::string list;
+  for (const auto key : keys) list += fmt::format("{}{}", list.empty() ? "" : ", ", key);
+  return list;
+}
+
+// ---- the reader -------------------------------------------------------------------------------
+
+constexpr std::array<std::string_view, 7> section_keys{"time",   "target", "wind",      "aircraft",
+                                                       "policy", "sensor", "estimation"};
+constexpr std::array<std::string_view, 2> time_keys{"step_s", "steps"};
+constexpr std::array<std::string_view, 2> target_keys{"position_m", "velocity_mps"};
+constexpr std::array<std::string_view, 1> wind_keys{"velocity_mps"};
+constexpr std::array<std::string_view, 5> aircraft_keys{
+    "position_m", "heading_rad", "speed_limits_mps", "nominal_speed_mps", "turn_rate_limit_radps"};
+constexpr std::array<std::string_view, 6> policy_keys{
+    "name", "standoff_m", "separation_deg", "separation_rad", "heading_gain_per_s", "phase_gain"};
+constexpr std::array<std::string_view, 3> sensor_keys{"range_sigma_m", "bearing_sigma_deg",
+                                                      "bearing_sigma_rad"};
+constexpr std::array<std::string_view, 3> estimation_keys{"target_model", "prior_position_sigma_m",
+                                                          "prior_velocity_sigma_mps"};
+constexpr std::array<std::string_view, 2> target_model_names{"constant_velocity", "static"};
+
+const char* const sigma_allowed = "must be > 0, or inf for a channel that carries no information";
+
+class Reader {
+ public:
+  Reader(std::string_view source_name, const LocationMap* locations)
+      : source_name_(source_name), locations_(locations) {}
+
+  Scenario read(const json& root) const {
+    if (!root.is_object()) {
+      fail("scenario", describe(root),
+           "must be a table of sections (time, target, aircraft, policy; optional wind, "
+           "sensor, estimation)");
+    }
+    check_keys(root, "", section_keys);
+
+    Scenario scenario;
+    read_time(require_section(root, "time", "step_s, steps"), scenario.time);
+    read_target(require_section(root, "target", "position_m, velocity_mps"), scenario.target);
+    if (const json* wind = optional_section(root, "wind")) {
+      check_keys(*wind, "wind", wind_keys);
+      scenario.wind_velocity_mps = vector2(require(*wind, "wind", "velocity_mps", "wind velocity"),
+                                           "wind.velocity_mps", "[x, y] in m/s");
+    }
+    read_aircraft(root, scenario.aircraft);
+    read_policy(require_section(root, "policy", "name, standoff_m, separation_deg"),
+                scenario.policy);
+    if (const json* sensor = optional_section(root, "sensor"))
+      read_sensor(*sensor, scenario.sensor);
+    if (const json* estimation = optional_section(root, "estimation")) {
+      read_estimation(*estimation, scenario.estimation);
+    }
+
+    // Range checks: the struct-level ones, with this source's location in front.
+    try {
+      scenario.validate();
+    } catch (const InputError& error) {
+      throw InputError(locate(error.what()));
+    } catch (const InfeasibleError& error) {
+      throw InfeasibleError(locate(error.what()));
+    }
+    return scenario;
+  }
+
+ private:
+  // ---- messages
+  std::string prefix(std::string_view field) const {
+    if (locations_ != nullptr) {
+      std::string path(field);
+      while (!path.empty()) {
+        if (const auto found = locations_->find(path); found != locations_->end()) {
+          return location_prefix(source_name_, found->second.line, found->second.column);
+        }
+        const auto cut = path.find_last_of(".[");
+        path.resize(cut == std::string::npos ? 0 : cut);
+      }
+    }
+    return source_name_.empty() ? std::string() : fmt::format("{}: ", source_name_);
+  }
+
+  // A message "field = value: allowed" (from validate()) with the field's location in front.
+  std::string locate(std::string_view message) const {
+    const auto end = message.find(" = ");
+    return prefix(end == std::string_view::npos ? std::string_view() : message.substr(0, end)) +
+           std::string(message);
+  }
+
+  [[noreturn]] void fail(std::string_view field, std::string_view value,
+                         std::string_view allowed) const {
+    throw InputError(prefix(field) + InputError(field, value, allowed).what());
+  }
+
+  [[noreturn]] void missing(std::string_view field, std::string_view what) const {
+    throw InputError(prefix(field) + fmt::format("{}: required key is missing ({})", field, what));
+  }
+
+  void check_keys(const json& table, std::string_view path,
+                  std::span<const std::string_view> allowed) const {
+    for (const auto& item : table.items()) {
+      const std::string& key = item.key();
+      if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
+      const std::string suggestion = closest_name(key, allowed);
+      const std::string hint =
+          suggestion.empty() ? std::string() : fmt::format("did you mean \"{}\"? ", suggestion);
+      if (path.empty()) {
+        fail(key, describe(item.value()),
+             fmt::format("unknown section; {}allowed sections: {}", hint, key_list(allowed)));
+      }
+      fail(join(path, key), describe(item.value()),
+           fmt::format("unknown key in {}; {}allowed keys: {}", path, hint, key_list(allowed)));
+    }
+  }
+
+  // ---- structure
+  static const json* find(const json& table, std::string_view key) {
+    const auto found = table.find(key);
+    if (found == table.end() || found->is_null()) return nullptr;  // null (Python None) = absent
+    return &*found;
+  }
+
+  const json* optional_section(const json& root, std::string_view key) const {
+    const json* section = find(root, key);
+    if (section != nullptr && !section->is_object()) {
+      fail(key, describe(*section),
+           fmt::format("must be a table (a [{}] section), not {}", key, type_name(*section)));
+    }
+    return section;
+  }
+
+  const json& require_section(const json& root, std::string_view key,
+                              std::string_view contents) const {
+    const json* section = optional_section(root, key);
+    if (section == nullptr) {
+      throw InputError(prefix("") +
+                       fmt::format("[{}]: required section is missing (keys: {})", key, contents));
+    }
+    return *section;
+  }
+
+  const json& require(const json& table, std::string_view path, std::string_view key,
+                      std::string_view what) const {
+    const json* value = find(table, key);
+    if (value == nullptr) missing(join(path, key), what);
+    return *value;
+  }
+
+  // ---- values
+  double number(const json& value, std::string_view field, std::string_view what) const {
+    if (!value.is_number()) {
+      fail(field, describe(value),
+           fmt::format("must be a number ({}), not {}", what, type_name(value)));
+    }
+    return value.get<double>();
+  }
+
+  // A sigma: a number, or the string "inf" (JSON text cannot hold inf; scenario_to_json writes
+  // the string).
+  double sigma(const json& value, std::string_view field, std::string_view what) const {
+    if (value.is_string()) {
+      std::string text = value.get<std::string>();
+      std::transform(text.begin(), text.end(), text.begin(),
+                     [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+      if (text == "inf" || text == "+inf" || text == "infinity") {
+        return std::numeric_limits<double>::infinity();
+      }
+    }
+    if (!value.is_number()) {
+      fail(field, describe(value),
+           fmt::format("must be a number ({}) or inf, not {}", what, type_name(value)));
+    }
+    return value.get<double>();
+  }
+
+  Eigen::Vector2d vector2(const json& value, std::string_view field, std::string_view what) const {
+    const bool shaped =
+        value.is_array() && value.size() == 2 && value[0].is_number() && value[1].is_number();
+    if (!shaped) {
+      const std::string found =
+          value.is_array() ? fmt::format("{} elements", value.size()) : type_name(value);
+      fail(field, describe(value),
+           fmt::format("must be an array of 2 numbers, {} (found {})", what, found));
+    }
+    return {value[0].get<double>(), value[1].get<double>()};
+  }
+
+  std::string text(const json& value, std::string_view field, std::string_view what) const {
+    if (!value.is_string()) {
+      fail(field, describe(value),
+           fmt::format("must be a string ({}), not {}", what, type_name(value)));
+    }
+    return value.get<std::string>();
+  }
+
+  // One of two exclusive keys (degrees or radians); nullopt when neither is given.
+  std::optional<std::pair<std::string_view, const json*>> exclusive(
+      const json& table, std::string_view path, std::string_view degrees_key,
+      std::string_view radians_key) const {
+    const json* degrees = find(table, degrees_key);
+    const json* radians = find(table, radians_key);
+    if (degrees != nullptr && radians != nullptr) {
+      fail(
+          join(path, radians_key), describe(*radians),
+          fmt::format("give {} or {}, not both", join(path, degrees_key), join(path, radians_key)));
+    }
+    if (degrees != nullptr) return std::pair{degrees_key, degrees};
+    if (radians != nullptr) return std::pair{radians_key, radians};
+    return std::nullopt;
+  }
+
+  // ---- sections
+  void read_time(const json& section, TimeOptions& time) const {
+    check_keys(section, "time", time_keys);
+    time.step_s = number(require(section, "time", "step_s", "sample time T_s in seconds, > 0"),
+                         "time.step_s", "sample time T_s in seconds");
+    const json& steps = require(section, "time", "steps", "number of steps, an integer >= 1");
+    const std::string allowed = fmt::format(
+        "must be an integer in [1, {}] (the cap guards against exhausting memory: "
+        "every step stores each aircraft's state)",
+        max_time_steps);
+    double count = 0.0;
+    if (steps.is_number_integer()) {
+      count = steps.is_number_unsigned() ? static_cast<double>(steps.get<std::uint64_t>())
+                                         : static_cast<double>(steps.get<std::int64_t>());
+    } else if (steps.is_number_float() && std::isfinite(steps.get<double>()) &&
+               std::floor(steps.get<double>()) == steps.get<double>()) {
+      count = steps.get<double>();  // 450.0 from a Python float is still a count
+    } else if (!steps.is_number()) {
+      fail("time.steps", describe(steps), fmt::format("{}, not {}", allowed, type_name(steps)));
+    } else {
+      fail("time.steps", describe(steps), allowed);
+    }
+    // Out-of-int values are refused here; the rest of the range is validate()'s.
+    if (count < 1.0 || count > static_cast<double>(max_time_steps)) {
+      fail("time.steps", describe(steps), allowed);
+    }
+    time.steps = static_cast<int>(count);
+  }
+
+  void read_target(const json& section, TargetOptions& target) const {
+    check_keys(section, "target", target_keys);
+    target.position_m = vector2(
+        require(section, "target", "position_m", "initial target position [x, y] in metres"),
+        "target.position_m", "[x, y] in metres");
+    target.velocity_mps = vector2(require(section, "target", "velocity_mps",
+                                          "target velocity [x, y] in m/s; [0, 0] for a static "
+                                          "target"),
+                                  "target.velocity_mps", "[x, y] in m/s");
+  }
+
+  void read_aircraft(const json& root, std::vector<AircraftSpec>& aircraft) const {
+    const json* list = find(root, "aircraft");
+    if (list == nullptr) {
+      throw InputError(prefix("") +
+                       "[[aircraft]]: required section is missing (one [[aircraft]] table per "
+                       "aircraft, each with position_m and heading_rad)");
+    }
+    if (!list->is_array()) {
+      fail("aircraft", describe(*list),
+           fmt::format("must be an array of tables, one per aircraft (in TOML write "
+                       "[[aircraft]], with double brackets, once per aircraft), not {}",
+                       type_name(*list)));
+    }
+    for (std::size_t index = 0; index < list->size(); ++index) {
+      const json& table = (*list)[index];
+      const std::string path = element("aircraft", index);
+      if (!table.is_object()) {
+        fail(path, describe(table),
+             fmt::format("must be a table (position_m, heading_rad, ...), not {}",
+                         type_name(table)));
+      }
+      check_keys(table, path, aircraft_keys);
+      AircraftSpec spec;
+      spec.position_m = vector2(require(table, path, "position_m", "initial position [x, y] in m"),
+                                join(path, "position_m"), "[x, y] in metres");
+      spec.heading_rad = number(require(table, path, "heading_rad",
+                                        "initial heading in radians, counter-clockwise "
+                                        "from +x"),
+                                join(path, "heading_rad"), "radians, counter-clockwise from +x");
+      if (const json* limits = find(table, "speed_limits_mps")) {
+        const Eigen::Vector2d pair =
+            vector2(*limits, join(path, "speed_limits_mps"), "[min, max] airspeed in m/s");
+        spec.limits.min_speed_mps = pair.x();
+        spec.limits.max_speed_mps = pair.y();
+      }
+      if (const json* nominal = find(table, "nominal_speed_mps")) {
+        spec.nominal_speed_mps =
+            number(*nominal, join(path, "nominal_speed_mps"), "nominal airspeed u_nom in m/s");
+      } else if (const AircraftLimits& limits = spec.limits;
+                 limits.min_speed_mps > 0.0 && limits.min_speed_mps <= limits.max_speed_mps &&
+                 std::isfinite(limits.max_speed_mps) &&
+                 (spec.nominal_speed_mps < limits.min_speed_mps ||
+                  spec.nominal_speed_mps > limits.max_speed_mps)) {
+        // The default u_nom = 20 m/s falls outside limits the file gave: say it was the default.
+        fail(join(path, "nominal_speed_mps"),
+             fmt::format("{} (the default)", format_value(spec.nominal_speed_mps)),
+             fmt::format("must lie within {} = [{}, {}]; give nominal_speed_mps explicitly",
+                         join(path, "speed_limits_mps"), format_value(spec.limits.min_speed_mps),
+                         format_value(spec.limits.max_speed_mps)));
+      }
+      if (const json* turn = find(table, "turn_rate_limit_radps")) {
+        spec.limits.turn_rate_limit_radps =
+            number(*turn, join(path, "turn_rate_limit_radps"), "turn-rate limit in rad/s");
+      }
+      aircraft.push_back(spec);
+    }
+  }
+
+  void read_policy(const json& section, PolicyParameters& policy) const {
+    check_keys(section, "policy", policy_keys);
+    policy.name = text(require(section, "policy", "name",
+                               "\"gvf\", \"rad\", \"gvf_rad\" or "
+                               "\"ideal\""),
+                       "policy.name", "\"gvf\", \"rad\", \"gvf_rad\" or \"ideal\"");
+    policy.standoff_m =
+        number(require(section, "policy", "standoff_m", "standoff radius r_des in metres, > 0"),
+               "policy.standoff_m", "standoff radius r_des in metres");
+    const auto separation = exclusive(section, "policy", "separation_deg", "separation_rad");
+    if (!separation) {
+      missing("policy.separation_deg",
+              "desired phase separation γ_des in degrees, in [-180, 180]; or give "
+              "policy.separation_rad");
+    }
+    const std::string field = join("policy", separation->first);
+    if (separation->first == "separation_deg") {
+      const double degrees =
+          number(*separation->second, field, "desired phase separation γ_des in degrees");
+      if (!(std::abs(degrees) <= 180.0)) {
+        fail(field, format_value(degrees),
+             "must be finite, in [-180, 180] (desired phase separation γ_des in degrees)");
+      }
+      policy.separation_rad = degrees * radians_per_degree;
+    } else {
+      policy.separation_rad =
+          number(*separation->second, field, "desired phase separation γ_des in radians");
+    }
+    if (const json* gain = find(section, "heading_gain_per_s")) {
+      policy.heading_gain_per_s =
+          number(*gain, "policy.heading_gain_per_s", "heading gain k_a of Eq. 8 in 1/s");
+    }
+    if (const json* gain = find(section, "phase_gain")) {
+      policy.phase_gain = number(*gain, "policy.phase_gain", "phase gain k_p of Eq. 9");
+    }
+  }
+
+  void read_sensor(const json& section, RangeBearingSensor& sensor) const {
+    check_keys(section, "sensor", sensor_keys);
+    if (const json* range = find(section, "range_sigma_m")) {
+      sensor.range_sigma_m = sigma(*range, "sensor.range_sigma_m", "range noise σ_R in metres");
+    }
+    const auto bearing = exclusive(section, "sensor", "bearing_sigma_deg", "bearing_sigma_rad");
+    if (!bearing) return;
+    const std::string field = join("sensor", bearing->first);
+    if (bearing->first == "bearing_sigma_rad") {
+      sensor.bearing_sigma_rad = sigma(*bearing->second, field, "bearing noise σ_θ in radians");
+      return;
+    }
+    const double degrees = sigma(*bearing->second, field, "bearing noise σ_θ in degrees");
+    if (!(degrees > 0.0)) fail(field, format_value(degrees), sigma_allowed);
+    if (std::isinf(degrees) && std::isinf(sensor.range_sigma_m)) {
+      fail("sensor.range_sigma_m", "inf",
+           "sensor.range_sigma_m and sensor.bearing_sigma_deg cannot both be inf (the sensor "
+           "would measure nothing)");
+    }
+    sensor.bearing_sigma_rad = degrees * radians_per_degree;
+  }
+
+  void read_estimation(const json& section, EstimationOptions& estimation) const {
+    check_keys(section, "estimation", estimation_keys);
+    if (const json* model = find(section, "target_model")) {
+      const std::string name =
+          text(*model, "estimation.target_model", "\"constant_velocity\" or \"static\"");
+      if (name == "constant_velocity") {
+        estimation.target_model = TargetModel::constant_velocity;
+      } else if (name == "static") {
+        estimation.target_model = TargetModel::static_position;
+      } else {
+        const std::string suggestion = closest_name(name, target_model_names);
+        fail("estimation.target_model", describe(*model),
+             fmt::format(
+                 "must be \"constant_velocity\" or \"static\"{}",
+                 suggestion.empty() ? "" : fmt::format("; did you mean \"{}\"?", suggestion)));
+      }
+    }
+    if (const json* sigma_m = find(section, "prior_position_sigma_m")) {
+      estimation.prior_position_sigma_m = number(*sigma_m, "estimation.prior_position_sigma_m",
+                                                 "prior position standard deviation in m");
+    }
+    if (const json* sigma_mps = find(section, "prior_velocity_sigma_mps")) {
+      estimation.prior_velocity_sigma_mps =
+          number(*sigma_mps, "estimation.prior_velocity_sigma_mps",
+                 "prior velocity standard deviation in m/s");
+    }
+  }
+
+  std::string source_name_;
+  const LocationMap* locations_;
+};
+
+// ---- writing ------------------------------------------------------------------------------------
+
+json vector_json(const Eigen::Vector2d& vector) { return json::array({vector.x(), vector.y()}); }
+
+json sigma_json(double value) {
+  if (std::isinf(value) && value > 0) return "inf";
+  return value;
+}
+
+// Degrees that convert back (d · π/180) to exactly `radians` when some double does; among those
+// the shortest to print (so 90°, not 90.00000000000001°).
+double degrees_for(double radians) {
+  const double nearest = radians * degrees_per_radian;
+  if (!std::isfinite(nearest)) return nearest;
+  double best = nearest;
+  std::size_t best_length = std::numeric_limits<std::size_t>::max();
+  bool exact_found = false;
+  double down = nearest;
+  double up = nearest;
+  std::vector<double> candidates{nearest};
+  for (int step = 0; step < 4; ++step) {
+    down = std::nextafter(down, -std::numeric_limits<double>::infinity());
+    up = std::nextafter(up, std::numeric_limits<double>::infinity());
+    candidates.push_back(down);
+    candidates.push_back(up);
+  }
+  for (const double candidate : candidates) {
+    const bool exact = candidate * radians_per_degree == radians;
+    const std::size_t length = fmt::format("{}", candidate).size();
+    if ((exact && !exact_found) || (exact == exact_found && length < best_length)) {
+      best = candidate;
+      best_length = length;
+      exact_found = exact_found || exact;
+    }
+  }
+  return best;
+}
+
+std::string lower(std::string_view text) {
+  std::string result(text);
+  std::transform(result.begin(), result.end(), result.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return result;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string closest_name(std::string_view word, std::span<const std::string_view> candidates) {
+  const std::string needle = lower(word);
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const auto candidate : candidates) {
+    const std::string name = lower(candidate);
+    const std::size_t distance = edit_distance(needle, name);
+    const std::size_t length = std::max(needle.size(), name.size());
+    const bool prefix =
+        needle.size() >= 3 && (name.starts_with(needle) || needle.starts_with(name));
+    const bool close = distance <= std::max<std::size_t>(2, length / 3) || prefix;
+    if (close && distance < best_distance && distance < length) {
+      best = std::string(candidate);
+      best_distance = distance;
+    }
+  }
+  return best;
+}
+
+Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source_name) {
+  return Reader(source_name, nullptr).read(tree);
+}
+
+Scenario parse_scenario_toml(std::string_view text, std::string_view source_name) {
+  toml::table document;
+  try {
+    document = toml::parse(text, source_name);
+  } catch (const toml::parse_error& error) {
+    const toml::source_position& where = error.source().begin;
+    throw InputError(location_prefix(source_name, where.line, where.column) +
+                     std::string(error.description()));
+  }
+  LocationMap locations;
+  const json tree = toml_to_json(document, "", locations);
+  return Reader(source_name, &locations).read(tree);
+}
+
+Scenario load_scenario(const std::filesystem::path& path) {
+  std::error_code status_error;
+  if (std::filesystem::is_directory(path, status_error)) {
+    throw InputError("scenario file", path.string(), "is a folder, not a .toml scenario file");
+  }
+  std::ifstream file(path, std::ios::binary);
+  if (!file) {
+    std::error_code error;
+    const bool exists = std::filesystem::exists(path, error);
+    throw InputError("scenario file", path.string(),
+                     exists ? "cannot be read (check its permissions)"
+                            : "does not exist (give the path of a .toml scenario file)");
+  }
+  std::ostringstream contents;
+  contents << file.rdbuf();
+  if (file.bad()) {
+    throw InputError("scenario file", path.string(), "could not be read to the end");
+  }
+  return parse_scenario_toml(contents.str(), path.string());
+}
+
+nlohmann::json scenario_to_json(const Scenario& scenario) {
+  json aircraft = json::array();
+  for (const AircraftSpec& spec : scenario.aircraft) {
+    aircraft.push_back({
+        {"position_m", vector_json(spec.position_m)},
+        {"heading_rad", spec.heading_rad},
+        {"speed_limits_mps", json::array({spec.limits.min_speed_mps, spec.limits.max_speed_mps})},
+        {"nominal_speed_mps", spec.nominal_speed_mps},
+        {"turn_rate_limit_radps", spec.limits.turn_rate_limit_radps},
+    });
+  }
+  const EstimationOptions& estimation = scenario.estimation;
+  json estimation_json = json::object();
+  if (estimation.target_model == TargetModel::constant_velocity) {
+    estimation_json["target_model"] = "constant_velocity";
+    // The Eq. 36 defaults, written out (the resolved scenario).
+    estimation_json["prior_position_sigma_m"] = estimation.prior_position_sigma_m.value_or(1000.0);
+    estimation_json["prior_velocity_sigma_mps"] =
+        estimation.prior_velocity_sigma_mps.value_or(100.0);
+  } else {
+    estimation_json["target_model"] = "static";
+    if (estimation.prior_position_sigma_m) {
+      estimation_json["prior_position_sigma_m"] = *estimation.prior_position_sigma_m;
+    }
+    if (estimation.prior_velocity_sigma_mps) {
+      estimation_json["prior_velocity_sigma_mps"] = *estimation.prior_velocity_sigma_mps;
+    }
+  }
+  const double bearing_sigma_deg = std::isinf(scenario.sensor.bearing_sigma_rad)
+                                       ? scenario.sensor.bearing_sigma_rad
+                                       : degrees_for(scenario.sensor.bearing_sigma_rad);
+  return {
+      {"time", {{"step_s", scenario.time.step_s}, {"steps", scenario.time.steps}}},
+      {"target",
+       {{"position_m", vector_json(scenario.target.position_m)},
+        {"velocity_mps", vector_json(scenario.target.velocity_mps)}}},
+      {"wind", {{"velocity_mps", vector_json(scenario.wind_velocity_mps)}}},
+      {"aircraft", aircraft},
+      {"policy",
+       {{"name", scenario.policy.name},
+        {"standoff_m", scenario.policy.standoff_m},
+        {"separation_deg", degrees_for(scenario.policy.separation_rad)},
+        {"heading_gain_per_s", scenario.policy.heading_gain_per_s},
+        {"phase_gain", scenario.policy.phase_gain}}},
+      {"sensor",
+       {{"range_sigma_m", sigma_json(scenario.sensor.range_sigma_m)},
+        {"bearing_sigma_deg", sigma_json(bearing_sigma_deg)}}},
+      {"estimation", estimation_json},
+  };
+}
+
+}  // namespace standoff

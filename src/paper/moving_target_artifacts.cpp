@@ -1,0 +1,251 @@
+// Sec. II and V.B (moving target): Fig. 3 and Table 1 (the policies' trajectories), Fig. 10
+// (η̂_k against t̂) and Fig. 11 (η̂_450 against σ̂).
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "standoff/error.hpp"
+#include "standoff/guidance/vector_field.hpp"
+#include "standoff/information/basis.hpp"
+#include "standoff/information/history.hpp"
+#include "standoff/paper/artifacts.hpp"
+#include "standoff/simulation.hpp"
+
+namespace standoff::paper {
+namespace {
+
+constexpr double kDegree = std::numbers::pi / 180.0;
+constexpr double kStandoffM = 300.0;
+constexpr double kNominalSpeedMps = 20.0;
+constexpr double kStepS = 1.0;
+constexpr int kSteps = 450;
+constexpr double kBearingSigmaRad = 1.0 * kDegree;
+const std::vector<std::string> kPolicies = {"gvf", "gvf_rad", "rad"};
+
+struct Table1Row {
+  const char* policy;
+  double min_gamma_deg, max_gamma_deg, max_r1_m, max_r2_m;
+};
+constexpr Table1Row kPaperTable1[] = {
+    {"gvf", 56.6, 147.1, 300.0, 300.0},
+    {"gvf_rad", 58.1, 100.5, 440.5, 556.8},
+    {"rad", 90.0, 90.0, 488.8, 634.8},
+};
+
+Scenario base_scenario(const std::string& policy, double separation_rad) {
+  Scenario scenario;
+  scenario.time.step_s = kStepS;
+  scenario.time.steps = kSteps;
+  scenario.target.position_m = {0.0, 0.0};
+  scenario.target.velocity_mps = {10.0, 0.0};
+  scenario.policy.name = policy;
+  scenario.policy.standoff_m = kStandoffM;
+  scenario.policy.separation_rad = separation_rad;
+  scenario.estimation.target_model = TargetModel::constant_velocity;
+  return scenario;
+}
+
+// Fig. 3 / Table 1 (Sec. II): the printed initial states.
+Scenario fig3_scenario(const std::string& policy) {
+  Scenario scenario = base_scenario(policy, std::numbers::pi / 2.0);
+  AircraftSpec first, second;
+  first.position_m = {300.0, 0.0};
+  first.heading_rad = 1.05;
+  second.position_m = {0.0, 300.0};
+  second.heading_rad = 3.14;
+  scenario.aircraft = {first, second};
+  return scenario;
+}
+
+// Sec. V.B (DESIGN.md): both aircraft on the standoff circle at θ₁ = 0, θ₂ = γ_des, with the
+// vector field's headings at the nominal speed.
+Scenario moving_target_scenario(const std::string& policy, double separation_rad) {
+  Scenario scenario = base_scenario(policy, separation_rad);
+  const Eigen::Vector2d relative_velocity = scenario.target.velocity_mps - scenario.wind_velocity_mps;
+  for (double theta : {0.0, separation_rad}) {
+    AircraftSpec aircraft;
+    const Eigen::Vector2d offset = kStandoffM * Eigen::Vector2d(std::cos(theta), std::sin(theta));
+    aircraft.position_m = scenario.target.position_m + offset;
+    const auto field = evaluate_field(offset, relative_velocity, kNominalSpeedMps, kStandoffM);
+    if (!field) throw InfeasibleError("Sec. V.B set-up: the target outruns the aircraft");
+    aircraft.heading_rad = field->heading_rad;
+    scenario.aircraft.push_back(aircraft);
+  }
+  return scenario;
+}
+
+nlohmann::json moving_setup_record() {
+  return {{"standoff_m", kStandoffM},
+          {"nominal_speed_mps", kNominalSpeedMps},
+          {"speed_limits_mps", {15.0, 25.0}},
+          {"turn_rate_limit_radps", 0.2},
+          {"step_s", kStepS},
+          {"steps", kSteps},
+          {"target_velocity_mps", {10.0, 0.0}},
+          {"target_model", "constant_velocity"},
+          {"prior_covariance", "diag(1000^2, 1000^2, 100^2, 100^2) (Eq. 36)"},
+          {"bearing_sigma_deg", 1.0},
+          {"range_sigma", "r_min*sigma_theta/sigma_hat"},
+          {"heading_gain_per_s", PolicyParameters{}.heading_gain_per_s},
+          {"phase_gain", PolicyParameters{}.phase_gain},
+          {"eta_hat", "det J_k / det J_k^ideal (DESIGN.md normalisation of Eq. 37)"}};
+}
+
+template <typename Derived>
+std::vector<double> to_vector(const Eigen::DenseBase<Derived>& values) {
+  std::vector<double> out(static_cast<std::size_t>(values.size()));
+  for (Eigen::Index i = 0; i < values.size(); ++i) out[static_cast<std::size_t>(i)] = values(i);
+  return out;
+}
+
+void report(const ReproduceOptions& options, const std::string& message) {
+  if (options.progress) options.progress(message);
+}
+
+}  // namespace
+
+std::vector<Artifact> fig3_and_table1(const ReproduceOptions&) {
+  Table trajectories;
+  std::vector<std::string> policy_column;
+  std::vector<double> min_gamma, max_gamma, max_r1, max_r2;
+  std::vector<double> paper_min_gamma, paper_max_gamma, paper_max_r1, paper_max_r2;
+  for (const Table1Row& paper : kPaperTable1) {
+    const Trajectory trajectory = simulate(fig3_scenario(paper.policy));
+    const auto rows = static_cast<std::size_t>(trajectory.rows());
+    std::vector<double> k(rows);
+    for (std::size_t i = 0; i < rows; ++i) k[i] = static_cast<double>(i);
+    Table part;
+    part.add("policy", Table::TextColumn(rows, paper.policy))
+        .add("k", k)
+        .add("t_s", to_vector(trajectory.time_s))
+        .add("x1_m", to_vector(trajectory.x_m.col(0)))
+        .add("y1_m", to_vector(trajectory.y_m.col(0)))
+        .add("x2_m", to_vector(trajectory.x_m.col(1)))
+        .add("y2_m", to_vector(trajectory.y_m.col(1)))
+        .add("target_x_m", to_vector(trajectory.target_x_m))
+        .add("target_y_m", to_vector(trajectory.target_y_m))
+        .add("r1_m", to_vector(trajectory.range_m.col(0)))
+        .add("r2_m", to_vector(trajectory.range_m.col(1)))
+        .add("gamma_rad", to_vector(trajectory.gamma_rad));
+    trajectories.append(part);
+    // Table 1 over 0–450 s including the start (DESIGN.md).
+    policy_column.emplace_back(paper.policy);
+    min_gamma.push_back(trajectory.gamma_rad.minCoeff() / kDegree);
+    max_gamma.push_back(trajectory.gamma_rad.maxCoeff() / kDegree);
+    max_r1.push_back(trajectory.range_m.col(0).maxCoeff());
+    max_r2.push_back(trajectory.range_m.col(1).maxCoeff());
+    paper_min_gamma.push_back(paper.min_gamma_deg);
+    paper_max_gamma.push_back(paper.max_gamma_deg);
+    paper_max_r1.push_back(paper.max_r1_m);
+    paper_max_r2.push_back(paper.max_r2_m);
+  }
+  nlohmann::json record = moving_setup_record();
+  record["initial_states"] = {{{"position_m", {300.0, 0.0}}, {"heading_rad", 1.05}},
+                              {{"position_m", {0.0, 300.0}}, {"heading_rad", 3.14}}};
+  record["separation_deg"] = 90.0;
+  Artifact fig3{"fig3", std::move(trajectories), record};
+  fig3.parameters["description"] =
+      "Fig. 3: trajectories of two aircraft tracking a target starting at the origin moving at "
+      "[10, 0] m/s under gvf, gvf_rad and rad";
+  Table table1;
+  table1.add("policy", policy_column)
+      .add("min_gamma_deg", min_gamma)
+      .add("max_gamma_deg", max_gamma)
+      .add("max_r1_m", max_r1)
+      .add("max_r2_m", max_r2)
+      .add("paper_min_gamma_deg", paper_min_gamma)
+      .add("paper_max_gamma_deg", paper_max_gamma)
+      .add("paper_max_r1_m", paper_max_r1)
+      .add("paper_max_r2_m", paper_max_r2);
+  Artifact table{"table1", std::move(table1), record};
+  table.parameters["description"] =
+      "Table 1: min/max phase separation and max ranges over 0-450 s including the start";
+  return {std::move(fig3), std::move(table)};
+}
+
+std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options) {
+  const std::vector<double> sigma_hats = {1e-2, 1.0, 1e2};
+  const std::vector<double> separations_deg = {0.0, 30.0, 60.0, 90.0};
+  Table table;
+  for (const std::string& policy : kPolicies) {
+    for (double separation_deg : separations_deg) {
+      report(options, fmt::format("fig10: {} at separation {} deg", policy, separation_deg));
+      const Scenario scenario = moving_target_scenario(policy, separation_deg * kDegree);
+      const Trajectory trajectory = simulate(scenario);
+      const SensingGeometry geometry = trajectory.sensing_geometry();
+      const InformationOptions information = scenario.estimation.information_options(kStepS);
+      for (double sigma_hat : sigma_hats) {
+        const RangeBearingSensor sensor =
+            RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
+        const InformationHistory history =
+            information_history(geometry, sensor, information, kStandoffM);
+        const auto n = static_cast<std::size_t>(history.epochs());
+        std::vector<double> k(n), t_hat(n);
+        for (std::size_t j = 0; j < n; ++j) {
+          k[j] = history.epoch[static_cast<Eigen::Index>(j)];
+          t_hat[j] = k[j] * kStepS * kNominalSpeedMps / kStandoffM;
+        }
+        Table part;
+        part.add("sigma_hat", Table::NumberColumn(n, sigma_hat))
+            .add("policy", Table::TextColumn(n, policy))
+            .add("separation_deg", Table::NumberColumn(n, separation_deg))
+            .add("k", k)
+            .add("t_hat", t_hat)
+            .add("eta_hat", to_vector(history.eta_hat))
+            .add("rho_max_m", to_vector(history.rho_max_m));
+        table.append(part);
+      }
+    }
+  }
+  nlohmann::json record = moving_setup_record();
+  record["sigma_hat"] = sigma_hats;
+  record["separation_deg"] = separations_deg;
+  record["policies"] = kPolicies;
+  record["initial_states"] =
+      "both aircraft on the standoff circle at theta_1 = 0, theta_2 = separation, with the "
+      "vector field's headings at the nominal speed";
+  Artifact artifact{"fig10", std::move(table), record};
+  artifact.parameters["description"] = "Fig. 10: eta_hat_k against t_hat for each policy";
+  return {std::move(artifact)};
+}
+
+std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
+  const int n = options.sigma_points;
+  Eigen::VectorXd sigma_hat(n);
+  for (int i = 0; i < n; ++i) {
+    sigma_hat[i] = i == 0 ? 1e-2 : i == n - 1 ? 1e2 : std::pow(10.0, -2.0 + 4.0 * i / (n - 1));
+  }
+  const std::vector<double> separations_deg = {0.0, 90.0};
+  Table table;
+  for (const std::string& policy : kPolicies) {
+    for (double separation_deg : separations_deg) {
+      report(options, fmt::format("fig11: {} at separation {} deg", policy, separation_deg));
+      const Scenario scenario = moving_target_scenario(policy, separation_deg * kDegree);
+      const Trajectory trajectory = simulate(scenario);
+      // One trajectory, every σ̂: the information basis (DESIGN.md, fact 2).
+      const InformationBasis basis(trajectory.sensing_geometry(),
+                                   scenario.estimation.information_options(kStepS));
+      const Eigen::VectorXd eta =
+          basis.eta_hat(basis.epochs(), sigma_hat, kStandoffM, kBearingSigmaRad);
+      const auto rows = static_cast<std::size_t>(n);
+      Table part;
+      part.add("sigma_hat", to_vector(sigma_hat))
+          .add("policy", Table::TextColumn(rows, policy))
+          .add("separation_deg", Table::NumberColumn(rows, separation_deg))
+          .add("eta_hat", to_vector(eta));
+      table.append(part);
+    }
+  }
+  nlohmann::json record = moving_setup_record();
+  record["sigma_hat"] = {{"first", 1e-2}, {"last", 1e2}, {"points", n}, {"spacing", "log"}};
+  record["separation_deg"] = separations_deg;
+  record["policies"] = kPolicies;
+  record["epoch"] = kSteps;
+  Artifact artifact{"fig11", std::move(table), record};
+  artifact.parameters["description"] = "Fig. 11: eta_hat_450 against sigma_hat";
+  return {std::move(artifact)};
+}
+
+}  // namespace standoff::paper

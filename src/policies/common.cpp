@@ -1,0 +1,88 @@
+#include "common.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "standoff/error.hpp"
+
+namespace standoff::policies_detail {
+namespace {
+
+std::string format_vector(const Eigen::Vector2d& vector) {
+  return fmt::format("[{}, {}]", format_value(vector.x()), format_value(vector.y()));
+}
+
+}  // namespace
+
+void polar_positions(const PolicyStep& step, std::span<const AircraftState> states,
+                     std::span<double> range_m, std::span<double> theta_rad) {
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    const Eigen::Vector2d relative = states[i].position_m - step.target_position_m;
+    range_m[i] = relative.norm();
+    theta_rad[i] = std::atan2(relative.y(), relative.x());
+  }
+}
+
+void throw_outrun(const PolicyStep& step, int index, double speed_mps,
+                  std::string_view policy_name) {
+  const AircraftLimits& limits = step.aircraft[static_cast<std::size_t>(index)].limits;
+  const double drift_mps = step.target_air_velocity_mps().norm();
+  throw InfeasibleError(fmt::format(
+      "policy {} at step {}: aircraft[{}] cannot follow the guidance vector field (Eq. 7): the "
+      "target moves relative to the air at |v_target - v_wind| = {} m/s, not slower than the "
+      "commanded airspeed u = {} m/s; see target.velocity_mps = {}, wind.velocity_mps = {} and "
+      "aircraft[{}].speed_limits_mps = [{}, {}] (the aircraft must be faster than the target "
+      "relative to the air)",
+      policy_name, step.step, index + 1, format_value(drift_mps), format_value(speed_mps),
+      format_vector(step.target_velocity_mps), format_vector(step.wind_velocity_mps), index + 1,
+      format_value(limits.min_speed_mps), format_value(limits.max_speed_mps)));
+}
+
+FieldCommand field_command_or_throw(const PolicyStep& step, int index, const AircraftState& state,
+                                    double speed_mps, double standoff_m, double heading_gain_per_s,
+                                    std::string_view policy_name) {
+  const AircraftLimits& limits = step.aircraft[static_cast<std::size_t>(index)].limits;
+  std::optional<FieldCommand> result =
+      field_command(state, step.target_position_m, step.target_air_velocity_mps(), speed_mps,
+                    standoff_m, heading_gain_per_s, limits);
+  if (!result) throw_outrun(step, index, speed_mps, policy_name);
+  return *result;
+}
+
+TransverseRanking rank_transverse_speeds(const PolicyStep& step,
+                                         std::span<const AircraftState> states, double standoff_m,
+                                         std::string_view policy_name) {
+  TransverseRanking ranking;
+  const Eigen::Vector2d drift = step.target_air_velocity_mps();
+  for (int i = 0; i < 2; ++i) {
+    const AircraftSpec& spec = step.aircraft[static_cast<std::size_t>(i)];
+    const double speed_mps = std::clamp(spec.nominal_speed_mps, spec.limits.min_speed_mps,
+                                        spec.limits.max_speed_mps);
+    const std::optional<FieldGuidance> field = evaluate_field(
+        states[static_cast<std::size_t>(i)].position_m - step.target_position_m, drift, speed_mps,
+        standoff_m);
+    if (!field) throw_outrun(step, i, speed_mps, policy_name);
+    ranking.transverse_speed_mps[i] = field->transverse_speed_mps;
+  }
+  // Eq. 10; ties go to aircraft 1 as i_max (first index of the argmax).
+  ranking.faster = ranking.transverse_speed_mps[1] > ranking.transverse_speed_mps[0] ? 1 : 0;
+  ranking.slower = 1 - ranking.faster;
+  // Eq. 11: r_max = r_des v_θ,max / v_θ,min. The field's v_θ = 2 α r r_des/(r² + r_des²) is
+  // > 0 for r > 0; guard the ratio so that an aircraft over the target cannot make it infinite.
+  const double slower_mps = std::max(ranking.transverse_speed_mps[ranking.slower], 1e-12);
+  ranking.radius_m = standoff_m * ranking.transverse_speed_mps[ranking.faster] / slower_mps;
+  return ranking;
+}
+
+void require_two_aircraft(int aircraft_count, std::string_view policy_name) {
+  if (aircraft_count != 2) {
+    throw InputError("aircraft", fmt::format("{} aircraft", aircraft_count),
+                     fmt::format("policy {} is defined for exactly 2 aircraft (Eqs. 10-12); use "
+                                 "gvf or ideal for other team sizes",
+                                 policy_name));
+  }
+}
+
+}  // namespace standoff::policies_detail

@@ -1,0 +1,83 @@
+// Every examples/*.toml parses and validates; the Fig. 3 / Table 1 files hold the setup the
+// paper states (Sec. II, text before Table 1; Sec. V.B for the sensor and prior) and differ
+// only in the policy.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "standoff/io/scenario.hpp"
+
+namespace standoff {
+namespace {
+
+const std::filesystem::path examples = std::filesystem::path(STANDOFF_SOURCE_DIR) / "examples";
+
+std::vector<std::filesystem::path> example_files() {
+  std::vector<std::filesystem::path> files;
+  for (const auto& entry : std::filesystem::directory_iterator(examples)) {
+    if (entry.path().extension() == ".toml") files.push_back(entry.path());
+  }
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+TEST(ScenarioExamples, EveryExampleParses) {
+  const std::vector<std::filesystem::path> files = example_files();
+  EXPECT_GE(files.size(), 6u);
+  for (const auto& file : files) {
+    SCOPED_TRACE(file.string());
+    EXPECT_NO_THROW(load_scenario(file));
+  }
+}
+
+TEST(ScenarioExamples, Fig3FilesHoldThePaperSetupAndDifferOnlyInThePolicy) {
+  nlohmann::json reference;
+  for (const char* policy : {"gvf", "rad", "gvf_rad", "ideal"}) {
+    SCOPED_TRACE(policy);
+    const Scenario scenario = load_scenario(examples / (std::string("fig3_") + policy + ".toml"));
+    EXPECT_EQ(scenario.policy.name, policy);
+    EXPECT_EQ(scenario.time.step_s, 1.0);
+    EXPECT_EQ(scenario.time.steps, 450);
+    EXPECT_EQ(scenario.target.position_m, Eigen::Vector2d(0, 0));
+    EXPECT_EQ(scenario.target.velocity_mps, Eigen::Vector2d(10, 0));
+    ASSERT_EQ(scenario.aircraft.size(), 2u);
+    EXPECT_EQ(scenario.aircraft[0].position_m, Eigen::Vector2d(300, 0));
+    EXPECT_EQ(scenario.aircraft[0].heading_rad, 1.05);
+    EXPECT_EQ(scenario.aircraft[1].position_m, Eigen::Vector2d(0, 300));
+    EXPECT_EQ(scenario.aircraft[1].heading_rad, 3.14);
+    for (const AircraftSpec& spec : scenario.aircraft) {
+      EXPECT_EQ(spec.limits.min_speed_mps, 15.0);
+      EXPECT_EQ(spec.limits.max_speed_mps, 25.0);
+      EXPECT_EQ(spec.limits.turn_rate_limit_radps, 0.2);
+      EXPECT_EQ(spec.nominal_speed_mps, 20.0);
+    }
+    EXPECT_EQ(scenario.policy.standoff_m, 300.0);
+    EXPECT_EQ(scenario.policy.separation_rad, M_PI / 2);  // 90 · (π/180), exact in doubles
+    EXPECT_EQ(scenario.sensor.range_sigma_m, 52.35);
+    EXPECT_EQ(scenario.sensor.bearing_sigma_rad, M_PI / 180);
+    EXPECT_EQ(scenario.estimation.target_model, TargetModel::constant_velocity);
+
+    nlohmann::json resolved = scenario_to_json(scenario);
+    resolved["policy"].erase("name");
+    if (reference.is_null()) reference = resolved;
+    EXPECT_EQ(resolved, reference);
+  }
+}
+
+TEST(ScenarioExamples, WindAndBearingsOnlyExamplesSayWhatTheyAreNamedFor) {
+  const Scenario wind = load_scenario(examples / "wind_gvf.toml");
+  EXPECT_EQ(wind.target.velocity_mps, Eigen::Vector2d::Zero());
+  EXPECT_EQ(wind.wind_velocity_mps.norm(), 5.0);
+  EXPECT_EQ(wind.estimation.target_model, TargetModel::static_position);
+  const Scenario bearings = load_scenario(examples / "bearings_only_gvf.toml");
+  EXPECT_EQ(bearings.sensor.range_sigma_m, std::numeric_limits<double>::infinity());
+}
+
+}  // namespace
+}  // namespace standoff
