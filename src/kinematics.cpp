@@ -30,9 +30,10 @@ AircraftState propagate(const AircraftState& state, const AircraftCommand& comma
   const double mid_heading_rad = state.heading_rad + half_turn_rad;
   const double chord_m = command.speed_mps * step_s * sinc(half_turn_rad);
   AircraftState next;
-  next.position_m = state.position_m +
-                    chord_m * Eigen::Vector2d(std::cos(mid_heading_rad), std::sin(mid_heading_rad)) +
-                    wind_velocity_mps * step_s;
+  next.position_m =
+      state.position_m +
+      chord_m * Eigen::Vector2d(std::cos(mid_heading_rad), std::sin(mid_heading_rad)) +
+      wind_velocity_mps * step_s;
   next.heading_rad = wrap_angle_rad(state.heading_rad + 2.0 * half_turn_rad);
   return next;
 }

@@ -61,7 +61,8 @@ Trajectory simulate(const Scenario& scenario) {
   for (int k = 0; k < rows; ++k) {
     step.step = k;
     // The target moves at constant velocity: p_t(k) = p_t(0) + k T_s v_t.
-    step.target_position_m = scenario.target.position_m + (k * step_s) * scenario.target.velocity_mps;
+    step.target_position_m =
+        scenario.target.position_m + (k * step_s) * scenario.target.velocity_mps;
     std::fill(placed.get(), placed.get() + count, false);
     policy->place(step, states, std::span<bool>(placed.get(), static_cast<std::size_t>(count)));
     policy->command(step, states, commands);
@@ -84,7 +85,8 @@ Trajectory simulate(const Scenario& scenario) {
       trajectory.theta_rad(k, i) = std::atan2(relative.y(), relative.x());
     }
     if (count == 2) {
-      trajectory.gamma_rad(k) = wrap_angle_rad(trajectory.theta_rad(k, 1) - trajectory.theta_rad(k, 0));
+      trajectory.gamma_rad(k) =
+          wrap_angle_rad(trajectory.theta_rad(k, 1) - trajectory.theta_rad(k, 0));
     }
     if (k == steps) break;  // the last row's commands are not applied
     for (int i = 0; i < count; ++i) {

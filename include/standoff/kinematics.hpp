@@ -6,9 +6,9 @@
 namespace standoff {
 
 struct AircraftLimits {
-  double min_speed_mps = 15.0;          // v_min > 0
-  double max_speed_mps = 25.0;          // v_max ≥ v_min
-  double turn_rate_limit_radps = 0.2;   // ω_max > 0: |u₂| ≤ ω_max
+  double min_speed_mps = 15.0;         // v_min > 0
+  double max_speed_mps = 25.0;         // v_max ≥ v_min
+  double turn_rate_limit_radps = 0.2;  // ω_max > 0: |u₂| ≤ ω_max
 };
 
 // Initial state and limits of one aircraft, as a scenario file gives them.

@@ -7,17 +7,22 @@ void bind_analysis(py::module_& module) {
   using Scalar3 = double (*)(double, double, double);
   using Scalar2 = double (*)(double, double);
   using Scalar1 = double (*)(double);
-  using WithSensor = double (*)(double, double, double, const RangeBearingSensor&);
+  // py::vectorize needs the non-vectorised sensor argument by value.
+  auto with_sensor = [](double (*function)(double, double, double, const RangeBearingSensor&)) {
+    return [function](double a, double b, double c, RangeBearingSensor sensor) {
+      return function(a, b, c, sensor);
+    };
+  };
 
-  module.def("eta_d", py::vectorize(static_cast<WithSensor>(&eta_d)), py::arg("r1_m"),
+  module.def("eta_d", py::vectorize(with_sensor(&eta_d)), py::arg("r1_m"),
              py::arg("r2_m"), py::arg("gamma_rad"), py::arg("sensor"),
              "Eq. 21: det of the two aircraft's summed measurement information (1/m^4). "
              "Vectorised over r1_m, r2_m, gamma_rad.");
-  module.def("d_eta_d_d_gamma", py::vectorize(static_cast<WithSensor>(&d_eta_d_d_gamma)),
+  module.def("d_eta_d_d_gamma", py::vectorize(with_sensor(&d_eta_d_d_gamma)),
              py::arg("r1_m"), py::arg("r2_m"), py::arg("gamma_rad"), py::arg("sensor"),
              "Corrected Eq. 26: sin(2 gamma) (a - b1)(a - b2), a = 1/sigma_R^2, "
              "b_i = 1/(r_i^2 sigma_theta^2).");
-  module.def("d_eta_d_d_r2", py::vectorize(static_cast<WithSensor>(&d_eta_d_d_r2)),
+  module.def("d_eta_d_d_r2", py::vectorize(with_sensor(&d_eta_d_d_r2)),
              py::arg("r1_m"), py::arg("r2_m"), py::arg("gamma_rad"), py::arg("sensor"),
              "Eq. 27 at any point: derivative of eta_D with respect to r2 (1/m^5).");
   module.def("d_eta_d_d_r_at_optimum", &d_eta_d_d_r_at_optimum, py::arg("r_min_m"),

@@ -1,4 +1,5 @@
 #include "bindings.hpp"
+#include "standoff/error.hpp"
 #include "standoff/information/basis.hpp"
 #include "standoff/information/criteria.hpp"
 #include "standoff/information/fisher.hpp"

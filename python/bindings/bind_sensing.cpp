@@ -1,4 +1,5 @@
 #include "bindings.hpp"
+#include "standoff/error.hpp"
 #include "standoff/sensing/range_bearing.hpp"
 
 namespace standoff::python {

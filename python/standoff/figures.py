@@ -18,10 +18,8 @@ import os
 from pathlib import Path
 from typing import Any, Callable, Iterable, Sequence
 
-import matplotlib
-
-matplotlib.use("Agg", force=False)  # no display needed; leaves an interactive backend alone
-
+# The Agg backend is used directly (FigureCanvasAgg on every figure), without pyplot: no display
+# is needed, no global figure registry grows, and an importing program's backend is left alone.
 import numpy as np  # noqa: E402
 from matplotlib import rc_context  # noqa: E402
 from matplotlib.backends.backend_agg import FigureCanvasAgg  # noqa: E402
@@ -150,6 +148,18 @@ def _ordered(values: Iterable[str], order: Sequence[str]) -> list[str]:
 def _series(index: int) -> dict[str, Any]:
     return {"color": SERIES_COLOURS[index % len(SERIES_COLOURS)],
             "linestyle": SERIES_DASHES[index % len(SERIES_DASHES)]}
+
+
+SERIES_MARKERS = ("o", "s", "^", "D", "v", "P", "X")
+
+
+def _marks(index: int, count: int, points: int) -> dict[str, Any]:
+    """Sparse markers, staggered between the ``count`` series, so that coinciding lines stay
+    distinguishable (e.g. several curves sitting on η̂ = 1)."""
+    step = max(points // 8, 1)
+    return {"marker": SERIES_MARKERS[index % len(SERIES_MARKERS)],
+            "markevery": (int(index * step / max(count, 1)) % step, step),
+            "markersize": 3.2, "markeredgewidth": 0.6}
 
 
 def _note(ax, text: str) -> None:
@@ -526,10 +536,11 @@ def fig8(source: Any) -> Figure:
         for c, sigma in enumerate(sigmas):
             ax = axes[r, c]
             rows = table.where(sigma_hat=sigma, sweep=sweep)
-            for i, value in enumerate(rows.unique(column)):
+            values = rows.unique(column)
+            for i, value in enumerate(values):
                 line = rows.where(**{column: value}).sorted_by("k")
                 ax.plot(line["t_hat"], line["eta_hat"], label=_offset_text(sweep, value),
-                        **_series(i))
+                        **_series(i), **_marks(i, len(values), line.nrows))
             ax.set_title(f"{chr(ord('a') + r)})  {_sigma_label(sigma)}", loc="left")
             if r == nrows - 1:
                 ax.set_xlabel(r"$\hat t = k\,T_s\,v\,/\,r_{\mathrm{min}}$")
@@ -688,7 +699,8 @@ def fig10(source: Any) -> Figure:
                 line = rows.where(separation_deg=sep).sorted_by("k")
                 if line.nrows:
                     ax.plot(line["t_hat"], line["eta_hat"],
-                            label=rf"$\gamma_{{\mathrm{{des}}}}$ = {sep:g}°", **_series(i))
+                            label=rf"$\gamma_{{\mathrm{{des}}}}$ = {sep:g}°", **_series(i),
+                            **_marks(i, len(separations), line.nrows))
             ax.axvline(6 * math.pi, color="#999999", linestyle=":", linewidth=0.9)
             if r == 0:
                 ax.set_title(POLICY_LABELS.get(policy, policy), loc="center")
@@ -725,13 +737,17 @@ def fig11(source: Any) -> Figure:
     ax_legend = fig.add_subplot(grid[1, :])  # holds the legend under both panels
     ax_legend.axis("off")
     hidden = 0
-    for policy in policies:
+    for p_index, policy in enumerate(policies):
         for j, sep in enumerate(separations):
             line = table.where(policy=policy, separation_deg=sep).sorted_by("sigma_hat")
             if not line.nrows:
                 continue
             style = dict(color=POLICY_COLOURS.get(policy, "black"),
-                         linestyle=dashes[j % len(dashes)])
+                         linestyle=dashes[j % len(dashes)],
+                         **_marks(p_index, len(policies), line.nrows))
+            style["marker"] = ("o", "s", "^", "D")[p_index % 4]
+            if j:  # hollow markers for the second separation
+                style["markerfacecolor"] = "white"
             label = rf"{POLICY_LABELS.get(policy, policy)}, $\gamma_{{\mathrm{{des}}}}$ = {sep:g}°"
             s, eta = line["sigma_hat"], line["eta_hat"]
             keep = _finite(s, eta) & (s > 0)
@@ -754,11 +770,9 @@ def fig11(source: Any) -> Figure:
         ax_b.annotate(f"{hidden} point(s) with $\\hat\\eta \\geq 1$ not shown",
                       (0.02, 0.02), xycoords="axes fraction", fontsize=7, color="#555555")
     if table.nrows:  # below both panels, where it cannot cover a curve
-        handles, labels = ax_a.get_legend_handles_labels()
-        order = [i for j in range(len(separations)) for i in range(j, len(handles),
-                                                                    len(separations))]
-        ax_legend.legend([handles[i] for i in order], [labels[i] for i in order],
-                         loc="upper center", bbox_to_anchor=(0.5, 1.0), ncol=len(policies),
+        handles, labels = ax_a.get_legend_handles_labels()  # column-major: one column a policy
+        ax_legend.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 1.0),
+                         ncol=max(len(policies), 1),
                          fontsize=7.5, handlelength=2.4, frameon=False)
     else:
         _note(ax_a, "fig11.csv has no rows")

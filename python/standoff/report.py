@@ -128,6 +128,19 @@ def _sigma_text(s: float) -> str:
     return f"σ̂={s:g}"
 
 
+def _angle_text(value: float) -> str:
+    """An angle in rad as plain text, as a multiple of π when it is one (π/8, 3π/8, π)."""
+    if abs(value) < 1e-12:
+        return "0"
+    for d in (1, 2, 3, 4, 6, 8, 12, 16):
+        n = value / math.pi * d
+        if abs(n - round(n)) < 1e-6:
+            n = int(round(n))
+            top = ("-" if n < 0 else "") + ("π" if abs(n) == 1 else f"{abs(n)}π")
+            return top if d == 1 else f"{top}/{d}"
+    return f"{value:.3g} rad"
+
+
 # -- data access --------------------------------------------------------------------------------
 def _rows(table: Table, **conditions) -> Table:
     rows = table.where(**conditions)
@@ -311,10 +324,11 @@ def _check_fig5_flat(tables):
     fig5 = tables["fig5"]
     s1, s100 = _sigma(fig5, 1.0), _sigma(fig5, 100.0)
     rows = fig5.where(sigma_hat=s1)
-    phase_effect = max(np.ptp(rows.where(r_hat=r)["eta_hat"]) for r in rows.unique("r_hat"))
+    phase_effect = float(np.max([np.ptp(rows.where(r_hat=r)["eta_hat"])
+                                 for r in rows.unique("r_hat")]))
     rows = fig5.where(sigma_hat=s100)
-    range_effect = max(np.ptp(rows.where(gamma_hat_rad=g)["eta_hat"])
-                       for g in rows.unique("gamma_hat_rad"))
+    range_effect = float(np.max([np.ptp(rows.where(gamma_hat_rad=g)["eta_hat"])
+                                 for g in rows.unique("gamma_hat_rad")]))
     verdict = worst(grade(phase_effect, FLAT_TOL, FLAT_TOL_APPROX),
                     grade(range_effect, FLAT_TOL, FLAT_TOL_APPROX))
     return (f"phase effect {phase_effect:.2g} (σ̂=1), range effect {range_effect:.2g} (σ̂=100)",
@@ -328,8 +342,8 @@ def _check_fig7_closed_form(tables):
     keep = np.isfinite(s)
     jr = s ** 2 / (s ** 2 + 1)
     jg = 4 * s ** 2 / (s ** 2 + 1) ** 2
-    error_r = float(np.nanmax(np.abs(t["J_r_min"] - jr)[keep]))
-    error_g = float(np.nanmax(np.abs(t["J_gamma_min"] - jg)[keep]))
+    error_r = float(np.max(np.abs(t["J_r_min"] - jr)[keep]))
+    error_g = float(np.max(np.abs(t["J_gamma_min"] - jg)[keep]))
     verdict = worst(grade(error_r, CLOSED_FORM_TOL, CLOSED_FORM_TOL_APPROX),
                     grade(error_g, CLOSED_FORM_TOL, CLOSED_FORM_TOL_APPROX))
     return (f"max |Δ| = {error_r:.2g} (Ĵ_r), {error_g:.2g} (Ĵ_γ)", verdict,
@@ -339,14 +353,14 @@ def _check_fig7_closed_form(tables):
 def _check_fig8_r0(tables):
     fig8 = tables["fig8"]
     rows = _rows(fig8, r_hat=0.0)
-    worst_value, where, t_end = math.inf, "", math.inf
+    finals, t_end = [], math.inf
     for s in rows.unique("sigma_hat"):
         for g in rows.where(sigma_hat=s).unique("gamma_hat_rad"):
             line = rows.where(sigma_hat=s, gamma_hat_rad=g)
-            value = _final(line)
+            finals.append((_final(line), f"{_sigma_text(s)}, γ̂={_angle_text(g)}"))
             t_end = min(t_end, float(np.nanmax(line["t_hat"])))
-            if not np.isfinite(value) or value < worst_value or not np.isfinite(worst_value):
-                worst_value, where = value, f"{_sigma_text(s)}, γ̂={g:.3g}"
+    # the farthest from 1 (a nan counts as farthest)
+    worst_value, where = max(finals, key=lambda f: abs(1 - f[0]) if np.isfinite(f[0]) else np.inf)
     error = abs(1.0 - worst_value) if np.isfinite(worst_value) else math.inf
     detail = f"lowest final η̂ at {where}; curves end at t̂ ≥ {t_end:.3g}"
     if t_end < SIX_PI - 1e-9:
@@ -364,7 +378,7 @@ def _check_fig8_gamma0(tables):
     for s in rows.unique("sigma_hat"):
         group = rows.where(sigma_hat=s)
         if s <= 1.0 + 1e-9:
-            peak = float(np.nanmax(group["eta_hat"]))
+            peak = float(np.max(group["eta_hat"]))  # a nan fails the check
             if peak < 0.99:
                 verdicts.append(REPRODUCED)
             elif peak < 1.0 - 1e-9:
@@ -374,7 +388,7 @@ def _check_fig8_gamma0(tables):
             parts.append(f"{_sigma_text(s)}: max η̂ {peak:.4f}")
         elif s >= 10.0 - 1e-9:
             finals = [_final(group.where(r_hat=r)) for r in group.unique("r_hat")]
-            low = float(np.nanmin(finals))
+            low = float(np.min(finals))
             verdicts.append(grade(abs(1 - low), ETA_TOL, ETA_TOL_APPROX))
             parts.append(f"{_sigma_text(s)}: min final η̂ {low:.4f} (→ 1)")
     if not verdicts:
@@ -452,7 +466,7 @@ def _check_fig10_three_orbits(sigma: float):
         lows = {sep: float(np.nanmin(late.where(separation_deg=sep)["eta_hat"]))
                 for sep in late.unique("separation_deg")}
         sep, low = min(lows.items(), key=lambda kv: kv[1])
-        error = max(abs(1 - v) for v in late["eta_hat"]) if late.nrows else math.inf
+        error = float(np.max(np.abs(1 - late["eta_hat"])))
         detail = f"lowest at γ_des = {sep:g}°; γ_des present: " + \
                  ", ".join(f"{v:g}°" for v in lows)
         return f"min η̂ for t̂ > 6π = {low:.4f}", grade(error, ETA_TOL, ETA_TOL_APPROX), detail
@@ -462,7 +476,7 @@ def _check_fig10_three_orbits(sigma: float):
 def _check_fig10_circular_gvf(tables):
     fig10 = tables["fig10"]
     rows = _rows(fig10, sigma_hat=_sigma(fig10, 1.0), policy="gvf")
-    error = float(np.nanmax(np.abs(rows["eta_hat"] - 1.0)))
+    error = float(np.max(np.abs(rows["eta_hat"] - 1.0)))
     return (f"max |η̂ − 1| = {error:.3g}", grade(error, ETA_TOL, ETA_TOL_APPROX),
             f"over all k and γ_des ({rows.nrows} points)")
 
@@ -470,8 +484,8 @@ def _check_fig10_circular_gvf(tables):
 def _check_fig10_circular_rad(tables):
     fig10 = tables["fig10"]
     s = _sigma(fig10, 1.0)
-    errors = {p: float(np.nanmax(np.abs(_rows(fig10, sigma_hat=s, policy=p, separation_deg=0.0)
-                                        ["eta_hat"] - 1.0))) for p in ("gvf_rad", "rad")}
+    errors = {p: float(np.max(np.abs(_rows(fig10, sigma_hat=s, policy=p, separation_deg=0.0)
+                                     ["eta_hat"] - 1.0))) for p in ("gvf_rad", "rad")}
     error = max(errors.values())
     return (", ".join(f"{POLICY_TEXT[p]}: max |η̂ − 1| = {e:.3g}" for p, e in errors.items()),
             grade(error, ETA_TOL, ETA_TOL_APPROX), "σ̂ = 1, γ_des = 0, all k")
@@ -511,7 +525,7 @@ def _check_fig10_range_only(tables):
         at90 = [f for sep, f in zip(seps, finals) if abs(sep - 90) < 1e-9]
         if not at90:
             raise NoData(f"fig10.csv has no γ_des = 90° for {policy}")
-        verdicts.append(grade(1 - float(np.nanmin(finals)), ETA_TOL, ETA_TOL_APPROX))
+        verdicts.append(grade(1 - float(np.min(finals)), ETA_TOL, ETA_TOL_APPROX))
         gap = float(np.nanmax(finals)) - at90[0]
         verdicts.append(grade(gap, 1e-3, INEQ_MARGIN))
         parts.append(f"{POLICY_TEXT[policy]}: min final {np.nanmin(finals):.4f}, "
@@ -571,8 +585,8 @@ def _check_fig11_gamma0(tables):
     sigmas, lines = _fig11_lines(tables["fig11"])
     keep = _region(sigmas, "below")
     values = np.array([_line(lines, p, 0.0)[keep] for p in ("gvf", "gvf_rad", "rad")])
-    error = float(np.nanmax(np.abs(values - 0.95)))
-    spread = float(np.nanmax(np.nanmax(values, axis=0) - np.nanmin(values, axis=0)))
+    error = float(np.max(np.abs(values - 0.95)))
+    spread = float(np.max(np.max(values, axis=0) - np.min(values, axis=0)))
     verdict = worst(grade(error, ETA_TOL, ETA_TOL_APPROX), grade(spread, ETA_TOL, ETA_TOL_APPROX))
     return (f"η̂_450 in [{np.nanmin(values):.4f}, {np.nanmax(values):.4f}], spread "
             f"{spread:.3f}", verdict,
@@ -610,7 +624,7 @@ def _check_fig11_rad_best(tables):
     best_gvf = np.nanmax(np.array(gvf), axis=0) if gvf else np.full(best_radial.shape, -np.inf)
     violation = np.maximum(best_gvf - best_radial - TIE, 0.0)
     verdict = worst(grade_inequality(violation),
-                    grade(float(np.nanmax(1 - best_radial)), ETA_TOL, ETA_TOL_APPROX))
+                    grade(float(np.max(1 - best_radial)), ETA_TOL, ETA_TOL_APPROX))
     return (f"best of μ_rad/μ_gvf_rad: η̂_450 ≥ {np.nanmin(best_radial):.4f}; beats μ_gvf at "
             f"{100 * np.mean(violation <= 0):.0f} % of {keep.sum()} σ̂ > 10", verdict,
             "inequality rule for 'best', ≈ 1 rule (0.05/0.10) for the value")

@@ -324,3 +324,24 @@ def data():
 def artifact_dir(tmp_path, data):
     """A folder with every artifact's CSV + JSON."""
     return write_all(tmp_path / "out", data)
+
+
+@pytest.fixture
+def tables_of():
+    """data dict -> {name: standoff.tables.Table} (what the checks take)."""
+    from standoff.tables import Table
+
+    def convert(data, names=None):
+        return {n: Table(data[n], name=n) for n in (names or data)}
+    return convert
+
+
+@pytest.fixture(scope="session")
+def rendered_dir(tmp_path_factory):
+    """A folder with every artifact, rendered once by the command-line entry point
+    (``standoff.render.main``) -- figures, report, checklist."""
+    from standoff import render
+
+    directory = write_all(tmp_path_factory.mktemp("rendered"), synthetic_data())
+    assert render.main([str(directory)]) == 0
+    return directory

@@ -32,7 +32,8 @@ Eigen::Vector2d field_direction(const Eigen::Vector2d& relative_position_m, doub
 }
 
 std::optional<double> field_scale(const Eigen::Vector2d& direction,
-                                  const Eigen::Vector2d& target_air_velocity_mps, double speed_mps) {
+                                  const Eigen::Vector2d& target_air_velocity_mps,
+                                  double speed_mps) {
   // Eq. 7: α² + 2α (d·v_m) + |v_m|² − u² = 0, positive root (|d| = 1).
   const double along = direction.dot(target_air_velocity_mps);
   const double excess = speed_mps * speed_mps - target_air_velocity_mps.squaredNorm();
@@ -47,8 +48,8 @@ std::optional<FieldGuidance> evaluate_field(const Eigen::Vector2d& relative_posi
                                             double speed_mps, double standoff_m) {
   FieldGuidance field;
   field.direction = field_direction(relative_position_m, standoff_m);
-  const std::optional<double> scale = field_scale(field.direction, target_air_velocity_mps,
-                                                  speed_mps);
+  const std::optional<double> scale =
+      field_scale(field.direction, target_air_velocity_mps, speed_mps);
   if (!scale) return std::nullopt;
   field.scale_mps = *scale;
   field.desired_relative_velocity_mps = field.scale_mps * field.direction;
@@ -56,8 +57,8 @@ std::optional<FieldGuidance> evaluate_field(const Eigen::Vector2d& relative_posi
   field.radial_speed_mps = field.desired_relative_velocity_mps.dot(radial);
   field.transverse_speed_mps = field.desired_relative_velocity_mps.dot(perpendicular(radial));
   // Eq. 8: the air velocity that realises α d relative to the target is α d + v_m.
-  const Eigen::Vector2d air_velocity = field.desired_relative_velocity_mps +
-                                       target_air_velocity_mps;
+  const Eigen::Vector2d air_velocity =
+      field.desired_relative_velocity_mps + target_air_velocity_mps;
   field.heading_rad = std::atan2(air_velocity.y(), air_velocity.x());
   return field;
 }
@@ -98,8 +99,8 @@ std::optional<FieldCommand> field_command(const AircraftState& state,
                                           double speed_mps, double standoff_m,
                                           double heading_gain_per_s, const AircraftLimits& limits) {
   const Eigen::Vector2d relative_position_m = state.position_m - target_position_m;
-  std::optional<FieldGuidance> field = evaluate_field(relative_position_m, target_air_velocity_mps,
-                                                      speed_mps, standoff_m);
+  std::optional<FieldGuidance> field =
+      evaluate_field(relative_position_m, target_air_velocity_mps, speed_mps, standoff_m);
   if (!field) return std::nullopt;
   FieldCommand result;
   result.field = *field;

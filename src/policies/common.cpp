@@ -58,11 +58,11 @@ TransverseRanking rank_transverse_speeds(const PolicyStep& step,
   const Eigen::Vector2d drift = step.target_air_velocity_mps();
   for (int i = 0; i < 2; ++i) {
     const AircraftSpec& spec = step.aircraft[static_cast<std::size_t>(i)];
-    const double speed_mps = std::clamp(spec.nominal_speed_mps, spec.limits.min_speed_mps,
-                                        spec.limits.max_speed_mps);
-    const std::optional<FieldGuidance> field = evaluate_field(
-        states[static_cast<std::size_t>(i)].position_m - step.target_position_m, drift, speed_mps,
-        standoff_m);
+    const double speed_mps =
+        std::clamp(spec.nominal_speed_mps, spec.limits.min_speed_mps, spec.limits.max_speed_mps);
+    const std::optional<FieldGuidance> field =
+        evaluate_field(states[static_cast<std::size_t>(i)].position_m - step.target_position_m,
+                       drift, speed_mps, standoff_m);
     if (!field) throw_outrun(step, i, speed_mps, policy_name);
     ranking.transverse_speed_mps[i] = field->transverse_speed_mps;
   }

@@ -32,8 +32,8 @@ FieldCommand field_command_or_throw(const PolicyStep& step, int index, const Air
 // r_des v_θ,max / v_θ,min at which the faster one turns at the slower one's angular rate.
 struct TransverseRanking {
   double transverse_speed_mps[2] = {0.0, 0.0};
-  int faster = 0;  // i_max (0-based)
-  int slower = 1;  // i_min (0-based)
+  int faster = 0;         // i_max (0-based)
+  int slower = 1;         // i_min (0-based)
   double radius_m = 0.0;  // Eq. 11
 };
 TransverseRanking rank_transverse_speeds(const PolicyStep& step,

@@ -27,11 +27,13 @@ void GvfPolicy::command(const PolicyStep& step, std::span<const AircraftState> s
   standoff_m_.assign(count, parameters_.standoff_m);
   nominal_speed_mps_.resize(count);
   speed_mps_.resize(count);
-  for (std::size_t i = 0; i < count; ++i) nominal_speed_mps_[i] = step.aircraft[i].nominal_speed_mps;
+  for (std::size_t i = 0; i < count; ++i)
+    nominal_speed_mps_[i] = step.aircraft[i].nominal_speed_mps;
   policies_detail::polar_positions(step, states, range_m_, theta_rad_);
   // Eq. 9 (chain form for N ≠ 2).
-  phase_keeping_speeds(theta_rad_, range_m_, standoff_m_, parameters_.standoff_m, nominal_speed_mps_,
-                       parameters_.separation_rad, parameters_.phase_gain, speed_mps_);
+  phase_keeping_speeds(theta_rad_, range_m_, standoff_m_, parameters_.standoff_m,
+                       nominal_speed_mps_, parameters_.separation_rad, parameters_.phase_gain,
+                       speed_mps_);
   for (std::size_t i = 0; i < count; ++i) {
     const AircraftLimits& limits = step.aircraft[i].limits;
     const double speed = std::clamp(speed_mps_[i], limits.min_speed_mps, limits.max_speed_mps);

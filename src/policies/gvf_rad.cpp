@@ -32,8 +32,7 @@ void GvfRadPolicy::command(const PolicyStep& step, std::span<const AircraftState
     const AircraftLimits& limits = step.aircraft[i].limits;
     const double speed = std::clamp(speed_mps[i], limits.min_speed_mps, limits.max_speed_mps);
     // Eq. 12: the field with the commanded radius, then Eq. 8.
-    commands[i] = policies_detail::field_command_or_throw(step, i, states[i], speed,
-                                                          standoff_m[i],
+    commands[i] = policies_detail::field_command_or_throw(step, i, states[i], speed, standoff_m[i],
                                                           parameters_.heading_gain_per_s, name())
                       .command;
   }

@@ -29,12 +29,12 @@ void RadPolicy::command(const PolicyStep& step, std::span<const AircraftState> s
   // Both fly the field (r_des) at u_nom; the faster one's resulting state is overwritten.
   for (int i = 0; i < 2; ++i) {
     const AircraftSpec& spec = step.aircraft[i];
-    const double speed = std::clamp(spec.nominal_speed_mps, spec.limits.min_speed_mps,
-                                    spec.limits.max_speed_mps);
-    commands[i] = policies_detail::field_command_or_throw(step, i, states[i], speed,
-                                                          parameters_.standoff_m,
-                                                          parameters_.heading_gain_per_s, name())
-                      .command;
+    const double speed =
+        std::clamp(spec.nominal_speed_mps, spec.limits.min_speed_mps, spec.limits.max_speed_mps);
+    commands[i] =
+        policies_detail::field_command_or_throw(step, i, states[i], speed, parameters_.standoff_m,
+                                                parameters_.heading_gain_per_s, name())
+            .command;
   }
 }
 
@@ -46,12 +46,13 @@ void RadPolicy::place(const PolicyStep& step, std::span<AircraftState> states,
   const Eigen::Vector2d relative = reference.position_m - step.target_position_m;
   const double theta_rad = std::atan2(relative.y(), relative.x()) + placement_.offset_rad;
   AircraftState& moved = states[placement_.placed];
-  moved.position_m = step.target_position_m +
-                     placement_.radius_m * Eigen::Vector2d(std::cos(theta_rad), std::sin(theta_rad));
+  moved.position_m =
+      step.target_position_m +
+      placement_.radius_m * Eigen::Vector2d(std::cos(theta_rad), std::sin(theta_rad));
   // Heading: the field's (r_des, u_nom) heading at the new position.
   const AircraftSpec& spec = step.aircraft[placement_.placed];
-  const double speed = std::clamp(spec.nominal_speed_mps, spec.limits.min_speed_mps,
-                                  spec.limits.max_speed_mps);
+  const double speed =
+      std::clamp(spec.nominal_speed_mps, spec.limits.min_speed_mps, spec.limits.max_speed_mps);
   const std::optional<FieldGuidance> field =
       evaluate_field(moved.position_m - step.target_position_m, step.target_air_velocity_mps(),
                      speed, parameters_.standoff_m);

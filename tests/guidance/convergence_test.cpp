@@ -36,11 +36,11 @@ TEST_P(ConvergenceTest, SettlesOnStandoffCircle) {
   scenario.policy.name = "gvf";
   scenario.policy.standoff_m = 300.0;
   const Trajectory trajectory = simulate(scenario);
-  // After 600 s (≥ 4 orbits and long after the ≈100 s transient) the range stays in a band
+  // After 600 s (≥ 4 orbits and long after the ≤ 170 s transient) the range stays in a band
   // around r_des. Reference: the Lyapunov property of Eq. 7 (r → r_des). Band: static target,
-  // the zero-order hold with T_s = 1 s and the dead-beat heading loop leaves a centimetre-level
-  // ripple; moving target/wind, the turn-rate limit is touched on the downwind side and the
-  // ripple reaches ≈ 0.5 m (Table 1 prints the gvf max range as 300.0 m): 2 m bounds both.
+  // the sampled loop settles on the circle itself (≈ 1e-13 m observed), so 1e-6 m; moving
+  // target or wind, the sampled, turn-limited loop keeps a periodic ripple of ≈ 0.4 m (Table 1
+  // rounds it away: max range 300.0 m), so 1 m.
   const Eigen::VectorXd settled = trajectory.range_m.col(0).tail(300);
   EXPECT_LT((settled.array() - 300.0).abs().maxCoeff(), test_case.tolerance_m) << test_case.label;
 }
@@ -48,13 +48,13 @@ TEST_P(ConvergenceTest, SettlesOnStandoffCircle) {
 INSTANTIATE_TEST_SUITE_P(
     StartsAndTargets, ConvergenceTest,
     ::testing::Values(
-        ConvergenceCase{"inside, static", {30.0, 0.0}, 0.0, {0.0, 0.0}, {0.0, 0.0}, 0.05},
-        ConvergenceCase{"outside, static", {-1500.0, 400.0}, 1.0, {0.0, 0.0}, {0.0, 0.0}, 0.05},
-        ConvergenceCase{"inside, moving", {0.0, -60.0}, 2.0, {10.0, 0.0}, {0.0, 0.0}, 2.0},
-        ConvergenceCase{"outside, moving", {1200.0, 900.0}, -2.0, {10.0, 0.0}, {0.0, 0.0}, 2.0},
-        ConvergenceCase{"outside, moving, wind", {-900.0, -900.0}, 0.5, {6.0, 4.0}, {-3.0, 5.0},
-                        2.0},
-        ConvergenceCase{"inside, wind only", {100.0, 100.0}, 3.0, {0.0, 0.0}, {0.0, 8.0}, 2.0}));
+        ConvergenceCase{"inside, static", {30.0, 0.0}, 0.0, {0.0, 0.0}, {0.0, 0.0}, 1e-6},
+        ConvergenceCase{"outside, static", {-1500.0, 400.0}, 1.0, {0.0, 0.0}, {0.0, 0.0}, 1e-6},
+        ConvergenceCase{"inside, moving", {0.0, -60.0}, 2.0, {10.0, 0.0}, {0.0, 0.0}, 1.0},
+        ConvergenceCase{"outside, moving", {1200.0, 900.0}, -2.0, {10.0, 0.0}, {0.0, 0.0}, 1.0},
+        ConvergenceCase{
+            "outside, moving, wind", {-900.0, -900.0}, 0.5, {6.0, 4.0}, {-3.0, 5.0}, 1.0},
+        ConvergenceCase{"inside, wind only", {100.0, 100.0}, 3.0, {0.0, 0.0}, {0.0, 8.0}, 1.0}));
 
 }  // namespace
 }  // namespace standoff

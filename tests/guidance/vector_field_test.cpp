@@ -1,5 +1,7 @@
 // Lyapunov guidance vector field (Eq. 7), its scale α, the closed-form desired turn rate, the
 // heading law (Eq. 8) and the phase-keeping speed law (Eq. 9).
+#include "standoff/guidance/vector_field.hpp"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Core>
@@ -9,7 +11,6 @@
 #include <vector>
 
 #include "compare.hpp"
-#include "standoff/guidance/vector_field.hpp"
 #include "standoff/kinematics.hpp"
 
 namespace standoff {
@@ -217,13 +218,13 @@ TEST(PhaseKeeping, SingleAndChainTeams) {
   EXPECT_EQ(one[0], 19.0);
   std::vector<double> three(3);
   const std::vector<double> range{300.0, 300.0, 300.0}, nominal{20.0, 20.0, 20.0};
-  phase_keeping_speeds(std::vector<double>{0.0, 1.0, 2.0}, range, range, 300.0, nominal, 1.0,
-                       0.01, three);
+  phase_keeping_speeds(std::vector<double>{0.0, 1.0, 2.0}, range, range, 300.0, nominal, 1.0, 0.01,
+                       three);
   for (double speed : three) EXPECT_NEAR(speed, 20.0, 1e-12);
   // Middle aircraft too close behind the third (e_2 < 0) and far ahead of the first (e_1 > 0):
   // u_2 = u_nom + k_p r_des (e_2 − e_1) slows it, by hand.
-  phase_keeping_speeds(std::vector<double>{0.0, 1.5, 2.0}, range, range, 300.0, nominal, 1.0,
-                       0.01, three);
+  phase_keeping_speeds(std::vector<double>{0.0, 1.5, 2.0}, range, range, 300.0, nominal, 1.0, 0.01,
+                       three);
   EXPECT_NEAR(three[1], 20.0 + 0.01 * 300.0 * ((0.5 - 1.0) - (1.5 - 1.0)), 1e-12);
   EXPECT_NEAR(three[0], 20.0 + 0.01 * 300.0 * 0.5, 1e-12);
   EXPECT_NEAR(three[2], 20.0 - 0.01 * 300.0 * (-0.5), 1e-12);

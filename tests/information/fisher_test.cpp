@@ -67,8 +67,9 @@ TEST(FisherRecursion, ConstantVelocityMatchesLongDoubleBatchAtBadScaling) {
   // the prior is 1e-6 … 1e-4 while position information reaches 1e6 and velocity 1e13.
   // Reference: the batch information Σ_j Φ^{-(K-j)}ᵀ M_j Φ^{-(K-j)} + Φ^{-K}ᵀ J_0 Φ^{-K} in long
   // double (a second derivation: closed-form powers instead of a recursion, 11 more bits).
-  // Compared after scaling to unit diagonal so every entry is O(1): the recursion adds K = 450
-  // propagated PSD terms, each with O(ε) relative error, so ~K ε ≈ 1e-13; tolerance 1e-12.
+  // Compared after scaling to unit diagonal so every entry is O(1): the recursion adds K ≤ 450
+  // propagated PSD terms, each with O(ε) relative error, so at worst ~K ε ≈ 1e-13 (typically
+  // √K ε; observed ≤ 1.3e-15). Tolerance 1e-13.
   const SensingGeometry geometry = testing::orbit_geometry(450, 300.0, kPi / 2);
   for (double range_sigma : {0.03, 52.35, 1e4}) {
     const RangeBearingSensor sensor{range_sigma, kDegree};
@@ -80,22 +81,27 @@ TEST(FisherRecursion, ConstantVelocityMatchesLongDoubleBatchAtBadScaling) {
           geometry, k, sensor.range_weight(), sensor.bearing_weight(), options.model, 1.0L, prior);
       const Eigen::MatrixXd expected = testing::to_double(reference);
       const Eigen::MatrixXd& actual = history[static_cast<std::size_t>(k - 1)];
-      EXPECT_TRUE(MatricesNear(testing::unit_diagonal(actual, expected),
-                               testing::unit_diagonal(expected, expected), 1e-12,
+      const Eigen::MatrixXd unit = testing::unit_diagonal(expected, expected);
+      EXPECT_TRUE(MatricesNear(testing::unit_diagonal(actual, expected), unit, 1e-13,
                                Compare::absolute))
           << "sigma_R = " << range_sigma << ", k = " << k;
-      // log det: the unit-diagonal error above perturbs log det by at most
-      // n · 1e-12 · ‖S⁻¹‖; S's condition is < 1e4 here (checked), so 1e-7 absolute.
+      // The unit-diagonal matrix S is well conditioned although J is not (its diagonal spans
+      // 1e-4 … 3e10): κ(S) < 100 (checked). A perturbation δ ≤ 1e-13 of S then moves log det by
+      // ≤ n κ(S) δ ≈ 4e-11 and ρ_max, a relatively by ≤ κ(S) δ ≈ 1e-11.
+      const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> spectrum(unit);
+      ASSERT_LT(spectrum.eigenvalues().maxCoeff() / spectrum.eigenvalues().minCoeff(), 100.0);
       const Criteria criteria = evaluate_criteria(actual);
       ASSERT_FALSE(criteria.singular);
-      EXPECT_NEAR(criteria.log_det, static_cast<double>(testing::long_log_det(reference)), 1e-7)
+      EXPECT_NEAR(criteria.log_det, static_cast<double>(testing::long_log_det(reference)), 4e-11)
           << "sigma_R = " << range_sigma << ", k = " << k;
-      // ρ_max from the long-double inverse's position block.
+      // ρ_max and A from the long-double inverse.
       const LongMatrix covariance = testing::long_inverse(reference);
       const Eigen::Matrix2d position = testing::to_double(covariance.topLeftCorner(2, 2));
       const double rho = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(position)
                                        .eigenvalues()(1));
-      EXPECT_NEAR(criteria.rho_max_m, rho, 1e-8 * rho) << "k = " << k;
+      EXPECT_NEAR(criteria.rho_max_m, rho, 1e-11 * rho) << "k = " << k;
+      const double trace = static_cast<double>(covariance.trace());
+      EXPECT_NEAR(criteria.a_criterion, trace, 1e-11 * trace) << "k = " << k;
     }
   }
 }
@@ -349,8 +355,10 @@ TEST(FisherRecursion, TransitionIsEq34AndItsInverseIsExact) {
   Eigen::Matrix4d eq34 = Eigen::Matrix4d::Identity();
   eq34(0, 2) = eq34(1, 3) = 0.7;
   EXPECT_TRUE(MatricesNear(phi, eq34, 0.0, Compare::absolute));
-  EXPECT_TRUE(MatricesNear(phi * transition_matrix(TargetModel::constant_velocity, -0.7),
-                           Eigen::Matrix4d::Identity(), 0.0, Compare::absolute));
+  Eigen::Matrix4d phi_inverse = Eigen::Matrix4d::Identity();
+  phi_inverse(0, 2) = phi_inverse(1, 3) = -0.7;
+  EXPECT_TRUE(MatricesNear(phi * phi_inverse, Eigen::Matrix4d::Identity(), 0.0, Compare::absolute));
+  EXPECT_TRUE(MatricesNear(phi_inverse * phi, Eigen::Matrix4d::Identity(), 0.0, Compare::absolute));
   EXPECT_TRUE(MatricesNear(transition_matrix(TargetModel::static_position, 2.0),
                            Eigen::Matrix2d::Identity(), 0.0, Compare::absolute));
   EXPECT_EQ(state_dimension(TargetModel::static_position), 2);

@@ -70,9 +70,8 @@ INSTANTIATE_TEST_SUITE_P(
                       StepCase{"below_threshold", 1.999e-3, 1.0},  // ωT/2 just below 1e-3
                       StepCase{"above_threshold", 2.001e-3, 1.0},  // just above: sin(x)/x
                       StepCase{"turn_limit", 0.2, 1.0},            // the paper's ω_max
-                      StepCase{"clockwise", -0.2, 1.0},
-                      StepCase{"short_step", 0.2, 0.1},
-                      StepCase{"long_step", 0.15, 10.0},  // more than a radian in one step
+                      StepCase{"clockwise", -0.2, 1.0}, StepCase{"short_step", 0.2, 0.1},
+                      StepCase{"long_step", 0.15, 10.0},     // more than a radian in one step
                       StepCase{"several_turns", 3.0, 2.5}),  // ψ wraps
     [](const ::testing::TestParamInfo<StepCase>& param_info) {
       return std::string(param_info.param.label);

@@ -28,8 +28,7 @@ TEST(MakePolicy, UnknownNameNamesFieldValueAndChoices) {
     make_policy(parameters);
     FAIL() << "expected InputError";
   } catch (const InputError& error) {
-    EXPECT_EQ(std::string(error.what()),
-              "policy.name = \"gfv\": one of gvf, rad, gvf_rad, ideal");
+    EXPECT_EQ(std::string(error.what()), "policy.name = \"gfv\": one of gvf, rad, gvf_rad, ideal");
   }
 }
 

@@ -40,8 +40,8 @@ TEST(IdealPolicy, RecordsTheRequiredAirVelocity) {
                                    (trajectory.y_m(k + 1, i) - trajectory.y_m(k - 1, i)) / 2.0);
       const Eigen::Vector2d air = ground - scenario.wind_velocity_mps;
       EXPECT_NEAR(trajectory.speed_mps(k, i), air.norm(), 2e-3 * air.norm());
-      EXPECT_NEAR(wrap_angle_rad(trajectory.heading_rad(k, i) - std::atan2(air.y(), air.x())),
-                  0.0, 2e-3);
+      EXPECT_NEAR(wrap_angle_rad(trajectory.heading_rad(k, i) - std::atan2(air.y(), air.x())), 0.0,
+                  2e-3);
     }
   }
 }

@@ -23,8 +23,7 @@ inline void expect_rows_follow_commands(const Scenario& scenario, const Trajecto
           propagate(state, command, scenario.wind_velocity_mps, trajectory.step_s);
       ASSERT_NEAR(next.position_m.x(), trajectory.x_m(k + 1, i), 1e-9) << "k " << k << " i " << i;
       ASSERT_NEAR(next.position_m.y(), trajectory.y_m(k + 1, i), 1e-9) << "k " << k << " i " << i;
-      ASSERT_NEAR(wrap_angle_rad(next.heading_rad - trajectory.heading_rad(k + 1, i)), 0.0,
-                  1e-12);
+      ASSERT_NEAR(wrap_angle_rad(next.heading_rad - trajectory.heading_rad(k + 1, i)), 0.0, 1e-12);
     }
   }
 }

@@ -44,9 +44,10 @@ TEST(RadPolicy, Fig3HoldsPhaseAndPlacesTheFasterAircraft) {
     const Eigen::Vector2d placed_relative(
         trajectory.x_m(k + 1, faster) - trajectory.target_x_m(k + 1),
         trajectory.y_m(k + 1, faster) - trajectory.target_y_m(k + 1));
-    EXPECT_NEAR(wrap_angle_rad(trajectory.heading_rad(k + 1, faster) -
-                               evaluate_field(placed_relative, drift, 20.0, standoff_m)->heading_rad),
-                0.0, 1e-12);
+    EXPECT_NEAR(
+        wrap_angle_rad(trajectory.heading_rad(k + 1, faster) -
+                       evaluate_field(placed_relative, drift, 20.0, standoff_m)->heading_rad),
+        0.0, 1e-12);
     // The slower aircraft flew the field at u_nom within its turn-rate limit.
     EXPECT_EQ(trajectory.speed_mps(k, 1 - faster), 20.0);
     EXPECT_LE(std::abs(trajectory.turn_rate_radps(k, 1 - faster)), 0.2);

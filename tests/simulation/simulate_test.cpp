@@ -67,8 +67,8 @@ TEST(Simulate, SensingGeometryIsRowsOneToSteps) {
   ASSERT_EQ(geometry.epochs(), 25);
   ASSERT_EQ(geometry.aircraft(), 2);
   // Copies: exact.
-  EXPECT_TRUE(MatricesNear(geometry.range_m, trajectory.range_m.bottomRows(25), 0.0,
-                           Compare::absolute));
+  EXPECT_TRUE(
+      MatricesNear(geometry.range_m, trajectory.range_m.bottomRows(25), 0.0, Compare::absolute));
   EXPECT_TRUE(MatricesNear(geometry.bearing_rad, trajectory.theta_rad.bottomRows(25), 0.0,
                            Compare::absolute));
 }
@@ -106,9 +106,9 @@ TEST(Simulate, TargetAsFastAsCommandedSpeedIsInfeasible) {
       FAIL() << name << ": expected InfeasibleError";
     } catch (const InfeasibleError& error) {
       const std::string message = error.what();
-      for (const char* part : {"step 0", "aircraft[1]", "= 22 m/s", "u = 20 m/s",
-                               "target.velocity_mps = [16, 0]", "wind.velocity_mps = [-6, 0]",
-                               "aircraft[1].speed_limits_mps = [15, 25]"}) {
+      for (const char* part :
+           {"step 0", "aircraft[1]", "= 22 m/s", "u = 20 m/s", "target.velocity_mps = [16, 0]",
+            "wind.velocity_mps = [-6, 0]", "aircraft[1].speed_limits_mps = [15, 25]"}) {
         EXPECT_NE(message.find(part), std::string::npos) << name << ": " << message;
       }
     }

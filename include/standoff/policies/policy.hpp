@@ -7,6 +7,7 @@
 // closed-loop transition of Eq. 5 realised by direct specification, which μ_rad and μ_ideal use
 // and which ignores the aircraft's limits by design. Adding a policy: one new class and one row
 // in make_policy(); nothing else changes.
+#include <Eigen/Core>
 #include <cmath>
 #include <memory>
 #include <span>
@@ -14,18 +15,16 @@
 #include <string_view>
 #include <vector>
 
-#include <Eigen/Core>
-
 #include "standoff/kinematics.hpp"
 
 namespace standoff {
 
 struct PolicyParameters {
-  std::string name = "gvf";              // "gvf" | "rad" | "gvf_rad" | "ideal"
-  double standoff_m = 300.0;             // r_des (= r_min of Sec. III) > 0
-  double separation_rad = M_PI / 2.0;    // γ_des
-  double heading_gain_per_s = 1.0;       // k_a of Eq. 8 (DESIGN.md)
-  double phase_gain = 0.01275;           // k_p of Eq. 9 (DESIGN.md calibration)
+  std::string name = "gvf";            // "gvf" | "rad" | "gvf_rad" | "ideal"
+  double standoff_m = 300.0;           // r_des (= r_min of Sec. III) > 0
+  double separation_rad = M_PI / 2.0;  // γ_des
+  double heading_gain_per_s = 1.0;     // k_a of Eq. 8 (DESIGN.md)
+  double phase_gain = 0.01275;         // k_p of Eq. 9 (DESIGN.md calibration)
 };
 
 // Everything a policy may know at step k besides the aircraft states (perfect information).
@@ -38,7 +37,9 @@ struct PolicyStep {
   std::span<const AircraftSpec> aircraft;  // limits and nominal speed of each aircraft
 
   // v_m = v_t − v_w (Eq. 3): the target's velocity relative to the air mass.
-  Eigen::Vector2d target_air_velocity_mps() const { return target_velocity_mps - wind_velocity_mps; }
+  Eigen::Vector2d target_air_velocity_mps() const {
+    return target_velocity_mps - wind_velocity_mps;
+  }
 };
 
 class Policy {
