@@ -1,5 +1,21 @@
 """standoff: sensitivity of cooperative target geolocalization to orbit coordination.
 
+The compiled library (``standoff._core``, re-exported here) simulates teams of aircraft and
+computes Cramer-Rao / Fisher-information bounds of the target estimate. Units: metres, seconds,
+radians (degrees only where a name ends in ``_deg``). A typical session::
+
+    import standoff
+    scenario = standoff.load_scenario("examples/fig3_gvf.toml")   # or Scenario.from_dict({...})
+    trajectory = standoff.simulate(scenario)                       # NumPy views, no copies
+    history = standoff.scenario_information(scenario, trajectory)  # eta_hat, rho_max_m, ...
+    standoff.eta_hat_d(r_hat, gamma_hat, sigma_hat)                # Eq. 28, vectorised
+
+Closed forms of Sec. III-IV: ``eta_d``, ``eta_d_star``, ``eta_hat_d``, ``j_r``, ``j_gamma``,
+``j_r_min``, ``j_gamma_min``, ``j_crossings``, ``phase_versus_range_threshold``. Information:
+``fisher_information``, ``InformationBasis`` (fast sweeps over sigma_hat), ``evaluate_criteria``,
+``information_history``. Paper artifacts as tables: ``compute_artifact(name)``,
+``artifact_catalog()``. Bad input raises ``ValueError`` with the CLI's message.
+
 The pure-Python part renders the tables of ``standoff reproduce --out DIR`` into figures and a
 report::
 

@@ -201,16 +201,17 @@ def _edges(centres: np.ndarray) -> np.ndarray:
 
 
 # -- Fig. 3 -------------------------------------------------------------------------------------
-_EVENTS = (  # (key, label, marker)
-    ("min_gamma", r"min $\gamma$", "v"),
-    ("max_gamma", r"max $\gamma$", "^"),
-    ("max_r1", r"max $r_1$", "s"),
-    ("max_r2", r"max $r_2$", "D"),
+_EVENTS = (  # (key, label, marker): snapshots of both aircraft at that instant
+    ("min_gamma", r"at min $\gamma$", "v"),
+    ("max_gamma", r"at max $\gamma$", "^"),
+    ("max_r1", r"at max $r_1$", "s"),
+    ("max_r2", r"at max $r_2$", "D"),
 )
 
 
 def _deviation_events(rows: Table) -> dict[str, int]:
-    """Row index of each Table-1 extreme that actually varies (> 0.5° or > 1 m)."""
+    """Row index of each Table-1 extreme that actually varies (by > 0.5°, or by more than 1 %
+    of the typical range)."""
     gamma = np.degrees(np.unwrap(rows["gamma_rad"]))
     events: dict[str, int] = {}
     if np.isfinite(gamma).any() and np.nanmax(gamma) - np.nanmin(gamma) > 0.5:
@@ -218,7 +219,8 @@ def _deviation_events(rows: Table) -> dict[str, int]:
         events["max_gamma"] = int(np.nanargmax(gamma))
     for key, column in (("max_r1", "r1_m"), ("max_r2", "r2_m")):
         r = rows[column]
-        if np.isfinite(r).any() and np.nanmax(r) - np.nanmin(r) > 1.0:
+        if np.isfinite(r).any() and np.nanmax(r) - np.nanmin(r) > max(1.0,
+                                                                     0.01 * np.nanmedian(r)):
             events[key] = int(np.nanargmax(r))
     return events
 
@@ -325,10 +327,9 @@ def table1(source: Any) -> Figure:
     for row in rows:
         line = [POLICY_LABELS.get(row["policy"], row["policy"])]
         tint = ["white"]
-        for key, _label, _unit, kind, _plain in quantities:
+        for key, _label, _unit, _kind, _plain in quantities:
             ours, paper, grade = row["standoff"][key], row["paper"][key], row["grades"][key]
-            digits = 2 if kind == "deg" else 1
-            line += [_num(ours, digits), _num(paper, 1)]
+            line += [_num(ours, 2), _num(paper, 1)]
             tint += [_VERDICT_TINT.get(grade, "white"), "#f4f4f4"]
         line.append(row["verdict"])
         tint.append(_VERDICT_TINT.get(row["verdict"], "white"))
@@ -585,7 +586,7 @@ def fig9(source: Any, settling: Any = None) -> Figure:
         settle = as_table(settling, "fig9_settling")
     if curves is None and settle is None:
         raise MissingArtifactError("Fig. 9 needs fig9.csv and/or fig9_settling.csv")
-    fig = _new_figure(PAPER_WIDTH_IN, 3.2)
+    fig = _new_figure(PAPER_WIDTH_IN, 3.9)
     ax_a, ax_b = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.15, 1.0]})
     _fig9a(ax_a, curves)
     _fig9b(fig, ax_b, settle)
@@ -634,10 +635,20 @@ def _fig9a(ax, table: Table | None) -> None:
     ax.set_yscale("log")
     ax.yaxis.set_major_locator(LogLocator(base=10, subs=(1.0, 2.0, 5.0)))
     ax.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:g}"))
-    ax.set_xlabel(r"$t$ [s]")
     ax.set_ylabel(r"$\rho_{\mathrm{max}}$ [m]")
-    ax.set_xlim(0, float(np.nanmax(table["t_s"])))
-    ax.legend(loc="upper right", ncol=2, fontsize=7, handlelength=1.8, columnspacing=0.8)
+    times = table["t_s"][np.isfinite(table["t_s"]) & (table["t_s"] > 0)]
+    if times.size and times.max() / times.min() > 50:
+        # a long horizon: a log time axis shows the settling (seconds) and the tail (minutes)
+        ax.set_xscale("log")
+        ax.set_xlim(times.min(), times.max())
+        ax.xaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:g}"))
+        ax.set_xlabel(r"$t$ [s] (log scale)")
+    else:
+        ax.set_xlim(0, float(times.max()) if times.size else 1.0)
+        ax.set_xlabel(r"$t$ [s]")
+    # below the panel: inside, it would cover the steep early part of some curve
+    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3, fontsize=7,
+              handlelength=1.8, columnspacing=0.8, frameon=False)
 
 
 def _fig9b(fig, ax, table: Table | None) -> None:
@@ -755,7 +766,8 @@ def fig11(source: Any) -> Figure:
             error = 1.0 - eta
             positive = keep & (error > 0)
             hidden += int(np.count_nonzero(keep & ~positive))
-            ax_b.plot(s[positive], error[positive], label=label, **style)
+            # gaps (nan), not straight lines, where 1 − η̂ ≤ 0 cannot be shown on a log axis
+            ax_b.plot(s[keep], np.where(positive, error, np.nan)[keep], label=label, **style)
     for ax in (ax_a, ax_b):
         ax.set_xscale("log")
         ax.axvline(10.0, color="#999999", linestyle=":", linewidth=0.9)
@@ -768,7 +780,9 @@ def fig11(source: Any) -> Figure:
     ax_b.set_title("b)  information error (log)", loc="left")
     if hidden:
         ax_b.annotate(f"{hidden} point(s) with $\\hat\\eta \\geq 1$ not shown",
-                      (0.02, 0.02), xycoords="axes fraction", fontsize=7, color="#555555")
+                      (0.98, 0.98), xycoords="axes fraction", ha="right", va="top",
+                      fontsize=7, color="#555555",
+                      bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.8, "pad": 1})
     if table.nrows:  # below both panels, where it cannot cover a curve
         handles, labels = ax_a.get_legend_handles_labels()  # column-major: one column a policy
         ax_legend.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 1.0),

@@ -1061,7 +1061,7 @@ def _html(directory, tables, errors, outcomes, counts, version, missing) -> str:
              f"<title>{_e(_TITLE)}</title><style>{_CSS}</style></head><body>",
              f"<h1>{_e(_TITLE)}</h1>",
              f"<p class='muted'>standoff version: <b>{_e(version)}</b> · tables: "
-             f"<code>{_e(directory.name or str(directory))}</code> · {len(tables)} of "
+             f"<code>{_e(directory.resolve().name or str(directory))}</code> · {len(tables)} of "
              f"{len(ARTIFACTS)} artifacts present</p>"]
     badges = " ".join(f"<span class='v {_verdict_class(v)}'>{n} {_e(v)}</span>"
                       for v, n in counts.items() if n)

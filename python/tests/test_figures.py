@@ -34,13 +34,13 @@ def test_package_re_exports_the_compiled_core_when_present(monkeypatch):
     fake = types.ModuleType("standoff._core")
     fake.eta_hat_d = lambda r, g, s: 1.0
     fake.__all__ = ["eta_hat_d"]
-    monkeypatch.setitem(sys.modules, "standoff._core", fake)
     try:
-        module = importlib.reload(standoff)
-        assert module.HAVE_CORE and module.eta_hat_d(0, 0, 1) == 1.0
-        assert "eta_hat_d" in module.__all__
-    finally:
-        monkeypatch.delitem(sys.modules, "standoff._core")
+        with monkeypatch.context() as patch:
+            patch.setitem(sys.modules, "standoff._core", fake)
+            module = importlib.reload(standoff)
+            assert module.HAVE_CORE and module.CORE_IMPORT_ERROR is None
+            assert module.eta_hat_d(0, 0, 1) == 1.0 and "eta_hat_d" in module.__all__
+    finally:  # sys.modules is restored: back to the real state (with or without _core)
         importlib.reload(standoff)
 
 

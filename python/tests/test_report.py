@@ -15,7 +15,7 @@ from standoff.report import (APPROXIMATELY, CHECKS, NO_DATA, NOT_COMPUTED, NOT_R
                              REPRODUCED, run_checks)
 from standoff.tables import ARTIFACTS
 
-from conftest import synthetic_data, write_all, write_artifact
+from conftest import write_all, write_artifact
 
 CHECK_IDS = [c.id for c in CHECKS]
 

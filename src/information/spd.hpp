@@ -73,7 +73,7 @@ SpdFactor<N> factor_spd(const Square<N>& information) {
       // Symmetric swap of rows/columns k and pivot in the lower triangle.
       for (int j = 0; j < k; ++j) std::swap(s(k, j), s(pivot, j));
       std::swap(s(k, k), s(pivot, pivot));
-      for (int i = k + 1; i < pivot; ++i) std::swap(s(i, k), s(pivot, i));
+      
       for (int i = pivot + 1; i < N; ++i) std::swap(s(i, k), s(i, pivot));
     }
     const double d = s(k, k);

@@ -98,8 +98,10 @@ TEST(Eq21, InfiniteSigmaChannels) {
 
 TEST(Eq22And23, OptimumAgreesWithBruteForceSearch) {
   // Reference: the maximum of Eq. 21 over a grid r₁, r₂ ∈ [r_min, 5 r_min] (41 points each) and
-  // γ ∈ [0, π] (361 points, containing π/2). The grid maximum must be the grid point
-  // [r_min, r_min, π/2] (or tie it for pure ranging, where r does not matter) and equal Eq. 23.
+  // γ ∈ [0, π] (361 points, containing π/2). The grid maximum must equal Eq. 23 (attained at
+  // [r_min, r_min, π/2]) and, where the maximiser is unique, be that grid point. It is not unique
+  // for pure ranging (no dependence on r, Eq. 24) nor for σ̂ = 1 (at r_min every γ is optimal:
+  // ∂η/∂γ = sin 2γ (a − b)² = 0).
   const TwoAircraftConfiguration optimum = optimal_configuration(kStandoff);
   EXPECT_EQ(optimum.r1_m, kStandoff);
   EXPECT_EQ(optimum.r2_m, kStandoff);
@@ -107,6 +109,8 @@ TEST(Eq22And23, OptimumAgreesWithBruteForceSearch) {
   for (const RangeBearingSensor& sensor :
        {sensor_from(1e-2), sensor_from(1.0), sensor_from(100.0), RangeBearingSensor{kInf, 0.01},
         RangeBearingSensor{5.0, kInf}}) {
+    const bool circular = sensor.range_weight() ==
+                          sensor.bearing_weight() / (kStandoff * kStandoff);
     const double star = eta_d_star(kStandoff, sensor);
     double best = -1.0, best_r1 = 0.0, best_r2 = 0.0, best_gamma = 0.0;
     for (int i = 0; i <= 40; ++i) {
@@ -128,7 +132,10 @@ TEST(Eq22And23, OptimumAgreesWithBruteForceSearch) {
     // Eq. 23 is the maximum: the grid never exceeds it (4 ε for the evaluation) and hits it.
     EXPECT_LE(best, star * (1.0 + 4.0 * kEpsilon));
     EXPECT_NEAR(best, star, 4.0 * kEpsilon * star);
-    EXPECT_NEAR(best_gamma, kPi / 2, 1e-15);
+    EXPECT_NEAR(eta_d(kStandoff, kStandoff, kPi / 2, sensor), star, 4.0 * kEpsilon * star);
+    if (!circular) {
+      EXPECT_NEAR(best_gamma, kPi / 2, 1e-15);
+    }
     if (sensor.bearing_weight() > 0.0) {  // with bearings, the minimum range is optimal
       EXPECT_EQ(best_r1, kStandoff);
       EXPECT_EQ(best_r2, kStandoff);
@@ -301,7 +308,7 @@ TEST(Eq31And32, MinimaAgreeWithNumericalMinimisation) {
   // location error (q² · 1e-16): tolerance 1e-14 absolute on the value, 1e-7 on the location.
   for (double s : {1e-3, 1e-2, 0.1, 0.5, 1.7, 10.0, 1e3}) {
     const double limit = j_r_min(s);
-    EXPECT_NEAR(limit, s * s / (s * s + 1.0), 1e-16);
+    EXPECT_NEAR(limit, s * s / (s * s + 1.0), 4.0 * kEpsilon);  // two forms, ≤ 2 ulp apart
     double previous = j_r(0.0, s);
     EXPECT_NEAR(previous, 1.0, 1e-15);
     for (int i = 0; i <= 240; ++i) {
@@ -320,7 +327,7 @@ TEST(Eq31And32, MinimaAgreeWithNumericalMinimisation) {
       EXPECT_NEAR(location, kPi / 2, 1e-7) << "sigma_hat " << s;
     }
     EXPECT_NEAR(j_gamma(location, s), j_gamma_min(s), 1e-14);
-    EXPECT_NEAR(j_gamma_min(s), 4.0 * s * s / ((s * s + 1.0) * (s * s + 1.0)), 1e-16);
+    EXPECT_NEAR(j_gamma_min(s), 4.0 * s * s / ((s * s + 1.0) * (s * s + 1.0)), 4.0 * kEpsilon);
   }
   EXPECT_EQ(j_r_min(0.0), 0.0);
   EXPECT_EQ(j_r_min(kInf), 1.0);

@@ -44,10 +44,10 @@ TEST(Simulate, TrajectoryLayout) {
   // Polar geometry seen from the target, and γ = wrap(θ₂ − θ₁) (definitions; round-off only).
   for (int k = 0; k <= 40; ++k) {
     for (int i = 0; i < 2; ++i) {
-      const double dx = trajectory.x_m(k, i) - trajectory.target_x_m(k);
-      const double dy = trajectory.y_m(k, i) - trajectory.target_y_m(k);
-      EXPECT_NEAR(trajectory.range_m(k, i), std::hypot(dx, dy), 1e-9);
-      EXPECT_NEAR(trajectory.theta_rad(k, i), std::atan2(dy, dx), 1e-12);
+      const double offset_x_m = trajectory.x_m(k, i) - trajectory.target_x_m(k);
+      const double offset_y_m = trajectory.y_m(k, i) - trajectory.target_y_m(k);
+      EXPECT_NEAR(trajectory.range_m(k, i), std::hypot(offset_x_m, offset_y_m), 1e-9);
+      EXPECT_NEAR(trajectory.theta_rad(k, i), std::atan2(offset_y_m, offset_x_m), 1e-12);
     }
     EXPECT_NEAR(trajectory.gamma_rad(k),
                 wrap_angle_rad(trajectory.theta_rad(k, 1) - trajectory.theta_rad(k, 0)), 1e-15);
@@ -135,8 +135,8 @@ TEST(Simulate, AircraftOverTheTargetStaysFinite) {
 }
 
 Eigen::Vector2d rotate(const Eigen::Vector2d& vector, double angle_rad) {
-  const double c = std::cos(angle_rad), s = std::sin(angle_rad);
-  return {c * vector.x() - s * vector.y(), s * vector.x() + c * vector.y()};
+  const double cosine = std::cos(angle_rad), sine = std::sin(angle_rad);
+  return {cosine * vector.x() - sine * vector.y(), sine * vector.x() + cosine * vector.y()};
 }
 
 class RotationInvarianceTest : public ::testing::TestWithParam<const char*> {};

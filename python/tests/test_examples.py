@@ -1,0 +1,52 @@
+"""The README's Python example and the scripts in examples/ run as documented."""
+import os
+import pathlib
+import re
+import subprocess
+import sys
+
+import pytest
+
+import standoff
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+def python_env():
+    env = dict(os.environ)
+    package_root = str(pathlib.Path(standoff.__file__).resolve().parents[1])
+    env["PYTHONPATH"] = package_root + os.pathsep + env.get("PYTHONPATH", "")
+    env["MPLBACKEND"] = "Agg"
+    return env
+
+
+def test_readme_python_example_runs(tmp_path):
+    readme = (REPO / "README.md").read_text()
+    blocks = re.findall(r"```python\n(.*?)```", readme, flags=re.S)
+    assert blocks, "README has no python example"
+    script = tmp_path / "readme_example.py"
+    script.write_text(blocks[0].replace('"examples/', f'"{REPO}/examples/'))
+    result = subprocess.run([sys.executable, str(script)], cwd=tmp_path, env=python_env(),
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert "final eta_hat" in result.stdout
+    assert (tmp_path / "gamma.png").stat().st_size > 1000
+
+
+def test_sweep_separation_example_runs(tmp_path):
+    out = tmp_path / "sweep.png"
+    result = subprocess.run([sys.executable, str(REPO / "examples" / "sweep_separation.py"),
+                             "--out", str(out), "--points", "3"],
+                            env=python_env(), capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # Three separations x two policies reported on stderr.
+    assert result.stderr.count("eta_hat_450") == 6
+
+
+def test_sweep_separation_rejects_bad_points(tmp_path):
+    result = subprocess.run([sys.executable, str(REPO / "examples" / "sweep_separation.py"),
+                             "--out", str(tmp_path / "x.png"), "--points", "1"],
+                            env=python_env(), capture_output=True, text=True, timeout=60)
+    assert result.returncode == 2
+    assert "--points" in result.stderr
