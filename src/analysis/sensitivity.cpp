@@ -96,7 +96,8 @@ TwoAircraftConfiguration optimal_configuration(double r_min_m) {
 double eta_d_star(double r_min_m, const RangeBearingSensor& sensor) {
   optimal_configuration(r_min_m);  // validates r_min
   sensor.validate();
-  const double w = sensor.range_weight() + product(sensor.bearing_weight(), 1.0 / (r_min_m * r_min_m));
+  const double w =
+      sensor.range_weight() + product(sensor.bearing_weight(), 1.0 / (r_min_m * r_min_m));
   return w * w;
 }
 

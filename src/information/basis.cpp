@@ -75,8 +75,7 @@ void eta_hat_fixed(const double* epoch, bool prior_is_zero, const Eigen::VectorX
   const double r2 = standoff_m * standoff_m;
   const double base = r2 * bearing_sigma_rad * bearing_sigma_rad;  // r_min² σ_θ²
   // Without a prior the ideal does not depend on σ̂: factor it once.
-  const double ideal_without_prior =
-      prior_is_zero ? detail::factor_spd<N>(Matrix(d)).log_det : 0.0;
+  const double ideal_without_prior = prior_is_zero ? detail::factor_spd<N>(Matrix(d)).log_det : 0.0;
   for (Eigen::Index j = 0; j < sigma_hat.size(); ++j) {
     const double s = sigma_hat(j);
     double alpha, h;  // α = σ̂²/(1 + σ̂²), h = 1/(1 + σ̂²), without overflow for huge σ̂
@@ -97,9 +96,9 @@ void eta_hat_fixed(const double* epoch, bool prior_is_zero, const Eigen::VectorX
       eta(j) = 0.0;
       continue;
     }
-    const double ideal_log_det =
-        prior_is_zero ? ideal_without_prior
-                      : detail::factor_spd<N>(Matrix((base * h) * c + d)).log_det;
+    const double ideal_log_det = prior_is_zero
+                                     ? ideal_without_prior
+                                     : detail::factor_spd<N>(Matrix((base * h) * c + d)).log_det;
     eta(j) = std::exp(factor.log_det - ideal_log_det);
   }
 }
@@ -130,7 +129,8 @@ int InformationBasis::dimension() const { return dimension_; }
 
 void InformationBasis::check_epoch(int k) const {
   if (k < 1 || k > epochs()) {
-    throw InputError("k", std::to_string(k), fmt::format("must be in 1..{} (the epochs)", epochs()));
+    throw InputError("k", std::to_string(k),
+                     fmt::format("must be in 1..{} (the epochs)", epochs()));
   }
 }
 

@@ -23,7 +23,8 @@ Eigen::MatrixXd checked_information(const Eigen::MatrixXd& information) {
                      "must be 2x2 (static target) or 4x4 (constant velocity), position first");
   }
   if (!information.allFinite()) {
-    throw InputError("information", "a matrix with a non-finite entry", "every entry must be finite");
+    throw InputError("information", "a matrix with a non-finite entry",
+                     "every entry must be finite");
   }
   const double scale = information.cwiseAbs().maxCoeff();
   const double asymmetry = (information - information.transpose()).cwiseAbs().maxCoeff();
@@ -98,8 +99,7 @@ Criteria evaluate_fixed(const detail::Square<N>& information) {
   criteria.a_criterion = covariance.trace();  // a sum of positive terms
   // λ_min(J) = 1/λ_max(J⁻¹): accurate relative to λ_min even when J is badly graded, where an
   // eigensolver on J itself would only be accurate relative to λ_max(J).
-  const Eigen::SelfAdjointEigenSolver<detail::Square<N>> solver(covariance,
-                                                                 Eigen::EigenvaluesOnly);
+  const Eigen::SelfAdjointEigenSolver<detail::Square<N>> solver(covariance, Eigen::EigenvaluesOnly);
   criteria.e_criterion = 1.0 / solver.eigenvalues()(N - 1);
   criteria.rho_max_m = std::sqrt(largest_eigenvalue_2x2(position_bound_from<N>(cholesky)));
   return criteria;

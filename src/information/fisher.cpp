@@ -20,9 +20,9 @@ std::string shape_of(const Eigen::MatrixXd& matrix) {
 
 void check_square(std::string_view field, const Eigen::MatrixXd& matrix, int dimension) {
   if (matrix.rows() != dimension || matrix.cols() != dimension) {
-    throw InputError(field, shape_of(matrix),
-                     fmt::format("must be {0}x{0} (the state dimension of the target model)",
-                                 dimension));
+    throw InputError(
+        field, shape_of(matrix),
+        fmt::format("must be {0}x{0} (the state dimension of the target model)", dimension));
   }
   if (!matrix.allFinite()) {
     throw InputError(field, "a matrix with a non-finite entry", "every entry must be finite");
@@ -30,7 +30,8 @@ void check_square(std::string_view field, const Eigen::MatrixXd& matrix, int dim
   const double scale = matrix.cwiseAbs().maxCoeff();
   const double asymmetry = (matrix - matrix.transpose()).cwiseAbs().maxCoeff();
   if (asymmetry > 1e-12 * scale) {
-    throw InputError(field, fmt::format("a matrix with max |M - M^T| = {}", format_value(asymmetry)),
+    throw InputError(field,
+                     fmt::format("a matrix with max |M - M^T| = {}", format_value(asymmetry)),
                      "must be symmetric");
   }
 }
@@ -101,8 +102,9 @@ int state_dimension(TargetModel model) {
 
 void SensingGeometry::validate() const {
   if (range_m.rows() != bearing_rad.rows() || range_m.cols() != bearing_rad.cols()) {
-    throw InputError("geometry.bearing_rad", shape_of(bearing_rad),
-                     fmt::format("must have the shape of geometry.range_m ({})", shape_of(range_m)));
+    throw InputError(
+        "geometry.bearing_rad", shape_of(bearing_rad),
+        fmt::format("must have the shape of geometry.range_m ({})", shape_of(range_m)));
   }
   for (Eigen::Index j = 0; j < range_m.rows(); ++j) {
     for (Eigen::Index i = 0; i < range_m.cols(); ++i) {
@@ -160,8 +162,7 @@ Eigen::MatrixXd InformationOptions::prior_information() const {
   if (prior_covariance) {
     const Eigen::MatrixXd symmetric = 0.5 * (*prior_covariance + prior_covariance->transpose());
     const Eigen::LLT<Eigen::MatrixXd> cholesky(symmetric);
-    Eigen::MatrixXd information =
-        cholesky.solve(Eigen::MatrixXd::Identity(dimension, dimension));
+    Eigen::MatrixXd information = cholesky.solve(Eigen::MatrixXd::Identity(dimension, dimension));
     return 0.5 * (information + information.transpose());
   }
   if (model == TargetModel::static_position) return Eigen::MatrixXd::Zero(2, 2);
@@ -234,8 +235,7 @@ std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standof
   }
   sensor.validate();
   options.validate();
-  const double weight =
-      sensor.range_weight() + sensor.bearing_weight() / (standoff_m * standoff_m);
+  const double weight = sensor.range_weight() + sensor.bearing_weight() / (standoff_m * standoff_m);
   const Eigen::Matrix2d measurement = weight * Eigen::Matrix2d::Identity();
   std::vector<Eigen::MatrixXd> history;
   history.reserve(static_cast<std::size_t>(epochs));

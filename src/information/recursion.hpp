@@ -6,8 +6,8 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
-#include "standoff/information/fisher.hpp"
 #include "spd.hpp"
+#include "standoff/information/fisher.hpp"
 
 namespace standoff::detail {
 
@@ -54,7 +54,8 @@ ProcessNoiseFactor<N> factor_process_noise(const Eigen::MatrixXd& process_noise)
   if (!(largest > 0.0)) return factor;
   for (int i = 0; i < N; ++i) {
     const double lambda = solver.eigenvalues()(i);
-    if (lambda > 1e-14 * largest) factor.g.col(i) = solver.eigenvectors().col(i) * std::sqrt(lambda);
+    if (lambda > 1e-14 * largest)
+      factor.g.col(i) = solver.eigenvectors().col(i) * std::sqrt(lambda);
   }
   factor.active = true;
   return factor;
@@ -79,8 +80,7 @@ Square<N> add_process_noise(const Square<N>& predicted, const ProcessNoiseFactor
 
 // One prediction step J_{k-1} → (Φ J_{k-1}⁻¹ Φᵀ + Q)⁻¹.
 template <int N>
-Square<N> predict(const Square<N>& information, double step_s,
-                  const ProcessNoiseFactor<N>& noise) {
+Square<N> predict(const Square<N>& information, double step_s, const ProcessNoiseFactor<N>& noise) {
   return add_process_noise<N>(propagate_information<N>(information, step_s), noise);
 }
 

@@ -33,7 +33,7 @@ struct SpdFactor {
   bool singular = true;
   bool indefinite = false;  // clearly not PSD (a pivot < −kIndefinitePivot or diag < 0)
   double log_det = -std::numeric_limits<double>::infinity();  // log det J
-  double min_pivot = 0.0;                                      // smallest pivot of S
+  double min_pivot = 0.0;                                     // smallest pivot of S
 };
 
 // Factors J (symmetric; only the lower triangle is read). No allocation.
@@ -41,7 +41,7 @@ template <int N>
 SpdFactor<N> factor_spd(const Square<N>& information) {
   SpdFactor<N> result;
   Eigen::Matrix<double, N, 1> scale;
-  double log_diagonal = 0.0;
+  double diagonal_product = 1.0;
   for (int i = 0; i < N; ++i) {
     const double diagonal = information(i, i);
     if (!(diagonal > 0.0)) {  // zero: a state with no information; negative: not PSD; NaN
@@ -55,13 +55,13 @@ SpdFactor<N> factor_spd(const Square<N>& information) {
       return result;
     }
     scale(i) = 1.0 / std::sqrt(diagonal);
-    log_diagonal += std::log(diagonal);
+    diagonal_product *= diagonal;
   }
   Square<N> s;  // lower triangle of the scaled matrix, overwritten by L and d
   for (int j = 0; j < N; ++j) {
     for (int i = j; i < N; ++i) s(i, j) = information(i, j) * scale(i) * scale(j);
   }
-  double log_pivots = 0.0;
+  double pivot_product = 1.0;  // in [kSingularPivot^N, 1]: no under/overflow
   double min_pivot = 1.0;
   for (int k = 0; k < N; ++k) {
     // Diagonal pivoting: bring the largest remaining diagonal entry to position k.
@@ -73,7 +73,7 @@ SpdFactor<N> factor_spd(const Square<N>& information) {
       // Symmetric swap of rows/columns k and pivot in the lower triangle.
       for (int j = 0; j < k; ++j) std::swap(s(k, j), s(pivot, j));
       std::swap(s(k, k), s(pivot, pivot));
-      
+      for (int i = k + 1; i < pivot; ++i) std::swap(s(i, k), s(pivot, i));
       for (int i = pivot + 1; i < N; ++i) std::swap(s(i, k), s(i, pivot));
     }
     const double d = s(k, k);
@@ -92,7 +92,7 @@ SpdFactor<N> factor_spd(const Square<N>& information) {
       result.indefinite = indefinite;
       return result;
     }
-    log_pivots += std::log(d);
+    pivot_product *= d;
     for (int i = k + 1; i < N; ++i) s(i, k) /= d;  // column k of L
     for (int j = k + 1; j < N; ++j) {
       const double l_jk_d = s(j, k) * d;
@@ -101,18 +101,25 @@ SpdFactor<N> factor_spd(const Square<N>& information) {
   }
   result.singular = false;
   result.min_pivot = min_pivot;
-  result.log_det = log_pivots + log_diagonal;
+  // One logarithm for the diagonal unless its product leaves the normal range of double.
+  double log_diagonal = 0.0;
+  if (diagonal_product > 1e-300 && diagonal_product < 1e300) {
+    log_diagonal = std::log(diagonal_product);
+  } else {
+    for (int i = 0; i < N; ++i) log_diagonal += std::log(information(i, i));
+  }
+  result.log_det = std::log(pivot_product) + log_diagonal;
   return result;
 }
 
 // Cholesky factor of the unit-diagonal scaled matrix with the states reordered so that the
 // position (the first two states of J) comes LAST: for the 4-state model, S' = [[S_vv, S_vp],
-// [S_pv, S_pp]] = L Lᵀ, and the trailing 2×2 block L₂₂ satisfies L₂₂ L₂₂ᵀ = S_pp − S_pv S_vv⁻¹ S_vp,
-// the Schur complement, whose inverse is the position block of S⁻¹. Returns false if a pivot is
-// not positive (the caller has already decided J is regular; this is a safety net).
+// [S_pv, S_pp]] = L Lᵀ, and the trailing 2×2 block L₂₂ satisfies L₂₂ L₂₂ᵀ = S_pp − S_pv S_vv⁻¹
+// S_vp, the Schur complement, whose inverse is the position block of S⁻¹. Returns false if a pivot
+// is not positive (the caller has already decided J is regular; this is a safety net).
 template <int N>
 struct PositionLastCholesky {
-  Square<N> lower;                   // L of S' (position last)
+  Square<N> lower;                    // L of S' (position last)
   Eigen::Matrix<double, N, 1> scale;  // D^{-1/2} in the ORIGINAL state order
   Eigen::Matrix<int, N, 1> order;     // order(i) = original index of reordered state i
 };

@@ -105,7 +105,7 @@ ChannelInformation channel_information(double range_m, double theta_rad) {
   const double c = std::cos(theta_rad), s = std::sin(theta_rad);
   const double inverse_range_squared = 1.0 / (range_m * range_m);
   ChannelInformation channels;
-  channels.range << c * c, c * s, c * s, s * s;  // u uᵀ, u = [cos θ, sin θ]
+  channels.range << c * c, c * s, c * s, s * s;      // u uᵀ, u = [cos θ, sin θ]
   channels.bearing << s * s, -c * s, -c * s, c * c;  // v vᵀ / r², v = [sin θ, −cos θ]
   channels.bearing *= inverse_range_squared;
   return channels;

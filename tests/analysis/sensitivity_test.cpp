@@ -44,11 +44,11 @@ TEST(Eq21, EqualsTheDeterminantOfTheSummedInformation) {
   // samples). Random geometries: ranges in [0.2, 20] r_min, γ and θ₁ uniform, σ̂ log-uniform in
   // [1e-3, 1e3], σ_θ in [1e-3, 0.1] rad.
   std::mt19937_64 random(21);
-  std::uniform_real_distribution<double> log_range(std::log(0.2), std::log(20.0)),
-      angle(-kPi, kPi), log_sigma_hat(-3.0, 3.0), log_bearing(-3.0, -1.0);
+  std::uniform_real_distribution<double> log_range(std::log(0.2), std::log(20.0)), angle(-kPi, kPi),
+      log_sigma_hat(-3.0, 3.0), log_bearing(-3.0, -1.0);
   for (int trial = 0; trial < 2000; ++trial) {
-    const RangeBearingSensor sensor = sensor_from(std::pow(10.0, log_sigma_hat(random)),
-                                                  std::pow(10.0, log_bearing(random)));
+    const RangeBearingSensor sensor =
+        sensor_from(std::pow(10.0, log_sigma_hat(random)), std::pow(10.0, log_bearing(random)));
     const double r1 = kStandoff * std::exp(log_range(random));
     const double r2 = kStandoff * std::exp(log_range(random));
     const double theta1 = angle(random), gamma = angle(random);
@@ -57,8 +57,8 @@ TEST(Eq21, EqualsTheDeterminantOfTheSummedInformation) {
         testing::long_measurement_information(r1, theta1, a, b) +
         testing::long_measurement_information(r2, static_cast<long double>(theta1) + gamma, a, b);
     const long double expected = ml(0, 0) * ml(1, 1) - ml(0, 1) * ml(1, 0);
-    const double kappa_long = static_cast<double>(
-        (ml(0, 0) * ml(1, 1) + ml(0, 1) * ml(0, 1)) / expected);
+    const double kappa_long =
+        static_cast<double>((ml(0, 0) * ml(1, 1) + ml(0, 1) * ml(0, 1)) / expected);
     const double long_epsilon = std::numeric_limits<long double>::epsilon();
     const double actual = eta_d(r1, r2, gamma, sensor);
     EXPECT_NEAR(actual, static_cast<double>(expected),
@@ -109,8 +109,8 @@ TEST(Eq22And23, OptimumAgreesWithBruteForceSearch) {
   for (const RangeBearingSensor& sensor :
        {sensor_from(1e-2), sensor_from(1.0), sensor_from(100.0), RangeBearingSensor{kInf, 0.01},
         RangeBearingSensor{5.0, kInf}}) {
-    const bool circular = sensor.range_weight() ==
-                          sensor.bearing_weight() / (kStandoff * kStandoff);
+    const bool circular =
+        sensor.range_weight() == sensor.bearing_weight() / (kStandoff * kStandoff);
     const double star = eta_d_star(kStandoff, sensor);
     double best = -1.0, best_r1 = 0.0, best_r2 = 0.0, best_gamma = 0.0;
     for (int i = 0; i <= 40; ++i) {
@@ -194,8 +194,7 @@ TEST(Eq27, DerivativeInRangeMatchesFiniteDifferences) {
     const double h1 = 1e-5 * r1;
     const double numeric_r1 =
         (eta_d(r1 + h1, r2, gamma, sensor) - eta_d(r1 - h1, r2, gamma, sensor)) / (2.0 * h1);
-    EXPECT_NEAR(d_eta_d_d_r2(r2, r1, gamma, sensor), numeric_r1,
-                1e-8 * scale * r2 / r1);
+    EXPECT_NEAR(d_eta_d_d_r2(r2, r1, gamma, sensor), numeric_r1, 1e-8 * scale * r2 / r1);
   }
   // At the optimum, Eq. 27's printed right-hand side, and the general form evaluated there.
   for (double sigma_hat : {1e-2, 1.0, 1e2}) {
@@ -264,9 +263,9 @@ TEST(Eq29And30, MatchThePrintedFormsAndTheAlternativeForm) {
     if (alternative >= 0.1) {
       EXPECT_NEAR(j_gamma(g, s_hat), alternative, 1e-14);
     }
-    const double printed = (2.0 * s * (1.0 + std::sin(g) * std::sin(g)) +
-                            std::cos(g) * std::cos(g) * (s * s + 1.0)) /
-                           ((s + 1.0) * (s + 1.0));
+    const double printed =
+        (2.0 * s * (1.0 + std::sin(g) * std::sin(g)) + std::cos(g) * std::cos(g) * (s * s + 1.0)) /
+        ((s + 1.0) * (s + 1.0));
     EXPECT_NEAR(j_gamma(g, s_hat), printed, 1e-14);
   }
   // Paper (Sec. IV): at σ̂ = 1 phase has no effect, Ĵ_γ ≡ 1.

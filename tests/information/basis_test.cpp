@@ -4,8 +4,11 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/LU>
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
+#include <new>
 #include <numbers>
 #include <random>
 #include <string>
@@ -16,6 +19,22 @@
 #include "standoff/error.hpp"
 #include "standoff/information/criteria.hpp"
 #include "standoff/information/history.hpp"
+
+// Counts heap allocations to check that eta_hat allocates nothing per σ̂. Eigen (and operator
+// new) allocate through malloc, so malloc itself is interposed (glibc: forward to __libc_malloc).
+// Not under AddressSanitizer, which owns malloc; the test is skipped there.
+namespace {
+std::atomic<long> allocation_count{0};
+}  // namespace
+
+#if defined(__GLIBC__) && !defined(__SANITIZE_ADDRESS__)
+#define STANDOFF_COUNTS_ALLOCATIONS 1
+extern "C" void* __libc_malloc(std::size_t size);
+extern "C" void* malloc(std::size_t size) noexcept {
+  allocation_count.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+#endif
 
 namespace standoff {
 namespace {
@@ -36,8 +55,8 @@ InformationOptions constant_velocity_options() {
 Eigen::VectorXd log_spaced(double first, double last, int count) {
   Eigen::VectorXd values(count);
   for (int i = 0; i < count; ++i) {
-    values(i) = std::pow(10.0, std::log10(first) + (std::log10(last) - std::log10(first)) * i /
-                                                       (count - 1));
+    values(i) = std::pow(
+        10.0, std::log10(first) + (std::log10(last) - std::log10(first)) * i / (count - 1));
   }
   return values;
 }
@@ -101,7 +120,8 @@ TEST(InformationBasis, EtaHatOfTheMovingTargetIsTheIdealRatio) {
       for (Eigen::Index i = 0; i < sigma_hat.size(); ++i) {
         const RangeBearingSensor sensor =
             RangeBearingSensor::from_sigma_hat(sigma_hat(i), kStandoff, bearing_sigma);
-        const double log_det = log_determinant(fisher_information(geometry, sensor, options)[k - 1]);
+        const double log_det =
+            log_determinant(fisher_information(geometry, sensor, options)[k - 1]);
         const double log_ideal =
             log_determinant(ideal_fisher_information(k, kStandoff, sensor, options)[k - 1]);
         const double expected = std::exp(log_det - log_ideal);
@@ -160,7 +180,8 @@ TEST(InformationBasis, SingularInformationGivesZeroNotNaN) {
   geometry.range_m = Eigen::MatrixXd::Constant(1, 1, kStandoff);
   geometry.bearing_rad = Eigen::MatrixXd::Constant(1, 1, 0.3);
   const InformationBasis basis(geometry, {});
-  const Eigen::VectorXd eta = basis.eta_hat(1, Eigen::Vector3d(0.0, 1.0, 1e300), kStandoff, kDegree);
+  const Eigen::VectorXd eta =
+      basis.eta_hat(1, Eigen::Vector3d(0.0, 1.0, 1e300), kStandoff, kDegree);
   EXPECT_EQ(eta(0), 0.0);
   // Closed form for one aircraft at r_min: det = a b/r², ideal = w² = (a + b/r²)² ⇒
   // η̂ = σ̂²/(1 + σ̂²)² = 1/4 at σ̂ = 1.
@@ -175,12 +196,41 @@ TEST(InformationBasis, LargeSigmaHatApproachesTheRangeOnlyLimit) {
   // At σ̂ = 1e6 the bearing term is 1e-12 of the range term: tolerance 1e-10 relative.
   const SensingGeometry geometry = testing::orbit_geometry(50, kStandoff, 1.0);
   const InformationBasis basis(geometry, {});
-  const double limit =
-      basis.range_part(50).determinant() / basis.ideal_part(50).determinant();
+  const double limit = basis.range_part(50).determinant() / basis.ideal_part(50).determinant();
   const double eta = basis.eta_hat(50, Eigen::VectorXd::Constant(1, 1e6), kStandoff, kDegree)(0);
   EXPECT_NEAR(eta, limit, 1e-10 * limit);
   EXPECT_TRUE(MatricesNear(basis.ideal_part(50), 50.0 * Eigen::Matrix2d::Identity(), 0.0,
                            Compare::absolute));
+}
+
+// Keeps a value alive so the compiler cannot drop the allocation that produced it.
+void keep_alive(const Eigen::MatrixXd& matrix) {
+  static volatile double sink = 0.0;
+  sink = sink + matrix(0, 0);
+}
+
+TEST(InformationBasis, EtaHatAllocatesOnlyItsResult) {
+  // The hot path of fig11 (1001 σ̂ per trajectory): fixed-size factorisations only, so one call
+  // allocates exactly once (the returned vector), whatever the number of σ̂.
+#ifndef STANDOFF_COUNTS_ALLOCATIONS
+  GTEST_SKIP() << "allocation counting needs glibc without AddressSanitizer";
+#endif
+  // The counter sees Eigen's heap allocations (so this test can fail).
+  const long probe_before = allocation_count.load();
+  {
+    Eigen::MatrixXd probe = Eigen::MatrixXd::Random(8, 8);
+    keep_alive(probe);
+  }
+  ASSERT_GE(allocation_count.load() - probe_before, 1);
+  for (const InformationOptions& options : {InformationOptions{}, constant_velocity_options()}) {
+    const InformationBasis basis(testing::orbit_geometry(450, kStandoff, 1.0), options);
+    const Eigen::VectorXd sigma_hat = log_spaced(1e-2, 1e3, 1001);
+    const long before = allocation_count.load();
+    const Eigen::VectorXd eta = basis.eta_hat(450, sigma_hat, kStandoff, kDegree);
+    const long allocations = allocation_count.load() - before;
+    EXPECT_EQ(allocations, 1) << "model dimension " << basis.dimension();
+    EXPECT_EQ(eta.size(), 1001);
+  }
 }
 
 TEST(InformationBasis, RejectsProcessNoiseAndBadArguments) {
@@ -196,7 +246,8 @@ TEST(InformationBasis, RejectsProcessNoiseAndBadArguments) {
   EXPECT_THROW(basis.eta_hat(0, one, kStandoff, kDegree), InputError);
   EXPECT_THROW(basis.eta_hat(6, one, kStandoff, kDegree), InputError);
   EXPECT_THROW(basis.prior_part(6), InputError);
-  EXPECT_THROW(basis.eta_hat(1, Eigen::VectorXd::Constant(1, -1.0), kStandoff, kDegree), InputError);
+  EXPECT_THROW(basis.eta_hat(1, Eigen::VectorXd::Constant(1, -1.0), kStandoff, kDegree),
+               InputError);
   EXPECT_THROW(basis.eta_hat(1, Eigen::VectorXd::Constant(1, std::nan("")), kStandoff, kDegree),
                InputError);
   EXPECT_THROW(basis.eta_hat(1, one, -1.0, kDegree), InputError);

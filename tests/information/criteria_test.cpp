@@ -83,8 +83,8 @@ TEST(Criteria, MatchLongDoubleReferenceOnRandomWellConditionedMatrices) {
       EXPECT_NEAR(c.rho_max_m, r.rho, 1e-11 * r.rho);
       EXPECT_NEAR(log_determinant(j), r.log_det, 1e-11);
       const Eigen::Matrix2d bound = position_covariance_bound(j);
-      const Eigen::MatrixXd expected = testing::to_double(testing::long_inverse(
-          testing::to_long(j))).topLeftCorner(2, 2);
+      const Eigen::MatrixXd expected =
+          testing::to_double(testing::long_inverse(testing::to_long(j))).topLeftCorner(2, 2);
       EXPECT_TRUE(MatricesNear(bound / expected.norm(), expected / expected.norm(), 1e-11,
                                Compare::absolute));
     }
@@ -214,8 +214,8 @@ TEST(Criteria, RejectsMatricesThatAreNotInformation) {
   indefinite << 1.0, 2.0, 2.0, 1.0;
   expect_input_error([&] { evaluate_criteria(indefinite); }, "pivot");
   expect_input_error([&] { log_determinant(indefinite); }, "pivot");
-  expect_input_error([] { evaluate_criteria(Eigen::Vector2d(1.0, -1.0).asDiagonal().toDenseMatrix()); },
-                     "pivot");
+  expect_input_error(
+      [] { evaluate_criteria(Eigen::Vector2d(1.0, -1.0).asDiagonal().toDenseMatrix()); }, "pivot");
   Eigen::Matrix2d zero_diagonal;
   zero_diagonal << 0.0, 1.0, 1.0, 1.0;
   expect_input_error([&] { evaluate_criteria(zero_diagonal); }, "pivot");

@@ -82,8 +82,8 @@ TEST(FisherRecursion, ConstantVelocityMatchesLongDoubleBatchAtBadScaling) {
       const Eigen::MatrixXd expected = testing::to_double(reference);
       const Eigen::MatrixXd& actual = history[static_cast<std::size_t>(k - 1)];
       const Eigen::MatrixXd unit = testing::unit_diagonal(expected, expected);
-      EXPECT_TRUE(MatricesNear(testing::unit_diagonal(actual, expected), unit, 1e-13,
-                               Compare::absolute))
+      EXPECT_TRUE(
+          MatricesNear(testing::unit_diagonal(actual, expected), unit, 1e-13, Compare::absolute))
           << "sigma_R = " << range_sigma << ", k = " << k;
       // The unit-diagonal matrix S is well conditioned although J is not (its diagonal spans
       // 1e-4 … 3e10): κ(S) < 100 (checked). A perturbation δ ≤ 1e-13 of S then moves log det by
@@ -97,8 +97,8 @@ TEST(FisherRecursion, ConstantVelocityMatchesLongDoubleBatchAtBadScaling) {
       // ρ_max and A from the long-double inverse.
       const LongMatrix covariance = testing::long_inverse(reference);
       const Eigen::Matrix2d position = testing::to_double(covariance.topLeftCorner(2, 2));
-      const double rho = std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(position)
-                                       .eigenvalues()(1));
+      const double rho =
+          std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(position).eigenvalues()(1));
       EXPECT_NEAR(criteria.rho_max_m, rho, 1e-11 * rho) << "k = " << k;
       const double trace = static_cast<double>(covariance.trace());
       EXPECT_NEAR(criteria.a_criterion, trace, 1e-11 * trace) << "k = " << k;
@@ -206,7 +206,8 @@ TEST(FisherRecursion, ProcessNoiseMatchesNaiveFormulaWhereWellConditioned) {
       EXPECT_TRUE(MatricesNear(testing::unit_diagonal(actual[j], expected[j]),
                                testing::unit_diagonal(expected[j], expected[j]), 1e-9,
                                Compare::absolute))
-          << "k = " << j + 1 << "\nQ =\n" << q;
+          << "k = " << j + 1 << "\nQ =\n"
+          << q;
     }
   }
 }
@@ -241,10 +242,10 @@ TEST(FisherRecursion, VanishingProcessNoiseRecoversTheDeterministicRecursion) {
     InformationOptions options = deterministic;
     options.process_noise = epsilon * Eigen::MatrixXd::Identity(4, 4);
     const Eigen::MatrixXd actual = final_fisher_information(geometry, sensor, options);
-    const double difference = (testing::unit_diagonal(actual, expected) -
-                               testing::unit_diagonal(expected, expected))
-                                  .cwiseAbs()
-                                  .maxCoeff();
+    const double difference =
+        (testing::unit_diagonal(actual, expected) - testing::unit_diagonal(expected, expected))
+            .cwiseAbs()
+            .maxCoeff();
     EXPECT_LE(difference, std::max(1e-13, 100.0 * epsilon * scale)) << "epsilon " << epsilon;
     EXPECT_LE(difference, previous + 1e-14);
     previous = difference;
@@ -336,8 +337,8 @@ TEST(FisherRecursion, ZeroEpochsAndTheDefaultPriors) {
   EXPECT_TRUE(MatricesNear(final_fisher_information(empty, sensor, {}), Eigen::Matrix2d::Zero(),
                            0.0, Compare::absolute));
   const Eigen::Matrix4d eq36_information = Eigen::Vector4d(1e-6, 1e-6, 1e-4, 1e-4).asDiagonal();
-  EXPECT_TRUE(MatricesNear(constant_velocity_options().prior_information(), eq36_information,
-                           1e-22, Compare::absolute));
+  EXPECT_TRUE(MatricesNear(constant_velocity_options().prior_information(), eq36_information, 1e-22,
+                           Compare::absolute));
   EXPECT_TRUE(MatricesNear(default_prior_covariance(),
                            Eigen::Vector4d(1e6, 1e6, 1e4, 1e4).asDiagonal().toDenseMatrix(), 0.0,
                            Compare::absolute));
@@ -390,7 +391,8 @@ TEST(IdealInformation, EqualsTheRecursionOfTheIdealConfiguration) {
   }
   const RangeBearingSensor sensor{0.03, kDegree};
   const InformationOptions options = constant_velocity_options();
-  const std::vector<Eigen::MatrixXd> ideal = ideal_fisher_information(epochs, 300.0, sensor, options);
+  const std::vector<Eigen::MatrixXd> ideal =
+      ideal_fisher_information(epochs, 300.0, sensor, options);
   const std::vector<Eigen::MatrixXd> flown = fisher_information(geometry, sensor, options);
   for (int k : {1, 7, 100, 450}) {
     const auto j = static_cast<std::size_t>(k - 1);
@@ -445,8 +447,11 @@ TEST(FisherRecursion, RejectsBadInputWithClearMessages) {
   expect_input_error([&] { ideal_fisher_information(-1, 300.0, sensor, {}); }, "epochs");
   expect_input_error([&] { ideal_fisher_information(3, 0.0, sensor, {}); }, "standoff_m");
   expect_input_error([&] { default_prior_covariance(-1.0, 1.0); }, "position_sigma_m");
-  expect_input_error([&] { fisher_information(geometry, RangeBearingSensor{-1.0, 1.0}, {}); },
-                     "sensor.range_sigma_m");
+  expect_input_error(
+      [&] {
+        fisher_information(geometry, RangeBearingSensor{-1.0, 1.0}, {});
+      },
+      "sensor.range_sigma_m");
 }
 
 }  // namespace

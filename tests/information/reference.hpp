@@ -52,8 +52,7 @@ inline LongMatrix long_batch_information(const SensingGeometry& geometry, int ep
     LongMatrix m = LongMatrix::Zero(d, d);
     for (int i = 0; i < geometry.aircraft(); ++i) {
       m.topLeftCorner(2, 2) += long_measurement_information(
-          geometry.range_m(j - 1, i), geometry.bearing_rad(j - 1, i), range_weight,
-          bearing_weight);
+          geometry.range_m(j - 1, i), geometry.bearing_rad(j - 1, i), range_weight, bearing_weight);
     }
     phi = long_inverse_transition_power(model, step_s, epochs - j);
     total += phi.transpose() * m * phi;
@@ -75,7 +74,8 @@ inline LongMatrix long_inverse(const LongMatrix& spd) {
 
 // Scales a symmetric matrix to unit diagonal with the reference's diagonal: comparing D^{-1/2} J
 // D^{-1/2} makes a tolerance meaningful for badly graded matrices (position vs velocity blocks).
-inline Eigen::MatrixXd unit_diagonal(const Eigen::MatrixXd& matrix, const Eigen::MatrixXd& scale_of) {
+inline Eigen::MatrixXd unit_diagonal(const Eigen::MatrixXd& matrix,
+                                     const Eigen::MatrixXd& scale_of) {
   const Eigen::VectorXd s = scale_of.diagonal().cwiseSqrt().cwiseInverse();
   return s.asDiagonal() * matrix * s.asDiagonal();
 }

@@ -60,8 +60,8 @@ struct JacobianPoint {
 // not swamp the step.
 void expect_jacobian_matches(const JacobianPoint& point) {
   const Eigen::Vector2d aircraft =
-      point.target_m + point.range_m * Eigen::Vector2d(std::cos(point.theta_rad),
-                                                       std::sin(point.theta_rad));
+      point.target_m +
+      point.range_m * Eigen::Vector2d(std::cos(point.theta_rad), std::sin(point.theta_rad));
   // Use the exactly represented polar position of the aircraft as the function's arguments.
   const Eigen::Vector2d h = measurement(aircraft, point.target_m);
   const Eigen::Matrix2d analytic = measurement_jacobian_position(h(0), h(1));
@@ -95,7 +95,9 @@ TEST(RangeBearingJacobian, MatchesFiniteDifferencesAtRandomPoints) {
   std::uniform_real_distribution<double> log_range(-3.0, 5.0), angle(-kPi, kPi), unit(-1.0, 1.0);
   for (int trial = 0; trial < 500; ++trial) {
     const double r = std::pow(10.0, log_range(random));
-    expect_jacobian_matches({"random " + std::to_string(trial), r, angle(random),
+    expect_jacobian_matches({"random " + std::to_string(trial),
+                             r,
+                             angle(random),
                              {10.0 * r * unit(random), 10.0 * r * unit(random)}});
   }
 }
@@ -115,8 +117,7 @@ TEST(RangeBearingInformation, IsHtRinvHAndTheCorrectedEq19) {
   // Reference 2: the corrected entries of Eq. 19 (DESIGN.md). Both are a handful of flops on
   // O(1)-conditioned terms: 1e-14 relative.
   std::mt19937_64 random(3);
-  std::uniform_real_distribution<double> range(1.0, 2000.0), angle(-kPi, kPi),
-      log_sigma(-2.0, 2.0);
+  std::uniform_real_distribution<double> range(1.0, 2000.0), angle(-kPi, kPi), log_sigma(-2.0, 2.0);
   for (int trial = 0; trial < 200; ++trial) {
     RangeBearingSensor sensor;
     sensor.range_sigma_m = std::pow(10.0, log_sigma(random));
@@ -155,8 +156,8 @@ TEST(RangeBearingInformation, InfiniteSigmaChannelCarriesNothing) {
   const ChannelInformation channels = channel_information(r, theta);
   RangeBearingSensor bearings_only{kInf, 0.01};
   EXPECT_EQ(bearings_only.range_weight(), 0.0);
-  EXPECT_TRUE(MatricesNear(measurement_information(bearings_only, r, theta),
-                           1e4 * channels.bearing, 0.0, Compare::absolute));
+  EXPECT_TRUE(MatricesNear(measurement_information(bearings_only, r, theta), 1e4 * channels.bearing,
+                           0.0, Compare::absolute));
   RangeBearingSensor range_only{5.0, kInf};
   EXPECT_EQ(range_only.bearing_weight(), 0.0);
   EXPECT_TRUE(MatricesNear(measurement_information(range_only, r, theta),
@@ -196,12 +197,17 @@ void expect_input_error(Function&& function, const std::string& field, const std
 }
 
 TEST(RangeBearingSensor, RejectsBadInputWithClearMessages) {
-  expect_input_error([] { RangeBearingSensor{-1.0, 0.01}.validate(); }, "sensor.range_sigma_m",
-                     "-1");
-  expect_input_error([] { RangeBearingSensor{0.0, 0.01}.validate(); }, "sensor.range_sigma_m",
-                     "0");
-  expect_input_error([] { RangeBearingSensor{1.0, std::nan("")}.validate(); },
-                     "sensor.bearing_sigma_rad", "nan");
+  expect_input_error(
+      [] {
+        RangeBearingSensor{-1.0, 0.01}.validate();
+      },
+      "sensor.range_sigma_m", "-1");
+  expect_input_error([] { RangeBearingSensor{0.0, 0.01}.validate(); }, "sensor.range_sigma_m", "0");
+  expect_input_error(
+      [] {
+        RangeBearingSensor{1.0, std::nan("")}.validate();
+      },
+      "sensor.bearing_sigma_rad", "nan");
   expect_input_error([] { RangeBearingSensor{kInf, kInf}.validate(); }, "sensor", "inf");
   expect_input_error([] { measurement_jacobian_position(0.0, 1.0); }, "range_m", "0");
   expect_input_error([] { measurement_jacobian_position(-5.0, 1.0); }, "range_m", "-5");
@@ -210,8 +216,7 @@ TEST(RangeBearingSensor, RejectsBadInputWithClearMessages) {
                      "-0.5");
   expect_input_error([] { RangeBearingSensor::from_sigma_hat(kInf, 300.0, 0.01); }, "sigma_hat",
                      "inf");
-  expect_input_error([] { RangeBearingSensor::from_sigma_hat(1.0, 0.0, 0.01); }, "standoff_m",
-                     "0");
+  expect_input_error([] { RangeBearingSensor::from_sigma_hat(1.0, 0.0, 0.01); }, "standoff_m", "0");
   expect_input_error([] { (void)RangeBearingSensor{}.sigma_hat(-300.0); }, "standoff_m", "-300");
 }
 

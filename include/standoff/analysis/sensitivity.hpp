@@ -9,7 +9,10 @@
 
 namespace standoff {
 
-// Eq. 21: η_D = det Σ_i H_iᵀR⁻¹H_i for aircraft at ranges r1, r2 with phase separation γ.
+// Eq. 21: η_D = det Σ_i H_iᵀR⁻¹H_i for aircraft at ranges r1, r2 with phase separation γ,
+//   η_D = (1 + cos²γ) a (b₁ + b₂) + sin²γ (a² + b₁ b₂),  a = 1/σ_R², b_i = 1/(r_i² σ_θ²).
+// Every function here throws InputError for r_i <= 0 or NaN (inf allowed), a non-finite angle or
+// an invalid sensor.
 double eta_d(double r1_m, double r2_m, double gamma_rad, const RangeBearingSensor& sensor);
 
 // Eq. 22: the maximising configuration [r_min, r_min, π/2].
@@ -23,13 +26,15 @@ double eta_d_star(double r_min_m, const RangeBearingSensor& sensor);
 double eta_d_pure_ranging(double gamma_rad, double range_sigma_m);
 
 // Corrected Eq. 26: ∂η_D/∂γ = sin 2γ (a − b₁)(a − b₂), a = 1/σ_R², b_i = 1/(r_i² σ_θ²).
-double d_eta_d_d_gamma(double r1_m, double r2_m, double gamma_rad, const RangeBearingSensor& sensor);
+double d_eta_d_d_gamma(double r1_m, double r2_m, double gamma_rad,
+                       const RangeBearingSensor& sensor);
 // Eq. 27 (general point): ∂η_D/∂r₂ = −2[(1 + cos²γ)/(σ_R²σ_θ² r₂³) + sin²γ/(σ_θ⁴ r₁² r₂³)].
 double d_eta_d_d_r2(double r1_m, double r2_m, double gamma_rad, const RangeBearingSensor& sensor);
 // Eq. 27 at the optimum: −2/(σ_θ² r_min³) (1/σ_R² + 1/(σ_θ² r_min²)).
 double d_eta_d_d_r_at_optimum(double r_min_m, const RangeBearingSensor& sensor);
 
-// Eq. 28: η̂_D(r̂, γ̂; σ̂). Domain r̂ > −1; σ̂ ≥ 0 (inf allowed: pure ranging limit).
+// Eq. 28: η̂_D(r̂, γ̂; σ̂). Domain r̂ > −1 (inf allowed); γ̂ finite; σ̂ ≥ 0 (inf allowed: pure
+// ranging limit). Evaluated as a sum of nonnegative terms (relative accuracy of a few ε).
 double eta_hat_d(double r_hat, double gamma_hat_rad, double sigma_hat);
 // Eq. 29: Ĵ_r(r̂) = η̂_D(r̂, 0).  Eq. 30: Ĵ_γ(γ̂) = η̂_D(0, γ̂).
 double j_r(double r_hat, double sigma_hat);
@@ -46,6 +51,8 @@ Eigen::ArrayXd j_gamma(const Eigen::ArrayXd& gamma_hat_rad, double sigma_hat);
 
 // Where Ĵ_γ(x) = Ĵ_r(x) for x in (0, π] (Sec. IV: "approximately 1.1 < x < 1.8" for σ̂ ≪ 1),
 // found by bracketing on a fine grid and refined to machine precision. Sorted ascending.
+// Domain: σ̂ finite and >= 0. σ̂ = 0.01: {1.0657494506132172, 1.9199330146767342};
+// σ̂ = 0.1: {1.1044200148223522, 1.8817017487663652}; σ̂ = 1: none (docs/sensitivity.md).
 std::vector<double> j_crossings(double sigma_hat);
 // The σ̂ below which a phase error costs less than a range error, min Ĵ_γ > min Ĵ_r:
 // 4σ̂²/(σ̂²+1)² > σ̂²/(σ̂²+1)  ⇔  σ̂ < √3 (paper: "σ̂ ≤ 2").

@@ -40,7 +40,7 @@ struct InformationOptions {
   // Unset or zero: the deterministic recursion of the paper.
   std::optional<Eigen::MatrixXd> process_noise;
 
-  void validate() const;  // throws InputError naming the field
+  void validate() const;                      // throws InputError naming the field
   Eigen::MatrixXd transition() const;         // Φ
   Eigen::MatrixXd prior_information() const;  // J_0 (zero matrix when there is no prior)
 };
@@ -54,6 +54,10 @@ Eigen::MatrixXd default_prior_covariance(double position_sigma_m = 1000.0,
 // J_1 … J_K for every epoch of the geometry (element j is J_{j+1}), by the direct recursion.
 // Works for any number of aircraft, with or without process noise; stable for badly scaled
 // problems (P_0 = diag(1000²,1000²,100²,100²) with σ_R of a few centimetres).
+// Each step: Ĵ = Φ⁻ᵀ J_{k-1} Φ⁻¹ (exact; Φ⁻¹ is Eq. 34 with T_s → −T_s), then, only when Q ≠ 0,
+// the Woodbury form (Ĵ⁻¹ + G Gᵀ)⁻¹ = Ĵ − Ĵ G (I + Gᵀ Ĵ G)⁻¹ Gᵀ Ĵ with Q = G Gᵀ from Q's
+// eigendecomposition (singular Q allowed), then + Σ_i H_iᵀ R⁻¹ H_i. No inverse of J is formed.
+// Throws InputError (naming the field) for an invalid geometry, sensor or options.
 std::vector<Eigen::MatrixXd> fisher_information(const SensingGeometry& geometry,
                                                 const RangeBearingSensor& sensor,
                                                 const InformationOptions& options);
@@ -64,8 +68,10 @@ Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
                                          const InformationOptions& options);
 
 // The information an "ideal" team collects: at every epoch measurement information
-// w·I on the position, w = 1/σ_R² + 1/(r_min² σ_θ²) (DESIGN.md: the normalisation of Eq. 37).
-// Element j is J_{j+1}^ideal, with the same prior and model as `options`.
+// w·I on the position, w = 1/σ_R² + 1/(r_min² σ_θ²) (DESIGN.md: the normalisation of Eq. 37) —
+// two aircraft holding [r_min, r_min, π/2] (Eq. 22). Element j is J_{j+1}^ideal, with the same
+// prior, model and process noise as `options`. For the static model without prior,
+// det J_k^ideal = k² η_D* (Eq. 33). Domain: epochs >= 0, standoff_m finite and > 0.
 std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standoff_m,
                                                       const RangeBearingSensor& sensor,
                                                       const InformationOptions& options);

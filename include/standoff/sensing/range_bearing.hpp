@@ -10,14 +10,17 @@ struct RangeBearingSensor {
   double range_sigma_m = 52.35;
   double bearing_sigma_rad = 0.017453292519943295;  // 1 deg
 
-  // Throws InputError unless both sigmas are > 0 (inf allowed) and not both inf.
+  // Throws InputError unless both sigmas are > 0 (inf allowed) with 1/σ² finite, and not both
+  // inf. Field names: "sensor.range_sigma_m", "sensor.bearing_sigma_rad".
   void validate() const;
   // 1/σ_R² and 1/σ_θ² (0 for an infinite sigma).
   double range_weight() const;
   double bearing_weight() const;
-  // σ̂ = r_min σ_θ / σ_R (DESIGN.md), with r_min the standoff radius.
+  // σ̂ = r_min σ_θ / σ_R (DESIGN.md), with r_min the standoff radius: 0 when σ_R = inf,
+  // inf when σ_θ = inf. Throws InputError for an invalid sensor or standoff_m not finite > 0.
   double sigma_hat(double standoff_m) const;
-  // The sensor with σ_θ = bearing_sigma_rad and σ_R = r_min σ_θ / σ̂.
+  // The sensor with σ_θ = bearing_sigma_rad and σ_R = r_min σ_θ / σ̂ (σ̂ = 0: σ_R = inf, bearings
+  // only). Domain: σ̂ finite and >= 0, standoff_m and bearing_sigma_rad finite and > 0.
   static RangeBearingSensor from_sigma_hat(double sigma_hat, double standoff_m,
                                            double bearing_sigma_rad);
 };
