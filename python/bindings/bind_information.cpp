@@ -82,12 +82,13 @@ void bind_information(py::module_& module) {
   module.def(
       "ideal_fisher_information",
       [](int epochs, double standoff_m, const RangeBearingSensor& sensor,
-         const InformationOptions& options) {
-        return stack(ideal_fisher_information(epochs, standoff_m, sensor, options));
+         const InformationOptions& options, int aircraft) {
+        return stack(ideal_fisher_information(epochs, standoff_m, sensor, options, aircraft));
       },
       py::arg("epochs"), py::arg("standoff_m"), py::arg("sensor"), py::arg("options"),
+      py::arg("aircraft") = 2,
       "The ideal team's J_1 ... J_K, (K, n, n): measurement information "
-      "(1/sigma_R^2 + 1/(r_min^2 sigma_theta^2)) I on the position at every epoch.");
+      "(aircraft/2)(1/sigma_R^2 + 1/(r_min^2 sigma_theta^2)) I on the position at every epoch.");
 
   py::class_<Criteria>(module, "Criteria",
                        "det, log_det, a_criterion (trace J^-1), e_criterion (smallest eigenvalue "

@@ -13,6 +13,10 @@
 namespace standoff {
 namespace {
 
+// N aircraft evenly spaced at r_min collect (N/2)(1/σ_R² + 1/(r_min²σ_θ²)) I per epoch (their
+// range and bearing directions sum to an isotropic matrix); N = 2 is Eq. 22's configuration.
+double ideal_team_scale(int aircraft) { return aircraft / 2.0; }
+
 bool has_process_noise(const InformationOptions& options) {
   return options.process_noise && options.process_noise->cwiseAbs().maxCoeff() > 0.0;
 }
@@ -21,7 +25,7 @@ bool has_process_noise(const InformationOptions& options) {
 //   C_k = Φ⁻ᵀ C_{k-1} Φ⁻¹,          C_0 = J_0        (the propagated prior)
 //   A_k = Φ⁻ᵀ A_{k-1} Φ⁻¹ + Σ u uᵀ,  A_0 = 0          (range channel, per 1/σ_R²)
 //   B_k = Φ⁻ᵀ B_{k-1} Φ⁻¹ + Σ v vᵀ/r², B_0 = 0         (bearing channel, per 1/σ_θ²)
-//   D_k = Φ⁻ᵀ D_{k-1} Φ⁻¹ + I₂ (pos), D_0 = 0          (the ideal team, per w)
+//   D_k = Φ⁻ᵀ D_{k-1} Φ⁻¹ + (N/2) I₂ (pos), D_0 = 0    (the ideal team of N aircraft, per w)
 // and J_k = C_k + A_k/σ_R² + B_k/σ_θ², J_k^ideal = C_k + w D_k.
 template <int N>
 void build(const SensingGeometry& geometry, const InformationOptions& options,
@@ -47,7 +51,7 @@ void build(const SensingGeometry& geometry, const InformationOptions& options,
     d = detail::propagate_information<N>(d, options.step_s);
     detail::add_to_position<N>(a, channels.range);
     detail::add_to_position<N>(b, channels.bearing);
-    detail::add_to_position<N>(d, Eigen::Matrix2d::Identity());
+    detail::add_to_position<N>(d, ideal_team_scale(geometry.aircraft()) * Eigen::Matrix2d::Identity());
     prior.emplace_back(c);
     range.emplace_back(a);
     bearing.emplace_back(b);

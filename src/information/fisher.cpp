@@ -226,16 +226,21 @@ Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
 // w = 1/σ_R² + 1/(r_min² σ_θ²) (two aircraft at [r_min, r_min, π/2]), same prior, model and Q.
 std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standoff_m,
                                                       const RangeBearingSensor& sensor,
-                                                      const InformationOptions& options) {
+                                                      const InformationOptions& options,
+                                                      int aircraft) {
   if (epochs < 0) {
     throw InputError("epochs", std::to_string(epochs), "must be >= 0");
   }
   if (!(standoff_m > 0.0) || !std::isfinite(standoff_m)) {
     throw InputError("standoff_m", format_value(standoff_m), "must be finite and > 0");
   }
+  if (aircraft < 1) {
+    throw InputError("aircraft", std::to_string(aircraft), "must be >= 1");
+  }
   sensor.validate();
   options.validate();
-  const double weight = sensor.range_weight() + sensor.bearing_weight() / (standoff_m * standoff_m);
+  const double weight = (aircraft / 2.0) * (sensor.range_weight() +
+                                            sensor.bearing_weight() / (standoff_m * standoff_m));
   const Eigen::Matrix2d measurement = weight * Eigen::Matrix2d::Identity();
   std::vector<Eigen::MatrixXd> history;
   history.reserve(static_cast<std::size_t>(epochs));

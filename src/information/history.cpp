@@ -10,7 +10,7 @@ InformationHistory information_history(const SensingGeometry& geometry,
                                        const InformationOptions& options, double standoff_m) {
   const std::vector<Eigen::MatrixXd> information = fisher_information(geometry, sensor, options);
   const std::vector<Eigen::MatrixXd> ideal =
-      ideal_fisher_information(geometry.epochs(), standoff_m, sensor, options);
+      ideal_fisher_information(geometry.epochs(), standoff_m, sensor, options, geometry.aircraft());
   const int epochs = geometry.epochs();
   InformationHistory history;
   history.epoch.resize(epochs);

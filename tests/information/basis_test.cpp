@@ -183,9 +183,9 @@ TEST(InformationBasis, SingularInformationGivesZeroNotNaN) {
   const Eigen::VectorXd eta =
       basis.eta_hat(1, Eigen::Vector3d(0.0, 1.0, 1e300), kStandoff, kDegree);
   EXPECT_EQ(eta(0), 0.0);
-  // Closed form for one aircraft at r_min: det = a b/r², ideal = w² = (a + b/r²)² ⇒
-  // η̂ = σ̂²/(1 + σ̂²)² = 1/4 at σ̂ = 1.
-  EXPECT_NEAR(eta(1), 0.25, 1e-15);
+  // Closed form for one aircraft at r_min: det = a b/r², and the ideal single aircraft collects
+  // (w/2) I (team_size_test.cpp), det (w/2)² = ((a + b/r²)/2)² ⇒ η̂ = 4σ̂²/(1 + σ̂²)² = 1 at σ̂ = 1.
+  EXPECT_NEAR(eta(1), 1.0, 1e-15);
   // σ̂ → ∞: range only, rank 1 again ⇒ 0 (and no overflow from σ̂² = inf).
   EXPECT_EQ(eta(2), 0.0);
   EXPECT_FALSE(eta.hasNaN());

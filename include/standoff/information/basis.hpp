@@ -23,8 +23,9 @@ class InformationBasis {
   const Eigen::MatrixXd& prior_part(int k) const;    // C_k
   const Eigen::MatrixXd& range_part(int k) const;    // A_k (per 1/σ_R²)
   const Eigen::MatrixXd& bearing_part(int k) const;  // B_k (per 1/σ_θ²)
-  // D_k: the ideal team's measurement part (I₂ on the position every epoch, propagated), so that
-  // J_k^ideal = C_k + w D_k with w = 1/σ_R² + 1/(r_min² σ_θ²) (see ideal_fisher_information).
+  // D_k: the ideal team's measurement part ((N/2) I₂ on the position every epoch for the
+  // geometry's N aircraft, propagated), so that J_k^ideal = C_k + w D_k with
+  // w = 1/σ_R² + 1/(r_min² σ_θ²) (see ideal_fisher_information).
   const Eigen::MatrixXd& ideal_part(int k) const;
 
   // η̂_k = det J_k / det J_k^ideal (Eq. 33 for the static model; the ideal normalisation of
