@@ -13,26 +13,19 @@ namespace {
 
 using ::testing::HasSubstr;
 
-std::string read(const std::filesystem::path& path) {
-  std::ifstream stream(path);
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  return buffer.str();
-}
-
 TEST(ReproduceCli, WritesFig5Fig6Fig7Tables) {
   const auto dir = scratch_directory("reproduce");
   const auto result = run_cli("reproduce --no-render --out " + dir.string() + " --only fig5,fig6,fig7");
   ASSERT_EQ(result.status, 0) << result.output;
-  const std::string fig5 = read(dir / "fig5.csv");
+  const std::string fig5 = read_text_file(dir / "fig5.csv");
   EXPECT_EQ(fig5.substr(0, fig5.find('\n')), "sigma_hat,r_hat,gamma_hat_rad,eta_hat");
   EXPECT_EQ(count_lines(fig5), 1 + 3 * 101 * 101);  // header + 3 surfaces of 101 x 101
-  const std::string fig6 = read(dir / "fig6.csv");
+  const std::string fig6 = read_text_file(dir / "fig6.csv");
   EXPECT_EQ(fig6.substr(0, fig6.find('\n')), "sigma_hat,x,J_r,J_gamma");
-  const std::string fig7 = read(dir / "fig7.csv");
+  const std::string fig7 = read_text_file(dir / "fig7.csv");
   EXPECT_EQ(fig7.substr(0, fig7.find('\n')), "sigma_hat,J_r_min,J_gamma_min");
   EXPECT_EQ(count_lines(fig7), 1 + 201);
-  const auto record = nlohmann::json::parse(read(dir / "fig5.json"));
+  const auto record = nlohmann::json::parse(read_text_file(dir / "fig5.json"));
   EXPECT_TRUE(record.contains("standoff_version"));
   EXPECT_EQ(record["sigma_hat"].size(), 3u);
   std::filesystem::remove_all(dir);

@@ -16,13 +16,6 @@ using ::testing::HasSubstr;
 
 const std::filesystem::path kExamples = std::filesystem::path(STANDOFF_SOURCE_DIR) / "examples";
 
-std::string read(const std::filesystem::path& path) {
-  std::ifstream stream(path);
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  return buffer.str();
-}
-
 std::string header(const std::string& csv) { return csv.substr(0, csv.find('\n')); }
 
 TEST(SimulateCli, WritesTrajectoryInformationAndRunRecord) {
@@ -30,17 +23,17 @@ TEST(SimulateCli, WritesTrajectoryInformationAndRunRecord) {
   const auto result = run_cli("simulate " + (kExamples / "fig3_gvf.toml").string() + " --out " +
                               dir.string());
   ASSERT_EQ(result.status, 0) << result.output;
-  const std::string trajectory = read(dir / "trajectory.csv");
+  const std::string trajectory = read_text_file(dir / "trajectory.csv");
   EXPECT_EQ(header(trajectory),
             "k,t_s,x1_m,y1_m,psi1_rad,speed1_mps,turn_rate1_radps,placed1,x2_m,y2_m,psi2_rad,"
             "speed2_mps,turn_rate2_radps,placed2,target_x_m,target_y_m,r1_m,theta1_rad,r2_m,"
             "theta2_rad,gamma_rad");
   EXPECT_EQ(count_lines(trajectory), 1 + 451);  // rows k = 0..450
-  const std::string information = read(dir / "information.csv");
+  const std::string information = read_text_file(dir / "information.csv");
   EXPECT_EQ(header(information),
             "k,t_s,t_hat,log_det_J,eta_hat,rho_max_m,a_criterion,e_criterion");
   EXPECT_EQ(count_lines(information), 1 + 450);  // epochs k = 1..450
-  const auto run = nlohmann::json::parse(read(dir / "run.json"));
+  const auto run = nlohmann::json::parse(read_text_file(dir / "run.json"));
   EXPECT_NEAR(run["sigma_hat"].get<double>(), 0.1, 1e-3);  // 300 m · 1° / 52.35 m
   EXPECT_EQ(run["summary"]["placed_steps"], 0);  // μ_gvf respects the limits
   EXPECT_NEAR(run["summary"]["min_gamma_deg"].get<double>(), 56.6, 1.0);  // Table 1
@@ -54,7 +47,7 @@ TEST(SimulateCli, RadMarksPlacedSteps) {
   const auto result =
       run_cli("simulate " + (kExamples / "fig3_rad.toml").string() + " --out " + dir.string());
   ASSERT_EQ(result.status, 0) << result.output;
-  const auto run = nlohmann::json::parse(read(dir / "run.json"));
+  const auto run = nlohmann::json::parse(read_text_file(dir / "run.json"));
   EXPECT_GT(run["summary"]["placed_steps"].get<int>(), 0);
   std::filesystem::remove_all(dir);
 }
@@ -70,7 +63,7 @@ class SimulateCliBadScenario : public ::testing::TestWithParam<BadScenario> {};
 
 TEST_P(SimulateCliBadScenario, OneLineExit2AndNoOutput) {
   const BadScenario& bad = GetParam();
-  std::string text = read(kExamples / "fig3_gvf.toml");
+  std::string text = read_text_file(kExamples / "fig3_gvf.toml");
   if (std::string(bad.from).empty()) {
     text += bad.to;
   } else {
@@ -111,7 +104,7 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(SimulateCli, NoAircraftIsRejected) {
   const auto dir = scratch_directory("no-aircraft");
   std::filesystem::create_directories(dir);
-  std::string text = read(kExamples / "fig3_gvf.toml");
+  std::string text = read_text_file(kExamples / "fig3_gvf.toml");
   // Drop everything from the first [[aircraft]] to [policy].
   const auto first = text.find("[[aircraft]]");
   const auto policy = text.find("[policy]");

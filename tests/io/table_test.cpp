@@ -9,26 +9,13 @@
 #include <limits>
 #include <sstream>
 
+#include "run_cli.hpp"
 #include "standoff/error.hpp"
 
 namespace standoff {
 namespace {
 
 using ::testing::HasSubstr;
-
-std::string read(const std::filesystem::path& path) {
-  std::ifstream stream(path);
-  std::stringstream buffer;
-  buffer << stream.rdbuf();
-  return buffer.str();
-}
-
-std::filesystem::path scratch(const std::string& name) {
-  auto path = std::filesystem::temp_directory_path() /
-              ("standoff-table-test-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(path);
-  return path;
-}
 
 TEST(Table, CsvRoundTripsDoublesExactly) {
   // Reference: shortest round-trip formatting must parse back to the same bits.
@@ -69,13 +56,13 @@ TEST(Table, AppendRequiresSameColumns) {
 }
 
 TEST(Table, ArtifactWritesCsvAndJsonWithVersion) {
-  const auto dir = scratch("artifact");
+  const auto dir = testing::scratch_directory("artifact");
   prepare_output_directory(dir);
   Artifact artifact{"demo", {}, {{"sigma_hat", 0.1}}};
   artifact.table.add("x", Table::NumberColumn{1.0, 2.0});
   write_artifact(dir, artifact);
-  EXPECT_EQ(read(dir / "demo.csv"), "x\n1\n2\n");
-  const auto json = nlohmann::json::parse(read(dir / "demo.json"));
+  EXPECT_EQ(testing::read_text_file(dir / "demo.csv"), "x\n1\n2\n");
+  const auto json = nlohmann::json::parse(testing::read_text_file(dir / "demo.json"));
   EXPECT_EQ(json["sigma_hat"], 0.1);
   EXPECT_TRUE(json.contains("standoff_version"));
   EXPECT_EQ(json["rows"], 2);
@@ -87,7 +74,7 @@ TEST(Table, ArtifactWritesCsvAndJsonWithVersion) {
 }
 
 TEST(Table, OutputDirectoryThatIsAFileIsRejected) {
-  const auto path = scratch("file");
+  const auto path = testing::scratch_directory("file");
   std::ofstream(path) << "x";
   try {
     prepare_output_directory(path);

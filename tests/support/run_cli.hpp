@@ -6,6 +6,8 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 #include <string>
 
 namespace standoff::testing {
@@ -33,6 +35,14 @@ inline std::filesystem::path scratch_directory(const std::string& name) {
               ("standoff-test-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(path);
   return path;
+}
+
+// The whole content of a text file ("" if it cannot be read).
+inline std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream stream(path);
+  std::stringstream buffer;
+  buffer << stream.rdbuf();
+  return buffer.str();
 }
 
 inline int count_lines(const std::string& text) {
