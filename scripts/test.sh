@@ -17,7 +17,8 @@ if compgen -G "python/tests/test_*.py" >/dev/null; then
 fi
 
 echo "== sanitizer build (ASan + UBSan)" >&2
-bash scripts/build.sh build-sanitize -DCMAKE_BUILD_TYPE=RelWithDebInfo -DSTANDOFF_SANITIZE=ON \
+# -O1 -g1: sanitizer builds compile much faster than -O2 -g and still catch what they catch.
+bash scripts/build.sh build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DSTANDOFF_SANITIZE=ON \
   -DSTANDOFF_WARNINGS_AS_ERRORS=ON -DSTANDOFF_BUILD_BENCHMARKS=OFF -DSTANDOFF_BUILD_PYTHON=OFF
 ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
   ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" -L unit

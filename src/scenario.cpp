@@ -140,6 +140,14 @@ void Scenario::validate() const {
   }
   require_positive(policy.heading_gain_per_s, "policy.heading_gain_per_s",
                    "heading gain k_a of Eq. 8 in 1/s");
+  // Eq. 8 under a zero-order hold: the heading error obeys e_{k+1} = (1 − k_a T_s) e_k, stable
+  // only for 0 < k_a T_s < 2.
+  if (!(policy.heading_gain_per_s * time.step_s < 2.0)) {
+    throw InputError("policy.heading_gain_per_s", format_value(policy.heading_gain_per_s),
+                     fmt::format("must be < 2 / time.step_s = {} 1/s (k_a T_s >= 2 makes the "
+                                 "discrete heading loop of Eq. 8 unstable)",
+                                 format_value(2.0 / time.step_s)));
+  }
   if (!(std::isfinite(policy.phase_gain) && policy.phase_gain >= 0.0)) {
     throw InputError("policy.phase_gain", format_value(policy.phase_gain),
                      "must be finite and >= 0 (phase gain k_p of Eq. 9; 0 disables phasing)");

@@ -31,16 +31,22 @@ int main(int argc, char** argv) {
       "Examples:\n"
       "  standoff reproduce --out out/paper            every figure and table, and a report\n"
       "  standoff reproduce --out out --only fig5,fig7 some artifacts\n"
-      "  standoff simulate examples/fig3_gvf.toml --out out/gvf\n",
+      "  standoff simulate examples/fig3_gvf.toml --out out/gvf\n\n"
+      "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
+      "stderr names the field, the value and what is allowed); 3 capability not built yet;\n"
+      "4 rendering failed (the CSV and JSON tables are complete); 1 internal error.\n"
+      "'standoff SUBCOMMAND --help' explains each subcommand.\n",
       "standoff"};
   app.set_version_flag("--version", std::string(kVersion));
   app.require_subcommand(1);
   app.fallthrough();
   std::map<CLI::App*, cli::Runner> runners;
   {
-    auto* reproduce = app.add_subcommand("reproduce", "");
+    auto* reproduce = app.add_subcommand(
+        "reproduce", "every figure and table of the paper as CSV + JSON, figures and a report");
     runners[reproduce] = cli::add_reproduce_command(*reproduce);
-    auto* simulate = app.add_subcommand("simulate", "");
+    auto* simulate = app.add_subcommand(
+        "simulate", "run a scenario file: trajectory, Fisher information, criteria");
     runners[simulate] = cli::add_simulate_command(*simulate);
   }
   try {

@@ -52,7 +52,7 @@ std::string artifact_help() {
       "Files are written whole or not at all. Artifacts:\n";
   for (const auto& info : paper::artifact_catalog())
     text += fmt::format("  {:<7} {}\n", info.name, info.description);
-  text += "Exit status: 0 done, 2 bad argument or input, 3 artifact not built yet.";
+  text += "Exit status: 0 done, 2 bad argument or input, 4 rendering failed (tables complete).";
   return text;
 }
 
@@ -60,7 +60,7 @@ std::string artifact_help() {
 
 Runner add_reproduce_command(CLI::App& app) {
   auto arguments = std::make_shared<ReproduceArguments>();
-  app.description(artifact_help());
+  app.footer(artifact_help());
   app.add_option("--out", arguments->out, "output folder (created if missing)")
       ->required()
       ->type_name("DIR");
@@ -102,11 +102,19 @@ Runner add_reproduce_command(CLI::App& app) {
       print_progress("rendering figures and report");
       std::string list;
       for (const auto& name : names) list += (list.empty() ? "" : ",") + name;
-      const int status = run_python_module("standoff.render", {arguments->out, "--only", list});
+      int status = 0;
+      try {
+        status = run_python_module("standoff.render", {arguments->out, "--only", list});
+      } catch (const Error& error) {
+        print_error(fmt::format("rendering failed: {}; the CSV and JSON tables in {} are complete",
+                                error.what(), arguments->out));
+        return 4;
+      }
       if (status != 0) {
-        throw Error(fmt::format("rendering failed (python exit status {}); the CSV and JSON "
+        print_error(fmt::format("rendering failed (python exit status {}); the CSV and JSON "
                                 "tables in {} are complete",
                                 status, arguments->out));
+        return 4;
       }
       print_progress(fmt::format("report: {}/report.html", arguments->out));
     }

@@ -19,7 +19,7 @@ struct SimulateArguments {
 
 Runner add_simulate_command(CLI::App& app) {
   auto arguments = std::make_shared<SimulateArguments>();
-  app.description(
+  app.footer(
       "Simulate a scenario file (TOML; see docs/scenario-files.md and examples/) and compute the\n"
       "Fisher information the team collects. Writes:\n"
       "  DIR/trajectory.csv   one row per step k = 0..steps: k, t_s, per aircraft i x{i}_m, y{i}_m,\n"
@@ -46,6 +46,9 @@ Runner add_simulate_command(CLI::App& app) {
     const Trajectory trajectory = simulate(scenario);
     const InformationHistory history = scenario_information(scenario, trajectory);
     const std::filesystem::path out(arguments->out);
+    // A run.json left by an earlier run would vouch for files this run has not written yet.
+    std::error_code ignored;
+    std::filesystem::remove(out / "run.json", ignored);
 
     nlohmann::json run;
     run["standoff_version"] = kVersion;

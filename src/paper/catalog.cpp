@@ -13,7 +13,7 @@ void ReproduceOptions::validate() const {
       throw InputError(flag, std::to_string(value), fmt::format("must be in {} … {}", low, high));
     }
   };
-  check("--surface-points", surface_points, 2, 2001);
+  check("--surface-points", surface_points, 2, 501);  // 3 × 501² rows ≈ 40 MB of CSV
   check("--curve-points", curve_points, 2, 100001);
   check("--sigma-points", sigma_points, 2, 100001);
   check("--settling-grid-points", settling_grid_points, 2, 401);

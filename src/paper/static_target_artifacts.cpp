@@ -149,32 +149,37 @@ std::vector<Artifact> fig9_uncertainty(const ReproduceOptions& reproduce) {
   }
 
   // Settling time: first epoch with ρ_max ≤ 2 m. For a static target J_k only grows, so ρ_max
-  // never rises again once below the threshold.
+  // never rises again once below the threshold. The paper's Fig. 9b is the two one-offset
+  // sweeps (r̂ at γ̂ = 0, γ̂ at r̂ = 0); the combined r̂ × γ̂ grid goes beyond it.
   const int n = reproduce.settling_grid_points;
+  std::vector<std::string> sweep_column;
   std::vector<double> r_column, gamma_column, settling_column, settled_column;
-  for (int i = 0; i < n; ++i) {
-    const double r_hat = 2.0 * i / (n - 1);
-    for (int j = 0; j < n; ++j) {
-      const double gamma_hat = (std::numbers::pi / 2.0) * j / (n - 1);
-      const SensingGeometry geometry =
-          fixed_offset_geometry(kEpochs, kStandoffM, kSpeedMps, kStepS, r_hat, gamma_hat);
-      const InformationHistory history =
-          information_history(geometry, sensor, options, kStandoffM);
-      double settling = std::nan("");
-      for (int e = 0; e < history.epochs(); ++e) {
-        if (history.rho_max_m[e] <= kSettlingThresholdM) {
-          settling = history.epoch[e] * kStepS;
-          break;
-        }
+  auto add_point = [&](const std::string& sweep, double r_hat, double gamma_hat) {
+    const SensingGeometry geometry =
+        fixed_offset_geometry(kEpochs, kStandoffM, kSpeedMps, kStepS, r_hat, gamma_hat);
+    const InformationHistory history = information_history(geometry, sensor, options, kStandoffM);
+    double settling = std::nan("");
+    for (int e = 0; e < history.epochs(); ++e) {
+      if (history.rho_max_m[e] <= kSettlingThresholdM) {
+        settling = history.epoch[e] * kStepS;
+        break;
       }
-      r_column.push_back(r_hat);
-      gamma_column.push_back(gamma_hat);
-      settling_column.push_back(settling);
-      settled_column.push_back(std::isnan(settling) ? 0.0 : 1.0);
     }
-  }
+    sweep_column.push_back(sweep);
+    r_column.push_back(r_hat);
+    gamma_column.push_back(gamma_hat);
+    settling_column.push_back(settling);
+    settled_column.push_back(std::isnan(settling) ? 0.0 : 1.0);
+  };
+  auto r_at = [&](int i) { return 2.0 * i / (n - 1); };
+  auto gamma_at = [&](int j) { return (std::numbers::pi / 2.0) * j / (n - 1); };
+  for (int i = 0; i < n; ++i) add_point("r_hat", r_at(i), 0.0);
+  for (int j = 0; j < n; ++j) add_point("gamma_hat", 0.0, gamma_at(j));
+  for (int i = 0; i < n; ++i)
+    for (int j = 0; j < n; ++j) add_point("grid", r_at(i), gamma_at(j));
   Table settling;
-  settling.add("r_hat", r_column)
+  settling.add("sweep", sweep_column)
+      .add("r_hat", r_column)
       .add("gamma_hat_rad", gamma_column)
       .add("settling_time_s", settling_column)
       .add("settled", settled_column);
@@ -189,7 +194,8 @@ std::vector<Artifact> fig9_uncertainty(const ReproduceOptions& reproduce) {
   Artifact settling_artifact{"fig9_settling", std::move(settling), record};
   settling_artifact.parameters["description"] =
       "settling time: first epoch (s) with rho_max <= 2 m; nan (settled = 0) if never within "
-      "the horizon";
+      "the horizon. sweep = r_hat (gamma_hat = 0) and gamma_hat (r_hat = 0) are the paper's "
+      "Fig. 9b; sweep = grid is the combined r_hat x gamma_hat grid (beyond the paper)";
   settling_artifact.parameters["threshold_m"] = kSettlingThresholdM;
   settling_artifact.parameters["grid"] = {{"r_hat", {0.0, 2.0, n}},
                                           {"gamma_hat_rad", {0.0, std::numbers::pi / 2.0, n}}};

@@ -24,9 +24,9 @@ void check_parameters(const PolicyParameters& parameters) {
     throw InputError("policy.separation_rad", format_value(parameters.separation_rad),
                      "must be finite");
   }
-  if (!(std::isfinite(parameters.heading_gain_per_s) && parameters.heading_gain_per_s >= 0.0)) {
+  if (!(std::isfinite(parameters.heading_gain_per_s) && parameters.heading_gain_per_s > 0.0)) {
     throw InputError("policy.heading_gain_per_s", format_value(parameters.heading_gain_per_s),
-                     "must be finite and >= 0");
+                     "must be finite and > 0");
   }
   if (!(std::isfinite(parameters.phase_gain) && parameters.phase_gain >= 0.0)) {
     throw InputError("policy.phase_gain", format_value(parameters.phase_gain),

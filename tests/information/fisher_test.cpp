@@ -44,8 +44,9 @@ Eigen::MatrixXd epoch_measurement(const SensingGeometry& geometry, int row,
 }
 
 TEST(FisherRecursion, StaticTargetIsTheSumOfMeasurements) {
-  // Reference: Φ = I and J_0 = 0 (Sec. V.A) make J_k = Σ_{j≤k} M_j; summing the same matrices in
-  // the same order in the test gives the same doubles up to reassociation: 1e-15 relative.
+  // Reference: Φ = I and J_0 = 0 (Sec. V.A) make J_k = Σ_{j≤k} M_j; the library may associate
+  // the 40 × 3 positive terms differently, so the bound is n ε ≈ 120 · 1.1e-16 = 1.3e-14
+  // relative to the sum's norm: 2e-14.
   std::mt19937_64 random(1);
   const SensingGeometry geometry = testing::random_geometry(random, 40, 3, 300.0);
   const RangeBearingSensor sensor{20.0, 2.0 * kDegree};
@@ -55,7 +56,7 @@ TEST(FisherRecursion, StaticTargetIsTheSumOfMeasurements) {
   for (int k = 1; k <= 40; ++k) {
     sum += epoch_measurement(geometry, k - 1, sensor, 2);
     EXPECT_TRUE(MatricesNear(history[static_cast<std::size_t>(k - 1)] / sum.norm(),
-                             sum / sum.norm(), 1e-15, Compare::absolute))
+                             sum / sum.norm(), 2e-14, Compare::absolute))
         << "k = " << k;
   }
   EXPECT_TRUE(MatricesNear(final_fisher_information(geometry, sensor, {}), history.back(), 0.0,

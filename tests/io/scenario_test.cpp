@@ -593,6 +593,10 @@ std::vector<BadCase> bad_cases() {
       {"heading_gain_negative",
        [](json& t) { at(t, "/policy/heading_gain_per_s") = -1; },
        {"policy.heading_gain_per_s = -1"}},
+      // Eq. 8's discrete loop e_{k+1} = (1 − k_a T_s) e_k: k_a T_s = 2 is unstable.
+      {"heading_gain_unstable",
+       [](json& t) { at(t, "/policy/heading_gain_per_s") = 2.0; },
+       {"policy.heading_gain_per_s = 2", "< 2 / time.step_s"}},
       {"phase_gain_negative",
        [](json& t) { at(t, "/policy/phase_gain") = -0.1; },
        {"policy.phase_gain = -0.1", ">= 0"}},

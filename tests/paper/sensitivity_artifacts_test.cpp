@@ -43,7 +43,8 @@ TEST(Sec4, StatementsAreTheLibraryValues) {
   const Artifact artifact = sec4_statements();
   const auto& quantity = artifact.table.text("quantity");
   const auto& value = artifact.table.numbers("value");
-  ASSERT_FALSE(quantity.empty());
+  // Two crossings for each of σ̂ = 0.01 and 0.1 (Sec. IV), then the threshold.
+  ASSERT_EQ(quantity.size(), 5u);
   EXPECT_EQ(quantity.back(), "phase_range_threshold");
   EXPECT_NEAR(value.back(), std::sqrt(3.0), 1e-12);
   for (std::size_t i = 0; i + 1 < quantity.size(); ++i) {

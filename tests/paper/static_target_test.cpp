@@ -77,6 +77,8 @@ TEST(FixedOffsets, OptimalConfigurationSettlesWhenIdealBoundReachesTwoMetres) {
   ASSERT_EQ(artifacts.size(), 2u);
   const Table& settling = artifacts[1].table;
   EXPECT_EQ(artifacts[1].name, "fig9_settling");
+  EXPECT_EQ(settling.text("sweep")[0], "r_hat");
+  EXPECT_EQ(settling.rows(), 21u + 21u + 21u * 21u);  // two sweeps and the grid
   EXPECT_EQ(settling.numbers("r_hat")[0], 0.0);
   EXPECT_EQ(settling.numbers("gamma_hat_rad")[0], 0.0);
   EXPECT_EQ(settling.numbers("settling_time_s")[0], std::ceil(1.0 / (4.0 * w)));

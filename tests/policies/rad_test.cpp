@@ -50,7 +50,15 @@ TEST(RadPolicy, Fig3HoldsPhaseAndPlacesTheFasterAircraft) {
         0.0, 1e-12);
     // The slower aircraft flew the field at u_nom within its turn-rate limit.
     EXPECT_EQ(trajectory.speed_mps(k, 1 - faster), 20.0);
-    EXPECT_LE(std::abs(trajectory.turn_rate_radps(k, 1 - faster)), 0.2);
+    // Its turn rate is the Eq. 8 command of the field at its state (clamped by construction, so
+    // compare with the law itself rather than with the bound).
+    const AircraftState slower{{trajectory.x_m(k, 1 - faster), trajectory.y_m(k, 1 - faster)},
+                               trajectory.heading_rad(k, 1 - faster)};
+    const auto command = field_command(
+        slower, {trajectory.target_x_m(k), trajectory.target_y_m(k)}, drift, 20.0, standoff_m,
+        1.0, AircraftLimits{});
+    ASSERT_TRUE(command.has_value());
+    EXPECT_NEAR(trajectory.turn_rate_radps(k, 1 - faster), command->command.turn_rate_radps, 1e-12);
   }
   // Table 1: "in all cases, the minimum range is the desired range 300 m"; Eq. 11's ratio is
   // ≥ 1 and the field holds the slower aircraft to within a few centimetres.
