@@ -1,6 +1,10 @@
 """Sweep the desired phase separation gamma_des over [0, 90] deg for mu_gvf and mu_rad and plot
 the final information eta_hat_450 at three sensor ratios sigma_hat.
 
+The set-up is that of Sec. V.B except the initial headings, which here point along the orbit
+(theta + pi/2) instead of along the vector field, as a user building scenarios by hand would;
+the numbers therefore differ slightly from standoff's fig11.
+
 Run after the build (see README):
     PYTHONPATH=build/python /usr/bin/python3 examples/sweep_separation.py --out out/sweep.png
 
@@ -26,7 +30,7 @@ SIGMA_HATS = np.array([0.01, 1.0, 100.0])
 
 
 def scenario(policy: str, separation_deg: float) -> "_core.Scenario":
-    """Sec. V.B set-up: both aircraft on the 300 m circle at theta_1 = 0, theta_2 = gamma_des."""
+    """Both aircraft on the 300 m circle at theta_1 = 0, theta_2 = gamma_des (Sec. V.B)."""
     aircraft = []
     for theta in (0.0, math.radians(separation_deg)):
         aircraft.append({"position_m": [STANDOFF_M * math.cos(theta), STANDOFF_M * math.sin(theta)],

@@ -18,7 +18,14 @@ if ((${#missing[@]} == 0)); then
 fi
 echo "setup: installing ${missing[*]}" >&2
 sudo_cmd=()
-if [[ $(id -u) -ne 0 ]]; then sudo_cmd=(sudo); fi
+if [[ $(id -u) -ne 0 ]]; then
+  if ! command -v sudo >/dev/null; then
+    echo "setup: missing packages (${missing[*]}) and not root, and sudo is not installed;" \
+         "run this script as root or install them with apt-get" >&2
+    exit 1
+  fi
+  sudo_cmd=(sudo)
+fi
 export DEBIAN_FRONTEND=noninteractive
 if ! "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" >/tmp/standoff-apt.log 2>&1; then
   "${sudo_cmd[@]}" apt-get update -q >>/tmp/standoff-apt.log 2>&1

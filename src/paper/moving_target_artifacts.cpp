@@ -77,10 +77,11 @@ Scenario moving_target_scenario(const std::string& policy, double separation_rad
 }
 
 nlohmann::json moving_setup_record() {
+  const AircraftSpec aircraft;  // the scenarios above use the defaults: Sec. II's limits
   return {{"standoff_m", kStandoffM},
-          {"nominal_speed_mps", kNominalSpeedMps},
-          {"speed_limits_mps", {15.0, 25.0}},
-          {"turn_rate_limit_radps", 0.2},
+          {"nominal_speed_mps", aircraft.nominal_speed_mps},
+          {"speed_limits_mps", {aircraft.limits.min_speed_mps, aircraft.limits.max_speed_mps}},
+          {"turn_rate_limit_radps", aircraft.limits.turn_rate_limit_radps},
           {"step_s", kStepS},
           {"steps", kSteps},
           {"target_velocity_mps", {10.0, 0.0}},
