@@ -28,7 +28,7 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, MultipleLocator  # noqa: E402
 from matplotlib.transforms import offset_copy  # noqa: E402
 
-from .tables import MissingArtifactError, Table, as_table  # noqa: E402
+from .tables import MissingArtifactError, Table, as_table, settling_parts  # noqa: E402
 
 __all__ = [
     "FIGURES",
@@ -572,9 +572,11 @@ def _optional(source: Any, name: str) -> Table | None:
 @_styled
 def fig9(source: Any, settling: Any = None) -> Figure:
     """Fig. 9: a) ρ_max vs time for the offsets of Fig. 8 (σ̂ = 0.1, log axis); b) settling time
-    to 2 m over the r̂ × γ̂ grid (heat map).  ``source`` holds fig9 and/or fig9_settling (a
-    folder or a dict of artifact name -> table); ``settling`` may give the latter separately.
-    A missing table leaves its panel with a note."""
+    to 2 m vs r̂ (γ̂ = 0) and vs γ̂ (r̂ = 0), the paper's two sweeps; c) settling time over the
+    full r̂ × γ̂ grid (heat map, beyond the paper).  ``source`` holds fig9 and/or fig9_settling
+    (a folder or a dict of artifact name -> table); ``settling`` may give the latter
+    separately.  A missing table leaves its panels with a note; a fig9_settling.csv without
+    the ``sweep`` column is all grid (panel b then shows the grid's γ̂ = 0 and r̂ = 0 lines)."""
     if isinstance(source, Table) and source.name == "fig9_settling":
         curves, settle = None, source
     elif isinstance(source, (str, os.PathLike)) or (
@@ -586,10 +588,14 @@ def fig9(source: Any, settling: Any = None) -> Figure:
         settle = as_table(settling, "fig9_settling")
     if curves is None and settle is None:
         raise MissingArtifactError("Fig. 9 needs fig9.csv and/or fig9_settling.csv")
-    fig = _new_figure(PAPER_WIDTH_IN, 3.9)
-    ax_a, ax_b = fig.subplots(1, 2, gridspec_kw={"width_ratios": [1.15, 1.0]})
-    _fig9a(ax_a, curves)
-    _fig9b(fig, ax_b, settle)
+    fig = _new_figure(PAPER_WIDTH_IN, 6.4)
+    # two sub-figures, so that the legend beside a) and the colour bar of c) get their own room
+    top, bottom = fig.subfigures(2, 1, height_ratios=[1.0, 1.0])
+    _fig9a(top.subplots(), curves)
+    ax_b, ax_c = bottom.subplots(1, 2, gridspec_kw={"width_ratios": [1.0, 1.1]})
+    parts = settling_parts(settle) if settle is not None and settle.nrows else None
+    _fig9b(ax_b, parts)
+    _fig9c(bottom, ax_c, parts)
     return fig
 
 
@@ -646,17 +652,67 @@ def _fig9a(ax, table: Table | None) -> None:
     else:
         ax.set_xlim(0, float(times.max()) if times.size else 1.0)
         ax.set_xlabel(r"$t$ [s]")
-    # below the panel: inside, it would cover the steep early part of some curve
-    ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=3, fontsize=7,
-              handlelength=1.8, columnspacing=0.8, frameon=False)
+    # beside the panel: inside, it would cover the steep early part of some curve
+    ax.legend(loc="center left", bbox_to_anchor=(1.01, 0.5), ncol=1, fontsize=7,
+              handlelength=2.2, frameon=False)
 
 
-def _fig9b(fig, ax, table: Table | None) -> None:
+PAPER_SETTLING_S = (5.0, 25.0)  # the paper's Fig. 9b: settled within 5-25 s
+
+
+def _settled_times(rows: Table) -> np.ndarray:
+    return np.where(rows["settled"] > 0.5, rows["settling_time_s"], np.nan)
+
+
+def _fig9b(ax, parts) -> None:
     ax.set_title(r"b)  settling time to $\rho_{\mathrm{max}}$ < 2 m", loc="left")
-    if table is None or table.nrows == 0:
+    if parts is None:
         _note(ax, "fig9_settling.csv missing")
         return
-    time = np.where(table["settled"] > 0.5, table["settling_time_s"], np.nan)
+    r_rows, g_rows, _grid_rows, derived = parts
+    if r_rows.nrows == 0 and g_rows.nrows == 0:
+        _note(ax, "fig9_settling.csv has no sweep rows")
+        return
+    ax.axhspan(*PAPER_SETTLING_S, color="#bbbbbb", alpha=0.25, linewidth=0,
+               label="paper: 5–25 s")
+    highest = []
+    lines = ((r_rows, "r_hat", r"vs $\hat r$ ($\hat\gamma$ = 0)", OKABE_ITO["blue"], "-", "o"),
+             (g_rows, "gamma_hat_rad", r"vs $\hat\gamma$ [rad] ($\hat r$ = 0)",
+              OKABE_ITO["vermillion"], "--", "s"))
+    unsettled = []  # (offsets, colour) of the configurations that never settle
+    for rows, column, label, colour, dash, marker in lines:
+        if rows.nrows == 0:
+            continue
+        time = _settled_times(rows)
+        ax.plot(rows[column], time, color=colour, linestyle=dash, marker=marker,
+                markersize=3.5, label=label)
+        highest.append(float(np.nanmax(time)) if np.isfinite(time).any() else 0.0)
+        if not np.isfinite(time).all():
+            unsettled.append((rows[column][~np.isfinite(time)], colour))
+    top = max(max(highest, default=0.0), PAPER_SETTLING_S[1]) * 1.12
+    for offsets, colour in unsettled:  # in a row along the top, in the colour of the sweep
+        ax.plot(offsets, np.full(len(offsets), top), linestyle="none", marker="x",
+                color=colour, markersize=5, clip_on=False)
+    if unsettled:
+        ax.plot([], [], linestyle="none", marker="x", color="#444444", markersize=5,
+                label="not settled (at the top)")
+    ax.set_ylim(0, top * 1.04)
+    ax.set_xlim(left=0)
+    ax.set_xlabel(r"offset: $\hat r$, or $\hat\gamma$ [rad]")
+    ax.set_ylabel("settling time [s]")
+    ax.legend(loc="lower right", fontsize=7, title="from the grid's axes" if derived else None)
+
+
+def _fig9c(fig, ax, parts) -> None:
+    ax.set_title(r"c)  $\hat r \times \hat\gamma$ grid (beyond the paper)", loc="left")
+    if parts is None:
+        _note(ax, "fig9_settling.csv missing")
+        return
+    table = parts[2]
+    if table.nrows == 0:
+        _note(ax, "fig9_settling.csv has no grid rows")
+        return
+    time = _settled_times(table)
     table = Table(dict(table, _time=time), name=table.name, meta=table.meta)
     grid = _grid(table, "r_hat", "gamma_hat_rad", "_time")
     unsettled = ~(table["settled"] > 0.5)
@@ -680,7 +736,8 @@ def _fig9b(fig, ax, table: Table | None) -> None:
         ax.plot(table["r_hat"][unsettled], table["gamma_hat_rad"][unsettled], linestyle="none",
                 marker="x", color=OKABE_ITO["vermillion"], markersize=6,
                 label="not settled")
-        ax.legend(loc="upper right", fontsize=7)
+        # lower right (large r̂, γ̂ = 0): the corner least likely to hold an unsettled cell
+        ax.legend(loc="lower right", fontsize=7)
     ax.grid(False)
     ax.set_xlabel(r"$\hat r$")
     ax.set_ylabel(r"$\hat\gamma$ [rad]")

@@ -16,7 +16,12 @@ general rules are
   approximately if ≤ 0.10 (:data:`ETA_TOL`, :data:`ETA_TOL_APPROX`);
 * inequalities (η̂ > 0.99, 0.95 < η̂ < 1, "best"): reproduced if they hold at every point,
   approximately if they hold at ≥ 80 % of the points and are violated by ≤ 0.01 elsewhere
-  (:data:`INEQ_FRACTION`, :data:`INEQ_MARGIN`); "best" allows ties within 1e-6.
+  (:data:`INEQ_FRACTION`, :data:`INEQ_MARGIN`); "best" allows ties within 1e-6;
+* η̂ slightly above 1 in the closed-loop (moving-target) runs is physics, not a defect: the
+  turn-limited loop dips inside r_min, and closer measurements carry more information than the
+  ideal's at r_min.  The paper's "η̂ < 1" is the bound for r ≥ r_min, so an upper bound η̂ < 1
+  is not counted as violated by an excess ≤ 0.005 (:data:`ETA_EXCESS_TOL`), and any excess up
+  to 0.01 (:data:`ETA_EXCESS_NOTE`) is explained in the check's detail (see docs/tables.md).
 """
 from __future__ import annotations
 
@@ -33,7 +38,8 @@ from typing import Any, Callable, Mapping, Sequence
 
 import numpy as np
 
-from .tables import ARTIFACTS, Table, TableError, load_all, standoff_versions
+from .tables import (ARTIFACTS, Table, TableError, load_all, settling_parts,
+                     standoff_versions)
 
 __all__ = [
     "APPROXIMATELY", "CHECKS", "Check", "NOT_COMPUTED", "NO_DATA", "NOT_REPRODUCED", "Outcome",
@@ -66,6 +72,8 @@ THRESHOLD_FACTOR_APPROX = 1.25
 SETTLING_WINDOW_S = (5.0, 25.0)
 SETTLING_SLACK_S = 1.0  # one sample period (T_s = 1 s): settling is counted in whole epochs
 SETTLING_WINDOW_APPROX_S = (4.0, 30.0)
+ETA_EXCESS_TOL = 0.005  # "η̂ < 1" (closed loop): an excess this small does not count
+ETA_EXCESS_NOTE = 0.01  # an excess up to this is explained (dip inside r_min) in the detail
 FLAT_TOL = 0.01         # "no effect" on the η̂ axis
 FLAT_TOL_APPROX = 0.05
 CLOSED_FORM_TOL = 1e-6
@@ -163,6 +171,32 @@ def _sigma(table: Table, target: float) -> float:
 
 def _final(rows: Table, value: str = "eta_hat", order: str = "k") -> float:
     return float(rows[value][np.nanargmax(rows[order])])
+
+
+def _excess_note(values: Any) -> str:
+    """For the closed-loop η̂ of fig10/fig11: a note when η̂ exceeds 1 (explained up to
+    1 + ETA_EXCESS_NOTE by the aircraft's dip inside r_min), else ""."""
+    v = np.asarray(values, dtype=float)
+    v = v[np.isfinite(v)]
+    if v.size == 0 or v.max() <= 1.0 + 1e-12:
+        return ""
+    peak = float(v.max())
+    if peak <= 1.0 + ETA_EXCESS_NOTE + 1e-12:
+        return f"η̂ up to {peak:.4f} > 1: the aircraft dip inside r_min; see docs/tables.md"
+    return (f"η̂ up to {peak:.4f} > 1, more than the aircraft's dip inside r_min explains "
+            f"(≤ {1 + ETA_EXCESS_NOTE:g}); see docs/tables.md")
+
+
+def _with_note(detail: str, values: Any) -> str:
+    note = _excess_note(values)
+    return f"{detail}; {note}" if note and detail else note or detail
+
+
+def _upper_violation(values: np.ndarray) -> np.ndarray:
+    """By how much "η̂ < 1" fails per point: an excess ≤ ETA_EXCESS_TOL does not count (the
+    closed loop dips inside r_min), a larger one counts in full."""
+    excess = np.asarray(values, dtype=float) - 1.0
+    return np.where(excess <= ETA_EXCESS_TOL + 1e-12, 0.0, excess)
 
 
 # -- Table 1 ------------------------------------------------------------------------------------
@@ -398,10 +432,30 @@ def _check_fig8_gamma0(tables):
                                                 "σ̂ ≥ 10: final η̂ ≈ 1")
 
 
-def _settling_times(tables) -> tuple[np.ndarray, np.ndarray, str]:
+def _settling_times(tables) -> tuple[np.ndarray, np.ndarray, str, str]:
+    """Settling times of the paper's two sweeps (r̂ at γ̂ = 0, γ̂ at r̂ = 0): (times, settled,
+    source, a note on the r̂ × γ̂ grid beyond the paper or "")."""
+    grid_note = ""
     if "fig9_settling" in tables:
-        t = tables["fig9_settling"]
-        return t["settling_time_s"], t["settled"] > 0.5, "fig9_settling.csv"
+        r_rows, g_rows, grid, derived = settling_parts(tables["fig9_settling"])
+        if grid.nrows:
+            ok = grid["settled"] > 0.5
+            times = grid["settling_time_s"][ok & np.isfinite(grid["settling_time_s"])]
+            span = f"{times.min():g}–{times.max():g} s" if times.size else "none settled"
+            unsettled = int((~ok).sum())
+            grid_note = (f"grid of {grid.nrows} configurations: {span}"
+                         + (f", {unsettled} not settled" if unsettled and times.size else "")
+                         + ", beyond the paper")
+        if r_rows.nrows or g_rows.nrows:
+            rows = [t for t in (r_rows, g_rows) if t.nrows]
+            source = ("fig9_settling.csv, r_hat and gamma_hat sweeps" if not derived else
+                      "fig9_settling.csv without a sweep column: the grid's γ̂ = 0 and r̂ = 0 "
+                      "lines")
+            return (np.concatenate([t["settling_time_s"] for t in rows]),
+                    np.concatenate([t["settled"] > 0.5 for t in rows]), source, grid_note)
+        if "fig9" not in tables:
+            raise NoData("fig9_settling.csv has no r_hat / gamma_hat sweep rows"
+                         + (f" ({grid_note})" if grid_note else ""))
     t = tables["fig9"]
     times, settled = [], []
     for sweep in t.unique("sweep"):
@@ -413,18 +467,19 @@ def _settling_times(tables) -> tuple[np.ndarray, np.ndarray, str]:
             first = 0 if above.size == 0 else above[-1] + 1
             settled.append(first < line.nrows)
             times.append(float(line["t_s"][first]) if first < line.nrows else math.nan)
-    return np.array(times), np.array(settled, dtype=bool), "fig9.csv (computed from ρ_max)"
+    return (np.array(times), np.array(settled, dtype=bool), "fig9.csv (computed from ρ_max)",
+            grid_note)
 
 
 def _check_fig9_settling(tables):
-    times, settled, source = _settling_times(tables)
+    times, settled, source, grid_note = _settling_times(tables)
     if times.size == 0:
         raise NoData("no settling times")
     ok = times[settled & np.isfinite(times)]
     unsettled = int((~settled).sum())
     low = float(ok.min()) if ok.size else math.nan
     high = float(ok.max()) if ok.size else math.nan
-    text = f"{low:g}–{high:g} s over {times.size} configurations"
+    text = f"{low:g}–{high:g} s over {times.size} sweep configurations"
     if unsettled:
         text += f", {unsettled} not settled"
     lo, hi = SETTLING_WINDOW_S
@@ -436,7 +491,7 @@ def _check_fig9_settling(tables):
         verdict = APPROXIMATELY
     else:
         verdict = NOT_REPRODUCED
-    return text, verdict, f"from {source}"
+    return text, verdict, f"from {source}" + (f"; {grid_note}" if grid_note else "")
 
 
 def _check_fig9_fraction(tables):
@@ -469,7 +524,8 @@ def _check_fig10_three_orbits(sigma: float):
         error = float(np.max(np.abs(1 - late["eta_hat"])))
         detail = f"lowest at γ_des = {sep:g}°; γ_des present: " + \
                  ", ".join(f"{v:g}°" for v in lows)
-        return f"min η̂ for t̂ > 6π = {low:.4f}", grade(error, ETA_TOL, ETA_TOL_APPROX), detail
+        return (f"min η̂ for t̂ > 6π = {low:.4f}", grade(error, ETA_TOL, ETA_TOL_APPROX),
+                _with_note(detail, late["eta_hat"]))
     return check
 
 
@@ -478,17 +534,19 @@ def _check_fig10_circular_gvf(tables):
     rows = _rows(fig10, sigma_hat=_sigma(fig10, 1.0), policy="gvf")
     error = float(np.max(np.abs(rows["eta_hat"] - 1.0)))
     return (f"max |η̂ − 1| = {error:.3g}", grade(error, ETA_TOL, ETA_TOL_APPROX),
-            f"over all k and γ_des ({rows.nrows} points)")
+            _with_note(f"over all k and γ_des ({rows.nrows} points)", rows["eta_hat"]))
 
 
 def _check_fig10_circular_rad(tables):
     fig10 = tables["fig10"]
     s = _sigma(fig10, 1.0)
-    errors = {p: float(np.max(np.abs(_rows(fig10, sigma_hat=s, policy=p, separation_deg=0.0)
-                                     ["eta_hat"] - 1.0))) for p in ("gvf_rad", "rad")}
+    values = {p: _rows(fig10, sigma_hat=s, policy=p, separation_deg=0.0)["eta_hat"]
+              for p in ("gvf_rad", "rad")}
+    errors = {p: float(np.max(np.abs(v - 1.0))) for p, v in values.items()}
     error = max(errors.values())
     return (", ".join(f"{POLICY_TEXT[p]}: max |η̂ − 1| = {e:.3g}" for p, e in errors.items()),
-            grade(error, ETA_TOL, ETA_TOL_APPROX), "σ̂ = 1, γ_des = 0, all k")
+            grade(error, ETA_TOL, ETA_TOL_APPROX),
+            _with_note("σ̂ = 1, γ_des = 0, all k", np.concatenate(list(values.values()))))
 
 
 def _finals_by_separation(rows: Table) -> tuple[np.ndarray, np.ndarray]:
@@ -499,9 +557,10 @@ def _finals_by_separation(rows: Table) -> tuple[np.ndarray, np.ndarray]:
 def _check_fig10_small_separation(tables):
     fig10 = tables["fig10"]
     s = _sigma(fig10, 0.01)
-    verdicts, parts = [], []
+    verdicts, parts, all_finals = [], [], []
     for policy in ("gvf_rad", "rad"):
         seps, finals = _finals_by_separation(_rows(fig10, sigma_hat=s, policy=policy))
+        all_finals.append(finals)
         if len(seps) < 2:
             raise NoData(f"fig10.csv has fewer than two γ_des for {policy}")
         if np.all(np.diff(finals) < 0):
@@ -511,17 +570,18 @@ def _check_fig10_small_separation(tables):
         else:
             verdicts.append(NOT_REPRODUCED)
         parts.append(f"{POLICY_TEXT[policy]}: " + " > ".join(f"{v:.3f}" for v in finals))
-    return "; ".join(parts), worst(*verdicts), (
+    return "; ".join(parts), worst(*verdicts), _with_note(
         "final η̂ by increasing γ_des; reproduced if strictly decreasing, approximately if the "
-        "smallest γ_des still beats the largest")
+        "smallest γ_des still beats the largest", np.concatenate(all_finals))
 
 
 def _check_fig10_range_only(tables):
     fig10 = tables["fig10"]
     s = _sigma(fig10, 100.0)
-    verdicts, parts = [], []
+    verdicts, parts, all_finals = [], [], []
     for policy in ("gvf_rad", "rad"):
         seps, finals = _finals_by_separation(_rows(fig10, sigma_hat=s, policy=policy))
+        all_finals.append(finals)
         at90 = [f for sep, f in zip(seps, finals) if abs(sep - 90) < 1e-9]
         if not at90:
             raise NoData(f"fig10.csv has no γ_des = 90° for {policy}")
@@ -530,9 +590,9 @@ def _check_fig10_range_only(tables):
         verdicts.append(grade(gap, 1e-3, INEQ_MARGIN))
         parts.append(f"{POLICY_TEXT[policy]}: min final {np.nanmin(finals):.4f}, "
                      f"at 90° {at90[0]:.4f}")
-    return "; ".join(parts), worst(*verdicts), (
+    return "; ".join(parts), worst(*verdicts), _with_note(
         "all γ_des ≈ 1 at the end (tolerance 0.05/0.10), and γ_des = 90° the best (within "
-        "1e-3 reproduced, 0.01 approximately)")
+        "1e-3 reproduced, 0.01 approximately)", np.concatenate(all_finals))
 
 
 def _fig11_lines(fig11: Table) -> tuple[np.ndarray, dict[tuple[str, float], np.ndarray]]:
@@ -573,12 +633,13 @@ def _check_fig11_gvf90_best(tables):
     v = _line(lines, "gvf", 90.0)[keep]
     others = np.array([values[keep] for key, values in lines.items() if key != ("gvf", 90.0)])
     best_other = np.nanmax(others, axis=0) if others.size else np.full(v.shape, -np.inf)
-    violation = np.maximum.reduce([best_other - v - TIE, 0.95 - v, v - 1.0 - 1e-6,
+    violation = np.maximum.reduce([best_other - v - TIE, 0.95 - v, _upper_violation(v),
                                    np.zeros_like(v)])
     share = float(np.mean(v >= best_other - TIE))
     return (f"η̂_450 in [{np.nanmin(v):.4f}, {np.nanmax(v):.4f}]; best at "
             f"{100 * share:.0f} % of {v.size} σ̂ < 10", grade_inequality(violation),
-            "inequality rule: best (ties within 1e-6) and 0.95 < η̂ ≤ 1 at every σ̂ < 10")
+            _with_note("inequality rule: best (ties within 1e-6) and 0.95 < η̂ < 1 at every "
+                       f"σ̂ < 10 (η̂ ≤ 1 + {ETA_EXCESS_TOL:g} counts as < 1)", v))
 
 
 def _check_fig11_gamma0(tables):
@@ -590,7 +651,8 @@ def _check_fig11_gamma0(tables):
     verdict = worst(grade(error, ETA_TOL, ETA_TOL_APPROX), grade(spread, ETA_TOL, ETA_TOL_APPROX))
     return (f"η̂_450 in [{np.nanmin(values):.4f}, {np.nanmax(values):.4f}], spread "
             f"{spread:.3f}", verdict,
-            "max |η̂ − 0.95| and the largest difference between the three policies, σ̂ < 10")
+            _with_note("max |η̂ − 0.95| and the largest difference between the three "
+                       "policies, σ̂ < 10", values))
 
 
 def _check_fig11_rad90_poor(tables):
@@ -608,9 +670,10 @@ def _check_fig11_rad90_poor(tables):
         verdict = APPROXIMATELY
     else:
         verdict = NOT_REPRODUCED
-    return "; ".join(parts) + f" of {len(sigmas)} σ̂", verdict, (
+    values = np.concatenate([_line(lines, p, 90.0) for p in ("gvf_rad", "rad")])
+    return "; ".join(parts) + f" of {len(sigmas)} σ̂", verdict, _with_note(
         "'most of the range' = more than half of the σ̂ points; approximately if so with the "
-        "bound relaxed to 0.35")
+        "bound relaxed to 0.35", values)
 
 
 def _check_fig11_rad_best(tables):
@@ -627,7 +690,8 @@ def _check_fig11_rad_best(tables):
                     grade(float(np.max(1 - best_radial)), ETA_TOL, ETA_TOL_APPROX))
     return (f"best of μ_rad/μ_gvf_rad: η̂_450 ≥ {np.nanmin(best_radial):.4f}; beats μ_gvf at "
             f"{100 * np.mean(violation <= 0):.0f} % of {keep.sum()} σ̂ > 10", verdict,
-            "inequality rule for 'best', ≈ 1 rule (0.05/0.10) for the value")
+            _with_note("inequality rule for 'best', ≈ 1 rule (0.05/0.10) for the value",
+                       np.concatenate(radial + gvf)))
 
 
 def _check_fig11_rad_improves(tables):
@@ -652,8 +716,10 @@ def _check_fig11_rad_improves(tables):
                APPROXIMATELY if improving else NOT_REPRODUCED)
     text = ", ".join(f"{POLICY_TEXT[p]} ×{r:.2g}" for p, r in ratios.items())
     return (f"1 − η̂_450 from σ̂ = 10 to {sigmas[keep][-1]:g}: {text}", verdict,
-            f"μ_rad monotone: {monotone}, lowest at the largest σ̂: {lowest}; 'keeps improving' "
-            "= monotone and at least halved, 'plateau' = less than halved (best γ_des of each)")
+            _with_note(f"μ_rad monotone: {monotone}, lowest at the largest σ̂: {lowest}; "
+                       "'keeps improving' = monotone and at least halved, 'plateau' = less "
+                       "than halved (best γ_des of each; 1 − η̂ < 0 counts as 0)",
+                       np.concatenate([v[keep] for v in lines.values()])))
 
 
 def _check_fig11_gvf099(tables):
@@ -664,7 +730,7 @@ def _check_fig11_gvf099(tables):
         raise NoData("fig11.csv has no gvf")
     best = np.nanmax(np.array(gvf), axis=0)
     return (f"μ_gvf η̂_450 ≥ {np.nanmin(best):.4f} for σ̂ > 10", grade_inequality(0.99 - best),
-            "best γ_des of μ_gvf at each σ̂ > 10; inequality rule")
+            _with_note("best γ_des of μ_gvf at each σ̂ > 10; inequality rule", best))
 
 
 def _check_table1(policy: str):
@@ -695,6 +761,9 @@ _TABLE1_TOL = (f"each of the four numbers within the paper's rounding (±{TABLE1
 _ETA_TOL_TEXT = (f"|η̂ − v| ≤ {ETA_TOL} → reproduced, ≤ {ETA_TOL_APPROX} → approximately")
 _INEQ_TEXT = (f"holds at every point → reproduced; at ≥ {100 * INEQ_FRACTION:.0f} % of points "
               f"and violated by ≤ {INEQ_MARGIN} elsewhere → approximately")
+_EXCESS_TEXT = (f"η̂ above 1 by ≤ {ETA_EXCESS_TOL:g} counts as < 1 (the paper's bound holds for "
+                "r ≥ r_min; the closed loop dips slightly inside r_min, see docs/tables.md); a "
+                "larger excess counts in full")
 
 CHECKS: tuple[Check, ...] = (
     Check("sec4.crossings.0.01",
@@ -732,12 +801,15 @@ CHECKS: tuple[Check, ...] = (
           "σ̂ ≤ 1: max η̂ < 0.99 → reproduced, < 1 → approximately; σ̂ ≥ 10: final η̂ ≈ 1 "
           f"({ETA_TOL}/{ETA_TOL_APPROX})", (("fig8",),), _check_fig8_gamma0),
     Check("fig9.settling",
-          "Fig. 9b: ρ_max falls below 2 m within 5–25 s for every configuration (σ̂ = 0.1)",
+          "Fig. 9b: ρ_max falls below 2 m within 5–25 s for every offset of the r̂ sweep "
+          "(γ̂ = 0) and the γ̂ sweep (r̂ = 0) (σ̂ = 0.1)",
           "5–25 s",
-          f"all settled within [{SETTLING_WINDOW_S[0] - SETTLING_SLACK_S:g}, "
+          "graded on the r_hat and gamma_hat sweep rows only (the r̂ × γ̂ grid goes beyond the "
+          "paper; its range is in the detail): all settled within "
+          f"[{SETTLING_WINDOW_S[0] - SETTLING_SLACK_S:g}, "
           f"{SETTLING_WINDOW_S[1] + SETTLING_SLACK_S:g}] s (±1 sample) → reproduced; within "
           f"[{SETTLING_WINDOW_APPROX_S[0]:g}, {SETTLING_WINDOW_APPROX_S[1]:g}] s → approximately; "
-          "any configuration unsettled → not reproduced",
+          "any sweep configuration unsettled → not reproduced",
           (("fig9_settling",), ("fig9",)), _check_fig9_settling),
     Check("fig9.fraction_metre",
           "Fig. 9a: the information lost to a range offset (γ̂ = 0, r̂ > 0) costs only fractions "
@@ -773,7 +845,8 @@ CHECKS: tuple[Check, ...] = (
           "approximately)", (("fig10",),), _check_fig10_range_only),
     Check("fig11.gvf90_best",
           "Fig. 11a: for σ̂ < 10 the best policy is μ_gvf with γ_des = 90°, with "
-          "0.95 < η̂_450 < 1", "best; 0.95 < η̂_450^gvf < 1", _INEQ_TEXT, (("fig11",),),
+          "0.95 < η̂_450 < 1", "best; 0.95 < η̂_450^gvf < 1", f"{_INEQ_TEXT}; {_EXCESS_TEXT}",
+          (("fig11",),),
           _check_fig11_gvf90_best),
     Check("fig11.gamma0_095",
           "Fig. 11a: with γ_des = 0 all three policies reach the same η̂_450 ≈ 0.95 (σ̂ < 10)",
@@ -904,9 +977,13 @@ CAPTIONS: dict[str, tuple[str, str, str]] = {
              "Row b climbs to 1 for every γ̂; row a levels off below 1 except at σ̂ = 100."),
     "fig9": ("Fig. 9",
              "Absolute magnitude of estimate uncertainty: a) maximum singular value ρ_max, and "
-             "b) settling time for σ_R = 52.35 m and σ_θ = 1 deg (σ̂ = 0.1).",
-             "All curves fall below the 2 m line within 5–25 s; the range offsets end only "
-             "fractions of a metre above the optimum."),
+             "b) settling time for σ_R = 52.35 m and σ_θ = 1 deg (σ̂ = 0.1). (Panel b shows the "
+             "paper's two sweeps, settling time vs r̂ at γ̂ = 0 and vs γ̂ at r̂ = 0; panel c, the "
+             "combined r̂ × γ̂ grid, goes beyond the paper.)",
+             "All curves of a) fall below the 2 m line, and both sweeps of b) settle inside the "
+             "paper's 5–25 s band (shaded); the range offsets end only fractions of a metre "
+             "above the optimum. Panel c shows how offsets in r̂ and γ̂ combine; the paper's "
+             "5–25 s is not claimed for it."),
     "fig10": ("Fig. 10",
               "Information cost vs time for different control policies: a) σ̂ = 10⁻², "
               "b) σ̂ = 10⁰, and c) σ̂ = 10², one line per desired separation γ_des.",

@@ -26,6 +26,8 @@ __all__ = [
     "ARTIFACTS",
     "ArtifactSpec",
     "MissingArtifactError",
+    "SETTLING_GRID",
+    "SETTLING_SWEEPS",
     "Table",
     "TableError",
     "TEXT_COLUMNS",
@@ -36,6 +38,7 @@ __all__ = [
     "present_artifacts",
     "read_csv",
     "read_sidecar",
+    "settling_parts",
     "standoff_versions",
 ]
 
@@ -50,14 +53,20 @@ class ArtifactSpec:
     name: str
     columns: tuple[str, ...]
     title: str
+    #: columns that tables written by older versions may lack (readers supply a default)
+    optional: tuple[str, ...] = ()
 
     @property
     def text_columns(self) -> tuple[str, ...]:
         return tuple(c for c in self.columns if c in TEXT_COLUMNS)
 
+    @property
+    def required(self) -> tuple[str, ...]:
+        return tuple(c for c in self.columns if c not in self.optional)
 
-def _spec(name: str, columns: str, title: str) -> tuple[str, ArtifactSpec]:
-    return name, ArtifactSpec(name, tuple(columns.split()), title)
+
+def _spec(name: str, columns: str, title: str, optional: str = "") -> tuple[str, ArtifactSpec]:
+    return name, ArtifactSpec(name, tuple(columns.split()), title, tuple(optional.split()))
 
 
 #: Every artifact the C++ side writes, in paper order.
@@ -77,8 +86,9 @@ ARTIFACTS: dict[str, ArtifactSpec] = dict(
               "Fig. 8: static target, cost vs time (Eq. 33)"),
         _spec("fig9", "sweep r_hat gamma_hat_rad k t_s t_hat rho_max_m",
               "Fig. 9a: static target, error bound vs time"),
-        _spec("fig9_settling", "r_hat gamma_hat_rad settling_time_s settled",
-              "Fig. 9b: static target, settling time to 2 m"),
+        _spec("fig9_settling", "sweep r_hat gamma_hat_rad settling_time_s settled",
+              "Fig. 9b, c: static target, settling time to 2 m (sweeps and grid)",
+              optional="sweep"),
         _spec("fig10", "sigma_hat policy separation_deg k t_hat eta_hat rho_max_m",
               "Fig. 10: moving target, cost vs time per policy"),
         _spec("fig11", "sigma_hat policy separation_deg eta_hat",
@@ -289,7 +299,8 @@ def read_sidecar(path: str | os.PathLike) -> dict[str, Any]:
 
 
 def load(directory: str | os.PathLike, name: str) -> Table:
-    """Read ``DIR/<name>.csv`` and its sidecar, checking the artifact's required columns.
+    """Read ``DIR/<name>.csv`` and its sidecar, checking the artifact's required columns
+    (``ArtifactSpec.optional`` ones, e.g. fig9_settling's ``sweep``, may be absent).
 
     Raises :class:`MissingArtifactError` if the CSV is absent, :class:`TableError` if it is
     malformed, and ``KeyError`` for an unknown artifact name.
@@ -300,7 +311,7 @@ def load(directory: str | os.PathLike, name: str) -> Table:
     csv_path = directory / f"{name}.csv"
     if not csv_path.is_file():
         raise MissingArtifactError(f"{csv_path}: no such file")
-    table = read_csv(csv_path, name=name, required=ARTIFACTS[name].columns)
+    table = read_csv(csv_path, name=name, required=ARTIFACTS[name].required)
     table.meta = read_sidecar(directory / f"{name}.json")
     sidecar_columns = table.meta.get("columns")
     if isinstance(sidecar_columns, list) and list(sidecar_columns) != list(table):
@@ -371,3 +382,29 @@ def standoff_versions(tables: Mapping[str, Table]) -> dict[str, list[str]]:
     for name, table in tables.items():
         versions.setdefault(table.version or "unknown", []).append(name)
     return versions
+
+
+#: The values of fig9_settling's ``sweep`` column: the paper's two 1-D sweeps (Fig. 9b) and the
+#: full r̂ × γ̂ grid (beyond the paper).
+SETTLING_SWEEPS = ("r_hat", "gamma_hat")
+SETTLING_GRID = "grid"
+
+
+def settling_parts(table: Table) -> tuple[Table, Table, Table, bool]:
+    """Split fig9_settling into (r̂ sweep, γ̂ sweep, grid, derived).
+
+    The sweeps are the rows with ``sweep`` = ``r_hat`` (γ̂ = 0) and ``gamma_hat`` (r̂ = 0), the
+    grid those with ``grid``.  A table without a ``sweep`` column (written before it existed)
+    is all grid; then, as when the sweep rows are absent, the sweeps are read off the grid's
+    γ̂ = 0 and r̂ = 0 lines and ``derived`` is True."""
+    if "sweep" in table:
+        r_rows = table.where(sweep=SETTLING_SWEEPS[0]).sorted_by("r_hat")
+        g_rows = table.where(sweep=SETTLING_SWEEPS[1]).sorted_by("gamma_hat_rad")
+        grid = table.where(sweep=SETTLING_GRID)
+    else:
+        r_rows = g_rows = table.mask(np.zeros(table.nrows, dtype=bool))
+        grid = table
+    if r_rows.nrows or g_rows.nrows or grid.nrows == 0:
+        return r_rows, g_rows, grid, False
+    return (grid.where(gamma_hat_rad=0.0).sorted_by("r_hat"),
+            grid.where(r_hat=0.0).sorted_by("gamma_hat_rad"), grid, True)

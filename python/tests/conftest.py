@@ -187,19 +187,29 @@ def _fig9(steps=60):
     return cols
 
 
-def _fig9_settling(steps=60):
-    cols = {c: [] for c in "r_hat gamma_hat_rad settling_time_s settled".split()}
-    for rh in np.linspace(0, 0.75, 6):
-        for gh in np.linspace(0, math.pi / 2, 7):
-            k, J, _ = static_information(rh, gh, math.radians(1.0), 52.35, steps)
-            rho = _rho(J)
-            above = np.nonzero(rho > 2.0)[0]
-            first = 0 if above.size == 0 else above[-1] + 1
-            settled = first < steps
-            cols["r_hat"].append(rh)
-            cols["gamma_hat_rad"].append(gh)
-            cols["settling_time_s"].append(float(k[first]) if settled else math.nan)
-            cols["settled"].append(1.0 if settled else 0.0)
+def settling_time(r_hat, gamma_hat, steps=60):
+    """(first time after which ρ_max ≤ 2 m for good [s] or nan, settled) of the Fig. 9 setup."""
+    k, J, _ = static_information(r_hat, gamma_hat, math.radians(1.0), 52.35, steps)
+    above = np.nonzero(_rho(J) > 2.0)[0]
+    first = 0 if above.size == 0 else above[-1] + 1
+    return (float(k[first]), True) if first < steps else (math.nan, False)
+
+
+def _fig9_settling(n=6):
+    """The two sweeps of Fig. 9b (7-24 s, inside the paper's 5-25 s) and the n × n grid beyond
+    the paper (7-27 s: large r̂ and γ̂ together take longer)."""
+    cols = {c: [] for c in "sweep r_hat gamma_hat_rad settling_time_s settled".split()}
+    radii, phases = np.linspace(0, 2, n), np.linspace(0, math.pi / 2, n)
+    configurations = ([("r_hat", rh, 0.0) for rh in radii]
+                      + [("gamma_hat", 0.0, gh) for gh in phases]
+                      + [("grid", rh, gh) for rh in radii for gh in phases])
+    for sweep, rh, gh in configurations:
+        time, settled = settling_time(rh, gh)
+        cols["sweep"].append(sweep)
+        cols["r_hat"].append(rh)
+        cols["gamma_hat_rad"].append(gh)
+        cols["settling_time_s"].append(time)
+        cols["settled"].append(1.0 if settled else 0.0)
     return cols
 
 

@@ -50,3 +50,27 @@ def test_sweep_separation_rejects_bad_points(tmp_path):
                             env=python_env(), capture_output=True, text=True, timeout=60)
     assert result.returncode == 2
     assert "--points" in result.stderr
+
+
+def cli_path() -> pathlib.Path:
+    if "STANDOFF_CLI" in os.environ:
+        return pathlib.Path(os.environ["STANDOFF_CLI"])
+    return pathlib.Path(standoff.__file__).resolve().parents[2] / "standoff"
+
+
+def test_reproduce_renders_figures_and_report_end_to_end(tmp_path):
+    # The README's main job on a subset: C++ tables, then the Python figures and report.
+    result = subprocess.run([str(cli_path()), "reproduce", "--out", str(tmp_path), "--only", "fig7,sec4,table1"],
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr
+    for name in ("fig7", "table1"):
+        assert (tmp_path / f"{name}.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert (tmp_path / f"{name}.svg").read_text().rstrip().endswith("</svg>")
+    html = (tmp_path / "report.html").read_text()
+    # Self-contained: images embedded, nothing fetched from the network.
+    assert "data:image/png;base64," in html or "<svg" in html
+    for attribute in ('src="http', "src='http", 'href="http', "href='http", "url(http"):
+        assert attribute not in html
+    markdown = (tmp_path / "report.md").read_text()
+    assert "Table 1" in markdown
+    assert "report:" in result.stderr  # progress names where the report is

@@ -201,6 +201,43 @@ def test_fig9_draws_the_panel_it_has(data, tmp_path):
         figures.fig9(tmp_path / "nowhere")
 
 
+def _titles(fig):
+    return [ax.get_title(loc="left") for ax in fig.axes]
+
+
+def _notes(fig):
+    return [t.get_text() for ax in fig.axes for t in ax.texts]
+
+
+def test_fig9_draws_the_sweeps_and_the_grid(data):
+    fig = figures.fig9({"fig9": data["fig9"], "fig9_settling": data["fig9_settling"]})
+    titles = _titles(fig)
+    assert any(t.startswith("b)") for t in titles)
+    assert any(t.startswith("c)") and "beyond the paper" in t for t in titles)
+    ax_b = next(ax for ax in fig.axes if ax.get_title(loc="left").startswith("b)"))
+    labels = ax_b.get_legend_handles_labels()[1]
+    assert "paper: 5–25 s" in labels and len(ax_b.get_lines()) == 2
+    # the sweep lines hold the sweep rows only (6 points each), not the 36 grid points
+    assert [len(line.get_xdata()) for line in ax_b.get_lines()] == [6, 6]
+    ax_c = next(ax for ax in fig.axes if ax.get_title(loc="left").startswith("c)"))
+    assert ax_c.collections and ax_c.collections[0].get_array().size == 36
+
+
+def test_fig9_reads_a_settling_table_without_the_sweep_column(data, tmp_path):
+    t = data["fig9_settling"]
+    grid = t["sweep"] == "grid"
+    write_artifact(tmp_path, "fig9_settling", {c: v[grid] for c, v in t.items() if c != "sweep"})
+    fig = figures.fig9(tmp_path)
+    assert "fig9.csv missing" in _notes(fig)
+    ax_b = next(ax for ax in fig.axes if ax.get_title(loc="left").startswith("b)"))
+    assert ax_b.get_legend().get_title().get_text() == "from the grid's axes"
+    assert [len(line.get_xdata()) for line in ax_b.get_lines()] == [6, 6]
+    # sweep rows only: panel c says there is no grid
+    only_sweeps = {c: v[~grid] for c, v in t.items()}
+    fig = figures.fig9({"fig9_settling": only_sweeps})
+    assert "fig9_settling.csv has no grid rows" in _notes(fig)
+
+
 def test_figures_survive_nan_and_inf(data, tmp_path):
     fig11 = data["fig11"]
     fig11["eta_hat"][::7] = np.nan
@@ -210,8 +247,8 @@ def test_figures_survive_nan_and_inf(data, tmp_path):
     notes = [t.get_text() for ax in fig.axes for t in ax.texts]
     assert any("not shown" in n for n in notes)
     data["fig9"]["rho_max_m"][:3] = np.inf
-    data["fig9_settling"]["settled"][0] = 0
-    data["fig9_settling"]["settling_time_s"][0] = np.nan
+    data["fig9_settling"]["settled"][[0, 8, -1]] = 0  # r̂ sweep, γ̂ sweep, grid
+    data["fig9_settling"]["settling_time_s"][[0, 8, -1]] = np.nan
     fig = figures.fig9({"fig9": data["fig9"], "fig9_settling": data["fig9_settling"]})
     for name, fig in (("fig11", figures.fig11(fig11)), ("fig9", fig)):
         paths = figures.save_figure(fig, tmp_path, name)

@@ -91,8 +91,13 @@ def _b_fig8_gamma0(d):
     _set(t, rows, "eta_hat", 1.0)
 
 
+def _sweep_row(d, sweep, index):
+    """Row number of the ``index``-th row of a fig9_settling sweep."""
+    return np.nonzero(d["fig9_settling"]["sweep"] == sweep)[0][index]
+
+
 def _b_settling(d):
-    d["fig9_settling"]["settling_time_s"][5] = 40.0
+    d["fig9_settling"]["settling_time_s"][_sweep_row(d, "r_hat", -1)] = 40.0
 
 
 def _b_fraction(d):
@@ -227,7 +232,7 @@ def _table1_half_degree(d):
 
 
 def _settling_28(d):
-    d["fig9_settling"]["settling_time_s"][3] = 28.0
+    d["fig9_settling"]["settling_time_s"][_sweep_row(d, "gamma_hat", -1)] = 28.0
 
 
 def _gvf_092(d):
@@ -258,6 +263,85 @@ def test_near_misses_are_approximately(data, tables_of, check_id):
     APPROXIMATE[check_id](data)
     outcome = verdicts(tables_of(data))[check_id]
     assert outcome.verdict == APPROXIMATELY, (outcome.standoff, outcome.detail)
+
+
+# -- Fig. 9b: the paper's sweeps are graded, the grid beyond the paper is only reported -------------
+@pytest.mark.parametrize("sweep, time", [("r_hat", 3.0), ("gamma_hat", 35.0), ("r_hat", np.nan)])
+def test_settling_outside_the_window_on_a_sweep_fails(data, tables_of, sweep, time):
+    t = data["fig9_settling"]
+    row = _sweep_row(data, sweep, 2)
+    t["settling_time_s"][row] = time
+    t["settled"][row] = 0.0 if np.isnan(time) else 1.0
+    outcome = verdicts(tables_of(data))["fig9.settling"]
+    assert outcome.verdict == NOT_REPRODUCED, (outcome.standoff, outcome.detail)
+
+
+def test_grid_rows_do_not_affect_the_settling_verdict(data, tables_of):
+    t = data["fig9_settling"]
+    grid = t["sweep"] == "grid"
+    before = verdicts(tables_of(data))["fig9.settling"]
+    assert before.verdict == REPRODUCED
+    assert "12 sweep configurations" in before.standoff
+    # the synthetic grid already reaches 27 s, beyond the paper's 25 s (+1 sample)
+    assert "grid of 36 configurations: 7–27 s, beyond the paper" in before.detail
+    t["settling_time_s"] = np.where(grid, 60.0, t["settling_time_s"])
+    t["settled"][np.nonzero(grid)[0][-3:]] = 0.0
+    t["settling_time_s"][np.nonzero(grid)[0][-3:]] = np.nan
+    after = verdicts(tables_of(data))["fig9.settling"]
+    assert after.verdict == REPRODUCED and after.standoff == before.standoff
+    assert "grid of 36 configurations: 60–60 s, 3 not settled, beyond the paper" in after.detail
+
+
+def test_settling_without_the_sweep_column_uses_the_grid_axes(data, tables_of):
+    t = data["fig9_settling"]
+    grid = t["sweep"] == "grid"
+    data["fig9_settling"] = {c: v[grid] for c, v in t.items() if c != "sweep"}
+    outcome = verdicts(tables_of(data))["fig9.settling"]
+    assert outcome.verdict == REPRODUCED
+    assert "without a sweep column" in outcome.detail and "grid of 36" in outcome.detail
+    assert outcome.standoff.startswith("7–24 s over 12")
+
+
+def test_settling_falls_back_on_the_curves(data, tables_of):
+    outcome = verdicts(tables_of(data, [n for n in data if n != "fig9_settling"]))
+    assert outcome["fig9.settling"].verdict == REPRODUCED
+    assert "fig9.csv (computed from ρ_max)" in outcome["fig9.settling"].detail
+
+
+# -- η̂ slightly above 1 in the closed loop (the aircraft dip inside r_min) -------------------------
+def _gvf90_point(d, value):
+    t, rows = _fig11(d, "gvf", 90, "below")
+    t["eta_hat"][np.nonzero(rows)[0][-1]] = value
+
+
+def test_eta_slightly_above_one_passes_with_a_note(data, tables_of):
+    _gvf90_point(data, 1.003)
+    outcome = verdicts(tables_of(data))["fig11.gvf90_best"]
+    assert outcome.verdict == REPRODUCED, (outcome.standoff, outcome.detail)
+    assert "η̂ up to 1.0030 > 1: the aircraft dip inside r_min; see docs/tables.md" in \
+        outcome.detail
+    assert "0.005" in outcome.tolerance and "r_min" in outcome.tolerance
+
+
+@pytest.mark.parametrize("value", [1.02, 1.008])
+def test_eta_clearly_above_one_is_a_violation(data, tables_of, value):
+    _gvf90_point(data, value)
+    outcome = verdicts(tables_of(data))["fig11.gvf90_best"]
+    assert outcome.verdict == (NOT_REPRODUCED if value > 1 + report.INEQ_MARGIN else
+                               APPROXIMATELY), (outcome.standoff, outcome.detail)
+    if value > 1.01:
+        assert "more than the aircraft's dip inside r_min explains" in outcome.detail
+    else:
+        assert "the aircraft dip inside r_min" in outcome.detail
+
+
+def test_fig10_notes_eta_above_one(data, tables_of):
+    assert "r_min" not in verdicts(tables_of(data))["fig10.circular_gvf"].detail
+    t, rows = _fig10(data, 1.0, "gvf", 90)
+    t["eta_hat"][np.nonzero(rows)[0][100]] = 1.0023
+    outcome = verdicts(tables_of(data))["fig10.circular_gvf"]
+    assert outcome.verdict == REPRODUCED
+    assert "η̂ up to 1.0023 > 1: the aircraft dip inside r_min" in outcome.detail
 
 
 def test_design_numbers_for_gvf_rad_are_not_reproduced(data, tables_of):
