@@ -7,41 +7,28 @@
 #include <numbers>
 
 namespace standoff {
-namespace {
-
-template <typename Derived>
-std::vector<double> to_vector(const Eigen::DenseBase<Derived>& values) {
-  std::vector<double> out(static_cast<std::size_t>(values.size()));
-  for (Eigen::Index i = 0; i < values.size(); ++i) {
-    out[static_cast<std::size_t>(i)] = static_cast<double>(values(i));
-  }
-  return out;
-}
-
-}  // namespace
-
 Table trajectory_table(const Trajectory& trajectory) {
   Table table;
   const int rows = trajectory.rows();
   std::vector<double> k(static_cast<std::size_t>(rows));
   for (int i = 0; i < rows; ++i) k[static_cast<std::size_t>(i)] = i;
-  table.add("k", k).add("t_s", to_vector(trajectory.time_s));
+  table.add("k", k).add("t_s", to_number_column(trajectory.time_s));
   for (int i = 0; i < trajectory.aircraft(); ++i) {
     const int n = i + 1;
-    table.add(fmt::format("x{}_m", n), to_vector(trajectory.x_m.col(i)))
-        .add(fmt::format("y{}_m", n), to_vector(trajectory.y_m.col(i)))
-        .add(fmt::format("psi{}_rad", n), to_vector(trajectory.heading_rad.col(i)))
-        .add(fmt::format("speed{}_mps", n), to_vector(trajectory.speed_mps.col(i)))
-        .add(fmt::format("turn_rate{}_radps", n), to_vector(trajectory.turn_rate_radps.col(i)))
-        .add(fmt::format("placed{}", n), to_vector(trajectory.placed.col(i).cast<double>()));
+    table.add(fmt::format("x{}_m", n), to_number_column(trajectory.x_m.col(i)))
+        .add(fmt::format("y{}_m", n), to_number_column(trajectory.y_m.col(i)))
+        .add(fmt::format("psi{}_rad", n), to_number_column(trajectory.heading_rad.col(i)))
+        .add(fmt::format("speed{}_mps", n), to_number_column(trajectory.speed_mps.col(i)))
+        .add(fmt::format("turn_rate{}_radps", n), to_number_column(trajectory.turn_rate_radps.col(i)))
+        .add(fmt::format("placed{}", n), to_number_column(trajectory.placed.col(i).cast<double>()));
   }
-  table.add("target_x_m", to_vector(trajectory.target_x_m))
-      .add("target_y_m", to_vector(trajectory.target_y_m));
+  table.add("target_x_m", to_number_column(trajectory.target_x_m))
+      .add("target_y_m", to_number_column(trajectory.target_y_m));
   for (int i = 0; i < trajectory.aircraft(); ++i) {
-    table.add(fmt::format("r{}_m", i + 1), to_vector(trajectory.range_m.col(i)))
-        .add(fmt::format("theta{}_rad", i + 1), to_vector(trajectory.theta_rad.col(i)));
+    table.add(fmt::format("r{}_m", i + 1), to_number_column(trajectory.range_m.col(i)))
+        .add(fmt::format("theta{}_rad", i + 1), to_number_column(trajectory.theta_rad.col(i)));
   }
-  if (trajectory.aircraft() == 2) table.add("gamma_rad", to_vector(trajectory.gamma_rad));
+  if (trajectory.aircraft() == 2) table.add("gamma_rad", to_number_column(trajectory.gamma_rad));
   return table;
 }
 
@@ -58,11 +45,11 @@ Table information_table(const InformationHistory& history, double step_s, double
   table.add("k", k)
       .add("t_s", t_s)
       .add("t_hat", t_hat)
-      .add("log_det_J", to_vector(history.log_det))
-      .add("eta_hat", to_vector(history.eta_hat))
-      .add("rho_max_m", to_vector(history.rho_max_m))
-      .add("a_criterion", to_vector(history.a_criterion))
-      .add("e_criterion", to_vector(history.e_criterion));
+      .add("log_det_J", to_number_column(history.log_det))
+      .add("eta_hat", to_number_column(history.eta_hat))
+      .add("rho_max_m", to_number_column(history.rho_max_m))
+      .add("a_criterion", to_number_column(history.a_criterion))
+      .add("e_criterion", to_number_column(history.e_criterion));
   return table;
 }
 

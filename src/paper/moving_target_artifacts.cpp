@@ -94,13 +94,6 @@ nlohmann::json moving_setup_record() {
           {"eta_hat", "det J_k / det J_k^ideal (DESIGN.md normalisation of Eq. 37)"}};
 }
 
-template <typename Derived>
-std::vector<double> to_vector(const Eigen::DenseBase<Derived>& values) {
-  std::vector<double> out(static_cast<std::size_t>(values.size()));
-  for (Eigen::Index i = 0; i < values.size(); ++i) out[static_cast<std::size_t>(i)] = values(i);
-  return out;
-}
-
 void report(const ReproduceOptions& options, const std::string& message) {
   if (options.progress) options.progress(message);
 }
@@ -120,16 +113,16 @@ std::vector<Artifact> fig3_and_table1(const ReproduceOptions&) {
     Table part;
     part.add("policy", Table::TextColumn(rows, paper.policy))
         .add("k", k)
-        .add("t_s", to_vector(trajectory.time_s))
-        .add("x1_m", to_vector(trajectory.x_m.col(0)))
-        .add("y1_m", to_vector(trajectory.y_m.col(0)))
-        .add("x2_m", to_vector(trajectory.x_m.col(1)))
-        .add("y2_m", to_vector(trajectory.y_m.col(1)))
-        .add("target_x_m", to_vector(trajectory.target_x_m))
-        .add("target_y_m", to_vector(trajectory.target_y_m))
-        .add("r1_m", to_vector(trajectory.range_m.col(0)))
-        .add("r2_m", to_vector(trajectory.range_m.col(1)))
-        .add("gamma_rad", to_vector(trajectory.gamma_rad));
+        .add("t_s", to_number_column(trajectory.time_s))
+        .add("x1_m", to_number_column(trajectory.x_m.col(0)))
+        .add("y1_m", to_number_column(trajectory.y_m.col(0)))
+        .add("x2_m", to_number_column(trajectory.x_m.col(1)))
+        .add("y2_m", to_number_column(trajectory.y_m.col(1)))
+        .add("target_x_m", to_number_column(trajectory.target_x_m))
+        .add("target_y_m", to_number_column(trajectory.target_y_m))
+        .add("r1_m", to_number_column(trajectory.range_m.col(0)))
+        .add("r2_m", to_number_column(trajectory.range_m.col(1)))
+        .add("gamma_rad", to_number_column(trajectory.gamma_rad));
     trajectories.append(part);
     // Table 1 over 0–450 s including the start (DESIGN.md).
     policy_column.emplace_back(paper.policy);
@@ -194,8 +187,8 @@ std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options) {
             .add("separation_deg", Table::NumberColumn(n, separation_deg))
             .add("k", k)
             .add("t_hat", t_hat)
-            .add("eta_hat", to_vector(history.eta_hat))
-            .add("rho_max_m", to_vector(history.rho_max_m));
+            .add("eta_hat", to_number_column(history.eta_hat))
+            .add("rho_max_m", to_number_column(history.rho_max_m));
         table.append(part);
       }
     }
@@ -232,10 +225,10 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
           basis.eta_hat(basis.epochs(), sigma_hat, kStandoffM, kBearingSigmaRad);
       const auto rows = static_cast<std::size_t>(n);
       Table part;
-      part.add("sigma_hat", to_vector(sigma_hat))
+      part.add("sigma_hat", to_number_column(sigma_hat))
           .add("policy", Table::TextColumn(rows, policy))
           .add("separation_deg", Table::NumberColumn(rows, separation_deg))
-          .add("eta_hat", to_vector(eta));
+          .add("eta_hat", to_number_column(eta));
       table.append(part);
     }
   }

@@ -46,7 +46,7 @@ TEST(ReproduceCli, ImpossibleGridSizeIsRejected) {
       run_cli("reproduce --no-render --out " + dir.string() + " --only fig5 --surface-points 1");
   EXPECT_EQ(result.status, 2);
   EXPECT_EQ(count_lines(result.output), 1) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("--surface-points = 1"));
+  EXPECT_THAT(result.output, HasSubstr("--surface-points = 1: must be an integer from 2 to 501"));
   EXPECT_FALSE(std::filesystem::exists(dir / "fig5.csv"));
 }
 

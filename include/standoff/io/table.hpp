@@ -6,6 +6,7 @@
 #include <variant>
 #include <vector>
 
+#include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
 namespace standoff {
@@ -35,6 +36,16 @@ class Table {
   std::vector<std::string> names_;
   std::vector<std::variant<NumberColumn, TextColumn>> data_;
 };
+
+// An Eigen vector (or a column/row of a matrix, any scalar type) as a table column of doubles.
+template <typename Derived>
+std::vector<double> to_number_column(const Eigen::DenseBase<Derived>& values) {
+  std::vector<double> column(static_cast<std::size_t>(values.size()));
+  for (Eigen::Index i = 0; i < values.size(); ++i) {
+    column[static_cast<std::size_t>(i)] = static_cast<double>(values(i));
+  }
+  return column;
+}
 
 // A paper artifact or any other output: a table plus a JSON record of every parameter that
 // produced it (written beside the CSV as <name>.json, with standoff's version added).
