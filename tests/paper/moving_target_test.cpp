@@ -6,6 +6,7 @@
 #include <map>
 #include <numbers>
 
+#include "standoff/information/history.hpp"
 #include "standoff/io/scenario.hpp"
 #include "standoff/paper/artifacts.hpp"
 #include "standoff/simulation.hpp"
@@ -79,6 +80,27 @@ TEST(Fig11Artifact, BasisEqualsTheDirectRecursionOfFig10) {
     ++compared;
   }
   EXPECT_EQ(compared, 3 * 2 * 3);  // policies × γ_des × shared σ̂
+}
+
+TEST(IdealPolicy, ScoresOneUnderTheIdealNormalisation) {
+  // Second derivation: the ideal policy flies [r_min, r_min, 90°] (Eq. 13), whose measurement
+  // information is w·I at every epoch whatever the rotation, so the Fisher recursion along its
+  // simulated geometry must equal the closed-form ideal of the normalisation: η̂_k = 1 for every
+  // k, model and σ̂. 1e-9: placement round-off puts the ranges within ~1e-12 m of r_min.
+  const Scenario scenario = load_scenario(kExamples / "fig3_ideal.toml");
+  const Trajectory trajectory = simulate(scenario);
+  for (TargetModel model : {TargetModel::static_position, TargetModel::constant_velocity}) {
+    InformationOptions options;
+    options.model = model;
+    for (double sigma_hat : {0.01, 1.0, 100.0}) {
+      const auto sensor = RangeBearingSensor::from_sigma_hat(sigma_hat, 300.0, kDegree);
+      const auto history =
+          information_history(trajectory.sensing_geometry(), sensor, options, 300.0);
+      for (int k = 0; k < history.epochs(); ++k) {
+        ASSERT_NEAR(history.eta_hat[k], 1.0, 1e-9) << "k " << k + 1 << " sigma_hat " << sigma_hat;
+      }
+    }
+  }
 }
 
 }  // namespace
