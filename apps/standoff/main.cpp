@@ -1,7 +1,7 @@
 // The `standoff` command-line tool: reproduce the paper, simulate a scenario file.
-#include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <CLI/CLI.hpp>
 #include <iostream>
 #include <map>
 
@@ -22,7 +22,8 @@ int main(int argc, char** argv) {
   using namespace standoff;
   CLI::App app{
       "standoff: how well can a team of aircraft geolocate a ground target under a given\n"
-      "orbit-coordination policy? Computes Cramer-Rao (Fisher-information) bounds of range-bearing\n"
+      "orbit-coordination policy? Computes Cramer-Rao (Fisher-information) bounds of "
+      "range-bearing\n"
       "geolocalization for aircraft orbiting a static or constant-velocity target, after\n"
       "'Sensitivity of Cooperative Target Geolocalization to Orbit Coordination'.\n\n"
       "Units: metres, seconds, radians inside; degrees only where a name says _deg.\n"

@@ -43,7 +43,8 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
   for (auto& word : words) argv.push_back(word.data());
   argv.push_back(nullptr);
   pid_t pid = 0;
-  const int spawn_error = ::posix_spawn(&pid, interpreter.c_str(), nullptr, nullptr, argv.data(), environ);
+  const int spawn_error =
+      ::posix_spawn(&pid, interpreter.c_str(), nullptr, nullptr, argv.data(), environ);
   if (spawn_error != 0) {
     throw Error("cannot start " + interpreter + ": " + std::strerror(spawn_error) +
                 " (set STANDOFF_PYTHON, or pass --no-render)");

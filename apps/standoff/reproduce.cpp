@@ -111,9 +111,10 @@ Runner add_reproduce_command(CLI::App& app) {
         return 4;
       }
       if (status != 0) {
-        print_error(fmt::format("rendering failed (python exit status {}); the CSV and JSON "
-                                "tables in {} are complete",
-                                status, arguments->out));
+        print_error(
+            fmt::format("rendering failed (python exit status {}); the CSV and JSON "
+                        "tables in {} are complete",
+                        status, arguments->out));
         return 4;
       }
       print_progress(fmt::format("report: {}/report.html", arguments->out));

@@ -48,12 +48,12 @@ struct Scenario {
 // row holds what the policy would command next (not applied).
 struct Trajectory {
   double step_s = 1.0;
-  Eigen::VectorXd time_s;             // k T_s
+  Eigen::VectorXd time_s;                                             // k T_s
   Eigen::MatrixXd x_m, y_m, heading_rad, speed_mps, turn_rate_radps;  // rows k, cols aircraft
-  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> placed;        // placed by the policy
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> placed;         // placed by the policy
   Eigen::VectorXd target_x_m, target_y_m;
   Eigen::MatrixXd range_m, theta_rad;  // polar position of each aircraft seen from the target
-  Eigen::VectorXd gamma_rad;           // wrap(θ₂ − θ₁) in (−π, π]; empty unless 2 aircraft
+  Eigen::VectorXd gamma_rad;  // wrap(θ₂ − θ₁) in (−π, π]; empty unless 2 aircraft
 
   int rows() const { return static_cast<int>(time_s.size()); }
   int aircraft() const { return static_cast<int>(x_m.cols()); }

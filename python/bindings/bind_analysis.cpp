@@ -14,16 +14,16 @@ void bind_analysis(py::module_& module) {
     };
   };
 
-  module.def("eta_d", py::vectorize(with_sensor(&eta_d)), py::arg("r1_m"),
-             py::arg("r2_m"), py::arg("gamma_rad"), py::arg("sensor"),
+  module.def("eta_d", py::vectorize(with_sensor(&eta_d)), py::arg("r1_m"), py::arg("r2_m"),
+             py::arg("gamma_rad"), py::arg("sensor"),
              "Eq. 21: det of the two aircraft's summed measurement information (1/m^4). "
              "Vectorised over r1_m, r2_m, gamma_rad.");
-  module.def("d_eta_d_d_gamma", py::vectorize(with_sensor(&d_eta_d_d_gamma)),
-             py::arg("r1_m"), py::arg("r2_m"), py::arg("gamma_rad"), py::arg("sensor"),
+  module.def("d_eta_d_d_gamma", py::vectorize(with_sensor(&d_eta_d_d_gamma)), py::arg("r1_m"),
+             py::arg("r2_m"), py::arg("gamma_rad"), py::arg("sensor"),
              "Corrected Eq. 26: sin(2 gamma) (a - b1)(a - b2), a = 1/sigma_R^2, "
              "b_i = 1/(r_i^2 sigma_theta^2).");
-  module.def("d_eta_d_d_r2", py::vectorize(with_sensor(&d_eta_d_d_r2)),
-             py::arg("r1_m"), py::arg("r2_m"), py::arg("gamma_rad"), py::arg("sensor"),
+  module.def("d_eta_d_d_r2", py::vectorize(with_sensor(&d_eta_d_d_r2)), py::arg("r1_m"),
+             py::arg("r2_m"), py::arg("gamma_rad"), py::arg("sensor"),
              "Eq. 27 at any point: derivative of eta_D with respect to r2 (1/m^5).");
   module.def("d_eta_d_d_r_at_optimum", &d_eta_d_d_r_at_optimum, py::arg("r_min_m"),
              py::arg("sensor"), "Eq. 27 at the optimum.");
@@ -46,8 +46,8 @@ void bind_analysis(py::module_& module) {
              py::arg("sigma_hat"), "Eq. 30: J_gamma(gamma_hat) = eta_hat_D(0, gamma_hat).");
   module.def("j_r_min", py::vectorize(static_cast<Scalar1>(&j_r_min)), py::arg("sigma_hat"),
              "Eq. 31: sigma_hat^2/(sigma_hat^2 + 1).");
-  module.def("j_gamma_min", py::vectorize(static_cast<Scalar1>(&j_gamma_min)),
-             py::arg("sigma_hat"), "Eq. 32: 4 sigma_hat^2/(sigma_hat^2 + 1)^2.");
+  module.def("j_gamma_min", py::vectorize(static_cast<Scalar1>(&j_gamma_min)), py::arg("sigma_hat"),
+             "Eq. 32: 4 sigma_hat^2/(sigma_hat^2 + 1)^2.");
   module.def("j_crossings", &j_crossings, py::arg("sigma_hat"),
              "x in (0, pi] where J_gamma(x) = J_r(x), ascending.");
   module.def("phase_versus_range_threshold", &phase_versus_range_threshold,

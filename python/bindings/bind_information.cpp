@@ -16,7 +16,8 @@ py::array_t<double> stack(const std::vector<Eigen::MatrixXd>& matrices) {
   auto view = out.mutable_unchecked<3>();
   for (py::ssize_t k = 0; k < count; ++k)
     for (py::ssize_t i = 0; i < n; ++i)
-      for (py::ssize_t j = 0; j < n; ++j) view(k, i, j) = matrices[static_cast<std::size_t>(k)](i, j);
+      for (py::ssize_t j = 0; j < n; ++j)
+        view(k, i, j) = matrices[static_cast<std::size_t>(k)](i, j);
   return out;
 }
 
@@ -102,8 +103,9 @@ void bind_information(py::module_& module) {
       .def_readonly("singular", &Criteria::singular)
       .def("__repr__", [](const Criteria& c) {
         return "Criteria(det=" + format_value(c.det) + ", log_det=" + format_value(c.log_det) +
-               ", a_criterion=" + format_value(c.a_criterion) + ", e_criterion=" +
-               format_value(c.e_criterion) + ", rho_max_m=" + format_value(c.rho_max_m) +
+               ", a_criterion=" + format_value(c.a_criterion) +
+               ", e_criterion=" + format_value(c.e_criterion) +
+               ", rho_max_m=" + format_value(c.rho_max_m) +
                ", singular=" + (c.singular ? "True" : "False") + ")";
       });
   module.def("evaluate_criteria", &evaluate_criteria, py::arg("information"),
@@ -112,9 +114,10 @@ void bind_information(py::module_& module) {
   module.def("position_covariance_bound", &position_covariance_bound, py::arg("information"),
              "(J^-1) on the position (m^2); ValueError when J is singular.");
 
-  py::class_<InformationBasis>(module, "InformationBasis",
-                               "J_k(sigma_R, sigma_theta) = C_k + A_k/sigma_R^2 + B_k/sigma_theta^2 "
-                               "accumulated once per trajectory (no process noise).")
+  py::class_<InformationBasis>(
+      module, "InformationBasis",
+      "J_k(sigma_R, sigma_theta) = C_k + A_k/sigma_R^2 + B_k/sigma_theta^2 "
+      "accumulated once per trajectory (no process noise).")
       .def(py::init<const SensingGeometry&, const InformationOptions&>(), py::arg("geometry"),
            py::arg("options"))
       .def_property_readonly("epochs", &InformationBasis::epochs)

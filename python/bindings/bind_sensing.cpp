@@ -19,7 +19,8 @@ void bind_sensing(py::module_& module) {
       .def_readwrite("range_sigma_m", &RangeBearingSensor::range_sigma_m, "sigma_R (m)")
       .def_readwrite("bearing_sigma_rad", &RangeBearingSensor::bearing_sigma_rad,
                      "sigma_theta (rad)")
-      .def("validate", &RangeBearingSensor::validate, "Raise ValueError unless the sigmas are valid.")
+      .def("validate", &RangeBearingSensor::validate,
+           "Raise ValueError unless the sigmas are valid.")
       .def("range_weight", &RangeBearingSensor::range_weight, "1/sigma_R^2 (1/m^2), 0 when inf")
       .def("bearing_weight", &RangeBearingSensor::bearing_weight,
            "1/sigma_theta^2 (1/rad^2), 0 when inf")

@@ -42,8 +42,9 @@ void bind_simulation(py::module_& module) {
           "ValueError naming the key, the value and what is allowed.")
       .def_static("from_toml", &parse_scenario_toml, py::arg("text"),
                   py::arg("source_name") = "scenario", "Parse TOML text.")
-      .def("to_dict", [](const Scenario& scenario) { return from_json(scenario_to_json(scenario)); },
-           "The scenario as resolved (defaults filled in), with the file's keys.")
+      .def(
+          "to_dict", [](const Scenario& scenario) { return from_json(scenario_to_json(scenario)); },
+          "The scenario as resolved (defaults filled in), with the file's keys.")
       .def("validate", &Scenario::validate)
       .def_readwrite("aircraft", &Scenario::aircraft)
       .def_readwrite("policy", &Scenario::policy)
@@ -69,24 +70,44 @@ void bind_simulation(py::module_& module) {
                          "k's commands are those applied over [k, k+1]. columns() gives the "
                          "arrays named like the columns of trajectory.csv.")
       .def_readonly("step_s", &Trajectory::step_s)
-      .def_property_readonly("time_s", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.time_s; }, view)
-      .def_property_readonly("x_m", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.x_m; }, view)
-      .def_property_readonly("y_m", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.y_m; }, view)
-      .def_property_readonly("heading_rad", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.heading_rad; }, view)
-      .def_property_readonly("speed_mps", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.speed_mps; }, view)
-      .def_property_readonly("turn_rate_radps", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.turn_rate_radps; }, view)
-      .def_property_readonly("placed", [](const Trajectory& t) -> const auto& { return t.placed; }, view)
-      .def_property_readonly("target_x_m", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.target_x_m; }, view)
-      .def_property_readonly("target_y_m", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.target_y_m; }, view)
-      .def_property_readonly("range_m", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.range_m; }, view)
-      .def_property_readonly("theta_rad", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.theta_rad; }, view)
-      .def_property_readonly("gamma_rad", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.gamma_rad; }, view)
+      .def_property_readonly(
+          "time_s", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.time_s; }, view)
+      .def_property_readonly(
+          "x_m", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.x_m; }, view)
+      .def_property_readonly(
+          "y_m", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.y_m; }, view)
+      .def_property_readonly(
+          "heading_rad",
+          [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.heading_rad; }, view)
+      .def_property_readonly(
+          "speed_mps", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.speed_mps; },
+          view)
+      .def_property_readonly(
+          "turn_rate_radps",
+          [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.turn_rate_radps; }, view)
+      .def_property_readonly(
+          "placed", [](const Trajectory& t) -> const auto& { return t.placed; }, view)
+      .def_property_readonly(
+          "target_x_m", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.target_x_m; },
+          view)
+      .def_property_readonly(
+          "target_y_m", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.target_y_m; },
+          view)
+      .def_property_readonly(
+          "range_m", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.range_m; }, view)
+      .def_property_readonly(
+          "theta_rad", [](const Trajectory& t) -> const Eigen::MatrixXd& { return t.theta_rad; },
+          view)
+      .def_property_readonly(
+          "gamma_rad", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.gamma_rad; },
+          view)
       .def_property_readonly("rows", &Trajectory::rows)
       .def_property_readonly("aircraft", &Trajectory::aircraft)
       .def("sensing_geometry", &Trajectory::sensing_geometry,
            "Geometry of the sensing epochs k = 1..steps.")
-      .def("columns", [](const Trajectory& t) { return table_to_dict(trajectory_table(t)); },
-           "dict: column name of trajectory.csv -> 1-D array (k, t_s, x1_m, ..., gamma_rad).");
+      .def(
+          "columns", [](const Trajectory& t) { return table_to_dict(trajectory_table(t)); },
+          "dict: column name of trajectory.csv -> 1-D array (k, t_s, x1_m, ..., gamma_rad).");
   module.def("simulate", &simulate, py::arg("scenario"),
              "Run the scenario (Sec. II). Raises ValueError for an invalid scenario or an "
              "infeasible run (a target faster than the aircraft).",

@@ -29,7 +29,8 @@ nlohmann::json to_json(py::handle object, const std::string& path) {
   if (py::isinstance<py::list>(object) || py::isinstance<py::tuple>(object)) {
     nlohmann::json tree = nlohmann::json::array();
     std::size_t index = 0;
-    for (auto item : object) tree.push_back(to_json(item, path + "[" + std::to_string(index++) + "]"));
+    for (auto item : object)
+      tree.push_back(to_json(item, path + "[" + std::to_string(index++) + "]"));
     return tree;
   }
   throw InputError(path, py::str(py::repr(object)).cast<std::string>(),

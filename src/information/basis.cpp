@@ -51,7 +51,8 @@ void build(const SensingGeometry& geometry, const InformationOptions& options,
     d = detail::propagate_information<N>(d, options.step_s);
     detail::add_to_position<N>(a, channels.range);
     detail::add_to_position<N>(b, channels.bearing);
-    detail::add_to_position<N>(d, ideal_team_scale(geometry.aircraft()) * Eigen::Matrix2d::Identity());
+    detail::add_to_position<N>(d,
+                               ideal_team_scale(geometry.aircraft()) * Eigen::Matrix2d::Identity());
     prior.emplace_back(c);
     range.emplace_back(a);
     bearing.emplace_back(b);

@@ -19,7 +19,8 @@ Table trajectory_table(const Trajectory& trajectory) {
         .add(fmt::format("y{}_m", n), to_number_column(trajectory.y_m.col(i)))
         .add(fmt::format("psi{}_rad", n), to_number_column(trajectory.heading_rad.col(i)))
         .add(fmt::format("speed{}_mps", n), to_number_column(trajectory.speed_mps.col(i)))
-        .add(fmt::format("turn_rate{}_radps", n), to_number_column(trajectory.turn_rate_radps.col(i)))
+        .add(fmt::format("turn_rate{}_radps", n),
+             to_number_column(trajectory.turn_rate_radps.col(i)))
         .add(fmt::format("placed{}", n), to_number_column(trajectory.placed.col(i).cast<double>()));
   }
   table.add("target_x_m", to_number_column(trajectory.target_x_m))

@@ -138,7 +138,8 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   const std::string temporary = temporary_sibling(path);
   {
     std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
-    if (!stream) throw Error(fmt::format("cannot write '{}': cannot create the file", path.string()));
+    if (!stream)
+      throw Error(fmt::format("cannot write '{}': cannot create the file", path.string()));
     stream.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     stream.flush();
     if (!stream) {

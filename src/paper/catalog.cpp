@@ -10,7 +10,8 @@ namespace standoff::paper {
 void ReproduceOptions::validate() const {
   auto check = [](const char* flag, int value, int low, int high) {
     if (value < low || value > high) {
-      throw InputError(flag, std::to_string(value), fmt::format("must be an integer from {} to {}", low, high));
+      throw InputError(flag, std::to_string(value),
+                       fmt::format("must be an integer from {} to {}", low, high));
     }
   };
   check("--surface-points", surface_points, 2, 501);  // 3 × 501² rows ≈ 40 MB of CSV

@@ -63,7 +63,8 @@ Scenario fig3_scenario(const std::string& policy) {
 // vector field's headings at the nominal speed.
 Scenario moving_target_scenario(const std::string& policy, double separation_rad) {
   Scenario scenario = base_scenario(policy, separation_rad);
-  const Eigen::Vector2d relative_velocity = scenario.target.velocity_mps - scenario.wind_velocity_mps;
+  const Eigen::Vector2d relative_velocity =
+      scenario.target.velocity_mps - scenario.wind_velocity_mps;
   for (double theta : {0.0, separation_rad}) {
     AircraftSpec aircraft;
     const Eigen::Vector2d offset = kStandoffM * Eigen::Vector2d(std::cos(theta), std::sin(theta));

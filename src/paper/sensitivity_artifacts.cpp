@@ -67,7 +67,8 @@ Artifact fig5_surfaces(const ReproduceOptions& options) {
   const std::vector<double> gamma_hat = linspace(0.0, std::numbers::pi, n);
   std::vector<double> sigma_column, r_column, gamma_column, eta_column;
   const std::size_t total = kSurfaceSigmaHat.size() * static_cast<std::size_t>(n) * n;
-  for (auto* column : {&sigma_column, &r_column, &gamma_column, &eta_column}) column->reserve(total);
+  for (auto* column : {&sigma_column, &r_column, &gamma_column, &eta_column})
+    column->reserve(total);
   for (double s : kSurfaceSigmaHat) {
     for (double r : r_hat) {
       for (double g : gamma_hat) {
@@ -86,7 +87,8 @@ Artifact fig5_surfaces(const ReproduceOptions& options) {
   artifact.parameters["description"] = "Eq. 28: eta_hat_D(r_hat, gamma_hat; sigma_hat)";
   artifact.parameters["sigma_hat"] = kSurfaceSigmaHat;
   artifact.parameters["r_hat"] = {{"first", 0.0}, {"last", 2.0}, {"points", n}};
-  artifact.parameters["gamma_hat_rad"] = {{"first", 0.0}, {"last", std::numbers::pi}, {"points", n}};
+  artifact.parameters["gamma_hat_rad"] = {
+      {"first", 0.0}, {"last", std::numbers::pi}, {"points", n}};
   return artifact;
 }
 
@@ -109,8 +111,8 @@ Artifact fig6_projections(const ReproduceOptions& options) {
   artifact.parameters["description"] =
       "Eqs. 29-30: J_r(r_hat = x) and J_gamma(gamma_hat = x rad), x in [0, pi]";
   artifact.parameters["sigma_hat"] = kSurfaceSigmaHat;
-  artifact.parameters["x"] = {{"first", 0.0}, {"last", std::numbers::pi},
-                              {"points", options.curve_points}};
+  artifact.parameters["x"] = {
+      {"first", 0.0}, {"last", std::numbers::pi}, {"points", options.curve_points}};
   return artifact;
 }
 
@@ -126,8 +128,8 @@ Artifact fig7_minima(const ReproduceOptions& options) {
       .add("J_r_min", j_r_min_column)
       .add("J_gamma_min", j_gamma_min_column);
   artifact.parameters["description"] = "Eqs. 31-32: minima of J_r and J_gamma against sigma_hat";
-  artifact.parameters["sigma_hat"] = {{"first", 1e-2}, {"last", 1e2}, {"points", options.curve_points},
-                                      {"spacing", "log"}};
+  artifact.parameters["sigma_hat"] = {
+      {"first", 1e-2}, {"last", 1e2}, {"points", options.curve_points}, {"spacing", "log"}};
   return artifact;
 }
 

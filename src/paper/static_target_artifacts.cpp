@@ -44,11 +44,15 @@ InformationOptions static_options() {
 }
 
 nlohmann::json setup_record() {
-  return {{"standoff_m", kStandoffM},       {"speed_mps", kSpeedMps},
-          {"step_s", kStepS},               {"epochs", kEpochs},
-          {"target_model", "static"},       {"prior", "none (J_0 = 0)"},
-          {"geometry", "aircraft 1 orbits at r_min with angular step v*T_s/r_min; aircraft 2 "
-                       "at r_min*(1 + r_hat), theta_1 + pi/2 + gamma_hat"}};
+  return {{"standoff_m", kStandoffM},
+          {"speed_mps", kSpeedMps},
+          {"step_s", kStepS},
+          {"epochs", kEpochs},
+          {"target_model", "static"},
+          {"prior", "none (J_0 = 0)"},
+          {"geometry",
+           "aircraft 1 orbits at r_min with angular step v*T_s/r_min; aircraft 2 "
+           "at r_min*(1 + r_hat), theta_1 + pi/2 + gamma_hat"}};
 }
 
 }  // namespace
@@ -87,8 +91,8 @@ std::vector<Artifact> fig8_static_offsets(const ReproduceOptions&) {
     const RangeBearingSensor sensor =
         RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
     for (const Offset& offset : paper_offsets()) {
-      const SensingGeometry geometry = fixed_offset_geometry(
-          kEpochs, kStandoffM, kSpeedMps, kStepS, offset.r_hat, offset.gamma_hat_rad);
+      const SensingGeometry geometry = fixed_offset_geometry(kEpochs, kStandoffM, kSpeedMps, kStepS,
+                                                             offset.r_hat, offset.gamma_hat_rad);
       const InformationHistory history =
           information_history(geometry, sensor, options, kStandoffM);  // Eq. 33
       Table part;

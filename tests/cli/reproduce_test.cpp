@@ -15,7 +15,8 @@ using ::testing::HasSubstr;
 
 TEST(ReproduceCli, WritesFig5Fig6Fig7Tables) {
   const auto dir = scratch_directory("reproduce");
-  const auto result = run_cli("reproduce --no-render --out " + dir.string() + " --only fig5,fig6,fig7");
+  const auto result =
+      run_cli("reproduce --no-render --out " + dir.string() + " --only fig5,fig6,fig7");
   ASSERT_EQ(result.status, 0) << result.output;
   const std::string fig5 = read_text_file(dir / "fig5.csv");
   EXPECT_EQ(fig5.substr(0, fig5.find('\n')), "sigma_hat,r_hat,gamma_hat_rad,eta_hat");
@@ -66,8 +67,8 @@ TEST(ReproduceCli, MissingOutIsAUsageError) {
 TEST(ReproduceCli, HelpListsEveryArtifactWithUnits) {
   const auto result = run_cli("reproduce --help");
   EXPECT_EQ(result.status, 0);
-  for (const char* name : {"fig3", "table1", "sec4", "fig5", "fig6", "fig7", "fig8", "fig9",
-                           "fig10", "fig11"}) {
+  for (const char* name :
+       {"fig3", "table1", "sec4", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11"}) {
     EXPECT_THAT(result.output, HasSubstr(name));
   }
   const auto top = run_cli("--help");

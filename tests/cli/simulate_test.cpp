@@ -20,8 +20,8 @@ std::string header(const std::string& csv) { return csv.substr(0, csv.find('\n')
 
 TEST(SimulateCli, WritesTrajectoryInformationAndRunRecord) {
   const auto dir = scratch_directory("simulate");
-  const auto result = run_cli("simulate " + (kExamples / "fig3_gvf.toml").string() + " --out " +
-                              dir.string());
+  const auto result =
+      run_cli("simulate " + (kExamples / "fig3_gvf.toml").string() + " --out " + dir.string());
   ASSERT_EQ(result.status, 0) << result.output;
   const std::string trajectory = read_text_file(dir / "trajectory.csv");
   EXPECT_EQ(header(trajectory),
@@ -30,12 +30,11 @@ TEST(SimulateCli, WritesTrajectoryInformationAndRunRecord) {
             "theta2_rad,gamma_rad");
   EXPECT_EQ(count_lines(trajectory), 1 + 451);  // rows k = 0..450
   const std::string information = read_text_file(dir / "information.csv");
-  EXPECT_EQ(header(information),
-            "k,t_s,t_hat,log_det_J,eta_hat,rho_max_m,a_criterion,e_criterion");
+  EXPECT_EQ(header(information), "k,t_s,t_hat,log_det_J,eta_hat,rho_max_m,a_criterion,e_criterion");
   EXPECT_EQ(count_lines(information), 1 + 450);  // epochs k = 1..450
   const auto run = nlohmann::json::parse(read_text_file(dir / "run.json"));
   EXPECT_NEAR(run["sigma_hat"].get<double>(), 0.1, 1e-3);  // 300 m · 1° / 52.35 m
-  EXPECT_EQ(run["summary"]["placed_steps"], 0);  // μ_gvf respects the limits
+  EXPECT_EQ(run["summary"]["placed_steps"], 0);            // μ_gvf respects the limits
   EXPECT_NEAR(run["summary"]["min_gamma_deg"].get<double>(), 56.6, 1.0);  // Table 1
   EXPECT_TRUE(run["scenario"].contains("policy"));
   EXPECT_TRUE(run.contains("standoff_version"));
@@ -54,7 +53,7 @@ TEST(SimulateCli, RadMarksPlacedSteps) {
 
 struct BadScenario {
   const char* name;
-  const char* from;     // text in fig3_gvf.toml to replace ("" = append `to`)
+  const char* from;  // text in fig3_gvf.toml to replace ("" = append `to`)
   const char* to;
   const char* message;  // expected in the one line
 };
@@ -99,7 +98,9 @@ INSTANTIATE_TEST_SUITE_P(
         BadScenario{"broken_toml", "[policy]", "[policy", "scenario.toml:"},
         BadScenario{"outrun", "velocity_mps = [10, 0]", "velocity_mps = [30, 0]",
                     "target.velocity_mps"}),
-    [](const ::testing::TestParamInfo<BadScenario>& param_info) { return std::string(param_info.param.name); });
+    [](const ::testing::TestParamInfo<BadScenario>& param_info) {
+      return std::string(param_info.param.name);
+    });
 
 TEST(SimulateCli, NoAircraftIsRejected) {
   const auto dir = scratch_directory("no-aircraft");

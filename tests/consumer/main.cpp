@@ -1,10 +1,9 @@
 // A tiny project that uses an installed standoff through find_package(standoff): it touches
 // each layer (closed forms, scenario parsing, simulation, information, tables) so that a missing
 // link dependency of the installed library shows up here.
-#include <standoff/standoff.hpp>
-
 #include <cmath>
 #include <cstdio>
+#include <standoff/standoff.hpp>
 
 int main() {
   standoff::RangeBearingSensor sensor;
@@ -35,8 +34,7 @@ separation_deg = 0
 )",
                                                                     "consumer");
   const standoff::Trajectory trajectory = standoff::simulate(scenario);
-  const standoff::InformationHistory history =
-      standoff::scenario_information(scenario, trajectory);
+  const standoff::InformationHistory history = standoff::scenario_information(scenario, trajectory);
   const std::string csv = standoff::trajectory_table(trajectory).to_csv();
   if (history.epochs() != 20 || csv.empty() || !(history.eta_hat[19] > 0.0)) {
     std::printf("simulation check failed\n");

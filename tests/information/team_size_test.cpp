@@ -5,8 +5,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "standoff/information/basis.hpp"
 #include "standoff/error.hpp"
+#include "standoff/information/basis.hpp"
 #include "standoff/information/history.hpp"
 
 namespace standoff {
@@ -31,7 +31,8 @@ TEST(TeamSize, EvenlySpacedTeamsAreIdeal) {
   InformationOptions options;  // static, no prior
   for (int aircraft : {3, 4, 7}) {
     for (double sigma_hat : {0.01, 1.0, 100.0}) {
-      const auto sensor = RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
+      const auto sensor =
+          RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
       const auto geometry = evenly_spaced(aircraft, 20);
       const auto history = information_history(geometry, sensor, options, kStandoffM);
       for (int k = 0; k < 20; ++k) EXPECT_NEAR(history.eta_hat[k], 1.0, 1e-12) << aircraft;

@@ -72,8 +72,9 @@ TEST(Fig11Artifact, BasisEqualsTheDirectRecursionOfFig10) {
   }
   int compared = 0;
   for (std::size_t row = 0; row < fig11.rows(); ++row) {
-    const auto key = std::make_tuple(fig11.text("policy")[row], fig11.numbers("separation_deg")[row],
-                                     fig11.numbers("sigma_hat")[row]);
+    const auto key =
+        std::make_tuple(fig11.text("policy")[row], fig11.numbers("separation_deg")[row],
+                        fig11.numbers("sigma_hat")[row]);
     const auto found = final_eta.find(key);
     if (found == final_eta.end()) continue;
     EXPECT_NEAR(fig11.numbers("eta_hat")[row], found->second, 1e-9 * found->second);

@@ -45,7 +45,8 @@ TEST(FixedOffsets, OptimalRangeApproachesOneForEveryPhase) {
   // Paper, Sec. V.A: for r̂ = 0, η̂_k → 1 as k → ∞ whatever γ̂ and σ̂. After 450 epochs
   // (4.8 orbits) the leftover of the last partial orbit bounds the gap; 2 % is ample.
   for (double sigma_hat : {0.01, 1.0, 100.0}) {
-    for (double gamma_hat : {0.0, std::numbers::pi / 8, std::numbers::pi / 4, std::numbers::pi / 2}) {
+    for (double gamma_hat :
+         {0.0, std::numbers::pi / 8, std::numbers::pi / 4, std::numbers::pi / 2}) {
       const auto history = offset_history(0.0, gamma_hat, sigma_hat, 450);
       EXPECT_NEAR(history.eta_hat[449], 1.0, 0.02) << sigma_hat << " " << gamma_hat;
     }
@@ -94,8 +95,8 @@ TEST(Fig8Table, HasTheDocumentedColumnsAndOffsets) {
   const auto artifacts = fig8_static_offsets(ReproduceOptions{});
   ASSERT_EQ(artifacts.size(), 1u);
   const Table& table = artifacts[0].table;
-  EXPECT_EQ(table.names(), (std::vector<std::string>{"sigma_hat", "sweep", "r_hat",
-                                                     "gamma_hat_rad", "k", "t_hat", "eta_hat"}));
+  EXPECT_EQ(table.names(), (std::vector<std::string>{"sigma_hat", "sweep", "r_hat", "gamma_hat_rad",
+                                                     "k", "t_hat", "eta_hat"}));
   EXPECT_EQ(table.rows(), 3u * 10u * 450u);  // 3 σ̂ × (5 r̂ + 5 γ̂) × 450 epochs
   // t̂ reaches beyond three orbits (6π), as the issue asks.
   double t_max = 0;

@@ -54,9 +54,8 @@ TEST(RadPolicy, Fig3HoldsPhaseAndPlacesTheFasterAircraft) {
     // compare with the law itself rather than with the bound).
     const AircraftState slower{{trajectory.x_m(k, 1 - faster), trajectory.y_m(k, 1 - faster)},
                                trajectory.heading_rad(k, 1 - faster)};
-    const auto command = field_command(
-        slower, {trajectory.target_x_m(k), trajectory.target_y_m(k)}, drift, 20.0, standoff_m,
-        1.0, AircraftLimits{});
+    const auto command = field_command(slower, {trajectory.target_x_m(k), trajectory.target_y_m(k)},
+                                       drift, 20.0, standoff_m, 1.0, AircraftLimits{});
     ASSERT_TRUE(command.has_value());
     EXPECT_NEAR(trajectory.turn_rate_radps(k, 1 - faster), command->command.turn_rate_radps, 1e-12);
   }

@@ -30,7 +30,9 @@ template <typename A, typename B>
   std::ostringstream message;
   message.precision(17);
   message << "max |delta| = " << worst << " > " << tolerance * scale << "\nactual:\n"
-          << a << "\nexpected:\n" << b << "\ndelta:\n" << delta;
+          << a << "\nexpected:\n"
+          << b << "\ndelta:\n"
+          << delta;
   return ::testing::AssertionFailure() << message.str();
 }
 

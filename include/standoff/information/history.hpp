@@ -10,12 +10,12 @@
 namespace standoff {
 
 struct InformationHistory {
-  Eigen::VectorXi epoch;           // k = 1..K
-  Eigen::VectorXd log_det;         // log det J_k (−inf when singular)
-  Eigen::VectorXd eta_hat;         // det J_k / det J_k^ideal (0 when singular)
-  Eigen::VectorXd rho_max_m;       // √λ_max of (J_k⁻¹)_pos (inf when singular)
-  Eigen::VectorXd a_criterion;     // trace J_k⁻¹
-  Eigen::VectorXd e_criterion;     // λ_min(J_k)
+  Eigen::VectorXi epoch;        // k = 1..K
+  Eigen::VectorXd log_det;      // log det J_k (−inf when singular)
+  Eigen::VectorXd eta_hat;      // det J_k / det J_k^ideal (0 when singular)
+  Eigen::VectorXd rho_max_m;    // √λ_max of (J_k⁻¹)_pos (inf when singular)
+  Eigen::VectorXd a_criterion;  // trace J_k⁻¹
+  Eigen::VectorXd e_criterion;  // λ_min(J_k)
   Eigen::Matrix<bool, Eigen::Dynamic, 1> singular;
   int epochs() const { return static_cast<int>(epoch.size()); }
 };

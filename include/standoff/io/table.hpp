@@ -1,13 +1,12 @@
 #pragma once
 // Column-oriented tables for the CSV outputs: one row per point, units in column names
 // ("r_hat", "rho_max_m", "gamma_rad"). Numbers are written in shortest round-trip form.
+#include <Eigen/Core>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <variant>
 #include <vector>
-
-#include <Eigen/Core>
-#include <nlohmann/json.hpp>
 
 namespace standoff {
 

@@ -12,9 +12,9 @@ namespace standoff::paper {
 
 // Knobs of the reproduction; defaults are the paper's set-up (DESIGN.md).
 struct ReproduceOptions {
-  int surface_points = 101;     // fig5: r̂ × γ̂ grid is surface_points²  (2 … 501)
-  int curve_points = 201;       // fig6 x samples and fig7 σ̂ samples (≥ 2 … 100001)
-  int sigma_points = 101;       // fig11 σ̂ samples (≥ 2 … 100001)
+  int surface_points = 101;       // fig5: r̂ × γ̂ grid is surface_points²  (2 … 501)
+  int curve_points = 201;         // fig6 x samples and fig7 σ̂ samples (≥ 2 … 100001)
+  int sigma_points = 101;         // fig11 σ̂ samples (≥ 2 … 100001)
   int settling_grid_points = 21;  // fig9 settling grid per axis (2 … 401)
   // Called with a short progress message for long computations (may be empty).
   std::function<void(const std::string&)> progress;
