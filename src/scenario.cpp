@@ -77,6 +77,34 @@ void validate_estimation_priors(const EstimationOptions& estimation) {
     require_positive(*estimation.prior_velocity_sigma_mps, "estimation.prior_velocity_sigma_mps",
                      "prior standard deviation of the target velocity in m/s");
   }
+  auto require_noise = [](double value, const char* field, const char* what) {
+    if (!(std::isfinite(value) && value >= 0.0)) {
+      throw InputError(field, format_value(value),
+                       fmt::format("must be finite and >= 0 ({})", what));
+    }
+  };
+  if (estimation.process_noise_acceleration_sigma_mps2) {
+    if (estimation.target_model != TargetModel::constant_velocity) {
+      throw InputError("estimation.process_noise_acceleration_sigma_mps2",
+                       format_value(*estimation.process_noise_acceleration_sigma_mps2),
+                       "needs estimation.target_model = \"constant_velocity\" (the static model "
+                       "has no velocity state; use process_noise_position_sigma_m)");
+    }
+    require_noise(*estimation.process_noise_acceleration_sigma_mps2,
+                  "estimation.process_noise_acceleration_sigma_mps2",
+                  "standard deviation of the target's acceleration over a step, m/s^2");
+  }
+  if (estimation.process_noise_position_sigma_m) {
+    if (estimation.target_model != TargetModel::static_position) {
+      throw InputError("estimation.process_noise_position_sigma_m",
+                       format_value(*estimation.process_noise_position_sigma_m),
+                       "needs estimation.target_model = \"static\" (for the constant-velocity "
+                       "model use process_noise_acceleration_sigma_mps2)");
+    }
+    require_noise(*estimation.process_noise_position_sigma_m,
+                  "estimation.process_noise_position_sigma_m",
+                  "random-walk standard deviation of the target position per step, m");
+  }
 }
 
 }  // namespace
@@ -209,6 +237,18 @@ InformationOptions EstimationOptions::information_options(double step_s) const {
     // Static model: no prior unless one is given (Sec. V.A uses J_0 = 0).
     const double variance = *prior_position_sigma_m * *prior_position_sigma_m;
     options.prior_covariance = Eigen::MatrixXd::Identity(2, 2) * variance;
+  }
+  if (process_noise_acceleration_sigma_mps2.value_or(0.0) > 0.0) {
+    // Discrete white-noise acceleration: Γ = [T²/2 I₂; T I₂], Q = σ_a² Γ Γᵀ (rank 2).
+    Eigen::Matrix<double, 4, 2> gamma = Eigen::Matrix<double, 4, 2>::Zero();
+    gamma.topRows<2>() = 0.5 * step_s * step_s * Eigen::Matrix2d::Identity();
+    gamma.bottomRows<2>() = step_s * Eigen::Matrix2d::Identity();
+    const double sigma = *process_noise_acceleration_sigma_mps2;
+    options.process_noise = Eigen::MatrixXd(sigma * sigma * gamma * gamma.transpose());
+  }
+  if (process_noise_position_sigma_m.value_or(0.0) > 0.0) {
+    const double sigma = *process_noise_position_sigma_m;
+    options.process_noise = Eigen::MatrixXd(sigma * sigma * Eigen::Matrix2d::Identity());
   }
   return options;
 }

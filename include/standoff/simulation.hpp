@@ -27,6 +27,12 @@ struct EstimationOptions {
   // Unset: the model's default prior (none for static; Eq. 36 for constant velocity).
   std::optional<double> prior_position_sigma_m;
   std::optional<double> prior_velocity_sigma_mps;
+  // Process noise (beyond the paper, which uses a deterministic target; Sec. VI points to the
+  // posterior CRLB). Unset or 0: none. Constant velocity: discrete white-noise acceleration of
+  // standard deviation σ_a held over each step, Q = σ_a² Γ Γᵀ with Γ = [T²/2 I₂; T I₂].
+  // Static: a position random walk of σ_p per step, Q = σ_p² I₂.
+  std::optional<double> process_noise_acceleration_sigma_mps2;  // constant_velocity only
+  std::optional<double> process_noise_position_sigma_m;         // static only
   InformationOptions information_options(double step_s) const;
 };
 

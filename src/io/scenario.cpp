@@ -180,8 +180,9 @@ constexpr std::array<std::string_view, 6> policy_keys{
     "name", "standoff_m", "separation_deg", "separation_rad", "heading_gain_per_s", "phase_gain"};
 constexpr std::array<std::string_view, 3> sensor_keys{"range_sigma_m", "bearing_sigma_deg",
                                                       "bearing_sigma_rad"};
-constexpr std::array<std::string_view, 3> estimation_keys{"target_model", "prior_position_sigma_m",
-                                                          "prior_velocity_sigma_mps"};
+constexpr std::array<std::string_view, 5> estimation_keys{
+    "target_model", "prior_position_sigma_m", "prior_velocity_sigma_mps",
+    "process_noise_acceleration_sigma_mps2", "process_noise_position_sigma_m"};
 constexpr std::array<std::string_view, 2> target_model_names{"constant_velocity", "static"};
 
 const char* const sigma_allowed = "must be > 0, or inf for a channel that carries no information";
@@ -555,6 +556,16 @@ class Reader {
           number(*sigma_mps, "estimation.prior_velocity_sigma_mps",
                  "prior velocity standard deviation in m/s");
     }
+    if (const json* sigma = find(section, "process_noise_acceleration_sigma_mps2")) {
+      estimation.process_noise_acceleration_sigma_mps2 =
+          number(*sigma, "estimation.process_noise_acceleration_sigma_mps2",
+                 "acceleration noise standard deviation in m/s^2");
+    }
+    if (const json* sigma = find(section, "process_noise_position_sigma_m")) {
+      estimation.process_noise_position_sigma_m =
+          number(*sigma, "estimation.process_noise_position_sigma_m",
+                 "position random-walk standard deviation per step in m");
+    }
   }
 
   std::string source_name_;
@@ -708,6 +719,13 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
     if (estimation.prior_velocity_sigma_mps) {
       estimation_json["prior_velocity_sigma_mps"] = *estimation.prior_velocity_sigma_mps;
     }
+  }
+  if (estimation.process_noise_acceleration_sigma_mps2) {
+    estimation_json["process_noise_acceleration_sigma_mps2"] =
+        *estimation.process_noise_acceleration_sigma_mps2;
+  }
+  if (estimation.process_noise_position_sigma_m) {
+    estimation_json["process_noise_position_sigma_m"] = *estimation.process_noise_position_sigma_m;
   }
   const double bearing_sigma_deg = std::isinf(scenario.sensor.bearing_sigma_rad)
                                        ? scenario.sensor.bearing_sigma_rad
