@@ -10,6 +10,7 @@
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/basis.hpp"
 #include "standoff/information/history.hpp"
+#include "standoff/io/run_tables.hpp"
 #include "standoff/paper/artifacts.hpp"
 #include "standoff/simulation.hpp"
 
@@ -176,20 +177,16 @@ std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options) {
             RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
         const InformationHistory history =
             information_history(geometry, sensor, information, kStandoffM);
-        const auto n = static_cast<std::size_t>(history.epochs());
-        std::vector<double> k(n), t_hat(n);
-        for (std::size_t j = 0; j < n; ++j) {
-          k[j] = history.epoch[static_cast<Eigen::Index>(j)];
-          t_hat[j] = k[j] * kStepS * kNominalSpeedMps / kStandoffM;
-        }
+        const Table epochs = information_table(history, kStepS, kNominalSpeedMps, kStandoffM);
+        const std::size_t n = epochs.rows();
         Table part;
         part.add("sigma_hat", Table::NumberColumn(n, sigma_hat))
             .add("policy", Table::TextColumn(n, policy))
             .add("separation_deg", Table::NumberColumn(n, separation_deg))
-            .add("k", k)
-            .add("t_hat", t_hat)
-            .add("eta_hat", to_number_column(history.eta_hat))
-            .add("rho_max_m", to_number_column(history.rho_max_m));
+            .add("k", epochs.numbers("k"))
+            .add("t_hat", epochs.numbers("t_hat"))
+            .add("eta_hat", epochs.numbers("eta_hat"))
+            .add("rho_max_m", epochs.numbers("rho_max_m"));
         table.append(part);
       }
     }

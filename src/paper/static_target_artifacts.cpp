@@ -7,6 +7,7 @@
 
 #include "standoff/error.hpp"
 #include "standoff/information/history.hpp"
+#include "standoff/io/run_tables.hpp"
 #include "standoff/paper/artifacts.hpp"
 
 namespace standoff::paper {
@@ -95,21 +96,16 @@ std::vector<Artifact> fig8_static_offsets(const ReproduceOptions&) {
                                                              offset.r_hat, offset.gamma_hat_rad);
       const InformationHistory history =
           information_history(geometry, sensor, options, kStandoffM);  // Eq. 33
+      const Table epochs = information_table(history, kStepS, kSpeedMps, kStandoffM);
+      const std::size_t n = epochs.rows();
       Table part;
-      const auto n = static_cast<std::size_t>(history.epochs());
-      std::vector<double> k(n), t_hat(n), eta(n);
-      for (std::size_t j = 0; j < n; ++j) {
-        k[j] = history.epoch[static_cast<Eigen::Index>(j)];
-        t_hat[j] = k[j] * kStepS * kSpeedMps / kStandoffM;
-        eta[j] = history.eta_hat[static_cast<Eigen::Index>(j)];
-      }
       part.add("sigma_hat", Table::NumberColumn(n, sigma_hat))
           .add("sweep", Table::TextColumn(n, offset.sweep))
           .add("r_hat", Table::NumberColumn(n, offset.r_hat))
           .add("gamma_hat_rad", Table::NumberColumn(n, offset.gamma_hat_rad))
-          .add("k", k)
-          .add("t_hat", t_hat)
-          .add("eta_hat", eta);
+          .add("k", epochs.numbers("k"))
+          .add("t_hat", epochs.numbers("t_hat"))
+          .add("eta_hat", epochs.numbers("eta_hat"));
       table.append(part);
     }
   }
@@ -133,22 +129,16 @@ std::vector<Artifact> fig9_uncertainty(const ReproduceOptions& reproduce) {
     const SensingGeometry geometry = fixed_offset_geometry(kEpochs, kStandoffM, kSpeedMps, kStepS,
                                                            offset.r_hat, offset.gamma_hat_rad);
     const InformationHistory history = information_history(geometry, sensor, options, kStandoffM);
-    const auto n = static_cast<std::size_t>(history.epochs());
-    std::vector<double> k(n), t_s(n), t_hat(n), rho(n);
-    for (std::size_t j = 0; j < n; ++j) {
-      k[j] = history.epoch[static_cast<Eigen::Index>(j)];
-      t_s[j] = k[j] * kStepS;
-      t_hat[j] = t_s[j] * kSpeedMps / kStandoffM;
-      rho[j] = history.rho_max_m[static_cast<Eigen::Index>(j)];
-    }
+    const Table epochs = information_table(history, kStepS, kSpeedMps, kStandoffM);
+    const std::size_t n = epochs.rows();
     Table part;
     part.add("sweep", Table::TextColumn(n, offset.sweep))
         .add("r_hat", Table::NumberColumn(n, offset.r_hat))
         .add("gamma_hat_rad", Table::NumberColumn(n, offset.gamma_hat_rad))
-        .add("k", k)
-        .add("t_s", t_s)
-        .add("t_hat", t_hat)
-        .add("rho_max_m", rho);
+        .add("k", epochs.numbers("k"))
+        .add("t_s", epochs.numbers("t_s"))
+        .add("t_hat", epochs.numbers("t_hat"))
+        .add("rho_max_m", epochs.numbers("rho_max_m"));
     curves.append(part);
   }
 
