@@ -13,10 +13,6 @@
 namespace standoff {
 namespace {
 
-// N aircraft evenly spaced at r_min collect (N/2)(1/σ_R² + 1/(r_min²σ_θ²)) I per epoch (their
-// range and bearing directions sum to an isotropic matrix); N = 2 is Eq. 22's configuration.
-double ideal_team_scale(int aircraft) { return aircraft / 2.0; }
-
 bool has_process_noise(const InformationOptions& options) {
   return options.process_noise && options.process_noise->cwiseAbs().maxCoeff() > 0.0;
 }
@@ -51,8 +47,8 @@ void build(const SensingGeometry& geometry, const InformationOptions& options,
     d = detail::propagate_information<N>(d, options.step_s);
     detail::add_to_position<N>(a, channels.range);
     detail::add_to_position<N>(b, channels.bearing);
-    detail::add_to_position<N>(d,
-                               ideal_team_scale(geometry.aircraft()) * Eigen::Matrix2d::Identity());
+    detail::add_to_position<N>(
+        d, detail::ideal_team_scale(geometry.aircraft()) * Eigen::Matrix2d::Identity());
     prior.emplace_back(c);
     range.emplace_back(a);
     bearing.emplace_back(b);

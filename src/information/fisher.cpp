@@ -239,8 +239,9 @@ std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standof
   }
   sensor.validate();
   options.validate();
-  const double weight = (aircraft / 2.0) * (sensor.range_weight() +
-                                            sensor.bearing_weight() / (standoff_m * standoff_m));
+  const double weight =
+      detail::ideal_team_scale(aircraft) *
+      (sensor.range_weight() + sensor.bearing_weight() / (standoff_m * standoff_m));
   const Eigen::Matrix2d measurement = weight * Eigen::Matrix2d::Identity();
   std::vector<Eigen::MatrixXd> history;
   history.reserve(static_cast<std::size_t>(epochs));

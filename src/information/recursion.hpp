@@ -11,6 +11,10 @@
 
 namespace standoff::detail {
 
+// N aircraft evenly spaced at r_min collect (N/2)(1/σ_R² + 1/(r_min²σ_θ²)) I per epoch (their
+// range and bearing directions sum to an isotropic matrix); N = 2 is Eq. 22's configuration.
+inline double ideal_team_scale(int aircraft) { return aircraft / 2.0; }
+
 // Ĵ = Φ⁻ᵀ J Φ⁻¹ = (Φ J⁻¹ Φᵀ)⁻¹: the prediction step of Eq. 15 in information form, exact and
 // without any inverse of J. Static model: Φ = I. Constant velocity (Eq. 34): Φ⁻¹ is Φ with
 // T_s → −T_s, and with J = [[P, X], [Xᵀ, V]] (position, cross, velocity blocks)
