@@ -9,7 +9,7 @@ Run after the build (see README):
     PYTHONPATH=build/python /usr/bin/python3 examples/sweep_separation.py --out out/sweep.png
 
 Each (policy, gamma_des) trajectory is simulated once; the information basis then evaluates
-every sigma_hat at the cost of a 4x4 determinant (DESIGN.md, fact 2).
+every sigma_hat at the cost of a 4x4 determinant (docs/design.md, fact 2).
 """
 import argparse
 import math

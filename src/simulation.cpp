@@ -13,7 +13,7 @@
 namespace standoff {
 
 SensingGeometry Trajectory::sensing_geometry() const {
-  // Epochs k = 1..steps: row 0 (the initial state) is not sensed (DESIGN.md).
+  // Epochs k = 1..steps: row 0 (the initial state) is not sensed (docs/design.md).
   SensingGeometry geometry;
   const Eigen::Index epochs = std::max<Eigen::Index>(range_m.rows() - 1, 0);
   geometry.range_m = range_m.bottomRows(epochs);

@@ -1,6 +1,6 @@
 #pragma once
 // Closed-loop simulation of a team of aircraft orbiting a target under a coordination policy
-// (Sec. II, Eqs. 1–13). The trajectory does not depend on the sensor (DESIGN.md, fact 1).
+// (Sec. II, Eqs. 1–13). The trajectory does not depend on the sensor (docs/design.md, fact 1).
 #include <Eigen/Core>
 #include <string>
 #include <vector>

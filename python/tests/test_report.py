@@ -345,7 +345,7 @@ def test_fig10_notes_eta_above_one(data, tables_of):
 
 
 def test_design_numbers_for_gvf_rad_are_not_reproduced(data, tables_of):
-    """DESIGN.md's reading of μ_gvf_rad gives 60.2/98.0/439.9/550.2 against 58.1/100.5/..."""
+    """The commanded-radius-in-both-places reading of μ_gvf_rad gives 60.2/98.0/439.9/550.2 against 58.1/100.5/..."""
     t = data["table1"]
     i = list(t["policy"]).index("gvf_rad")
     for column, value in zip(("min_gamma_deg", "max_gamma_deg", "max_r1_m", "max_r2_m"),

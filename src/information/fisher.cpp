@@ -222,7 +222,7 @@ Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
   return fisher_information_fixed<4>(geometry, sensor, options, false).front();
 }
 
-// The ideal team of DESIGN.md: measurement information w·I₂ on the position at every epoch,
+// The ideal team of docs/design.md: measurement information w·I₂ on the position at every epoch,
 // w = 1/σ_R² + 1/(r_min² σ_θ²) (two aircraft at [r_min, r_min, π/2]), same prior, model and Q.
 std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standoff_m,
                                                       const RangeBearingSensor& sensor,

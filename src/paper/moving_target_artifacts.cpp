@@ -60,7 +60,7 @@ Scenario fig3_scenario(const std::string& policy) {
   return scenario;
 }
 
-// Sec. V.B (DESIGN.md): both aircraft on the standoff circle at θ₁ = 0, θ₂ = γ_des, with the
+// Sec. V.B (docs/design.md): both aircraft on the standoff circle at θ₁ = 0, θ₂ = γ_des, with the
 // vector field's headings at the nominal speed.
 Scenario moving_target_scenario(const std::string& policy, double separation_rad) {
   Scenario scenario = base_scenario(policy, separation_rad);
@@ -93,7 +93,7 @@ nlohmann::json moving_setup_record() {
           {"range_sigma", "r_min*sigma_theta/sigma_hat"},
           {"heading_gain_per_s", PolicyParameters{}.heading_gain_per_s},
           {"phase_gain", PolicyParameters{}.phase_gain},
-          {"eta_hat", "det J_k / det J_k^ideal (DESIGN.md normalisation of Eq. 37)"}};
+          {"eta_hat", "det J_k / det J_k^ideal (docs/design.md normalisation of Eq. 37)"}};
 }
 
 void report(const ReproduceOptions& options, const std::string& message) {
@@ -126,7 +126,7 @@ std::vector<Artifact> fig3_and_table1(const ReproduceOptions&) {
         .add("r2_m", to_number_column(trajectory.range_m.col(1)))
         .add("gamma_rad", to_number_column(trajectory.gamma_rad));
     trajectories.append(part);
-    // Table 1 over 0–450 s including the start (DESIGN.md).
+    // Table 1 over 0–450 s including the start (docs/design.md).
     policy_column.emplace_back(paper.policy);
     min_gamma.push_back(trajectory.gamma_rad.minCoeff() / kDegree);
     max_gamma.push_back(trajectory.gamma_rad.maxCoeff() / kDegree);
@@ -216,7 +216,7 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
       report(options, fmt::format("fig11: {} at separation {} deg", policy, separation_deg));
       const Scenario scenario = moving_target_scenario(policy, separation_deg * kDegree);
       const Trajectory trajectory = simulate(scenario);
-      // One trajectory, every σ̂: the information basis (DESIGN.md, fact 2).
+      // One trajectory, every σ̂: the information basis (docs/design.md, fact 2).
       const InformationBasis basis(trajectory.sensing_geometry(),
                                    scenario.estimation.information_options(kStepS));
       const Eigen::VectorXd eta =

@@ -212,7 +212,7 @@ TEST(Eq27, DerivativeInRangeMatchesFiniteDifferences) {
 
 TEST(Eq28, IsEq21NormalisedByEq23) {
   // Reference: η_D(r_min, r_min (1 + r̂), π/2 + γ̂) / η_D* from Eqs. 21 and 23 with the sensor of
-  // σ̂ (DESIGN.md: σ̂ = r_min σ_θ / σ_R). Both sides are sums of positive terms: 1e-13 relative.
+  // σ̂ (docs/design.md: σ̂ = r_min σ_θ / σ_R). Both sides are sums of positive terms: 1e-13 relative.
   std::mt19937_64 random(28);
   std::uniform_real_distribution<double> r_hat(-0.5, 5.0), angle(-kPi, kPi), log_sigma_hat(-3, 3);
   for (int trial = 0; trial < 2000; ++trial) {

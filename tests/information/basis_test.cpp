@@ -1,4 +1,4 @@
-// The information basis J_k = C_k + A_k/σ_R² + B_k/σ_θ² and the normalised η̂ (DESIGN.md).
+// The information basis J_k = C_k + A_k/σ_R² + B_k/σ_θ² and the normalised η̂ (docs/design.md).
 #include "standoff/information/basis.hpp"
 
 #include <gtest/gtest.h>
@@ -107,7 +107,7 @@ TEST(InformationBasis, EtaHatOfTheStaticModelIsEq33) {
 
 TEST(InformationBasis, EtaHatOfTheMovingTargetIsTheIdealRatio) {
   // Reference: exp(log det J_k − log det J_k^ideal) from fisher_information and
-  // ideal_fisher_information (the direct recursions; the normalisation of DESIGN.md) and the
+  // ideal_fisher_information (the direct recursions; the normalisation of docs/design.md) and the
   // criteria's log det. The two log dets are accurate to ~1e-13 absolute (unit-diagonal κ < 100):
   // tolerance 1e-11 relative on η̂.
   const SensingGeometry geometry = testing::orbit_geometry(450, kStandoff, 0.3);

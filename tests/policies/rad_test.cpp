@@ -1,4 +1,4 @@
-// μ_rad (Eqs. 10–11, DESIGN.md reading): γ held, the faster aircraft placed on the Eq. 11
+// μ_rad (Eqs. 10–11, docs/design.md reading): γ held, the faster aircraft placed on the Eq. 11
 // radius one step later with the field's heading, the slower one flying the field.
 #include <gtest/gtest.h>
 

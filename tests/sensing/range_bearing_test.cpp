@@ -114,7 +114,7 @@ TEST(RangeBearingJacobian, ConstantVelocityJacobianIsEq35) {
 
 TEST(RangeBearingInformation, IsHtRinvHAndTheCorrectedEq19) {
   // Reference 1: Hᵀ R⁻¹ H from the Jacobian (a second derivation of the closed form).
-  // Reference 2: the corrected entries of Eq. 19 (DESIGN.md). Both are a handful of flops on
+  // Reference 2: the corrected entries of Eq. 19 (docs/design.md). Both are a handful of flops on
   // O(1)-conditioned terms: 1e-14 relative.
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> range(1.0, 2000.0), angle(-kPi, kPi), log_sigma(-2.0, 2.0);

@@ -37,7 +37,7 @@ void expect_near_paper(const Table1Row& row, const Table1Row& paper) {
 }
 
 TEST(Table1, Gvf) {
-  // k_p = 0.01275 (DESIGN.md) fits both γ extremes: we get 56.60° / 147.10°.
+  // k_p = 0.01275 (docs/design.md) fits both γ extremes: we get 56.60° / 147.10°.
   expect_near_paper(measure("gvf"), {56.6, 147.1, 300.0, 300.0});
 }
 

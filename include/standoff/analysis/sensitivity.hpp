@@ -1,7 +1,7 @@
 #pragma once
 // Closed forms of Sec. III–IV for two aircraft and one target (Eqs. 21–32).
 // Conventions: γ = θ₂ − θ₁ (rad); r_i > 0 (m); σ_R (m) and σ_θ (rad) may be inf (channel absent);
-// σ̂ = r_min σ_θ / σ_R (DESIGN.md; forced by Eq. 31); r̂ = (r − r_min)/r_min; γ̂ = γ − π/2.
+// σ̂ = r_min σ_θ / σ_R (docs/design.md; forced by Eq. 31); r̂ = (r − r_min)/r_min; γ̂ = γ − π/2.
 #include <Eigen/Core>
 #include <vector>
 

@@ -42,7 +42,7 @@ std::optional<FieldGuidance> evaluate_field(const Eigen::Vector2d& relative_posi
                                             double speed_mps, double standoff_m);
 
 // Time derivative of ψ_des along the aircraft's actual relative motion ṗ = u e_ψ − v_m, with u,
-// v_m and r_des frozen (DESIGN.md). Closed form by the chain rule through d(p) and α(p):
+// v_m and r_des frozen (docs/design.md). Closed form by the chain rule through d(p) and α(p):
 // d has polar angle φ = θ + β(r) with dβ/dr = 2 r_des/(r² + r_des²), so
 //   ḋ = φ̇ J d,   φ̇ = θ̇ + 2 r_des ṙ/(r² + r_des²),   ṙ = e_r·ṗ,   θ̇ = e_θ·ṗ / r;
 // differentiating α² + 2α d·v_m + |v_m|² − u² = 0 gives α̇ = −α φ̇ (J d·v_m)/(α + d·v_m), and

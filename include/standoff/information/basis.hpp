@@ -1,5 +1,5 @@
 #pragma once
-// The information basis (DESIGN.md, fact 2). Without process noise the Fisher information is
+// The information basis (docs/design.md, fact 2). Without process noise the Fisher information is
 // linear in the sensor weights: J_k(σ_R, σ_θ) = C_k + A_k/σ_R² + B_k/σ_θ², with C_k the
 // propagated prior and A_k, B_k the propagated range and bearing channels. A sweep over sensor
 // noise accumulates C, A, B once per trajectory and evaluates each sensor with one small sum.
@@ -29,7 +29,7 @@ class InformationBasis {
   const Eigen::MatrixXd& ideal_part(int k) const;
 
   // η̂_k = det J_k / det J_k^ideal (Eq. 33 for the static model; the ideal normalisation of
-  // DESIGN.md for the constant-velocity model) at one epoch k for each σ̂ of the array, with
+  // docs/design.md for the constant-velocity model) at one epoch k for each σ̂ of the array, with
   // σ_θ = bearing_sigma_rad and σ_R = r_min σ_θ / σ̂. Computed in log space: no overflow.
   // Domain: k in 1..epochs(); every σ̂ finite and >= 0 (σ̂ = 0: bearings only); standoff_m and
   // bearing_sigma_rad finite and > 0. A singular J_k gives η̂ = 0 (criteria.hpp's rule).

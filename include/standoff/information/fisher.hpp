@@ -68,7 +68,7 @@ Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
                                          const InformationOptions& options);
 
 // The information an "ideal" team collects: at every epoch measurement information
-// (N/2)·w·I on the position, w = 1/σ_R² + 1/(r_min² σ_θ²) (DESIGN.md: the normalisation of
+// (N/2)·w·I on the position, w = 1/σ_R² + 1/(r_min² σ_θ²) (docs/design.md: the normalisation of
 // Eq. 37) — for N = 2 the two aircraft holding [r_min, r_min, π/2] (Eq. 22); for N aircraft
 // evenly spaced at r_min, whose range and bearing directions sum to an isotropic matrix. Element j
 // is J_{j+1}^ideal, with the same prior, model and process noise as `options`. For the static model

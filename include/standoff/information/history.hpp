@@ -1,6 +1,6 @@
 #pragma once
 // The information a team collects along a trajectory, epoch by epoch, with every criterion and
-// the normalised η̂_k = det J_k / det J_k^ideal (Eq. 33 for the static model; DESIGN.md's ideal
+// the normalised η̂_k = det J_k / det J_k^ideal (Eq. 33 for the static model; docs/design.md's ideal
 // normalisation of Eq. 37 for the constant-velocity model).
 #include <Eigen/Core>
 

@@ -10,7 +10,7 @@
 
 namespace standoff::paper {
 
-// Knobs of the reproduction; defaults are the paper's set-up (DESIGN.md).
+// Knobs of the reproduction; defaults are the paper's set-up (docs/design.md).
 struct ReproduceOptions {
   int surface_points = 101;       // fig5: r̂ × γ̂ grid is surface_points²  (2 … 501)
   int curve_points = 201;         // fig6 x samples and fig7 σ̂ samples (≥ 2 … 100001)
@@ -29,7 +29,7 @@ struct ArtifactInfo {
 
 // Sec. V.A set-up: aircraft 1 orbits a static target at r_min with angular step v T_s / r_min
 // (θ₁ = k v T_s / r_min at epoch k = 1..epochs); aircraft 2 holds the rigid offset
-// r₂ = r_min (1 + r̂), θ₂ = θ₁ + π/2 + γ̂ (DESIGN.md). Throws InputError for r_min ≤ 0,
+// r₂ = r_min (1 + r̂), θ₂ = θ₁ + π/2 + γ̂ (docs/design.md). Throws InputError for r_min ≤ 0,
 // speed ≤ 0, step ≤ 0, r̂ ≤ −1 or epochs < 1.
 SensingGeometry fixed_offset_geometry(int epochs, double standoff_m, double speed_mps,
                                       double step_s, double r_hat, double gamma_hat_rad);

@@ -23,8 +23,8 @@ struct PolicyParameters {
   std::string name = "gvf";            // "gvf" | "rad" | "gvf_rad" | "ideal"
   double standoff_m = 300.0;           // r_des (= r_min of Sec. III) > 0
   double separation_rad = M_PI / 2.0;  // γ_des
-  double heading_gain_per_s = 1.0;     // k_a of Eq. 8 (DESIGN.md)
-  double phase_gain = 0.01275;         // k_p of Eq. 9 (DESIGN.md calibration)
+  double heading_gain_per_s = 1.0;     // k_a of Eq. 8 (docs/design.md)
+  double phase_gain = 0.01275;         // k_p of Eq. 9 (docs/design.md calibration)
 };
 
 // Everything a policy may know at step k besides the aircraft states (perfect information).

@@ -16,7 +16,7 @@ struct RangeBearingSensor {
   // 1/σ_R² and 1/σ_θ² (0 for an infinite sigma).
   double range_weight() const;
   double bearing_weight() const;
-  // σ̂ = r_min σ_θ / σ_R (DESIGN.md), with r_min the standoff radius: 0 when σ_R = inf,
+  // σ̂ = r_min σ_θ / σ_R (docs/design.md), with r_min the standoff radius: 0 when σ_R = inf,
   // inf when σ_θ = inf. Throws InputError for an invalid sensor or standoff_m not finite > 0.
   double sigma_hat(double standoff_m) const;
   // The sensor with σ_θ = bearing_sigma_rad and σ_R = r_min σ_θ / σ̂ (σ̂ = 0: σ_R = inf, bearings
