@@ -44,7 +44,7 @@ void BM_FisherRecursion(benchmark::State& state) {
   const bool noise = state.range(1) != 0;
   const SensingGeometry geometry = orbit(kEpochs);
   const InformationOptions options = options_for(states, noise);
-  const RangeBearingSensor sensor{52.35, kDegree};
+  const SensorModel sensor{52.35, kDegree};
   for (auto _ : state) {
     benchmark::DoNotOptimize(final_fisher_information(geometry, sensor, options));
   }
@@ -62,7 +62,7 @@ void BM_FisherHistory(benchmark::State& state) {
   const int states = static_cast<int>(state.range(0));
   const SensingGeometry geometry = orbit(kEpochs);
   const InformationOptions options = options_for(states, false);
-  const RangeBearingSensor sensor{52.35, kDegree};
+  const SensorModel sensor{52.35, kDegree};
   for (auto _ : state) {
     benchmark::DoNotOptimize(fisher_information(geometry, sensor, options));
   }
@@ -100,7 +100,7 @@ BENCHMARK(BM_EtaHat)->ArgName("states")->Arg(2)->Arg(4)->Unit(benchmark::kMicros
 void BM_Criteria(benchmark::State& state) {
   const int states = static_cast<int>(state.range(0));
   const Eigen::MatrixXd information = final_fisher_information(
-      orbit(kEpochs), RangeBearingSensor{52.35, kDegree}, options_for(states, false));
+      orbit(kEpochs), SensorModel{52.35, kDegree}, options_for(states, false));
   for (auto _ : state) benchmark::DoNotOptimize(evaluate_criteria(information));
 }
 BENCHMARK(BM_Criteria)->ArgName("states")->Arg(2)->Arg(4);

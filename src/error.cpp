@@ -2,9 +2,57 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <limits>
+#include <vector>
 
 namespace standoff {
+namespace {
+
+std::string lower(std::string_view text) {
+  std::string result(text);
+  std::transform(result.begin(), result.end(), result.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return result;
+}
+
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t above = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = above;
+    }
+  }
+  return row[b.size()];
+}
+
+}  // namespace
+
+std::string closest_name(std::string_view word, std::span<const std::string_view> candidates) {
+  const std::string needle = lower(word);
+  std::string best;
+  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
+  for (const auto candidate : candidates) {
+    const std::string name = lower(candidate);
+    const std::size_t distance = edit_distance(needle, name);
+    const std::size_t length = std::max(needle.size(), name.size());
+    const bool prefix =
+        needle.size() >= 3 && (name.starts_with(needle) || needle.starts_with(name));
+    const bool close = distance <= std::max<std::size_t>(2, length / 3) || prefix;
+    if (close && distance < best_distance && distance < length) {
+      best = std::string(candidate);
+      best_distance = distance;
+    }
+  }
+  return best;
+}
 
 InputError::InputError(std::string_view field, std::string_view value, std::string_view allowed)
     : Error(fmt::format("{} = {}: {}", field, value, allowed)) {}

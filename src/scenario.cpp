@@ -1,9 +1,9 @@
 // Scenario::validate() and EstimationOptions::information_options(): the struct-level checks
-// shared by C++ callers, Python and the scenario-file parser (src/io/scenario.cpp). Field names
-// in the messages are the scenario file's key paths ("aircraft[2].speed_limits_mps"), except
+// shared by C++ callers, Python and the scenario-file parser (src/io/scenario_file.cpp). Field
+// names in the messages are the scenario file's key paths ("aircraft[2].speed_limits_mps"), except
 // where the struct holds radians and the file degrees ("policy.separation_rad",
 // "sensor.bearing_sigma_rad"); the parser checks the degree keys itself, in degrees.
-#include "standoff/io/scenario.hpp"
+#include "standoff/scenario.hpp"
 
 #include <fmt/format.h>
 
@@ -15,8 +15,7 @@
 
 #include "standoff/error.hpp"
 #include "standoff/information/fisher.hpp"
-#include "standoff/policies/policy.hpp"
-#include "standoff/simulation.hpp"
+#include "standoff/policies/registry.hpp"
 
 namespace standoff {
 namespace {
@@ -53,16 +52,10 @@ void require_sigma(double value, std::string_view field) {
   }
 }
 
-std::string quoted_list(std::span<const std::string_view> names) {
-  std::string list;
-  for (const auto name : names) {
-    if (!list.empty()) list += ", ";
-    list += fmt::format("\"{}\"", name);
-  }
-  return list;
-}
+}  // namespace
 
-void validate_estimation_priors(const EstimationOptions& estimation) {
+void EstimationOptions::validate() const {
+  const EstimationOptions& estimation = *this;
   if (estimation.prior_position_sigma_m) {
     require_positive(*estimation.prior_position_sigma_m, "estimation.prior_position_sigma_m",
                      "prior standard deviation of the target position in metres");
@@ -107,8 +100,6 @@ void validate_estimation_priors(const EstimationOptions& estimation) {
   }
 }
 
-}  // namespace
-
 void Scenario::validate() const {
   // --- time
   require_positive(time.step_s, "time.step_s", "sample time T_s in seconds");
@@ -123,6 +114,11 @@ void Scenario::validate() const {
   require_finite(target.position_m, "target.position_m", "initial target position [x, y] in m");
   require_finite(target.velocity_mps, "target.velocity_mps", "target velocity [x, y] in m/s");
   require_finite(wind_velocity_mps, "wind.velocity_mps", "wind velocity [x, y] in m/s");
+  if (!(std::isfinite(target.altitude_m) && target.altitude_m >= 0.0)) {
+    throw InputError("target.altitude_m", format_value(target.altitude_m),
+                     "must be finite and >= 0 (target altitude in metres above the reference "
+                     "plane)");
+  }
 
   // --- aircraft
   if (aircraft.empty()) {
@@ -150,50 +146,30 @@ void Scenario::validate() const {
     }
     require_positive(limits.turn_rate_limit_radps, prefix + "turn_rate_limit_radps",
                      "turn-rate limit in rad/s");
+    if (!(std::isfinite(spec.altitude_m) && spec.altitude_m >= 0.0)) {
+      throw InputError(prefix + "altitude_m", format_value(spec.altitude_m),
+                       "must be finite and >= 0 (flight altitude in metres above the reference "
+                       "plane; the target's is target.altitude_m)");
+    }
   }
 
-  // --- policy
-  const std::span<const std::string_view> policy_names = available_policies();
-  if (std::find(policy_names.begin(), policy_names.end(), policy.name) == policy_names.end()) {
-    std::string allowed = fmt::format("must be one of {}", quoted_list(policy_names));
-    const std::string suggestion = closest_name(policy.name, policy_names);
-    if (!suggestion.empty()) allowed += fmt::format("; did you mean \"{}\"?", suggestion);
-    throw InputError("policy.name", fmt::format("\"{}\"", policy.name), allowed);
-  }
-  require_positive(policy.standoff_m, "policy.standoff_m", "standoff radius r_des in metres");
-  // γ_des lives where γ does, in [−π, π] (a few ulps of slack for a degree conversion of ±180°).
-  if (!(std::abs(policy.separation_rad) <= M_PI * (1.0 + 1e-15))) {
-    throw InputError("policy.separation_rad", format_value(policy.separation_rad),
-                     "must be finite, in [-pi, pi] (desired phase separation γ_des)");
-  }
-  require_positive(policy.heading_gain_per_s, "policy.heading_gain_per_s",
-                   "heading gain k_a of Eq. 8 in 1/s");
-  // Eq. 8 under a zero-order hold: the heading error obeys e_{k+1} = (1 − k_a T_s) e_k, stable
-  // only for 0 < k_a T_s < 2.
-  if (!(policy.heading_gain_per_s * time.step_s < 2.0)) {
-    throw InputError("policy.heading_gain_per_s", format_value(policy.heading_gain_per_s),
-                     fmt::format("must be < 2 / time.step_s = {} 1/s (k_a T_s >= 2 makes the "
-                                 "discrete heading loop of Eq. 8 unstable)",
-                                 format_value(2.0 / time.step_s)));
-  }
-  if (!(std::isfinite(policy.phase_gain) && policy.phase_gain >= 0.0)) {
-    throw InputError("policy.phase_gain", format_value(policy.phase_gain),
-                     "must be finite and >= 0 (phase gain k_p of Eq. 9; 0 disables phasing)");
-  }
-  // The team sizes a policy is defined for are the policy's to say (μ_rad and μ_gvf_rad: two).
-  make_policy(policy)->check_team_size(static_cast<int>(aircraft.size()));
+  // --- policy: the shared keys, the policy's own keys and the team size are the registry's.
+  validate_policy(policy, time.step_s, static_cast<int>(aircraft.size()));
 
   // --- sensor
   require_sigma(sensor.range_sigma_m, "sensor.range_sigma_m");
   require_sigma(sensor.bearing_sigma_rad, "sensor.bearing_sigma_rad");
-  if (std::isinf(sensor.range_sigma_m) && std::isinf(sensor.bearing_sigma_rad)) {
+  require_sigma(sensor.elevation_sigma_rad, "sensor.elevation_sigma_rad");
+  if (std::isinf(sensor.range_sigma_m) && std::isinf(sensor.bearing_sigma_rad) &&
+      std::isinf(sensor.elevation_sigma_rad)) {
     throw InputError("sensor.range_sigma_m", "inf",
                      "sensor.range_sigma_m and sensor.bearing_sigma_rad cannot both be inf (the "
                      "sensor would measure nothing)");
   }
+  sensor.validate();  // 1/σ² representable, and the limits
 
   // --- estimation
-  validate_estimation_priors(estimation);
+  estimation.validate();
   if (estimation.target_model == TargetModel::static_position &&
       target.velocity_mps != Eigen::Vector2d::Zero()) {
     throw InputError("estimation.target_model", "\"static\"",
@@ -203,8 +179,8 @@ void Scenario::validate() const {
   }
 
   // --- feasibility: the vector field (Eq. 7) has no solution once |v_m| ≥ u, and the commanded
-  // airspeed u never exceeds v_max. The ideal policy places its aircraft, so it is exempt.
-  if (policy.name != "ideal") {
+  // airspeed u never exceeds v_max. A policy that only places its aircraft (μ_ideal) is exempt.
+  if (find_policy(policy.name).flies_vector_field) {
     const Eigen::Vector2d relative_velocity = target.velocity_mps - wind_velocity_mps;
     const double relative_speed = relative_velocity.norm();
     for (std::size_t index = 0; index < aircraft.size(); ++index) {
@@ -223,7 +199,7 @@ void Scenario::validate() const {
 }
 
 InformationOptions EstimationOptions::information_options(double step_s) const {
-  validate_estimation_priors(*this);
+  validate();
   require_positive(step_s, "time.step_s", "sample time T_s in seconds");
   InformationOptions options;
   options.model = target_model;

@@ -1,16 +1,35 @@
-// simulate() and Trajectory::sensing_geometry(). Scenario::validate() and
-// EstimationOptions::information_options() live in scenario.cpp.
+// The closed loop (Simulation), simulate(), simulate_summary() and the trajectory's sensing
+// geometry. Scenario::validate() and EstimationOptions::information_options() live in
+// scenario.cpp.
 #include "standoff/simulation.hpp"
 
+#include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <vector>
 
 #include "standoff/kinematics.hpp"
-#include "standoff/policies/policy.hpp"
+#include "standoff/policies/registry.hpp"
 
 namespace standoff {
+
+double Trajectory::height_m(int aircraft) const {
+  return aircraft_altitude_m.size() == 0 ? -target_altitude_m
+                                         : aircraft_altitude_m(aircraft) - target_altitude_m;
+}
+
+Eigen::MatrixXd Trajectory::slant_range_m() const {
+  Eigen::MatrixXd slant(range_m.rows(), range_m.cols());
+  for (Eigen::Index i = 0; i < range_m.cols(); ++i) {
+    const double height = height_m(static_cast<int>(i));
+    for (Eigen::Index k = 0; k < range_m.rows(); ++k) {
+      slant(k, i) = standoff::slant_range_m(SensingPose{range_m(k, i), 0.0, height, 0.0});
+    }
+  }
+  return slant;
+}
 
 SensingGeometry Trajectory::sensing_geometry() const {
   // Epochs k = 1..steps: row 0 (the initial state) is not sensed (docs/design.md).
@@ -18,21 +37,112 @@ SensingGeometry Trajectory::sensing_geometry() const {
   const Eigen::Index epochs = std::max<Eigen::Index>(range_m.rows() - 1, 0);
   geometry.range_m = range_m.bottomRows(epochs);
   geometry.bearing_rad = theta_rad.bottomRows(epochs);
+  geometry.heading_rad = heading_rad.bottomRows(epochs);
+  bool any_height = false;
+  for (int i = 0; i < aircraft(); ++i) any_height = any_height || height_m(i) != 0.0;
+  if (any_height) {
+    geometry.height_m.resize(epochs, aircraft());
+    for (int i = 0; i < aircraft(); ++i) geometry.height_m.col(i).setConstant(height_m(i));
+  }
   return geometry;
 }
 
-Trajectory simulate(const Scenario& scenario) {
-  scenario.validate();
-  const std::unique_ptr<Policy> policy = make_policy(scenario.policy);
-  const int count = static_cast<int>(scenario.aircraft.size());
-  policy->check_team_size(count);
+Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> Trajectory::measured(
+    const SensorLimits& limits) const {
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> seen(range_m.rows(), range_m.cols());
+  for (Eigen::Index i = 0; i < range_m.cols(); ++i) {
+    for (Eigen::Index k = 0; k < range_m.rows(); ++k) {
+      const SensingPose pose{range_m(k, i), theta_rad(k, i), height_m(static_cast<int>(i)),
+                             heading_rad(k, i)};
+      // Row 0 is not sensed (the first measurement is at k = 1).
+      seen(k, i) = k > 0 && in_view(limits, pose);
+    }
+  }
+  return seen;
+}
 
-  const int steps = scenario.time.steps;
-  const int rows = steps + 1;
-  const double step_s = scenario.time.step_s;
+// ---- the closed loop ----------------------------------------------------------------------------
+
+Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
+  scenario_.validate();
+  const int count = static_cast<int>(scenario_.aircraft.size());
+  policy_ = make_policy(scenario_.policy, scenario_.time.step_s, count);
+  if (find_policy(scenario_.policy.name).depends_on_sensor) {
+    filter_ = std::make_unique<InformationFilter>(scenario_.information_options());
+  }
+  states_.resize(static_cast<std::size_t>(count));
+  for (int i = 0; i < count; ++i) {
+    states_[i].position_m = scenario_.aircraft[i].position_m;
+    states_[i].heading_rad = wrap_angle_rad(scenario_.aircraft[i].heading_rad);
+  }
+  commands_.resize(states_.size());
+  poses_.resize(states_.size());
+  placed_.reset(new bool[states_.size()]);
+  context_.step_s = scenario_.time.step_s;
+  context_.target_velocity_mps = scenario_.target.velocity_mps;
+  context_.wind_velocity_mps = scenario_.wind_velocity_mps;
+  context_.aircraft = scenario_.aircraft;
+  context_.sensor = &scenario_.sensor;
+  context_.target_altitude_m = scenario_.target.altitude_m;
+  context_.information = filter_.get();
+  step_ = 0;
+  compute_row();
+}
+
+Simulation::~Simulation() = default;
+
+SensingPose Simulation::pose(int aircraft) const {
+  const AircraftState& state = states_[static_cast<std::size_t>(aircraft)];
+  const Eigen::Vector2d relative = state.position_m - context_.target_position_m;
+  SensingPose pose;
+  pose.range_m = relative.norm();
+  pose.bearing_rad = std::atan2(relative.y(), relative.x());
+  pose.height_m = scenario_.aircraft[static_cast<std::size_t>(aircraft)].altitude_m -
+                  scenario_.target.altitude_m;
+  pose.heading_rad = state.heading_rad;
+  return pose;
+}
+
+void Simulation::compute_row() {
+  context_.step = step_;
+  // The target moves at constant velocity: p_t(k) = p_t(0) + k T_s v_t.
+  context_.target_position_m =
+      scenario_.target.position_m + (step_ * scenario_.time.step_s) * scenario_.target.velocity_mps;
+  const std::size_t count = states_.size();
+  std::fill(placed_.get(), placed_.get() + count, false);
+  policy_->place(context_, states_, std::span<bool>(placed_.get(), count));
+  if (filter_ && step_ > 0) {
+    // The measurements of row k (after placement), so that the policy commands from J_k.
+    for (std::size_t i = 0; i < count; ++i) poses_[i] = pose(static_cast<int>(i));
+    filter_->step(scenario_.sensor, poses_);
+  }
+  policy_->command(context_, states_, commands_);
+  for (std::size_t i = 0; i < count; ++i) {
+    assert(states_[i].position_m.allFinite() && std::isfinite(states_[i].heading_rad));
+    assert(std::isfinite(commands_[i].speed_mps) && std::isfinite(commands_[i].turn_rate_radps));
+  }
+}
+
+bool Simulation::advance() {
+  if (step_ >= scenario_.time.steps) return false;  // the last row's commands are not applied
+  for (std::size_t i = 0; i < states_.size(); ++i) {
+    states_[i] =
+        propagate(states_[i], commands_[i], scenario_.wind_velocity_mps, scenario_.time.step_s);
+  }
+  ++step_;
+  compute_row();
+  return true;
+}
+
+// ---- stored and streamed runs -------------------------------------------------------------------
+
+Trajectory simulate(const Scenario& scenario) {
+  Simulation run(scenario);
+  const int count = static_cast<int>(scenario.aircraft.size());
+  const int rows = scenario.time.steps + 1;
 
   Trajectory trajectory;
-  trajectory.step_s = step_s;
+  trajectory.step_s = scenario.time.step_s;
   trajectory.time_s.resize(rows);
   for (Eigen::MatrixXd* matrix :
        {&trajectory.x_m, &trajectory.y_m, &trajectory.heading_rad, &trajectory.speed_mps,
@@ -43,44 +153,28 @@ Trajectory simulate(const Scenario& scenario) {
   trajectory.target_x_m.resize(rows);
   trajectory.target_y_m.resize(rows);
   if (count == 2) trajectory.gamma_rad.resize(rows);
+  trajectory.aircraft_altitude_m.resize(count);
+  for (int i = 0; i < count; ++i)
+    trajectory.aircraft_altitude_m(i) = scenario.aircraft[i].altitude_m;
+  trajectory.target_altitude_m = scenario.target.altitude_m;
 
-  std::vector<AircraftState> states(static_cast<std::size_t>(count));
-  for (int i = 0; i < count; ++i) {
-    states[i].position_m = scenario.aircraft[i].position_m;
-    states[i].heading_rad = wrap_angle_rad(scenario.aircraft[i].heading_rad);
-  }
-  std::vector<AircraftCommand> commands(static_cast<std::size_t>(count));
-  const std::unique_ptr<bool[]> placed(new bool[static_cast<std::size_t>(count)]);
-
-  PolicyStep step;
-  step.step_s = step_s;
-  step.target_velocity_mps = scenario.target.velocity_mps;
-  step.wind_velocity_mps = scenario.wind_velocity_mps;
-  step.aircraft = scenario.aircraft;
-
-  for (int k = 0; k < rows; ++k) {
-    step.step = k;
-    // The target moves at constant velocity: p_t(k) = p_t(0) + k T_s v_t.
-    step.target_position_m =
-        scenario.target.position_m + (k * step_s) * scenario.target.velocity_mps;
-    std::fill(placed.get(), placed.get() + count, false);
-    policy->place(step, states, std::span<bool>(placed.get(), static_cast<std::size_t>(count)));
-    policy->command(step, states, commands);
-
-    trajectory.time_s(k) = k * step_s;
-    trajectory.target_x_m(k) = step.target_position_m.x();
-    trajectory.target_y_m(k) = step.target_position_m.y();
+  do {
+    const int k = run.step();
+    trajectory.time_s(k) = run.time_s();
+    trajectory.target_x_m(k) = run.target_position_m().x();
+    trajectory.target_y_m(k) = run.target_position_m().y();
+    const std::span<const AircraftState> states = run.states();
+    const std::span<const AircraftCommand> commands = run.commands();
+    const std::span<const bool> placed = run.placed();
     for (int i = 0; i < count; ++i) {
       const AircraftState& state = states[i];
-      assert(state.position_m.allFinite() && std::isfinite(state.heading_rad));
-      assert(std::isfinite(commands[i].speed_mps) && std::isfinite(commands[i].turn_rate_radps));
       trajectory.x_m(k, i) = state.position_m.x();
       trajectory.y_m(k, i) = state.position_m.y();
       trajectory.heading_rad(k, i) = state.heading_rad;
       trajectory.speed_mps(k, i) = commands[i].speed_mps;
       trajectory.turn_rate_radps(k, i) = commands[i].turn_rate_radps;
       trajectory.placed(k, i) = placed[i];
-      const Eigen::Vector2d relative = state.position_m - step.target_position_m;
+      const Eigen::Vector2d relative = state.position_m - run.target_position_m();
       trajectory.range_m(k, i) = relative.norm();
       trajectory.theta_rad(k, i) = std::atan2(relative.y(), relative.x());
     }
@@ -88,12 +182,63 @@ Trajectory simulate(const Scenario& scenario) {
       trajectory.gamma_rad(k) =
           wrap_angle_rad(trajectory.theta_rad(k, 1) - trajectory.theta_rad(k, 0));
     }
-    if (k == steps) break;  // the last row's commands are not applied
-    for (int i = 0; i < count; ++i) {
-      states[i] = propagate(states[i], commands[i], scenario.wind_velocity_mps, step_s);
-    }
-  }
+  } while (run.advance());
   return trajectory;
+}
+
+InformationHistory scenario_information(const Scenario& scenario, const Trajectory& trajectory) {
+  return information_history(trajectory.sensing_geometry(), scenario.sensor,
+                             scenario.information_options(), scenario.policy.standoff_m);
+}
+
+RunSummary simulate_summary(const Scenario& scenario) {
+  Simulation run(scenario);
+  const int count = static_cast<int>(scenario.aircraft.size());
+  const InformationOptions options = scenario.information_options();
+  InformationFilter team(options);
+  InformationFilter ideal(options);
+  const Eigen::Matrix2d ideal_measurement =
+      ideal_measurement_information(scenario.sensor, scenario.policy.standoff_m, count);
+  RunSummary summary;
+  summary.steps = scenario.time.steps;
+  summary.min_range_m.setConstant(count, std::numeric_limits<double>::infinity());
+  summary.max_range_m.setConstant(count, 0.0);
+  summary.measured_epochs.setZero(count);
+  summary.min_gamma_rad = std::numeric_limits<double>::infinity();
+  summary.max_gamma_rad = -std::numeric_limits<double>::infinity();
+  std::vector<SensingPose> poses(static_cast<std::size_t>(count));
+  do {
+    for (int i = 0; i < count; ++i) {
+      poses[static_cast<std::size_t>(i)] = run.pose(i);
+      const double range = poses[static_cast<std::size_t>(i)].range_m;
+      summary.min_range_m(i) = std::min(summary.min_range_m(i), range);
+      summary.max_range_m(i) = std::max(summary.max_range_m(i), range);
+      if (run.placed()[static_cast<std::size_t>(i)]) ++summary.placed_steps;
+    }
+    if (count == 2) {
+      const double gamma = wrap_angle_rad(poses[1].bearing_rad - poses[0].bearing_rad);
+      summary.min_gamma_rad = std::min(summary.min_gamma_rad, gamma);
+      summary.max_gamma_rad = std::max(summary.max_gamma_rad, gamma);
+    }
+    if (run.step() > 0) {
+      for (int i = 0; i < count; ++i) {
+        if (in_view(scenario.sensor.limits, poses[static_cast<std::size_t>(i)])) {
+          summary.measured_epochs(i) += 1.0;
+        }
+      }
+      team.step(scenario.sensor, poses);
+      ideal.predict();
+      ideal.add_position_information(ideal_measurement);
+    }
+  } while (run.advance());
+  if (count != 2) summary.min_gamma_rad = summary.max_gamma_rad = 0.0;
+  summary.final_criteria = team.criteria();
+  summary.final_log_det = summary.final_criteria.log_det;
+  summary.final_eta_hat =
+      summary.final_criteria.singular
+          ? 0.0
+          : std::exp(summary.final_criteria.log_det - log_determinant(ideal.information()));
+  return summary;
 }
 
 }  // namespace standoff

@@ -4,6 +4,7 @@
 // aircraft, a singular information matrix where an inverse is asked for) throws InfeasibleError.
 // Internal invariants are debug assertions, not exceptions. The CLI turns any standoff::Error into
 // one line on stderr and exit status 2; the Python module raises ValueError with the same text.
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <string_view>
@@ -35,5 +36,10 @@ class NotYetError : public Error {
 
 // Formats a double for messages: shortest round-trip form, "inf", "-inf", "nan".
 std::string format_value(double value);
+
+// The candidate nearest to `word` by edit distance (case-insensitive), or "" when none is close
+// enough to be a plausible typo (distance <= max(2, length / 3), or one is a prefix of the other).
+// For the "did you mean" part of messages.
+std::string closest_name(std::string_view word, std::span<const std::string_view> candidates);
 
 }  // namespace standoff

@@ -17,6 +17,7 @@ struct AircraftSpec {
   double heading_rad = 0.0;  // ψ, counter-clockwise from +x
   AircraftLimits limits;
   double nominal_speed_mps = 20.0;  // u_nom of Eq. 9
+  double altitude_m = 0.0;          // constant flight altitude above the reference plane, >= 0
 };
 
 struct AircraftState {

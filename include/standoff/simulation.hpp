@@ -1,75 +1,117 @@
 #pragma once
 // Closed-loop simulation of a team of aircraft orbiting a target under a coordination policy
-// (Sec. II, Eqs. 1–13). The trajectory does not depend on the sensor (docs/design.md, fact 1).
+// (Sec. II, Eqs. 1–13). For the paper's policies the trajectory does not depend on the sensor
+// (docs/design.md, fact 1); a policy whose definition says depends_on_sensor gets the team's
+// information, advanced by an InformationFilter inside the loop.
 #include <Eigen/Core>
+#include <memory>
+#include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
-#include "standoff/information/fisher.hpp"
+#include "standoff/information/filter.hpp"
+#include "standoff/information/history.hpp"
 #include "standoff/kinematics.hpp"
 #include "standoff/policies/policy.hpp"
-#include "standoff/sensing/range_bearing.hpp"
+#include "standoff/scenario.hpp"
 
 namespace standoff {
 
-struct TimeOptions {
-  double step_s = 1.0;  // T_s
-  int steps = 450;      // trajectory rows k = 0..steps
-};
-
-struct TargetOptions {
-  Eigen::Vector2d position_m{0.0, 0.0};
-  Eigen::Vector2d velocity_mps{10.0, 0.0};  // zero for a static target
-};
-
-struct EstimationOptions {
-  TargetModel target_model = TargetModel::constant_velocity;
-  // Unset: the model's default prior (none for static; Eq. 36 for constant velocity).
-  std::optional<double> prior_position_sigma_m;
-  std::optional<double> prior_velocity_sigma_mps;
-  // Process noise (beyond the paper, which uses a deterministic target; Sec. VI points to the
-  // posterior CRLB). Unset or 0: none. Constant velocity: discrete white-noise acceleration of
-  // standard deviation σ_a held over each step, Q = σ_a² Γ Γᵀ with Γ = [T²/2 I₂; T I₂].
-  // Static: a position random walk of σ_p per step, Q = σ_p² I₂.
-  std::optional<double> process_noise_acceleration_sigma_mps2;  // constant_velocity only
-  std::optional<double> process_noise_position_sigma_m;         // static only
-  InformationOptions information_options(double step_s) const;
-};
-
-// Everything a run needs; what a scenario file describes. Plain struct with defaults.
-struct Scenario {
-  TimeOptions time;
-  TargetOptions target;
-  Eigen::Vector2d wind_velocity_mps{0.0, 0.0};
-  std::vector<AircraftSpec> aircraft;  // initial state and limits of each aircraft
-  PolicyParameters policy;
-  RangeBearingSensor sensor;
-  EstimationOptions estimation;
-
-  // Throws InputError naming the field ("aircraft[2].speed_limits_mps", "policy.standoff_m", ...).
-  void validate() const;
-};
-
 // One row per step k = 0..steps. Commands in row k are those applied over [k, k+1]; the last
-// row holds what the policy would command next (not applied).
+// row holds what the policy would command next (not applied). Every range is horizontal.
 struct Trajectory {
   double step_s = 1.0;
   Eigen::VectorXd time_s;                                             // k T_s
   Eigen::MatrixXd x_m, y_m, heading_rad, speed_mps, turn_rate_radps;  // rows k, cols aircraft
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> placed;         // placed by the policy
   Eigen::VectorXd target_x_m, target_y_m;
-  Eigen::MatrixXd range_m, theta_rad;  // polar position of each aircraft seen from the target
+  Eigen::MatrixXd range_m, theta_rad;  // horizontal polar position of each aircraft from the target
   Eigen::VectorXd gamma_rad;  // wrap(θ₂ − θ₁) in (−π, π]; empty unless 2 aircraft
+  Eigen::VectorXd aircraft_altitude_m;  // per aircraft (constant)
+  double target_altitude_m = 0.0;
 
   int rows() const { return static_cast<int>(time_s.size()); }
   int aircraft() const { return static_cast<int>(x_m.cols()); }
-  // Sensing geometry of epochs k = 1..steps (row 0, the initial state, is not sensed).
+  // Height of aircraft i above the target, Δh_i = h_i − h_t.
+  double height_m(int aircraft) const;
+  // √(r² + Δh²) per row and aircraft.
+  Eigen::MatrixXd slant_range_m() const;
+  // Sensing geometry of epochs k = 1..steps (row 0, the initial state, is not sensed), with the
+  // heights and headings the measurement model needs.
   SensingGeometry sensing_geometry() const;
+  // Whether aircraft i sees the target at row k (max range and field of regard; P_d aside).
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> measured(const SensorLimits& limits) const;
 };
 
-// Runs the scenario. Throws InputError for an invalid scenario and InfeasibleError (naming the
-// step, the speeds and the scenario keys) when the policy has no solution, e.g. a target with
-// wind as fast as the aircraft's commanded speed.
+// The closed loop, one step at a time, keeping only the current states (O(aircraft) memory).
+// simulate() and simulate_summary() are loops over it.
+//
+//   Simulation run(scenario);
+//   do { ... run.states(), run.commands(), run.placed(), run.target_position_m() ... }
+//   while (run.advance());
+class Simulation {
+ public:
+  // Validates the scenario (InputError / InfeasibleError) and computes row 0.
+  explicit Simulation(const Scenario& scenario);
+  ~Simulation();
+  Simulation(const Simulation&) = delete;
+  Simulation& operator=(const Simulation&) = delete;
+
+  int step() const { return step_; }  // k of the current row
+  int steps() const { return scenario_.time.steps; }
+  double time_s() const { return step_ * scenario_.time.step_s; }
+  const Scenario& scenario() const { return scenario_; }
+  std::span<const AircraftState> states() const { return states_; }
+  std::span<const AircraftCommand> commands() const { return commands_; }
+  std::span<const bool> placed() const { return {placed_.get(), states_.size()}; }
+  const Eigen::Vector2d& target_position_m() const { return context_.target_position_m; }
+  // The pose of aircraft i seen from the target at the current row.
+  SensingPose pose(int aircraft) const;
+  // The information filter inside the loop (J_k of rows 1..k), or nullptr when the policy does
+  // not depend on the sensor.
+  const InformationFilter* information() const { return filter_.get(); }
+
+  // Applies the current commands, moves to row k+1 and computes its commands. Returns false (and
+  // does nothing) once the last row has been reached.
+  bool advance();
+
+ private:
+  void compute_row();
+  Scenario scenario_;
+  std::unique_ptr<Policy> policy_;
+  std::unique_ptr<InformationFilter> filter_;
+  std::vector<AircraftState> states_;
+  std::vector<AircraftCommand> commands_;
+  std::vector<SensingPose> poses_;
+  std::unique_ptr<bool[]> placed_;
+  PolicyContext context_;
+  int step_ = 0;
+};
+
+// Runs the scenario and stores every row. Throws InputError for an invalid scenario and
+// InfeasibleError (naming the step, the speeds and the scenario keys) when the policy has no
+// solution, e.g. a target with wind as fast as the aircraft's commanded speed.
 Trajectory simulate(const Scenario& scenario);
+
+// The information history of a simulated scenario (its sensor and estimation options).
+InformationHistory scenario_information(const Scenario& scenario, const Trajectory& trajectory);
+
+// What a run leaves when only its criteria are wanted: computed by streaming (simulate_summary),
+// in O(aircraft + state²) memory whatever the number of steps.
+struct RunSummary {
+  int steps = 0;
+  Criteria final_criteria;     // of J_K
+  double final_eta_hat = 0.0;  // η̂_K
+  double final_log_det = 0.0;
+  Eigen::VectorXd min_range_m, max_range_m;         // per aircraft, horizontal, over rows 0..K
+  Eigen::VectorXd measured_epochs;                  // per aircraft: epochs in view
+  double min_gamma_rad = 0.0, max_gamma_rad = 0.0;  // 2 aircraft only (else 0)
+  int placed_steps = 0;                             // rows in which the policy placed an aircraft
+};
+
+// Simulates and computes the information epoch by epoch without storing the trajectory. Its
+// final criteria equal scenario_information(simulate(scenario)) at the last epoch.
+RunSummary simulate_summary(const Scenario& scenario);
 
 }  // namespace standoff

@@ -8,8 +8,8 @@ void bind_analysis(py::module_& module) {
   using Scalar2 = double (*)(double, double);
   using Scalar1 = double (*)(double);
   // py::vectorize needs the non-vectorised sensor argument by value.
-  auto with_sensor = [](double (*function)(double, double, double, const RangeBearingSensor&)) {
-    return [function](double a, double b, double c, RangeBearingSensor sensor) {
+  auto with_sensor = [](double (*function)(double, double, double, const SensorModel&)) {
+    return [function](double a, double b, double c, SensorModel sensor) {
       return function(a, b, c, sensor);
     };
   };

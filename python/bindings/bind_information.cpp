@@ -71,7 +71,7 @@ void bind_information(py::module_& module) {
              "Eq. 36: diag(p^2, p^2, v^2, v^2).");
   module.def(
       "fisher_information",
-      [](const SensingGeometry& geometry, const RangeBearingSensor& sensor,
+      [](const SensingGeometry& geometry, const SensorModel& sensor,
          const InformationOptions& options) {
         return stack(fisher_information(geometry, sensor, options));
       },
@@ -82,7 +82,7 @@ void bind_information(py::module_& module) {
              py::arg("sensor"), py::arg("options"), "J_K only.");
   module.def(
       "ideal_fisher_information",
-      [](int epochs, double standoff_m, const RangeBearingSensor& sensor,
+      [](int epochs, double standoff_m, const SensorModel& sensor,
          const InformationOptions& options, int aircraft) {
         return stack(ideal_fisher_information(epochs, standoff_m, sensor, options, aircraft));
       },

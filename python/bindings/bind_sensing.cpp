@@ -1,37 +1,34 @@
 #include "bindings.hpp"
 #include "standoff/error.hpp"
-#include "standoff/sensing/range_bearing.hpp"
+#include "standoff/sensing/sensor_model.hpp"
 
 namespace standoff::python {
 
 void bind_sensing(py::module_& module) {
-  py::class_<RangeBearingSensor>(module, "RangeBearingSensor",
-                                 "Range-bearing sensor of Eq. 17: z = [r, theta] + noise with "
-                                 "standard deviations range_sigma_m (m) and bearing_sigma_rad "
-                                 "(rad). Either may be inf: that channel carries no information.")
+  py::class_<SensorModel>(module, "SensorModel",
+                          "Range-bearing sensor of Eq. 17: z = [r, theta] + noise with "
+                          "standard deviations range_sigma_m (m) and bearing_sigma_rad "
+                          "(rad). Either may be inf: that channel carries no information.")
       .def(py::init([](double range_sigma_m, double bearing_sigma_rad) {
-             RangeBearingSensor sensor{range_sigma_m, bearing_sigma_rad};
+             SensorModel sensor{range_sigma_m, bearing_sigma_rad};
              sensor.validate();
              return sensor;
            }),
-           py::arg("range_sigma_m") = RangeBearingSensor{}.range_sigma_m,
-           py::arg("bearing_sigma_rad") = RangeBearingSensor{}.bearing_sigma_rad)
-      .def_readwrite("range_sigma_m", &RangeBearingSensor::range_sigma_m, "sigma_R (m)")
-      .def_readwrite("bearing_sigma_rad", &RangeBearingSensor::bearing_sigma_rad,
-                     "sigma_theta (rad)")
-      .def("validate", &RangeBearingSensor::validate,
-           "Raise ValueError unless the sigmas are valid.")
-      .def("range_weight", &RangeBearingSensor::range_weight, "1/sigma_R^2 (1/m^2), 0 when inf")
-      .def("bearing_weight", &RangeBearingSensor::bearing_weight,
-           "1/sigma_theta^2 (1/rad^2), 0 when inf")
-      .def("sigma_hat", &RangeBearingSensor::sigma_hat, py::arg("standoff_m"),
+           py::arg("range_sigma_m") = SensorModel{}.range_sigma_m,
+           py::arg("bearing_sigma_rad") = SensorModel{}.bearing_sigma_rad)
+      .def_readwrite("range_sigma_m", &SensorModel::range_sigma_m, "sigma_R (m)")
+      .def_readwrite("bearing_sigma_rad", &SensorModel::bearing_sigma_rad, "sigma_theta (rad)")
+      .def("validate", &SensorModel::validate, "Raise ValueError unless the sigmas are valid.")
+      .def("range_weight", &SensorModel::range_weight, "1/sigma_R^2 (1/m^2), 0 when inf")
+      .def("bearing_weight", &SensorModel::bearing_weight, "1/sigma_theta^2 (1/rad^2), 0 when inf")
+      .def("sigma_hat", &SensorModel::sigma_hat, py::arg("standoff_m"),
            "sigma_hat = r_min*sigma_theta/sigma_R (dimensionless)")
-      .def_static("from_sigma_hat", &RangeBearingSensor::from_sigma_hat, py::arg("sigma_hat"),
+      .def_static("from_sigma_hat", &SensorModel::from_sigma_hat, py::arg("sigma_hat"),
                   py::arg("standoff_m"), py::arg("bearing_sigma_rad"),
                   "The sensor with sigma_theta = bearing_sigma_rad and sigma_R = "
                   "r_min*sigma_theta/sigma_hat.")
-      .def("__repr__", [](const RangeBearingSensor& sensor) {
-        return "RangeBearingSensor(range_sigma_m=" + format_value(sensor.range_sigma_m) +
+      .def("__repr__", [](const SensorModel& sensor) {
+        return "SensorModel(range_sigma_m=" + format_value(sensor.range_sigma_m) +
                ", bearing_sigma_rad=" + format_value(sensor.bearing_sigma_rad) + ")";
       });
 

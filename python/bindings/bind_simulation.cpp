@@ -2,7 +2,7 @@
 
 #include "bindings.hpp"
 #include "standoff/io/run_tables.hpp"
-#include "standoff/io/scenario.hpp"
+#include "standoff/io/scenario_file.hpp"
 #include "standoff/simulation.hpp"
 
 namespace standoff::python {

@@ -43,7 +43,7 @@ struct Weights {
   double a, b1, b2;  // a = 1/σ_R², b_i = 1/(r_i² σ_θ²)
 };
 
-Weights weights(double r1_m, double r2_m, const RangeBearingSensor& sensor) {
+Weights weights(double r1_m, double r2_m, const SensorModel& sensor) {
   sensor.validate();
   check_range("r1_m", r1_m);
   check_range("r2_m", r2_m);
@@ -76,7 +76,7 @@ double crossing_function(double x, double sigma_hat) {
 // channels, det Σ c_k w_k w_kᵀ = Σ_{k<l} c_k c_l (w_k × w_l)²):
 //   η_D = (1 + cos²γ) a (b₁ + b₂) + sin²γ (a² + b₁ b₂).
 // Domain: r_i > 0 (inf allowed), γ finite, a valid sensor (a channel with σ = inf has weight 0).
-double eta_d(double r1_m, double r2_m, double gamma_rad, const RangeBearingSensor& sensor) {
+double eta_d(double r1_m, double r2_m, double gamma_rad, const SensorModel& sensor) {
   check_finite("gamma_rad", gamma_rad);
   const Weights w = weights(r1_m, r2_m, sensor);
   const double c = std::cos(gamma_rad), s = std::sin(gamma_rad);
@@ -93,7 +93,7 @@ TwoAircraftConfiguration optimal_configuration(double r_min_m) {
 }
 
 // Eq. 23: η_D* = (a + b_min)², b_min = 1/(r_min² σ_θ²). Domain: r_min finite > 0.
-double eta_d_star(double r_min_m, const RangeBearingSensor& sensor) {
+double eta_d_star(double r_min_m, const SensorModel& sensor) {
   optimal_configuration(r_min_m);  // validates r_min
   sensor.validate();
   const double w =
@@ -114,8 +114,7 @@ double eta_d_pure_ranging(double gamma_rad, double range_sigma_m) {
 }
 
 // Corrected Eq. 26: ∂η_D/∂γ = sin 2γ (a − b₁)(a − b₂).
-double d_eta_d_d_gamma(double r1_m, double r2_m, double gamma_rad,
-                       const RangeBearingSensor& sensor) {
+double d_eta_d_d_gamma(double r1_m, double r2_m, double gamma_rad, const SensorModel& sensor) {
   check_finite("gamma_rad", gamma_rad);
   const Weights w = weights(r1_m, r2_m, sensor);
   return std::sin(2.0 * gamma_rad) * ((w.a - w.b1) * (w.a - w.b2));
@@ -123,7 +122,7 @@ double d_eta_d_d_gamma(double r1_m, double r2_m, double gamma_rad,
 
 // Eq. 27 at a general point: ∂η_D/∂r₂ = −(2 b₂ / r₂)((1 + cos²γ) a + sin²γ b₁),
 // which is −2[(1 + cos²γ)/(σ_R²σ_θ² r₂³) + sin²γ/(σ_θ⁴ r₁² r₂³)].
-double d_eta_d_d_r2(double r1_m, double r2_m, double gamma_rad, const RangeBearingSensor& sensor) {
+double d_eta_d_d_r2(double r1_m, double r2_m, double gamma_rad, const SensorModel& sensor) {
   check_finite("gamma_rad", gamma_rad);
   const Weights w = weights(r1_m, r2_m, sensor);
   const double c = std::cos(gamma_rad), s = std::sin(gamma_rad);
@@ -132,7 +131,7 @@ double d_eta_d_d_r2(double r1_m, double r2_m, double gamma_rad, const RangeBeari
 }
 
 // Eq. 27 at the optimum: −2/(σ_θ² r_min³) (1/σ_R² + 1/(σ_θ² r_min²)) = −(2 b/r_min)(a + b).
-double d_eta_d_d_r_at_optimum(double r_min_m, const RangeBearingSensor& sensor) {
+double d_eta_d_d_r_at_optimum(double r_min_m, const SensorModel& sensor) {
   optimal_configuration(r_min_m);
   const Weights w = weights(r_min_m, r_min_m, sensor);
   return -2.0 * product(w.b1 / r_min_m, w.a + w.b1);

@@ -13,47 +13,59 @@
 namespace standoff {
 namespace {
 
+bool same_limits(const SensorLimits& a, const SensorLimits& b) {
+  return a.max_range_m == b.max_range_m && a.field_of_regard_rad == b.field_of_regard_rad &&
+         a.detection_probability == b.detection_probability &&
+         a.range_sigma_exponent == b.range_sigma_exponent &&
+         (a.range_sigma_exponent == 0.0 || a.range_sigma_reference_m == b.range_sigma_reference_m);
+}
+
 bool has_process_noise(const InformationOptions& options) {
   return options.process_noise && options.process_noise->cwiseAbs().maxCoeff() > 0.0;
 }
 
-// Without process noise the recursion is linear: J_k = Φ⁻ᵀ J_{k-1} Φ⁻¹ + a U_k + b V_k, so
-//   C_k = Φ⁻ᵀ C_{k-1} Φ⁻¹,          C_0 = J_0        (the propagated prior)
-//   A_k = Φ⁻ᵀ A_{k-1} Φ⁻¹ + Σ u uᵀ,  A_0 = 0          (range channel, per 1/σ_R²)
-//   B_k = Φ⁻ᵀ B_{k-1} Φ⁻¹ + Σ v vᵀ/r², B_0 = 0         (bearing channel, per 1/σ_θ²)
-//   D_k = Φ⁻ᵀ D_{k-1} Φ⁻¹ + (N/2) I₂ (pos), D_0 = 0    (the ideal team of N aircraft, per w)
-// and J_k = C_k + A_k/σ_R² + B_k/σ_θ², J_k^ideal = C_k + w D_k.
+// Without process noise the recursion is linear: J_k = Φ⁻ᵀ J_{k-1} Φ⁻¹ + Σ_c w_c U_{c,k}, so
+//   C_k = Φ⁻ᵀ C_{k-1} Φ⁻¹,                C_0 = J_0   (the propagated prior)
+//   A_{c,k} = Φ⁻ᵀ A_{c,k-1} Φ⁻¹ + Σ_i U_c,  A_{c,0} = 0  (channel c, per 1/σ_c²)
+//   D_k = Φ⁻ᵀ D_{k-1} Φ⁻¹ + (N/2) I₂ (pos), D_0 = 0   (the ideal team of N aircraft, per w)
+// and J_k = C_k + Σ_c A_{c,k}/σ_c², J_k^ideal = C_k + w D_k.
+constexpr int kParts = 2 + channel_count;  // C, A_range, A_bearing, A_elevation, D
+
 template <int N>
 void build(const SensingGeometry& geometry, const InformationOptions& options,
-           std::vector<Eigen::MatrixXd>& prior, std::vector<Eigen::MatrixXd>& range,
-           std::vector<Eigen::MatrixXd>& bearing, std::vector<Eigen::MatrixXd>& ideal,
-           std::vector<double>& packed) {
+           const SensorLimits& limits, std::vector<Eigen::MatrixXd>& prior,
+           std::array<std::vector<Eigen::MatrixXd>, channel_count>& channels,
+           std::vector<Eigen::MatrixXd>& ideal, std::vector<double>& packed) {
   using Matrix = detail::Square<N>;
   const int epochs = geometry.epochs();
+  const bool planar = detail::is_planar_unlimited(geometry, limits);
   Matrix c = Matrix(options.prior_information());
-  Matrix a = Matrix::Zero(), b = Matrix::Zero(), d = Matrix::Zero();
+  std::array<Matrix, channel_count> a;
+  for (Matrix& part : a) part.setZero();
+  Matrix d = Matrix::Zero();
   const std::size_t count = static_cast<std::size_t>(epochs);
   prior.reserve(count);
-  range.reserve(count);
-  bearing.reserve(count);
+  for (auto& list : channels) list.reserve(count);
   ideal.reserve(count);
-  packed.resize(count * 4 * N * N);
+  packed.resize(count * kParts * N * N);
   double* out = packed.data();
   for (int row = 0; row < epochs; ++row) {
-    const detail::EpochChannels channels = detail::epoch_channels(geometry, row);
+    const detail::EpochChannels epoch = detail::epoch_channels(geometry, limits, planar, row);
     c = detail::propagate_information<N>(c, options.step_s);
-    a = detail::propagate_information<N>(a, options.step_s);
-    b = detail::propagate_information<N>(b, options.step_s);
+    for (Matrix& part : a) part = detail::propagate_information<N>(part, options.step_s);
     d = detail::propagate_information<N>(d, options.step_s);
-    detail::add_to_position<N>(a, channels.range);
-    detail::add_to_position<N>(b, channels.bearing);
+    detail::add_to_position<N>(a[0], epoch.range);
+    detail::add_to_position<N>(a[1], epoch.bearing);
+    detail::add_to_position<N>(a[2], epoch.elevation);
     detail::add_to_position<N>(
         d, detail::ideal_team_scale(geometry.aircraft()) * Eigen::Matrix2d::Identity());
     prior.emplace_back(c);
-    range.emplace_back(a);
-    bearing.emplace_back(b);
+    for (int channel = 0; channel < channel_count; ++channel) {
+      channels[static_cast<std::size_t>(channel)].emplace_back(
+          a[static_cast<std::size_t>(channel)]);
+    }
     ideal.emplace_back(d);
-    for (const Matrix* part : {&c, &a, &b, &d}) {
+    for (const Matrix* part : {&c, &a[0], &a[1], &a[2], &d}) {
       Eigen::Map<Matrix> destination(out);
       destination = *part;
       out += N * N;
@@ -61,22 +73,32 @@ void build(const SensingGeometry& geometry, const InformationOptions& options,
   }
 }
 
-// η̂ for every σ̂ at one epoch. Dividing J and J^ideal by the ideal weight
+// η̂ for every σ̂ at one epoch. Dividing J and J^ideal by the weight
 // w = 1/σ_R² + 1/(r_min²σ_θ²) = (1 + σ̂²)/(r_min²σ_θ²) leaves their determinant ratio unchanged
 // and keeps every coefficient bounded for any σ̂ ∈ [0, ∞):
-//   J/w = C/w + α A + β B,  J^ideal/w = C/w + D,
-//   α = σ̂²/(1 + σ̂²) ∈ [0, 1],  β = r_min²/(1 + σ̂²),  1/w = r_min²σ_θ²/(1 + σ̂²).
+//   J/w = C/w + α A_R + β A_B + (ε/w) A_E,  J^ideal/w = C/w + ι D,
+//   α = σ̂²/(1 + σ̂²) ∈ [0, 1],  β = r_min²/(1 + σ̂²),  1/w = r_min²σ_θ²/(1 + σ̂²),
+//   ε = 1/σ_ε², ι = P_d (f_R α + 1 − α) (exactly 1 for the paper's unlimited sensor).
 // log η̂ = log det(J/w) − log det(J^ideal/w), each from a fixed-size pivoted LDLᵀ (spd.hpp).
 template <int N>
-void eta_hat_fixed(const double* epoch, bool prior_is_zero, const Eigen::VectorXd& sigma_hat,
-                   double standoff_m, double bearing_sigma_rad, Eigen::VectorXd& eta) {
+void eta_hat_fixed(const double* epoch, bool prior_is_zero, const SensorLimits& limits,
+                   const Eigen::VectorXd& sigma_hat, double standoff_m, double bearing_sigma_rad,
+                   double elevation_weight, Eigen::VectorXd& eta) {
   using Matrix = detail::Square<N>;
   const Eigen::Map<const Matrix> c(epoch), a(epoch + N * N), b(epoch + 2 * N * N),
-      d(epoch + 3 * N * N);
+      e(epoch + 3 * N * N), d(epoch + 4 * N * N);
   const double r2 = standoff_m * standoff_m;
   const double base = r2 * bearing_sigma_rad * bearing_sigma_rad;  // r_min² σ_θ²
-  // Without a prior the ideal does not depend on σ̂: factor it once.
-  const double ideal_without_prior = prior_is_zero ? detail::factor_spd<N>(Matrix(d)).log_det : 0.0;
+  const bool unlimited = limits.unlimited();
+  double range_factor = 1.0;  // f_R of the ideal at r_min
+  if (limits.range_sigma_exponent != 0.0) {
+    range_factor =
+        std::pow(standoff_m / limits.range_sigma_reference_m, -2.0 * limits.range_sigma_exponent);
+  }
+  // Without a prior (and for the unlimited sensor) the ideal does not depend on σ̂: factor once.
+  const bool ideal_constant = prior_is_zero && unlimited;
+  const double ideal_without_prior =
+      ideal_constant ? detail::factor_spd<N>(Matrix(d)).log_det : 0.0;
   for (Eigen::Index j = 0; j < sigma_hat.size(); ++j) {
     const double s = sigma_hat(j);
     double alpha, h;  // α = σ̂²/(1 + σ̂²), h = 1/(1 + σ̂²), without overflow for huge σ̂
@@ -91,15 +113,21 @@ void eta_hat_fixed(const double* epoch, bool prior_is_zero, const Eigen::VectorX
       h = t2 * alpha;
     }
     Matrix scaled = alpha * a + (r2 * h) * b;
+    if (elevation_weight != 0.0) scaled += (base * h * elevation_weight) * e;
     if (!prior_is_zero) scaled += (base * h) * c;
     const detail::SpdFactor<N> factor = detail::factor_spd<N>(scaled);
     if (factor.singular) {
       eta(j) = 0.0;
       continue;
     }
-    const double ideal_log_det = prior_is_zero
-                                     ? ideal_without_prior
-                                     : detail::factor_spd<N>(Matrix((base * h) * c + d)).log_det;
+    double ideal_log_det = ideal_without_prior;
+    if (!ideal_constant) {
+      const double ideal_scale =
+          unlimited ? 1.0 : limits.detection_probability * (range_factor * alpha + h);
+      Matrix ideal = ideal_scale * d;
+      if (!prior_is_zero) ideal = (base * h) * c + ideal;
+      ideal_log_det = detail::factor_spd<N>(ideal).log_det;
+    }
     eta(j) = std::exp(factor.log_det - ideal_log_det);
   }
 }
@@ -107,7 +135,13 @@ void eta_hat_fixed(const double* epoch, bool prior_is_zero, const Eigen::VectorX
 }  // namespace
 
 InformationBasis::InformationBasis(const SensingGeometry& geometry,
-                                   const InformationOptions& options) {
+                                   const InformationOptions& options, const SensorLimits& limits)
+    : limits_(limits) {
+  limits.validate();
+  if (limits.field_of_regard_rad && !geometry.has_headings()) {
+    throw InputError("geometry.heading_rad", "empty",
+                     "the sensor has a field of regard, which needs the aircraft headings");
+  }
   geometry.validate();
   options.validate();
   if (has_process_noise(options)) {
@@ -118,9 +152,9 @@ InformationBasis::InformationBasis(const SensingGeometry& geometry,
   dimension_ = state_dimension(options.model);
   prior_is_zero_ = options.prior_information().cwiseAbs().maxCoeff() == 0.0;
   if (dimension_ == 2) {
-    build<2>(geometry, options, prior_, range_, bearing_, ideal_, packed_);
+    build<2>(geometry, options, limits_, prior_, channels_, ideal_, packed_);
   } else {
-    build<4>(geometry, options, prior_, range_, bearing_, ideal_, packed_);
+    build<4>(geometry, options, limits_, prior_, channels_, ideal_, packed_);
   }
 }
 
@@ -135,15 +169,20 @@ void InformationBasis::check_epoch(int k) const {
   }
 }
 
-Eigen::MatrixXd InformationBasis::information(int k, const RangeBearingSensor& sensor) const {
+Eigen::MatrixXd InformationBasis::information(int k, const SensorModel& sensor) const {
   check_epoch(k);
   sensor.validate();
+  if (!same_limits(sensor.limits, limits_)) {
+    throw InputError("sensor.limits", "limits other than the basis's",
+                     "must equal the limits the basis was built with (they are part of its "
+                     "channel parts); build a basis for these limits");
+  }
   const auto index = static_cast<std::size_t>(k - 1);
   Eigen::MatrixXd information = prior_[index];
-  const double range_weight = sensor.range_weight();
-  const double bearing_weight = sensor.bearing_weight();
-  if (range_weight != 0.0) information += range_weight * range_[index];
-  if (bearing_weight != 0.0) information += bearing_weight * bearing_[index];
+  const std::array<double, channel_count> weights = sensor.weights();
+  for (std::size_t c = 0; c < weights.size(); ++c) {
+    if (weights[c] != 0.0) information += weights[c] * channels_[c][index];
+  }
   return information;
 }
 
@@ -152,14 +191,9 @@ const Eigen::MatrixXd& InformationBasis::prior_part(int k) const {
   return prior_[static_cast<std::size_t>(k - 1)];
 }
 
-const Eigen::MatrixXd& InformationBasis::range_part(int k) const {
+const Eigen::MatrixXd& InformationBasis::channel_part(Channel channel, int k) const {
   check_epoch(k);
-  return range_[static_cast<std::size_t>(k - 1)];
-}
-
-const Eigen::MatrixXd& InformationBasis::bearing_part(int k) const {
-  check_epoch(k);
-  return bearing_[static_cast<std::size_t>(k - 1)];
+  return channels_[static_cast<std::size_t>(channel)][static_cast<std::size_t>(k - 1)];
 }
 
 const Eigen::MatrixXd& InformationBasis::ideal_part(int k) const {
@@ -168,7 +202,8 @@ const Eigen::MatrixXd& InformationBasis::ideal_part(int k) const {
 }
 
 Eigen::VectorXd InformationBasis::eta_hat(int k, const Eigen::VectorXd& sigma_hat,
-                                          double standoff_m, double bearing_sigma_rad) const {
+                                          double standoff_m, double bearing_sigma_rad,
+                                          double elevation_sigma_rad) const {
   check_epoch(k);
   if (!(standoff_m > 0.0) || !std::isfinite(standoff_m)) {
     throw InputError("standoff_m", format_value(standoff_m), "must be finite and > 0");
@@ -183,13 +218,20 @@ Eigen::VectorXd InformationBasis::eta_hat(int k, const Eigen::VectorXd& sigma_ha
                        "must be finite and >= 0");
     }
   }
+  if (!(elevation_sigma_rad > 0.0)) {
+    throw InputError("elevation_sigma_rad", format_value(elevation_sigma_rad),
+                     "must be > 0 (inf: the elevation is not measured)");
+  }
+  const double elevation_weight = 1.0 / (elevation_sigma_rad * elevation_sigma_rad);
   Eigen::VectorXd eta(sigma_hat.size());
   const int n = dimension_;
-  const double* epoch = packed_.data() + static_cast<std::size_t>(k - 1) * 4 * n * n;
+  const double* epoch = packed_.data() + static_cast<std::size_t>(k - 1) * kParts * n * n;
   if (n == 2) {
-    eta_hat_fixed<2>(epoch, prior_is_zero_, sigma_hat, standoff_m, bearing_sigma_rad, eta);
+    eta_hat_fixed<2>(epoch, prior_is_zero_, limits_, sigma_hat, standoff_m, bearing_sigma_rad,
+                     elevation_weight, eta);
   } else {
-    eta_hat_fixed<4>(epoch, prior_is_zero_, sigma_hat, standoff_m, bearing_sigma_rad, eta);
+    eta_hat_fixed<4>(epoch, prior_is_zero_, limits_, sigma_hat, standoff_m, bearing_sigma_rad,
+                     elevation_weight, eta);
   }
   return eta;
 }

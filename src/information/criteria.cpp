@@ -42,12 +42,15 @@ Eigen::MatrixXd checked_information(const Eigen::MatrixXd& information) {
                    "must be positive semidefinite");
 }
 
-Criteria singular_criteria() {
+Criteria singular_criteria(bool has_velocity) {
   Criteria criteria;
+  criteria.has_velocity = has_velocity;
   criteria.det = 0.0;
   criteria.log_det = -kInfinity;
-  criteria.a_criterion = kInfinity;
-  criteria.e_criterion = 0.0;  // treated as rank deficient: λ_min = 0
+  criteria.a_position_m2 = kInfinity;
+  criteria.e_position_m = kInfinity;
+  criteria.a_velocity_m2ps2 = kInfinity;
+  criteria.e_velocity_mps = kInfinity;
   criteria.rho_max_m = kInfinity;
   criteria.singular = true;
   return criteria;
@@ -76,32 +79,41 @@ template <int N>
 Criteria evaluate_fixed(const detail::Square<N>& information) {
   const detail::SpdFactor<N> factor = detail::factor_spd<N>(information);
   if (factor.indefinite) throw_indefinite(factor.min_pivot);
-  if (factor.singular) return singular_criteria();
+  if (factor.singular) return singular_criteria(N == 4);
   detail::PositionLastCholesky<N> cholesky;
-  if (!detail::position_last_cholesky<N>(information, cholesky)) return singular_criteria();
+  if (!detail::position_last_cholesky<N>(information, cholesky)) return singular_criteria(N == 4);
 
   Criteria criteria;
   criteria.singular = false;
   criteria.log_det = factor.log_det;
   criteria.det = std::exp(factor.log_det);  // may be inf if det J exceeds the double range
-  // J⁻¹ = D^{-1/2} S'⁻¹ D^{-1/2} (reordered back), S'⁻¹ = L⁻ᵀ L⁻¹.
-  const detail::Square<N> l_inverse =
-      cholesky.lower.template triangularView<Eigen::Lower>().solve(detail::Square<N>::Identity());
-  const detail::Square<N> scaled_inverse = l_inverse.transpose() * l_inverse;
-  detail::Square<N> covariance;
-  for (int i = 0; i < N; ++i) {
-    for (int j = 0; j < N; ++j) {
-      const int oi = cholesky.order(i), oj = cholesky.order(j);
-      covariance(oi, oj) = cholesky.scale(oi) * cholesky.scale(oj) * scaled_inverse(i, j);
+  // The position block from the Schur complement (accurate even when J is badly graded).
+  const Eigen::Matrix2d position = position_bound_from<N>(cholesky);
+  criteria.a_position_m2 = position(0, 0) + position(1, 1);  // a sum of positive terms
+  criteria.rho_max_m = std::sqrt(largest_eigenvalue_2x2(position));
+  criteria.e_position_m = criteria.rho_max_m;
+  if constexpr (N == 4) {
+    // J⁻¹ = D^{-1/2} S'⁻¹ D^{-1/2} (reordered back), S'⁻¹ = L⁻ᵀ L⁻¹; its velocity block.
+    const detail::Square<N> l_inverse =
+        cholesky.lower.template triangularView<Eigen::Lower>().solve(detail::Square<N>::Identity());
+    const detail::Square<N> scaled_inverse = l_inverse.transpose() * l_inverse;
+    Eigen::Matrix2d velocity;
+    for (int i = 0; i < 2; ++i) {
+      for (int j = 0; j < 2; ++j) {
+        // Rows/columns 2, 3 of the original order are the velocity states.
+        int si = 0, sj = 0;
+        for (int m = 0; m < N; ++m) {
+          if (cholesky.order(m) == 2 + i) si = m;
+          if (cholesky.order(m) == 2 + j) sj = m;
+        }
+        velocity(i, j) = cholesky.scale(2 + i) * cholesky.scale(2 + j) * scaled_inverse(si, sj);
+      }
     }
+    velocity(1, 0) = velocity(0, 1);
+    criteria.has_velocity = true;
+    criteria.a_velocity_m2ps2 = velocity(0, 0) + velocity(1, 1);
+    criteria.e_velocity_mps = std::sqrt(largest_eigenvalue_2x2(velocity));
   }
-  covariance = 0.5 * (covariance + covariance.transpose()).eval();
-  criteria.a_criterion = covariance.trace();  // a sum of positive terms
-  // λ_min(J) = 1/λ_max(J⁻¹): accurate relative to λ_min even when J is badly graded, where an
-  // eigensolver on J itself would only be accurate relative to λ_max(J).
-  const Eigen::SelfAdjointEigenSolver<detail::Square<N>> solver(covariance, Eigen::EigenvaluesOnly);
-  criteria.e_criterion = 1.0 / solver.eigenvalues()(N - 1);
-  criteria.rho_max_m = std::sqrt(largest_eigenvalue_2x2(position_bound_from<N>(cholesky)));
   return criteria;
 }
 

@@ -49,8 +49,8 @@ detail::Square<N> prior_information_fixed(const InformationOptions& options) {
 
 // The recursion of Eqs. 15–16 with optional process noise, calling visit(J_k) for k = 1..K:
 //   J_k = (Φ J_{k-1}⁻¹ Φᵀ + Q)⁻¹ + M_k,
-// computed as Ĵ = Φ⁻ᵀ J_{k-1} Φ⁻¹ followed (only when Q ≠ 0) by the Woodbury update of
-// recursion.hpp — no inverse of J is ever formed.
+// computed as Ĵ = Φ⁻ᵀ J_{k-1} Φ⁻¹ followed (only when Q ≠ 0) by the positive semidefinite
+// process-noise step of recursion.hpp — the kernels InformationFilter runs; no inverse of J.
 template <int N, typename Measurement, typename Visit>
 detail::Square<N> run_recursion(int epochs, const InformationOptions& options,
                                 Measurement&& measurement, Visit&& visit) {
@@ -67,18 +67,18 @@ detail::Square<N> run_recursion(int epochs, const InformationOptions& options,
 
 template <int N>
 std::vector<Eigen::MatrixXd> fisher_information_fixed(const SensingGeometry& geometry,
-                                                      const RangeBearingSensor& sensor,
+                                                      const SensorModel& sensor,
                                                       const InformationOptions& options,
                                                       bool keep_all) {
-  const double range_weight = sensor.range_weight();
-  const double bearing_weight = sensor.bearing_weight();
+  const std::array<double, channel_count> weights = sensor.weights();
+  const bool planar = detail::is_planar_unlimited(geometry, sensor.limits);
   std::vector<Eigen::MatrixXd> history;
   if (keep_all) history.reserve(static_cast<std::size_t>(geometry.epochs()));
   const detail::Square<N> last = run_recursion<N>(
       geometry.epochs(), options,
       [&](int row) {
-        return detail::epoch_information(detail::epoch_channels(geometry, row), range_weight,
-                                         bearing_weight);
+        return detail::epoch_information(
+            detail::epoch_channels(geometry, sensor.limits, planar, row), weights);
       },
       [&](const detail::Square<N>& information) {
         if (keep_all) history.emplace_back(information);
@@ -100,12 +100,26 @@ int state_dimension(TargetModel model) {
                    "must be static_position or constant_velocity");
 }
 
+SensingPose SensingGeometry::pose(int row, int aircraft) const {
+  SensingPose pose;
+  pose.range_m = range_m(row, aircraft);
+  pose.bearing_rad = bearing_rad(row, aircraft);
+  if (has_heights()) pose.height_m = height_m(row, aircraft);
+  if (has_headings()) pose.heading_rad = heading_rad(row, aircraft);
+  return pose;
+}
+
 void SensingGeometry::validate() const {
-  if (range_m.rows() != bearing_rad.rows() || range_m.cols() != bearing_rad.cols()) {
-    throw InputError(
-        "geometry.bearing_rad", shape_of(bearing_rad),
-        fmt::format("must have the shape of geometry.range_m ({})", shape_of(range_m)));
-  }
+  const auto same_shape = [&](const Eigen::MatrixXd& matrix, std::string_view field) {
+    if (matrix.rows() != range_m.rows() || matrix.cols() != range_m.cols()) {
+      throw InputError(
+          field, shape_of(matrix),
+          fmt::format("must have the shape of geometry.range_m ({})", shape_of(range_m)));
+    }
+  };
+  same_shape(bearing_rad, "geometry.bearing_rad");
+  if (has_heights()) same_shape(height_m, "geometry.height_m");
+  if (has_headings()) same_shape(heading_rad, "geometry.heading_rad");
   for (Eigen::Index j = 0; j < range_m.rows(); ++j) {
     for (Eigen::Index i = 0; i < range_m.cols(); ++i) {
       const double range = range_m(j, i);
@@ -117,7 +131,23 @@ void SensingGeometry::validate() const {
         throw InputError(fmt::format("geometry.bearing_rad({}, {})", j, i),
                          format_value(bearing_rad(j, i)), "must be finite");
       }
+      if (has_heights() && !std::isfinite(height_m(j, i))) {
+        throw InputError(fmt::format("geometry.height_m({}, {})", j, i),
+                         format_value(height_m(j, i)), "must be finite");
+      }
+      if (has_headings() && !std::isfinite(heading_rad(j, i))) {
+        throw InputError(fmt::format("geometry.heading_rad({}, {})", j, i),
+                         format_value(heading_rad(j, i)), "must be finite");
+      }
     }
+  }
+}
+
+void SensingGeometry::validate_for(const SensorModel& sensor) const {
+  validate();
+  if (sensor.limits.field_of_regard_rad && !has_headings()) {
+    throw InputError("geometry.heading_rad", "empty",
+                     "the sensor has a field of regard, which needs the aircraft headings");
   }
 }
 
@@ -199,10 +229,10 @@ Eigen::MatrixXd default_prior_covariance(double position_sigma_m, double velocit
 }
 
 std::vector<Eigen::MatrixXd> fisher_information(const SensingGeometry& geometry,
-                                                const RangeBearingSensor& sensor,
+                                                const SensorModel& sensor,
                                                 const InformationOptions& options) {
-  geometry.validate();
   sensor.validate();
+  geometry.validate_for(sensor);
   options.validate();
   if (state_dimension(options.model) == 2) {
     return fisher_information_fixed<2>(geometry, sensor, options, true);
@@ -210,11 +240,10 @@ std::vector<Eigen::MatrixXd> fisher_information(const SensingGeometry& geometry,
   return fisher_information_fixed<4>(geometry, sensor, options, true);
 }
 
-Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
-                                         const RangeBearingSensor& sensor,
+Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry, const SensorModel& sensor,
                                          const InformationOptions& options) {
-  geometry.validate();
   sensor.validate();
+  geometry.validate_for(sensor);
   options.validate();
   if (state_dimension(options.model) == 2) {
     return fisher_information_fixed<2>(geometry, sensor, options, false).front();
@@ -222,10 +251,22 @@ Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
   return fisher_information_fixed<4>(geometry, sensor, options, false).front();
 }
 
-// The ideal team of docs/design.md: measurement information w·I₂ on the position at every epoch,
-// w = 1/σ_R² + 1/(r_min² σ_θ²) (two aircraft at [r_min, r_min, π/2]), same prior, model and Q.
+Eigen::Matrix2d ideal_measurement_information(const SensorModel& sensor, double standoff_m,
+                                              int aircraft) {
+  if (!(standoff_m > 0.0) || !std::isfinite(standoff_m)) {
+    throw InputError("standoff_m", format_value(standoff_m), "must be finite and > 0");
+  }
+  if (aircraft < 1) {
+    throw InputError("aircraft", std::to_string(aircraft), "must be >= 1");
+  }
+  sensor.validate();
+  return detail::ideal_weight(sensor, standoff_m, aircraft) * Eigen::Matrix2d::Identity();
+}
+
+// The ideal team of docs/design.md: measurement information w·I₂ on the position at every epoch
+// (recursion.hpp's ideal_weight; two aircraft at [r_min, r_min, π/2]), same prior, model and Q.
 std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standoff_m,
-                                                      const RangeBearingSensor& sensor,
+                                                      const SensorModel& sensor,
                                                       const InformationOptions& options,
                                                       int aircraft) {
   if (epochs < 0) {
@@ -239,9 +280,7 @@ std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standof
   }
   sensor.validate();
   options.validate();
-  const double weight =
-      detail::ideal_team_scale(aircraft) *
-      (sensor.range_weight() + sensor.bearing_weight() / (standoff_m * standoff_m));
+  const double weight = detail::ideal_weight(sensor, standoff_m, aircraft);
   const Eigen::Matrix2d measurement = weight * Eigen::Matrix2d::Identity();
   std::vector<Eigen::MatrixXd> history;
   history.reserve(static_cast<std::size_t>(epochs));

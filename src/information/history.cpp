@@ -2,35 +2,51 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
+
+#include "standoff/information/filter.hpp"
 
 namespace standoff {
 
-InformationHistory information_history(const SensingGeometry& geometry,
-                                       const RangeBearingSensor& sensor,
+InformationHistory information_history(const SensingGeometry& geometry, const SensorModel& sensor,
                                        const InformationOptions& options, double standoff_m) {
-  const std::vector<Eigen::MatrixXd> information = fisher_information(geometry, sensor, options);
-  const std::vector<Eigen::MatrixXd> ideal =
-      ideal_fisher_information(geometry.epochs(), standoff_m, sensor, options, geometry.aircraft());
+  sensor.validate();
+  geometry.validate_for(sensor);
+  options.validate();
+  // Two filters side by side, epoch by epoch: the team's and the ideal team's (the same prior,
+  // model and process noise; measurement information w·I₂ every epoch, fisher.hpp).
+  InformationFilter team(options);
+  InformationFilter ideal(options);
+  const Eigen::Matrix2d ideal_measurement =
+      ideal_measurement_information(sensor, standoff_m, geometry.aircraft());
   const int epochs = geometry.epochs();
   InformationHistory history;
   history.epoch.resize(epochs);
   history.log_det.resize(epochs);
   history.eta_hat.resize(epochs);
   history.rho_max_m.resize(epochs);
-  history.a_criterion.resize(epochs);
-  history.e_criterion.resize(epochs);
+  history.a_position_m2.resize(epochs);
+  history.a_velocity_m2ps2.resize(epochs);
+  history.e_velocity_mps.resize(epochs);
   history.singular.resize(epochs);
+  history.has_velocity = team.dimension() == 4;
+  std::vector<SensingPose> poses(static_cast<std::size_t>(geometry.aircraft()));
   for (int j = 0; j < epochs; ++j) {
-    const auto index = static_cast<std::size_t>(j);
-    const Criteria criteria = evaluate_criteria(information[index]);
-    const double log_det_ideal = log_determinant(ideal[index]);
+    for (int i = 0; i < geometry.aircraft(); ++i)
+      poses[static_cast<std::size_t>(i)] = geometry.pose(j, i);
+    team.step(sensor, poses);
+    ideal.predict();
+    ideal.add_position_information(ideal_measurement);
+    const Criteria criteria = team.criteria();
+    const double log_det_ideal = log_determinant(ideal.information());
     history.epoch[j] = j + 1;
     history.log_det[j] = criteria.log_det;
     // η̂ in log space: the determinants themselves overflow for small sigmas.
     history.eta_hat[j] = criteria.singular ? 0.0 : std::exp(criteria.log_det - log_det_ideal);
     history.rho_max_m[j] = criteria.rho_max_m;
-    history.a_criterion[j] = criteria.a_criterion;
-    history.e_criterion[j] = criteria.e_criterion;
+    history.a_position_m2[j] = criteria.a_position_m2;
+    history.a_velocity_m2ps2[j] = criteria.a_velocity_m2ps2;
+    history.e_velocity_mps[j] = criteria.e_velocity_mps;
     history.singular[j] = criteria.singular;
   }
   return history;

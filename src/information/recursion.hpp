@@ -4,7 +4,9 @@
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
+#include <array>
 #include <cmath>
+#include <span>
 
 #include "spd.hpp"
 #include "standoff/information/fisher.hpp"
@@ -65,21 +67,28 @@ ProcessNoiseFactor<N> factor_process_noise(const Eigen::MatrixXd& process_noise)
   return factor;
 }
 
-// (Ĵ⁻¹ + G Gᵀ)⁻¹ by the Woodbury identity, with no inverse of Ĵ (Ĵ may be singular):
-//   (Ĵ⁻¹ + G Gᵀ)⁻¹ = Ĵ − Ĵ G (I + Gᵀ Ĵ G)⁻¹ Gᵀ Ĵ = Ĵ − Y Yᵀ,  Y = Ĵ G L⁻ᵀ,  L Lᵀ = I + Gᵀ Ĵ G.
-// I + Gᵀ Ĵ G is SPD with eigenvalues ≥ 1, so its Cholesky factor always exists.
+// (Ĵ⁻¹ + G Gᵀ)⁻¹ in a form that is positive semidefinite by construction (Ĵ may be singular):
+// with Ĵ = F Fᵀ from a pivoted LDLᵀ (F = Pᵀ L D^{1/2}, round-off negative pivots clamped to 0),
+//   (Ĵ⁻¹ + G Gᵀ)⁻¹ = F (I + Fᵀ G Gᵀ F)⁻¹ Fᵀ = Y Yᵀ,  Y = F K⁻ᵀ,  K Kᵀ = I + (GᵀF)ᵀ (GᵀF).
+// I + (GᵀF)ᵀ(GᵀF) is a Gram matrix plus I (eigenvalues ≥ 1), so K always exists, and Y Yᵀ is
+// symmetric and positive semidefinite however ill-conditioned Ĵ is (no subtraction).
 template <int N>
 Square<N> add_process_noise(const Square<N>& predicted, const ProcessNoiseFactor<N>& noise) {
   if (!noise.active) return predicted;
-  const Square<N> jg = predicted * noise.g;
-  Square<N> inner = noise.g.transpose() * jg;
-  inner = 0.5 * (inner + inner.transpose());
+  const Eigen::LDLT<Square<N>> ldlt(predicted);
+  Eigen::Matrix<double, N, 1> root = ldlt.vectorD();
+  for (int i = 0; i < N; ++i) root(i) = root(i) > 0.0 ? std::sqrt(root(i)) : 0.0;
+  // F = Pᵀ L D^{1/2}.
+  Square<N> factor = ldlt.matrixL();
+  factor = factor * root.asDiagonal();
+  factor = ldlt.transpositionsP().transpose() * factor;
+  const Square<N> gf = noise.g.transpose() * factor;
+  Square<N> inner = gf.transpose() * gf;
   inner.diagonal().array() += 1.0;
   const Eigen::LLT<Square<N>> cholesky(inner);
-  // Y = Ĵ G L⁻ᵀ  ⇔  Yᵀ = L⁻¹ (Ĵ G)ᵀ.
-  const Square<N> y_transpose = cholesky.matrixL().solve(jg.transpose());
-  Square<N> result = predicted - y_transpose.transpose() * y_transpose;
-  return 0.5 * (result + result.transpose());
+  // Y = F K⁻ᵀ  ⇔  Yᵀ = K⁻¹ Fᵀ.
+  const Square<N> y_transpose = cholesky.matrixL().solve(factor.transpose());
+  return y_transpose.transpose() * y_transpose;
 }
 
 // One prediction step J_{k-1} → (Φ J_{k-1}⁻¹ Φᵀ + Q)⁻¹.
@@ -88,14 +97,17 @@ Square<N> predict(const Square<N>& information, double step_s, const ProcessNois
   return add_process_noise<N>(propagate_information<N>(information, step_s), noise);
 }
 
-// Per-channel information of every aircraft at one epoch (row of the geometry), summed:
-// range = Σ u uᵀ, bearing = Σ v vᵀ / r² (corrected Eq. 19; the weights are applied by the caller).
+// Per-channel information of every aircraft at one epoch (row of the geometry), summed, per unit
+// weight: range = Σ U_range, bearing = Σ U_bearing, elevation = Σ U_elevation (sensor_model.hpp;
+// the weights are applied by the caller). The paper's case (no heights, no limits) takes the
+// direct form Σ u uᵀ, Σ v vᵀ / r² (corrected Eq. 19).
 struct EpochChannels {
   Eigen::Matrix2d range = Eigen::Matrix2d::Zero();
   Eigen::Matrix2d bearing = Eigen::Matrix2d::Zero();
+  Eigen::Matrix2d elevation = Eigen::Matrix2d::Zero();
 };
 
-inline EpochChannels epoch_channels(const SensingGeometry& geometry, int row) {
+inline EpochChannels planar_epoch_channels(const SensingGeometry& geometry, int row) {
   EpochChannels sum;
   for (int i = 0; i < geometry.aircraft(); ++i) {
     const double range = geometry.range_m(row, i);
@@ -114,14 +126,81 @@ inline EpochChannels epoch_channels(const SensingGeometry& geometry, int row) {
   return sum;
 }
 
-// Σ_i H_iᵀ R⁻¹ H_i at one epoch: a·range + b·bearing, where a channel with zero weight
+// Whether the geometry and the limits reduce to the paper's planar, unlimited case.
+inline bool is_planar_unlimited(const SensingGeometry& geometry, const SensorLimits& limits) {
+  return limits.unlimited() && (!geometry.has_heights() || geometry.height_m.isZero(0.0));
+}
+
+inline EpochChannels epoch_channels(const SensingGeometry& geometry, const SensorLimits& limits,
+                                    bool planar_unlimited, int row) {
+  if (planar_unlimited) return planar_epoch_channels(geometry, row);
+  EpochChannels sum;
+  for (int i = 0; i < geometry.aircraft(); ++i) {
+    const ChannelInformation channels = channel_information(limits, geometry.pose(row, i));
+    sum.range += channels.range();
+    sum.bearing += channels.bearing();
+    sum.elevation += channels.elevation();
+  }
+  return sum;
+}
+
+// The same for a list of poses (one per aircraft), as InformationFilter::update() gets them;
+// the same arithmetic as epoch_channels() for the same epoch.
+inline EpochChannels pose_channels(const SensorLimits& limits, std::span<const SensingPose> poses) {
+  bool planar = limits.unlimited();
+  for (const SensingPose& pose : poses) planar = planar && pose.height_m == 0.0;
+  EpochChannels sum;
+  if (planar) {
+    for (const SensingPose& pose : poses) {
+      const double c = std::cos(pose.bearing_rad), s = std::sin(pose.bearing_rad);
+      const double inverse_range_squared = 1.0 / (pose.range_m * pose.range_m);
+      sum.range(0, 0) += c * c;
+      sum.range(0, 1) += c * s;
+      sum.range(1, 1) += s * s;
+      sum.bearing(0, 0) += s * s * inverse_range_squared;
+      sum.bearing(0, 1) -= c * s * inverse_range_squared;
+      sum.bearing(1, 1) += c * c * inverse_range_squared;
+    }
+    sum.range(1, 0) = sum.range(0, 1);
+    sum.bearing(1, 0) = sum.bearing(0, 1);
+    return sum;
+  }
+  for (const SensingPose& pose : poses) {
+    const ChannelInformation channels = channel_information(limits, pose);
+    sum.range += channels.range();
+    sum.bearing += channels.bearing();
+    sum.elevation += channels.elevation();
+  }
+  return sum;
+}
+
+// Σ_i H_iᵀ R⁻¹ H_i at one epoch: Σ_c w_c · channel_c, where a channel with zero weight
 // (σ = inf) contributes exactly zero.
-inline Eigen::Matrix2d epoch_information(const EpochChannels& channels, double range_weight,
-                                         double bearing_weight) {
+inline Eigen::Matrix2d epoch_information(const EpochChannels& channels,
+                                         const std::array<double, channel_count>& weights) {
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
-  if (range_weight != 0.0) information += range_weight * channels.range;
-  if (bearing_weight != 0.0) information += bearing_weight * channels.bearing;
+  if (weights[0] != 0.0) information += weights[0] * channels.range;
+  if (weights[1] != 0.0) information += weights[1] * channels.bearing;
+  if (weights[2] != 0.0) information += weights[2] * channels.elevation;
   return information;
+}
+
+// The ideal team's measurement information per epoch, w·I₂ (fisher.hpp): P_d (f_R/σ_R² +
+// 1/(r_min²σ_θ²)) times (N/2); the paper's expression exactly when the sensor is unlimited.
+inline double ideal_weight(const SensorModel& sensor, double standoff_m, int aircraft) {
+  if (sensor.limits.unlimited()) {
+    return ideal_team_scale(aircraft) *
+           (sensor.range_weight() + sensor.bearing_weight() / (standoff_m * standoff_m));
+  }
+  const SensorLimits& limits = sensor.limits;
+  double range_factor = 1.0;
+  if (limits.range_sigma_exponent != 0.0) {
+    range_factor =
+        std::pow(standoff_m / limits.range_sigma_reference_m, -2.0 * limits.range_sigma_exponent);
+  }
+  return ideal_team_scale(aircraft) * limits.detection_probability *
+         (range_factor * sensor.range_weight() +
+          sensor.bearing_weight() / (standoff_m * standoff_m));
 }
 
 template <int N>

@@ -7,7 +7,7 @@
 #include <numbers>
 
 namespace standoff {
-Table trajectory_table(const Trajectory& trajectory) {
+Table trajectory_table(const Trajectory& trajectory, const SensorLimits& limits) {
   Table table;
   const int rows = trajectory.rows();
   std::vector<double> k(static_cast<std::size_t>(rows));
@@ -30,6 +30,12 @@ Table trajectory_table(const Trajectory& trajectory) {
         .add(fmt::format("theta{}_rad", i + 1), to_number_column(trajectory.theta_rad.col(i)));
   }
   if (trajectory.aircraft() == 2) table.add("gamma_rad", to_number_column(trajectory.gamma_rad));
+  const Eigen::MatrixXd slant = trajectory.slant_range_m();
+  const Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> measured = trajectory.measured(limits);
+  for (int i = 0; i < trajectory.aircraft(); ++i) {
+    table.add(fmt::format("slant_range{}_m", i + 1), to_number_column(slant.col(i)))
+        .add(fmt::format("measured{}", i + 1), to_number_column(measured.col(i).cast<double>()));
+  }
   return table;
 }
 
@@ -49,15 +55,12 @@ Table information_table(const InformationHistory& history, double step_s, double
       .add("log_det_J", to_number_column(history.log_det))
       .add("eta_hat", to_number_column(history.eta_hat))
       .add("rho_max_m", to_number_column(history.rho_max_m))
-      .add("a_criterion", to_number_column(history.a_criterion))
-      .add("e_criterion", to_number_column(history.e_criterion));
+      .add("a_position_m2", to_number_column(history.a_position_m2));
+  if (history.has_velocity) {
+    table.add("a_velocity_m2ps2", to_number_column(history.a_velocity_m2ps2))
+        .add("e_velocity_mps", to_number_column(history.e_velocity_mps));
+  }
   return table;
-}
-
-InformationHistory scenario_information(const Scenario& scenario, const Trajectory& trajectory) {
-  return information_history(trajectory.sensing_geometry(), scenario.sensor,
-                             scenario.estimation.information_options(scenario.time.step_s),
-                             scenario.policy.standoff_m);
 }
 
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history) {
@@ -67,10 +70,12 @@ nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistor
     summary["min_gamma_deg"] = trajectory.gamma_rad.minCoeff() * kDegreesPerRadian;
     summary["max_gamma_deg"] = trajectory.gamma_rad.maxCoeff() * kDegreesPerRadian;
   }
-  std::vector<double> max_range;
+  std::vector<double> min_range, max_range;
   for (int i = 0; i < trajectory.aircraft(); ++i) {
+    min_range.push_back(trajectory.range_m.col(i).minCoeff());
     max_range.push_back(trajectory.range_m.col(i).maxCoeff());
   }
+  summary["min_range_m"] = min_range;
   summary["max_range_m"] = max_range;
   summary["placed_steps"] = trajectory.placed.count();
   if (history.epochs() > 0) {

@@ -12,6 +12,7 @@
 #include "standoff/information/history.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/paper/artifacts.hpp"
+#include "standoff/policies/registry.hpp"
 #include "standoff/simulation.hpp"
 
 namespace standoff::paper {
@@ -80,6 +81,8 @@ Scenario moving_target_scenario(const std::string& policy, double separation_rad
 
 nlohmann::json moving_setup_record() {
   const AircraftSpec aircraft;  // the scenarios above use the defaults: Sec. II's limits
+  // The gains every policy here runs with: the vector-field policies' defaults.
+  const nlohmann::json gvf_defaults = resolve_policy_options(PolicyParameters{});
   return {{"standoff_m", kStandoffM},
           {"nominal_speed_mps", aircraft.nominal_speed_mps},
           {"speed_limits_mps", {aircraft.limits.min_speed_mps, aircraft.limits.max_speed_mps}},
@@ -91,8 +94,8 @@ nlohmann::json moving_setup_record() {
           {"prior_covariance", "diag(1000^2, 1000^2, 100^2, 100^2) (Eq. 36)"},
           {"bearing_sigma_deg", 1.0},
           {"range_sigma", "r_min*sigma_theta/sigma_hat"},
-          {"heading_gain_per_s", PolicyParameters{}.heading_gain_per_s},
-          {"phase_gain", PolicyParameters{}.phase_gain},
+          {"heading_gain_per_s", gvf_defaults.at("heading_gain_per_s")},
+          {"phase_gain", gvf_defaults.at("phase_gain")},
           {"eta_hat", "det J_k / det J_k^ideal (docs/design.md normalisation of Eq. 37)"}};
 }
 
@@ -173,8 +176,8 @@ std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options) {
       const SensingGeometry geometry = trajectory.sensing_geometry();
       const InformationOptions information = scenario.estimation.information_options(kStepS);
       for (double sigma_hat : sigma_hats) {
-        const RangeBearingSensor sensor =
-            RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
+        const SensorModel sensor =
+            SensorModel::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
         const InformationHistory history =
             information_history(geometry, sensor, information, kStandoffM);
         const Table epochs = information_table(history, kStepS, kNominalSpeedMps, kStandoffM);
@@ -216,7 +219,13 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
       report(options, fmt::format("fig11: {} at separation {} deg", policy, separation_deg));
       const Scenario scenario = moving_target_scenario(policy, separation_deg * kDegree);
       const Trajectory trajectory = simulate(scenario);
-      // One trajectory, every σ̂: the information basis (docs/design.md, fact 2).
+      // One trajectory, every σ̂: the information basis (docs/design.md, fact 2), which holds only
+      // for a policy whose trajectory does not depend on the sensor.
+      if (find_policy(policy).depends_on_sensor) {
+        throw InputError("policy.name", fmt::format("\"{}\"", policy),
+                         "fig11 reuses one trajectory for every sigma_hat, which needs a policy "
+                         "whose trajectory does not depend on the sensor");
+      }
       const InformationBasis basis(trajectory.sensing_geometry(),
                                    scenario.estimation.information_options(kStepS));
       const Eigen::VectorXd eta =

@@ -89,8 +89,7 @@ std::vector<Artifact> fig8_static_offsets(const ReproduceOptions&) {
   Table table;
   const InformationOptions options = static_options();
   for (double sigma_hat : {0.01, 1.0, 100.0}) {
-    const RangeBearingSensor sensor =
-        RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
+    const SensorModel sensor = SensorModel::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
     for (const Offset& offset : paper_offsets()) {
       const SensingGeometry geometry = fixed_offset_geometry(kEpochs, kStandoffM, kSpeedMps, kStepS,
                                                              offset.r_hat, offset.gamma_hat_rad);
@@ -120,7 +119,7 @@ std::vector<Artifact> fig8_static_offsets(const ReproduceOptions&) {
 
 std::vector<Artifact> fig9_uncertainty(const ReproduceOptions& reproduce) {
   const InformationOptions options = static_options();
-  RangeBearingSensor sensor;
+  SensorModel sensor;
   sensor.range_sigma_m = kFig9RangeSigmaM;
   sensor.bearing_sigma_rad = kBearingSigmaRad;
 

@@ -16,7 +16,7 @@ std::string format_vector(const Eigen::Vector2d& vector) {
 
 }  // namespace
 
-void polar_positions(const PolicyStep& step, std::span<const AircraftState> states,
+void polar_positions(const PolicyContext& step, std::span<const AircraftState> states,
                      std::span<double> range_m, std::span<double> theta_rad) {
   for (std::size_t i = 0; i < states.size(); ++i) {
     const Eigen::Vector2d relative = states[i].position_m - step.target_position_m;
@@ -25,7 +25,7 @@ void polar_positions(const PolicyStep& step, std::span<const AircraftState> stat
   }
 }
 
-void throw_outrun(const PolicyStep& step, int index, double speed_mps,
+void throw_outrun(const PolicyContext& step, int index, double speed_mps,
                   std::string_view policy_name) {
   const AircraftLimits& limits = step.aircraft[static_cast<std::size_t>(index)].limits;
   const double drift_mps = step.target_air_velocity_mps().norm();
@@ -40,9 +40,9 @@ void throw_outrun(const PolicyStep& step, int index, double speed_mps,
       format_value(limits.min_speed_mps), format_value(limits.max_speed_mps)));
 }
 
-FieldCommand field_command_or_throw(const PolicyStep& step, int index, const AircraftState& state,
-                                    double speed_mps, double standoff_m, double heading_gain_per_s,
-                                    std::string_view policy_name) {
+FieldCommand field_command_or_throw(const PolicyContext& step, int index,
+                                    const AircraftState& state, double speed_mps, double standoff_m,
+                                    double heading_gain_per_s, std::string_view policy_name) {
   const AircraftLimits& limits = step.aircraft[static_cast<std::size_t>(index)].limits;
   std::optional<FieldCommand> result =
       field_command(state, step.target_position_m, step.target_air_velocity_mps(), speed_mps,
@@ -51,7 +51,7 @@ FieldCommand field_command_or_throw(const PolicyStep& step, int index, const Air
   return *result;
 }
 
-TransverseRanking rank_transverse_speeds(const PolicyStep& step,
+TransverseRanking rank_transverse_speeds(const PolicyContext& step,
                                          std::span<const AircraftState> states, double standoff_m,
                                          std::string_view policy_name) {
   TransverseRanking ranking;
@@ -82,6 +82,49 @@ void require_two_aircraft(int aircraft_count, std::string_view policy_name) {
                      fmt::format("policy {} is defined for exactly 2 aircraft (Eqs. 10-12); use "
                                  "gvf or ideal for other team sizes",
                                  policy_name));
+  }
+}
+
+void require_any_aircraft(int aircraft_count, std::string_view policy_name) {
+  if (aircraft_count < 1) {
+    throw InputError("aircraft", fmt::format("{} aircraft", aircraft_count),
+                     fmt::format("policy {} needs at least 1 aircraft", policy_name));
+  }
+}
+
+PolicyKey heading_gain_key() {
+  return {"heading_gain_per_s", 1.0, "1/s",
+          "heading gain k_a of Eq. 8; > 0 with k_a * time.step_s < 2 (the discrete heading loop "
+          "is unstable beyond); 1/T_s is dead-beat (docs/design.md)"};
+}
+
+PolicyKey phase_gain_key() {
+  return {"phase_gain", 0.01275, "",
+          "phase gain k_p of Eq. 9; finite, >= 0 (0 turns phasing off); the default reproduces "
+          "Table 1's mu_gvf row (docs/design.md, the k_p calibration)"};
+}
+
+void check_heading_gain(const PolicySetup& setup) {
+  const double gain = setup.options.at("heading_gain_per_s").get<double>();
+  if (!(gain > 0.0)) {
+    throw InputError("policy.heading_gain_per_s", format_value(gain),
+                     "must be finite and > 0 (heading gain k_a of Eq. 8 in 1/s)");
+  }
+  // Eq. 8 under a zero-order hold: the heading error obeys e_{k+1} = (1 − k_a T_s) e_k, stable
+  // only for 0 < k_a T_s < 2.
+  if (!(gain * setup.step_s < 2.0)) {
+    throw InputError("policy.heading_gain_per_s", format_value(gain),
+                     fmt::format("must be < 2 / time.step_s = {} 1/s (k_a T_s >= 2 makes the "
+                                 "discrete heading loop of Eq. 8 unstable)",
+                                 format_value(2.0 / setup.step_s)));
+  }
+}
+
+void check_phase_gain(const PolicySetup& setup) {
+  const double gain = setup.options.at("phase_gain").get<double>();
+  if (!(gain >= 0.0)) {
+    throw InputError("policy.phase_gain", format_value(gain),
+                     "must be finite and >= 0 (phase gain k_p of Eq. 9; 0 disables phasing)");
   }
 }
 

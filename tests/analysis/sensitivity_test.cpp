@@ -21,14 +21,14 @@ constexpr double kPi = std::numbers::pi;
 constexpr double kEpsilon = std::numeric_limits<double>::epsilon();
 constexpr double kStandoff = 300.0;
 
-RangeBearingSensor sensor_from(double sigma_hat, double bearing_sigma_rad = 0.02) {
-  return RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoff, bearing_sigma_rad);
+SensorModel sensor_from(double sigma_hat, double bearing_sigma_rad = 0.02) {
+  return SensorModel::from_sigma_hat(sigma_hat, kStandoff, bearing_sigma_rad);
 }
 
 // det of Σ_i H_iᵀR⁻¹H_i for two aircraft, built in long double from the Jacobians
 // (reference.hpp), at polar angles θ₁ and θ₁ + γ.
 long double long_two_aircraft_det(double r1, double r2, double theta1, double gamma,
-                                  const RangeBearingSensor& sensor) {
+                                  const SensorModel& sensor) {
   const long double a = sensor.range_weight(), b = sensor.bearing_weight();
   const testing::LongMatrix m =
       testing::long_measurement_information(r1, theta1, a, b) +
@@ -47,7 +47,7 @@ TEST(Eq21, EqualsTheDeterminantOfTheSummedInformation) {
   std::uniform_real_distribution<double> log_range(std::log(0.2), std::log(20.0)), angle(-kPi, kPi),
       log_sigma_hat(-3.0, 3.0), log_bearing(-3.0, -1.0);
   for (int trial = 0; trial < 2000; ++trial) {
-    const RangeBearingSensor sensor =
+    const SensorModel sensor =
         sensor_from(std::pow(10.0, log_sigma_hat(random)), std::pow(10.0, log_bearing(random)));
     const double r1 = kStandoff * std::exp(log_range(random));
     const double r2 = kStandoff * std::exp(log_range(random));
@@ -78,7 +78,7 @@ TEST(Eq21, EqualsTheDeterminantOfTheSummedInformation) {
 TEST(Eq21, InfiniteSigmaChannels) {
   // σ_R = inf (bearings only): η_D = sin²γ b₁b₂; σ_θ = inf (pure ranging): Eq. 24, sin²γ/σ_R⁴.
   // Reference: the long-double determinant with the absent channel's weight exactly 0.
-  const RangeBearingSensor bearings{kInf, 0.01}, ranging{7.0, kInf};
+  const SensorModel bearings{kInf, 0.01}, ranging{7.0, kInf};
   for (double gamma : {0.0, 0.3, kPi / 2, 2.5, kPi}) {
     const double b1 = 1e4 / (250.0 * 250.0), b2 = 1e4 / (400.0 * 400.0);
     const double expected = std::sin(gamma) * std::sin(gamma) * b1 * b2;
@@ -106,9 +106,8 @@ TEST(Eq22And23, OptimumAgreesWithBruteForceSearch) {
   EXPECT_EQ(optimum.r1_m, kStandoff);
   EXPECT_EQ(optimum.r2_m, kStandoff);
   EXPECT_EQ(optimum.gamma_rad, kPi / 2);
-  for (const RangeBearingSensor& sensor :
-       {sensor_from(1e-2), sensor_from(1.0), sensor_from(100.0), RangeBearingSensor{kInf, 0.01},
-        RangeBearingSensor{5.0, kInf}}) {
+  for (const SensorModel& sensor : {sensor_from(1e-2), sensor_from(1.0), sensor_from(100.0),
+                                    SensorModel{kInf, 0.01}, SensorModel{5.0, kInf}}) {
     const bool circular =
         sensor.range_weight() == sensor.bearing_weight() / (kStandoff * kStandoff);
     const double star = eta_d_star(kStandoff, sensor);
@@ -155,7 +154,7 @@ TEST(Eq26, DerivativeInGammaMatchesFiniteDifferences) {
   std::uniform_real_distribution<double> ratio(0.5, 5.0), angle(-kPi, kPi), log_sigma_hat(-3, 3);
   const double h = 1e-5;
   for (int trial = 0; trial < 500; ++trial) {
-    const RangeBearingSensor sensor = sensor_from(std::pow(10.0, log_sigma_hat(random)));
+    const SensorModel sensor = sensor_from(std::pow(10.0, log_sigma_hat(random)));
     const double r1 = kStandoff * ratio(random), r2 = kStandoff * ratio(random);
     const double gamma = angle(random);
     const double numeric =
@@ -165,12 +164,12 @@ TEST(Eq26, DerivativeInGammaMatchesFiniteDifferences) {
     EXPECT_NEAR(d_eta_d_d_gamma(r1, r2, gamma, sensor), numeric, 1e-9 * scale)
         << "r1 " << r1 << " r2 " << r2 << " gamma " << gamma;
   }
-  const RangeBearingSensor sensor = sensor_from(0.1);
+  const SensorModel sensor = sensor_from(0.1);
   EXPECT_NEAR(d_eta_d_d_gamma(kStandoff, kStandoff, kPi / 2, sensor), 0.0,
               1e-15 * eta_d_star(kStandoff, sensor));
   // The garbled printed Eq. 26 (a sum of positive terms times sin 2γ) would have the sign of
   // sin 2γ always; the correct form changes sign with (a − b₁)(a − b₂): check one such point.
-  const RangeBearingSensor circular = sensor_from(1.0);  // a = b at r_min
+  const SensorModel circular = sensor_from(1.0);  // a = b at r_min
   EXPECT_LT(d_eta_d_d_gamma(0.5 * kStandoff, 2.0 * kStandoff, 0.5, circular), 0.0);
 }
 
@@ -181,7 +180,7 @@ TEST(Eq27, DerivativeInRangeMatchesFiniteDifferences) {
   std::mt19937_64 random(27);
   std::uniform_real_distribution<double> ratio(0.5, 5.0), angle(-kPi, kPi), log_sigma_hat(-3, 3);
   for (int trial = 0; trial < 500; ++trial) {
-    const RangeBearingSensor sensor = sensor_from(std::pow(10.0, log_sigma_hat(random)));
+    const SensorModel sensor = sensor_from(std::pow(10.0, log_sigma_hat(random)));
     const double r1 = kStandoff * ratio(random), r2 = kStandoff * ratio(random);
     const double gamma = angle(random), h = 1e-5 * r2;
     const double numeric =
@@ -198,7 +197,7 @@ TEST(Eq27, DerivativeInRangeMatchesFiniteDifferences) {
   }
   // At the optimum, Eq. 27's printed right-hand side, and the general form evaluated there.
   for (double sigma_hat : {1e-2, 1.0, 1e2}) {
-    const RangeBearingSensor sensor = sensor_from(sigma_hat);
+    const SensorModel sensor = sensor_from(sigma_hat);
     const double st2 = sensor.bearing_sigma_rad * sensor.bearing_sigma_rad;
     const double printed = -2.0 / (st2 * std::pow(kStandoff, 3)) *
                            (sensor.range_weight() + 1.0 / (st2 * kStandoff * kStandoff));
@@ -207,7 +206,7 @@ TEST(Eq27, DerivativeInRangeMatchesFiniteDifferences) {
                 1e-14 * std::abs(printed));
   }
   // Pure ranging: no sensitivity to range (Sec. IV).
-  EXPECT_EQ(d_eta_d_d_r_at_optimum(kStandoff, RangeBearingSensor{3.0, kInf}), 0.0);
+  EXPECT_EQ(d_eta_d_d_r_at_optimum(kStandoff, SensorModel{3.0, kInf}), 0.0);
 }
 
 TEST(Eq28, IsEq21NormalisedByEq23) {
@@ -217,7 +216,7 @@ TEST(Eq28, IsEq21NormalisedByEq23) {
   std::uniform_real_distribution<double> r_hat(-0.5, 5.0), angle(-kPi, kPi), log_sigma_hat(-3, 3);
   for (int trial = 0; trial < 2000; ++trial) {
     const double s = std::pow(10.0, log_sigma_hat(random));
-    const RangeBearingSensor sensor = sensor_from(s);
+    const SensorModel sensor = sensor_from(s);
     const double x = r_hat(random), g = angle(random);
     const double expected = eta_d(kStandoff, kStandoff * (1.0 + x), kPi / 2 + g, sensor) /
                             eta_d_star(kStandoff, sensor);
@@ -414,7 +413,7 @@ TEST(SectionIII, InvariancesOfTheClosedForms) {
   // 4 ε relative, the cos/sin of the shifted angle).
   std::mt19937_64 random(33);
   std::uniform_real_distribution<double> ratio(0.5, 5.0), angle(-kPi, kPi);
-  const RangeBearingSensor sensor = sensor_from(0.3);
+  const SensorModel sensor = sensor_from(0.3);
   for (int trial = 0; trial < 200; ++trial) {
     const double r1 = kStandoff * ratio(random), r2 = kStandoff * ratio(random);
     const double gamma = angle(random), phi = angle(random);
@@ -430,11 +429,11 @@ TEST(SectionIII, InvariancesOfTheClosedForms) {
 }
 
 TEST(SectionIII, RejectsBadInput) {
-  const RangeBearingSensor sensor = sensor_from(0.1);
+  const SensorModel sensor = sensor_from(0.1);
   EXPECT_THROW(eta_d(0.0, 300.0, 1.0, sensor), InputError);
   EXPECT_THROW(eta_d(300.0, -1.0, 1.0, sensor), InputError);
   EXPECT_THROW(eta_d(300.0, 300.0, kInf, sensor), InputError);
-  EXPECT_THROW(eta_d(300.0, 300.0, 1.0, RangeBearingSensor{kInf, kInf}), InputError);
+  EXPECT_THROW(eta_d(300.0, 300.0, 1.0, SensorModel{kInf, kInf}), InputError);
   EXPECT_THROW(optimal_configuration(0.0), InputError);
   EXPECT_THROW(eta_d_star(-3.0, sensor), InputError);
   EXPECT_THROW(eta_d_pure_ranging(1.0, 0.0), InputError);

@@ -6,7 +6,7 @@
 #include <standoff/standoff.hpp>
 
 int main() {
-  standoff::RangeBearingSensor sensor;
+  standoff::SensorModel sensor;
   sensor.range_sigma_m = 10.0;
   sensor.bearing_sigma_rad = 0.01;
   // Eq. 23 against Eq. 21 at the optimal configuration of Eq. 22.

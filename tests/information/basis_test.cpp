@@ -71,8 +71,7 @@ TEST(InformationBasis, EqualsTheDirectRecursionForSigmaHatFromMilliToKilo) {
     ASSERT_EQ(basis.epochs(), 450);
     ASSERT_EQ(basis.dimension(), state_dimension(options.model));
     for (double sigma_hat : {1e-3, 1e-2, 0.1, 1.0, 10.0, 100.0, 1e3}) {
-      const RangeBearingSensor sensor =
-          RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoff, kDegree);
+      const SensorModel sensor = SensorModel::from_sigma_hat(sigma_hat, kStandoff, kDegree);
       const std::vector<Eigen::MatrixXd> direct = fisher_information(geometry, sensor, options);
       for (int k : {1, 2, 30, 450}) {
         const Eigen::MatrixXd& expected = direct[static_cast<std::size_t>(k - 1)];
@@ -96,8 +95,7 @@ TEST(InformationBasis, EtaHatOfTheStaticModelIsEq33) {
   for (int k : {1, 5, 100, 450}) {
     const Eigen::VectorXd eta = basis.eta_hat(k, sigma_hat, kStandoff, kDegree);
     for (Eigen::Index i = 0; i < sigma_hat.size(); ++i) {
-      const RangeBearingSensor sensor =
-          RangeBearingSensor::from_sigma_hat(sigma_hat(i), kStandoff, kDegree);
+      const SensorModel sensor = SensorModel::from_sigma_hat(sigma_hat(i), kStandoff, kDegree);
       const Eigen::MatrixXd j = fisher_information(geometry, sensor, {})[k - 1];
       const double expected = j.determinant() / (k * k * eta_d_star(kStandoff, sensor));
       EXPECT_NEAR(eta(i), expected, 1e-9 * expected) << "sigma_hat " << sigma_hat(i) << " k " << k;
@@ -118,8 +116,8 @@ TEST(InformationBasis, EtaHatOfTheMovingTargetIsTheIdealRatio) {
     for (int k : {1, 2, 100, 450}) {
       const Eigen::VectorXd eta = basis.eta_hat(k, sigma_hat, kStandoff, bearing_sigma);
       for (Eigen::Index i = 0; i < sigma_hat.size(); ++i) {
-        const RangeBearingSensor sensor =
-            RangeBearingSensor::from_sigma_hat(sigma_hat(i), kStandoff, bearing_sigma);
+        const SensorModel sensor =
+            SensorModel::from_sigma_hat(sigma_hat(i), kStandoff, bearing_sigma);
         const double log_det =
             log_determinant(fisher_information(geometry, sensor, options)[k - 1]);
         const double log_ideal =
@@ -138,7 +136,7 @@ TEST(InformationBasis, EtaHatAgreesWithTheInformationHistory) {
   const SensingGeometry geometry = testing::orbit_geometry(120, kStandoff, 1.0);
   const InformationOptions options = constant_velocity_options();
   const InformationBasis basis(geometry, options);
-  const RangeBearingSensor sensor = RangeBearingSensor::from_sigma_hat(0.1, kStandoff, kDegree);
+  const SensorModel sensor = SensorModel::from_sigma_hat(0.1, kStandoff, kDegree);
   const InformationHistory history = information_history(geometry, sensor, options, kStandoff);
   for (int k = 1; k <= 120; ++k) {
     const double eta = basis.eta_hat(k, Eigen::VectorXd::Constant(1, 0.1), kStandoff, kDegree)(0);

@@ -100,7 +100,7 @@ TEST(Criteria, AccurateOnBadlyGradedInformation) {
   InformationOptions options;
   options.model = TargetModel::constant_velocity;
   const std::vector<Eigen::MatrixXd> history =
-      fisher_information(geometry, RangeBearingSensor{0.03, kPi / 180}, options);
+      fisher_information(geometry, SensorModel{0.03, kPi / 180}, options);
   for (int k : {1, 3, 50, 450}) {
     const Eigen::MatrixXd& j = history[static_cast<std::size_t>(k - 1)];
     const Criteria c = evaluate_criteria(j);

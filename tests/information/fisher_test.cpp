@@ -34,7 +34,7 @@ InformationOptions constant_velocity_options() {
 
 // Σ_i H_iᵀ R⁻¹ H_i at one epoch from the public per-aircraft function.
 Eigen::MatrixXd epoch_measurement(const SensingGeometry& geometry, int row,
-                                  const RangeBearingSensor& sensor, int dimension) {
+                                  const SensorModel& sensor, int dimension) {
   Eigen::MatrixXd m = Eigen::MatrixXd::Zero(dimension, dimension);
   for (int i = 0; i < geometry.aircraft(); ++i) {
     m.topLeftCorner(2, 2) +=
@@ -49,7 +49,7 @@ TEST(FisherRecursion, StaticTargetIsTheSumOfMeasurements) {
   // relative to the sum's norm: 2e-14.
   std::mt19937_64 random(1);
   const SensingGeometry geometry = testing::random_geometry(random, 40, 3, 300.0);
-  const RangeBearingSensor sensor{20.0, 2.0 * kDegree};
+  const SensorModel sensor{20.0, 2.0 * kDegree};
   const std::vector<Eigen::MatrixXd> history = fisher_information(geometry, sensor, {});
   ASSERT_EQ(history.size(), 40u);
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(2, 2);
@@ -73,7 +73,7 @@ TEST(FisherRecursion, ConstantVelocityMatchesLongDoubleBatchAtBadScaling) {
   // √K ε; observed ≤ 1.3e-15). Tolerance 1e-13.
   const SensingGeometry geometry = testing::orbit_geometry(450, 300.0, kPi / 2);
   for (double range_sigma : {0.03, 52.35, 1e4}) {
-    const RangeBearingSensor sensor{range_sigma, kDegree};
+    const SensorModel sensor{range_sigma, kDegree};
     const InformationOptions options = constant_velocity_options();
     const std::vector<Eigen::MatrixXd> history = fisher_information(geometry, sensor, options);
     const LongMatrix prior = testing::to_long(options.prior_information());
@@ -111,7 +111,7 @@ TEST(FisherRecursion, ConstantVelocityMatchesLongDoubleBatchAtBadScaling) {
 // well-conditioned matrices: P⁻ = Φ P Φᵀ + Q, then for each aircraft
 // P ← P⁻ − P⁻ Hᵀ (H P⁻ Hᵀ + R)⁻¹ H P⁻ (sequential updates, Eq. 16's independence).
 std::vector<Eigen::MatrixXd> covariance_recursion(const SensingGeometry& geometry,
-                                                  const RangeBearingSensor& sensor,
+                                                  const SensorModel& sensor,
                                                   const InformationOptions& options,
                                                   const Eigen::MatrixXd& prior_covariance) {
   const int d = state_dimension(options.model);
@@ -144,7 +144,7 @@ TEST(FisherRecursion, AgreesWithCovarianceFormWhereWellConditioned) {
   // (which subtracts) loses at most ~1e6 ε ≈ 1e-10 relative: tolerance 1e-8 on J⁻¹ scaled to
   // unit diagonal. With and without process noise.
   const SensingGeometry geometry = testing::orbit_geometry(30, 300.0, 1.1);
-  const RangeBearingSensor sensor{40.0, 2.0 * kDegree};
+  const SensorModel sensor{40.0, 2.0 * kDegree};
   const Eigen::MatrixXd prior = default_prior_covariance(100.0, 10.0);
   for (bool with_noise : {false, true}) {
     InformationOptions options = constant_velocity_options();
@@ -171,7 +171,7 @@ TEST(FisherRecursion, AgreesWithCovarianceFormWhereWellConditioned) {
 
 // J_k = (Φ J_{k-1}⁻¹ Φᵀ + Q)⁻¹ + M_k with explicit inverses (the naive formula).
 std::vector<Eigen::MatrixXd> naive_recursion(const SensingGeometry& geometry,
-                                             const RangeBearingSensor& sensor,
+                                             const SensorModel& sensor,
                                              const InformationOptions& options) {
   const int d = state_dimension(options.model);
   const Eigen::MatrixXd phi = options.transition();
@@ -191,7 +191,7 @@ TEST(FisherRecursion, ProcessNoiseMatchesNaiveFormulaWhereWellConditioned) {
   // explicit inverses lose ≲ 1e5 ε ≈ 2e-11, tolerance 1e-9 on unit-diagonal J. Three noise
   // matrices: full rank, singular (velocity only — the Woodbury form needs no Q⁻¹), and rank one.
   const SensingGeometry geometry = testing::orbit_geometry(25, 300.0, 0.8);
-  const RangeBearingSensor sensor{30.0, 3.0 * kDegree};
+  const SensorModel sensor{30.0, 3.0 * kDegree};
   Eigen::MatrixXd full(4, 4);
   full << 1.0 / 3, 0, 0.5, 0, 0, 1.0 / 3, 0, 0.5, 0.5, 0, 1, 0, 0, 0.5, 0, 1;
   const Eigen::MatrixXd velocity_only = Eigen::Vector4d(0, 0, 0.3, 0.3).asDiagonal();
@@ -218,7 +218,7 @@ TEST(FisherRecursion, StaticTargetWithProcessNoiseAndNoPrior) {
   // J_2 = (M_1⁻¹ + Q)⁻¹ + M_2 (M_1 regular: two aircraft, both channels). 1e-12 relative:
   // a 2×2 explicit inverse of a matrix with condition < 1e3.
   const SensingGeometry geometry = testing::orbit_geometry(2, 300.0, 1.0);
-  const RangeBearingSensor sensor{30.0, kDegree};
+  const SensorModel sensor{30.0, kDegree};
   InformationOptions options;
   options.process_noise = Eigen::Matrix2d::Identity() * 4.0;
   const std::vector<Eigen::MatrixXd> actual = fisher_information(geometry, sensor, options);
@@ -234,7 +234,7 @@ TEST(FisherRecursion, VanishingProcessNoiseRecoversTheDeterministicRecursion) {
   // Q = ε Q₀ the unit-diagonal difference is O(ε ‖J‖): it must shrink ~linearly with ε and be
   // below 1e-12 once ε ‖J‖ < 1e-13 (and exactly Q = 0 must give the same doubles).
   const SensingGeometry geometry = testing::orbit_geometry(100, 300.0, kPi / 2);
-  const RangeBearingSensor sensor{10.0, kDegree};
+  const SensorModel sensor{10.0, kDegree};
   const InformationOptions deterministic = constant_velocity_options();
   const Eigen::MatrixXd expected = final_fisher_information(geometry, sensor, deterministic);
   const double scale = expected.diagonal().maxCoeff();
@@ -269,7 +269,7 @@ TEST(FisherRecursion, RotatingTheSceneRotatesTheInformation) {
   // criterion is unchanged. Rounding of cos/sin of shifted angles: 1e-13 on unit-diagonal J,
   // 1e-11 on log det (absolute) and ρ (relative).
   const SensingGeometry geometry = testing::orbit_geometry(200, 300.0, 1.3);
-  const RangeBearingSensor sensor{5.0, kDegree};
+  const SensorModel sensor{5.0, kDegree};
   for (bool with_noise : {false, true}) {
     InformationOptions options = constant_velocity_options();
     if (with_noise) options.process_noise = 1e-3 * Eigen::MatrixXd::Identity(4, 4);
@@ -302,7 +302,7 @@ TEST(FisherRecursion, SwappingAircraftChangesNothing) {
   swapped.range_m.col(1) = geometry.range_m.col(0);
   swapped.bearing_rad.col(0) = geometry.bearing_rad.col(1);
   swapped.bearing_rad.col(1) = geometry.bearing_rad.col(0);
-  const RangeBearingSensor sensor{25.0, 0.5 * kDegree};
+  const SensorModel sensor{25.0, 0.5 * kDegree};
   for (const InformationOptions& options : {InformationOptions{}, constant_velocity_options()}) {
     const Eigen::MatrixXd a = final_fisher_information(geometry, sensor, options);
     const Eigen::MatrixXd b = final_fisher_information(swapped, sensor, options);
@@ -316,7 +316,7 @@ TEST(FisherRecursion, AnyNumberOfAircraftAddsTheirInformation) {
   // runs for the static model without prior (everything is linear): 1e-14 relative.
   std::mt19937_64 random(9);
   const SensingGeometry geometry = testing::random_geometry(random, 60, 3, 300.0);
-  const RangeBearingSensor sensor{15.0, 1.5 * kDegree};
+  const SensorModel sensor{15.0, 1.5 * kDegree};
   Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(2, 2);
   for (int i = 0; i < 3; ++i) {
     SensingGeometry one;
@@ -333,7 +333,7 @@ TEST(FisherRecursion, ZeroEpochsAndTheDefaultPriors) {
   SensingGeometry empty;
   empty.range_m.resize(0, 2);
   empty.bearing_rad.resize(0, 2);
-  const RangeBearingSensor sensor;
+  const SensorModel sensor;
   EXPECT_TRUE(fisher_information(empty, sensor, {}).empty());
   EXPECT_TRUE(MatricesNear(final_fisher_information(empty, sensor, {}), Eigen::Matrix2d::Zero(),
                            0.0, Compare::absolute));
@@ -370,7 +370,7 @@ TEST(FisherRecursion, TransitionIsEq34AndItsInverseIsExact) {
 TEST(IdealInformation, StaticWithoutPriorIsKSquaredEtaStar) {
   // Eq. 33: η_k^ideal = k² η_D* with η_D* of Eq. 23 (the closed form of the analysis module).
   // 1e-14: k additions of w·I.
-  const RangeBearingSensor sensor{52.35, kDegree};
+  const SensorModel sensor{52.35, kDegree};
   const std::vector<Eigen::MatrixXd> ideal = ideal_fisher_information(50, 300.0, sensor, {});
   for (int k = 1; k <= 50; ++k) {
     const double det = ideal[static_cast<std::size_t>(k - 1)].determinant();
@@ -390,7 +390,7 @@ TEST(IdealInformation, EqualsTheRecursionOfTheIdealConfiguration) {
     geometry.bearing_rad(j, 0) = (j + 1) * 20.0 / 300.0;
     geometry.bearing_rad(j, 1) = geometry.bearing_rad(j, 0) + kPi / 2;
   }
-  const RangeBearingSensor sensor{0.03, kDegree};
+  const SensorModel sensor{0.03, kDegree};
   const InformationOptions options = constant_velocity_options();
   const std::vector<Eigen::MatrixXd> ideal =
       ideal_fisher_information(epochs, 300.0, sensor, options);
@@ -417,7 +417,7 @@ void expect_input_error(Function&& function, const std::string& field) {
 
 TEST(FisherRecursion, RejectsBadInputWithClearMessages) {
   SensingGeometry geometry = testing::orbit_geometry(3, 300.0, 1.0);
-  const RangeBearingSensor sensor;
+  const SensorModel sensor;
   SensingGeometry negative = geometry;
   negative.range_m(1, 0) = -2.0;
   expect_input_error([&] { fisher_information(negative, sensor, {}); }, "geometry.range_m(1, 0)");
@@ -450,7 +450,7 @@ TEST(FisherRecursion, RejectsBadInputWithClearMessages) {
   expect_input_error([&] { default_prior_covariance(-1.0, 1.0); }, "position_sigma_m");
   expect_input_error(
       [&] {
-        fisher_information(geometry, RangeBearingSensor{-1.0, 1.0}, {});
+        fisher_information(geometry, SensorModel{-1.0, 1.0}, {});
       },
       "sensor.range_sigma_m");
 }

@@ -31,8 +31,7 @@ TEST(TeamSize, EvenlySpacedTeamsAreIdeal) {
   InformationOptions options;  // static, no prior
   for (int aircraft : {3, 4, 7}) {
     for (double sigma_hat : {0.01, 1.0, 100.0}) {
-      const auto sensor =
-          RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
+      const auto sensor = SensorModel::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
       const auto geometry = evenly_spaced(aircraft, 20);
       const auto history = information_history(geometry, sensor, options, kStandoffM);
       for (int k = 0; k < 20; ++k) EXPECT_NEAR(history.eta_hat[k], 1.0, 1e-12) << aircraft;
@@ -49,7 +48,7 @@ TEST(TeamSize, SingleAircraftMatchesClosedForm) {
   // so η̂_1 = 4σ̂²/(1 + σ̂²)² (closed form, equal to Eq. 32).
   InformationOptions options;
   for (double sigma_hat : {0.01, 0.5, 1.0, 3.0, 100.0}) {
-    const auto sensor = RangeBearingSensor::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
+    const auto sensor = SensorModel::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
     const auto history = information_history(evenly_spaced(1, 1), sensor, options, kStandoffM);
     const double s2 = sigma_hat * sigma_hat;
     EXPECT_NEAR(history.eta_hat[0], 4.0 * s2 / ((1.0 + s2) * (1.0 + s2)), 1e-12);
@@ -59,7 +58,7 @@ TEST(TeamSize, SingleAircraftMatchesClosedForm) {
 TEST(TeamSize, IdealInformationScalesWithTeam) {
   // Reference: linearity of the recursion in the measurement term (static model, no prior).
   InformationOptions options;
-  const RangeBearingSensor sensor{50.0, 0.01};
+  const SensorModel sensor{50.0, 0.01};
   const auto two = ideal_fisher_information(5, kStandoffM, sensor, options, 2);
   const auto six = ideal_fisher_information(5, kStandoffM, sensor, options, 6);
   for (int k = 0; k < 5; ++k) {

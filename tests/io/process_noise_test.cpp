@@ -9,7 +9,7 @@
 #include "standoff/error.hpp"
 #include "standoff/information/history.hpp"
 #include "standoff/io/run_tables.hpp"
-#include "standoff/io/scenario.hpp"
+#include "standoff/io/scenario_file.hpp"
 
 namespace standoff {
 namespace {

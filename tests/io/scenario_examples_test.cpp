@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "standoff/io/scenario.hpp"
+#include "standoff/io/scenario_file.hpp"
 
 namespace standoff {
 namespace {

@@ -7,7 +7,7 @@
 #include <numbers>
 
 #include "standoff/information/history.hpp"
-#include "standoff/io/scenario.hpp"
+#include "standoff/io/scenario_file.hpp"
 #include "standoff/paper/artifacts.hpp"
 #include "standoff/simulation.hpp"
 
@@ -94,7 +94,7 @@ TEST(IdealPolicy, ScoresOneUnderTheIdealNormalisation) {
     InformationOptions options;
     options.model = model;
     for (double sigma_hat : {0.01, 1.0, 100.0}) {
-      const auto sensor = RangeBearingSensor::from_sigma_hat(sigma_hat, 300.0, kDegree);
+      const auto sensor = SensorModel::from_sigma_hat(sigma_hat, 300.0, kDegree);
       const auto history =
           information_history(trajectory.sensing_geometry(), sensor, options, 300.0);
       for (int k = 0; k < history.epochs(); ++k) {

@@ -22,7 +22,7 @@ InformationOptions static_options() {
 
 InformationHistory offset_history(double r_hat, double gamma_hat, double sigma_hat, int epochs) {
   const auto geometry = fixed_offset_geometry(epochs, 300.0, 20.0, 1.0, r_hat, gamma_hat);
-  const auto sensor = RangeBearingSensor::from_sigma_hat(sigma_hat, 300.0, 1.0 * kDegree);
+  const auto sensor = SensorModel::from_sigma_hat(sigma_hat, 300.0, 1.0 * kDegree);
   return information_history(geometry, sensor, static_options(), 300.0);
 }
 
@@ -68,7 +68,7 @@ TEST(FixedOffsets, OptimalConfigurationSettlesWhenIdealBoundReachesTwoMetres) {
   // Reference: at the optimal configuration J_k = k w I with w = 1/σ_R² + 1/(r² σ_θ²), so
   // ρ_max = 1/√(k w) (closed form), ≤ 2 m first at k = ceil(1/(4w)) = 7 for Fig. 9's sensor.
   const auto geometry = fixed_offset_geometry(30, 300.0, 20.0, 1.0, 0.0, 0.0);
-  RangeBearingSensor sensor{52.35, 1.0 * kDegree};
+  SensorModel sensor{52.35, 1.0 * kDegree};
   const auto history = information_history(geometry, sensor, static_options(), 300.0);
   const double w = 1.0 / (52.35 * 52.35) + 1.0 / std::pow(300.0 * kDegree, 2);
   for (int k = 1; k <= 30; ++k) {

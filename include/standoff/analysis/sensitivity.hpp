@@ -5,7 +5,7 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "standoff/sensing/range_bearing.hpp"
+#include "standoff/sensing/sensor_model.hpp"
 
 namespace standoff {
 
@@ -13,7 +13,7 @@ namespace standoff {
 //   η_D = (1 + cos²γ) a (b₁ + b₂) + sin²γ (a² + b₁ b₂),  a = 1/σ_R², b_i = 1/(r_i² σ_θ²).
 // Every function here throws InputError for r_i <= 0 or NaN (inf allowed), a non-finite angle or
 // an invalid sensor.
-double eta_d(double r1_m, double r2_m, double gamma_rad, const RangeBearingSensor& sensor);
+double eta_d(double r1_m, double r2_m, double gamma_rad, const SensorModel& sensor);
 
 // Eq. 22: the maximising configuration [r_min, r_min, π/2].
 struct TwoAircraftConfiguration {
@@ -21,17 +21,16 @@ struct TwoAircraftConfiguration {
 };
 TwoAircraftConfiguration optimal_configuration(double r_min_m);
 // Eq. 23: η_D* = (1/σ_R² + 1/(r_min² σ_θ²))².
-double eta_d_star(double r_min_m, const RangeBearingSensor& sensor);
+double eta_d_star(double r_min_m, const SensorModel& sensor);
 // Eq. 24 (σ_θ = inf, σ_p read as σ_R): η_D = sin²γ / σ_R⁴.
 double eta_d_pure_ranging(double gamma_rad, double range_sigma_m);
 
 // Corrected Eq. 26: ∂η_D/∂γ = sin 2γ (a − b₁)(a − b₂), a = 1/σ_R², b_i = 1/(r_i² σ_θ²).
-double d_eta_d_d_gamma(double r1_m, double r2_m, double gamma_rad,
-                       const RangeBearingSensor& sensor);
+double d_eta_d_d_gamma(double r1_m, double r2_m, double gamma_rad, const SensorModel& sensor);
 // Eq. 27 (general point): ∂η_D/∂r₂ = −2[(1 + cos²γ)/(σ_R²σ_θ² r₂³) + sin²γ/(σ_θ⁴ r₁² r₂³)].
-double d_eta_d_d_r2(double r1_m, double r2_m, double gamma_rad, const RangeBearingSensor& sensor);
+double d_eta_d_d_r2(double r1_m, double r2_m, double gamma_rad, const SensorModel& sensor);
 // Eq. 27 at the optimum: −2/(σ_θ² r_min³) (1/σ_R² + 1/(σ_θ² r_min²)).
-double d_eta_d_d_r_at_optimum(double r_min_m, const RangeBearingSensor& sensor);
+double d_eta_d_d_r_at_optimum(double r_min_m, const SensorModel& sensor);
 
 // Eq. 28: η̂_D(r̂, γ̂; σ̂). Domain r̂ > −1 (inf allowed); γ̂ finite; σ̂ ≥ 0 (inf allowed: pure
 // ranging limit). Evaluated as a sum of nonnegative terms (relative accuracy of a few ε).

@@ -1,9 +1,10 @@
 #pragma once
-// Optimality criteria of a Fisher information matrix J (Sec. III): D (det, log det),
-// A (trace J⁻¹), E (λ_min(J)), and ρ_max = √λ_max(J⁻¹) restricted to the position block
-// (Sec. V.A) — for the 4-state model, the position block of J⁻¹ (the CRLB of the position).
-// A singular J gives det 0, log det −inf, trace J⁻¹ = inf, λ_min = 0, ρ_max = inf and
-// singular = true; never a crash and never a NaN.
+// Optimality criteria of a Fisher information matrix J (Sec. III): D (det, log det), and per
+// block of the bound J⁻¹ — position (m) and, for the 4-state model, velocity (m/s) — the
+// A criterion (trace of the block, m² or (m/s)²) and the E criterion (√λ_max of the block, the
+// largest standard deviation, m or m/s). The position E criterion is the paper's ρ_max
+// (Sec. V.A). A singular J gives det 0, log det −inf, A = E = ρ_max = inf and singular = true;
+// never a crash and never a NaN.
 //
 // Singularity threshold: J is scaled to unit diagonal, S = D^{-1/2} J D^{-1/2} (D = diag J; this
 // makes the rule independent of units and of the position/velocity grading), and factored by
@@ -23,9 +24,12 @@ namespace standoff {
 struct Criteria {
   double det = 0.0;  // exp(log_det); inf if det J exceeds the range of double
   double log_det = 0.0;
-  double a_criterion = 0.0;  // trace of J⁻¹ (whole state), m² (+ (m/s)² for velocity states)
-  double e_criterion = 0.0;  // smallest eigenvalue of J (0 when singular)
-  double rho_max_m = 0.0;    // √λ_max of the position block of J⁻¹
+  double a_position_m2 = 0.0;     // trace (J⁻¹)_pos
+  double e_position_m = 0.0;      // √λ_max (J⁻¹)_pos (= rho_max_m)
+  double a_velocity_m2ps2 = 0.0;  // trace (J⁻¹)_vel (0 without velocity states)
+  double e_velocity_mps = 0.0;    // √λ_max (J⁻¹)_vel (0 without velocity states)
+  double rho_max_m = 0.0;         // √λ_max of the position block of J⁻¹ (Sec. V.A)
+  bool has_velocity = false;      // the 4-state model
   bool singular = false;
 };
 

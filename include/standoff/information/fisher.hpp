@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "standoff/sensing/range_bearing.hpp"
+#include "standoff/sensing/sensor_model.hpp"
 
 namespace standoff {
 
@@ -20,14 +20,25 @@ enum class TargetModel {
 int state_dimension(TargetModel model);
 
 // Relative geometry of every sensing epoch: row j holds epoch k = j + 1 (the target is first
-// sensed at k = 1), column i aircraft i. range_m > 0; bearing_rad is θ_i = atan2(y_i − y_t,
-// x_i − x_t), the polar angle of the aircraft seen from the target.
+// sensed at k = 1), column i aircraft i. range_m > 0 is the horizontal distance ρ; bearing_rad is
+// θ_i = atan2(y_i − y_t, x_i − x_t), the polar angle of the aircraft seen from the target.
+// height_m (Δh = h_aircraft − h_target) and heading_rad (the aircraft's ψ, for a field of regard)
+// are optional: empty means Δh = 0 and no heading known.
 struct SensingGeometry {
   Eigen::MatrixXd range_m;
   Eigen::MatrixXd bearing_rad;
+  Eigen::MatrixXd height_m;     // empty or the shape of range_m
+  Eigen::MatrixXd heading_rad;  // empty or the shape of range_m
   int epochs() const { return static_cast<int>(range_m.rows()); }
   int aircraft() const { return static_cast<int>(range_m.cols()); }
-  void validate() const;  // same shape, finite, range > 0
+  bool has_heights() const { return height_m.size() != 0; }
+  bool has_headings() const { return heading_rad.size() != 0; }
+  // The pose of aircraft i at row j (Δh = 0 and ψ = 0 where the geometry has none).
+  SensingPose pose(int row, int aircraft) const;
+  void validate() const;  // same shapes, finite, range > 0
+  // validate(), and InputError when the sensor's field of regard needs headings the geometry
+  // does not have.
+  void validate_for(const SensorModel& sensor) const;
 };
 
 struct InformationOptions {
@@ -54,27 +65,31 @@ Eigen::MatrixXd default_prior_covariance(double position_sigma_m = 1000.0,
 // J_1 … J_K for every epoch of the geometry (element j is J_{j+1}), by the direct recursion.
 // Works for any number of aircraft, with or without process noise; stable for badly scaled
 // problems (P_0 = diag(1000²,1000²,100²,100²) with σ_R of a few centimetres).
-// Each step: Ĵ = Φ⁻ᵀ J_{k-1} Φ⁻¹ (exact; Φ⁻¹ is Eq. 34 with T_s → −T_s), then, only when Q ≠ 0,
-// the Woodbury form (Ĵ⁻¹ + G Gᵀ)⁻¹ = Ĵ − Ĵ G (I + Gᵀ Ĵ G)⁻¹ Gᵀ Ĵ with Q = G Gᵀ from Q's
-// eigendecomposition (singular Q allowed), then + Σ_i H_iᵀ R⁻¹ H_i. No inverse of J is formed.
+// Each step is InformationFilter::predict() then update() (information/filter.hpp): every
+// channel of the sensor model, its limits and P_d included. No inverse of J is formed.
 // Throws InputError (naming the field) for an invalid geometry, sensor or options.
 std::vector<Eigen::MatrixXd> fisher_information(const SensingGeometry& geometry,
-                                                const RangeBearingSensor& sensor,
+                                                const SensorModel& sensor,
                                                 const InformationOptions& options);
 
 // J_K only (no per-epoch storage).
-Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry,
-                                         const RangeBearingSensor& sensor,
+Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry, const SensorModel& sensor,
                                          const InformationOptions& options);
 
 // The information an "ideal" team collects: at every epoch measurement information
-// (N/2)·w·I on the position, w = 1/σ_R² + 1/(r_min² σ_θ²) (docs/design.md: the normalisation of
-// Eq. 37) — for N = 2 the two aircraft holding [r_min, r_min, π/2] (Eq. 22); for N aircraft
-// evenly spaced at r_min, whose range and bearing directions sum to an isotropic matrix. Element j
-// is J_{j+1}^ideal, with the same prior, model and process noise as `options`. For the static model
-// without prior, det J_k^ideal = k² η_D* (Eq. 33). Domain: epochs >= 0, standoff_m finite and > 0.
+// (N/2)·w·I on the position, w = P_d (f_R/σ_R² + 1/(r_min² σ_θ²)) (docs/design.md: the
+// normalisation of Eq. 37; f_R = (r_min/r_ref)^(−2p) for range-dependent noise, else 1; the
+// ideal flies in the target's plane, so the elevation channel gives it nothing, and it always
+// sees the target) — for N = 2 the two aircraft holding [r_min, r_min, π/2] (Eq. 22); for N
+// aircraft evenly spaced at r_min, whose range and bearing directions sum to an isotropic matrix.
+// Element j is J_{j+1}^ideal, with the same prior, model and process noise as `options`. For the
+// static model without prior, det J_k^ideal = k² η_D* (Eq. 33). Domain: epochs >= 0, standoff_m
+// finite and > 0. The ideal team's measurement information of one epoch, w·I₂ (as above).
+Eigen::Matrix2d ideal_measurement_information(const SensorModel& sensor, double standoff_m,
+                                              int aircraft = 2);
+
 std::vector<Eigen::MatrixXd> ideal_fisher_information(int epochs, double standoff_m,
-                                                      const RangeBearingSensor& sensor,
+                                                      const SensorModel& sensor,
                                                       const InformationOptions& options,
                                                       int aircraft = 2);
 

@@ -10,19 +10,19 @@
 namespace standoff {
 
 // trajectory.csv: k, t_s, then per aircraft i = 1..N x{i}_m, y{i}_m, psi{i}_rad, speed{i}_mps,
-// turn_rate{i}_radps, placed{i}; target_x_m, target_y_m; r{i}_m, theta{i}_rad per aircraft;
-// gamma_rad when N = 2. Row k's commands are those applied over [k, k+1].
-Table trajectory_table(const Trajectory& trajectory);
+// turn_rate{i}_radps, placed{i}; target_x_m, target_y_m; r{i}_m (horizontal), theta{i}_rad per
+// aircraft; gamma_rad when N = 2; then per aircraft slant_range{i}_m and measured{i} (1 when
+// the sensor with these limits sees the target at that row; row 0 is never sensed). Row k's
+// commands are those applied over [k, k+1].
+Table trajectory_table(const Trajectory& trajectory, const SensorLimits& limits = {});
 
-// information.csv: k, t_s, t_hat (k T_s u_nom / r_des), log_det_J, eta_hat, rho_max_m,
-// a_criterion, e_criterion.
+// information.csv: k, t_s, t_hat (k T_s u_nom / r_des), log_det_J, eta_hat, rho_max_m (the
+// position E criterion, m), a_position_m2; for the constant-velocity model also
+// a_velocity_m2ps2 and e_velocity_mps.
 Table information_table(const InformationHistory& history, double step_s, double nominal_speed_mps,
                         double standoff_m);
 
-// The information history of a simulated scenario (its sensor and estimation options).
-InformationHistory scenario_information(const Scenario& scenario, const Trajectory& trajectory);
-
-// Summary for run.json: min/max γ (deg), max r_i (m), placed steps, final η̂, final ρ_max.
+// Summary for run.json: min/max γ (deg), min/max r_i (m), placed steps, final η̂, final ρ_max.
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history);
 
 }  // namespace standoff

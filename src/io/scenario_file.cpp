@@ -10,7 +10,7 @@
 #undef TOML_SHARED_LIB
 #undef TOML_HEADER_ONLY
 #define TOML_HEADER_ONLY 1
-#include "standoff/io/scenario.hpp"
+#include "standoff/io/scenario_file.hpp"
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
@@ -29,6 +29,7 @@
 #include <vector>
 
 #include "standoff/error.hpp"
+#include "standoff/policies/registry.hpp"
 
 namespace standoff {
 namespace {
@@ -172,14 +173,19 @@ std::string key_list(std::span<const std::string_view> keys) {
 constexpr std::array<std::string_view, 7> section_keys{"time",   "target", "wind",      "aircraft",
                                                        "policy", "sensor", "estimation"};
 constexpr std::array<std::string_view, 2> time_keys{"step_s", "steps"};
-constexpr std::array<std::string_view, 2> target_keys{"position_m", "velocity_mps"};
+constexpr std::array<std::string_view, 3> target_keys{"position_m", "velocity_mps", "altitude_m"};
 constexpr std::array<std::string_view, 1> wind_keys{"velocity_mps"};
-constexpr std::array<std::string_view, 5> aircraft_keys{
-    "position_m", "heading_rad", "speed_limits_mps", "nominal_speed_mps", "turn_rate_limit_radps"};
-constexpr std::array<std::string_view, 6> policy_keys{
-    "name", "standoff_m", "separation_deg", "separation_rad", "heading_gain_per_s", "phase_gain"};
-constexpr std::array<std::string_view, 3> sensor_keys{"range_sigma_m", "bearing_sigma_deg",
-                                                      "bearing_sigma_rad"};
+constexpr std::array<std::string_view, 6> aircraft_keys{
+    "position_m",        "heading_rad",           "speed_limits_mps",
+    "nominal_speed_mps", "turn_rate_limit_radps", "altitude_m"};
+// The keys every policy shares; a policy's own keys are its definition's (policies/registry.hpp).
+constexpr std::array<std::string_view, 4> shared_policy_keys{"name", "standoff_m", "separation_deg",
+                                                             "separation_rad"};
+constexpr std::array<std::string_view, 11> sensor_keys{
+    "range_sigma_m",        "bearing_sigma_deg",      "bearing_sigma_rad",
+    "elevation_sigma_deg",  "elevation_sigma_rad",    "max_range_m",
+    "field_of_regard_deg",  "field_of_regard_rad",    "detection_probability",
+    "range_sigma_exponent", "range_sigma_reference_m"};
 constexpr std::array<std::string_view, 5> estimation_keys{
     "target_model", "prior_position_sigma_m", "prior_velocity_sigma_mps",
     "process_noise_acceleration_sigma_mps2", "process_noise_position_sigma_m"};
@@ -261,7 +267,8 @@ class Reader {
   }
 
   void check_keys(const json& table, std::string_view path,
-                  std::span<const std::string_view> allowed) const {
+                  std::span<const std::string_view> allowed,
+                  std::string_view policy_name = {}) const {
     for (const auto& item : table.items()) {
       const std::string& key = item.key();
       if (std::find(allowed.begin(), allowed.end(), key) != allowed.end()) continue;
@@ -272,8 +279,11 @@ class Reader {
         fail(key, describe(item.value()),
              fmt::format("unknown section; {}allowed sections: {}", hint, key_list(allowed)));
       }
+      const std::string where = policy_name.empty()
+                                    ? std::string(path)
+                                    : fmt::format("[{}] for policy \"{}\"", path, policy_name);
       fail(join(path, key), describe(item.value()),
-           fmt::format("unknown key in {}; {}allowed keys: {}", path, hint, key_list(allowed)));
+           fmt::format("unknown key in {}; {}allowed keys: {}", where, hint, key_list(allowed)));
     }
   }
 
@@ -411,6 +421,10 @@ class Reader {
                                           "target velocity [x, y] in m/s; [0, 0] for a static "
                                           "target"),
                                   "target.velocity_mps", "[x, y] in m/s");
+    if (const json* altitude = find(section, "altitude_m")) {
+      target.altitude_m = number(*altitude, "target.altitude_m",
+                                 "target altitude in metres above the reference plane, >= 0");
+    }
   }
 
   void read_aircraft(const json& root, std::vector<AircraftSpec>& aircraft) const {
@@ -467,16 +481,28 @@ class Reader {
         spec.limits.turn_rate_limit_radps =
             number(*turn, join(path, "turn_rate_limit_radps"), "turn-rate limit in rad/s");
       }
+      if (const json* altitude = find(table, "altitude_m")) {
+        spec.altitude_m = number(*altitude, join(path, "altitude_m"),
+                                 "flight altitude in metres above the reference plane, >= 0");
+      }
       aircraft.push_back(spec);
     }
   }
 
   void read_policy(const json& section, PolicyParameters& policy) const {
-    check_keys(section, "policy", policy_keys);
-    policy.name = text(require(section, "policy", "name",
-                               "\"gvf\", \"rad\", \"gvf_rad\" or "
-                               "\"ideal\""),
-                       "policy.name", "\"gvf\", \"rad\", \"gvf_rad\" or \"ideal\"");
+    policy.name = text(require(section, "policy", "name", policy_names_text()), "policy.name",
+                       policy_names_text());
+    // The policy's own keys are its definition's; an unknown name is validate()'s to report.
+    std::vector<std::string_view> allowed(shared_policy_keys.begin(), shared_policy_keys.end());
+    std::vector<std::string> own;
+    bool known_policy = true;
+    try {
+      for (const PolicyKey& key : find_policy(policy.name).keys) own.push_back(key.name);
+    } catch (const InputError&) {
+      known_policy = false;
+    }
+    for (const std::string& key : own) allowed.push_back(key);
+    if (known_policy) check_keys(section, "policy", allowed, policy.name);
     policy.standoff_m =
         number(require(section, "policy", "standoff_m", "standoff radius r_des in metres, > 0"),
                "policy.standoff_m", "standoff radius r_des in metres");
@@ -499,35 +525,108 @@ class Reader {
       policy.separation_rad =
           number(*separation->second, field, "desired phase separation γ_des in radians");
     }
-    if (const json* gain = find(section, "heading_gain_per_s")) {
-      policy.heading_gain_per_s =
-          number(*gain, "policy.heading_gain_per_s", "heading gain k_a of Eq. 8 in 1/s");
-    }
-    if (const json* gain = find(section, "phase_gain")) {
-      policy.phase_gain = number(*gain, "policy.phase_gain", "phase gain k_p of Eq. 9");
+    // Everything else is the policy's: resolve_policy_options() checks types, the definition
+    // ranges (both through Scenario::validate(), located there).
+    policy.options = json::object();
+    for (const auto& item : section.items()) {
+      if (std::find(shared_policy_keys.begin(), shared_policy_keys.end(), item.key()) ==
+          shared_policy_keys.end()) {
+        policy.options[item.key()] = item.value();
+      }
     }
   }
 
-  void read_sensor(const json& section, RangeBearingSensor& sensor) const {
+  static std::string policy_names_text() {
+    std::string names;
+    for (const std::string& name : available_policies()) {
+      names += fmt::format("{}\"{}\"", names.empty() ? "" : ", ", name);
+    }
+    return "one of " + names;
+  }
+
+  // A sigma in degrees or radians (two exclusive keys), converted to radians; nullopt if absent.
+  std::optional<double> angle_sigma(const json& section, std::string_view stem,
+                                    std::string_view what) const {
+    const std::string degrees_key = fmt::format("{}_sigma_deg", stem);
+    const std::string radians_key = fmt::format("{}_sigma_rad", stem);
+    const auto given = exclusive(section, "sensor", degrees_key, radians_key);
+    if (!given) return std::nullopt;
+    const std::string field = join("sensor", given->first);
+    if (given->first == radians_key) {
+      return sigma(*given->second, field, fmt::format("{} noise in radians", what));
+    }
+    const double degrees = sigma(*given->second, field, fmt::format("{} noise in degrees", what));
+    if (!(degrees > 0.0)) fail(field, format_value(degrees), sigma_allowed);
+    return degrees * radians_per_degree;
+  }
+
+  void read_sensor(const json& section, SensorModel& sensor) const {
     check_keys(section, "sensor", sensor_keys);
     if (const json* range = find(section, "range_sigma_m")) {
       sensor.range_sigma_m = sigma(*range, "sensor.range_sigma_m", "range noise σ_R in metres");
     }
-    const auto bearing = exclusive(section, "sensor", "bearing_sigma_deg", "bearing_sigma_rad");
-    if (!bearing) return;
-    const std::string field = join("sensor", bearing->first);
-    if (bearing->first == "bearing_sigma_rad") {
-      sensor.bearing_sigma_rad = sigma(*bearing->second, field, "bearing noise σ_θ in radians");
-      return;
+    if (const auto bearing = angle_sigma(section, "bearing", "bearing")) {
+      if (std::isinf(*bearing) && std::isinf(sensor.range_sigma_m) &&
+          find(section, "bearing_sigma_deg") != nullptr) {
+        fail("sensor.range_sigma_m", "inf",
+             "sensor.range_sigma_m and sensor.bearing_sigma_deg cannot both be inf (the sensor "
+             "would measure nothing)");
+      }
+      sensor.bearing_sigma_rad = *bearing;
     }
-    const double degrees = sigma(*bearing->second, field, "bearing noise σ_θ in degrees");
-    if (!(degrees > 0.0)) fail(field, format_value(degrees), sigma_allowed);
-    if (std::isinf(degrees) && std::isinf(sensor.range_sigma_m)) {
-      fail("sensor.range_sigma_m", "inf",
-           "sensor.range_sigma_m and sensor.bearing_sigma_deg cannot both be inf (the sensor "
-           "would measure nothing)");
+    if (const auto elevation = angle_sigma(section, "elevation", "elevation")) {
+      sensor.elevation_sigma_rad = *elevation;
     }
-    sensor.bearing_sigma_rad = degrees * radians_per_degree;
+    SensorLimits& limits = sensor.limits;
+    if (const json* range = find(section, "max_range_m")) {
+      limits.max_range_m = sigma(*range, "sensor.max_range_m",
+                                 "largest slant range measured, metres; inf for no limit");
+    }
+    if (const auto field_of_regard =
+            exclusive(section, "sensor", "field_of_regard_deg", "field_of_regard_rad")) {
+      const std::string field = join("sensor", field_of_regard->first);
+      const bool degrees = field_of_regard->first == "field_of_regard_deg";
+      const Eigen::Vector2d pair =
+          vector2(*field_of_regard->second, field,
+                  degrees ? "[from, to] azimuth from the heading in degrees, counter-clockwise"
+                          : "[from, to] azimuth from the heading in radians, counter-clockwise");
+      if (degrees) {
+        const double from = pair.x(), to = pair.y();
+        if (!(std::isfinite(from) && std::isfinite(to) && std::abs(from) <= 360.0 &&
+              std::abs(to) <= 360.0 && from < to && to - from <= 360.0)) {
+          fail(field, describe(*field_of_regard->second),
+               "must be [from, to] in degrees with -360 <= from < to <= 360 and to - from <= 360 "
+               "(the sector runs counter-clockwise from `from` to `to`, measured from the "
+               "aircraft's heading, e.g. [45, 135] for a left-looking sensor; an empty sector "
+               "sees nothing)");
+        }
+        limits.field_of_regard_rad =
+            std::array<double, 2>{from * radians_per_degree, to * radians_per_degree};
+      } else {
+        limits.field_of_regard_rad = std::array<double, 2>{pair.x(), pair.y()};
+      }
+    }
+    if (const json* probability = find(section, "detection_probability")) {
+      limits.detection_probability =
+          number(*probability, "sensor.detection_probability",
+                 "probability that a measurement in view arrives, in (0, 1]");
+    }
+    const json* exponent = find(section, "range_sigma_exponent");
+    const json* reference = find(section, "range_sigma_reference_m");
+    if (exponent != nullptr) {
+      limits.range_sigma_exponent = number(*exponent, "sensor.range_sigma_exponent",
+                                           "p of sigma_R(r) = sigma_R (r / r_ref)^p");
+      if (reference == nullptr && limits.range_sigma_exponent != 0.0) {
+        missing("sensor.range_sigma_reference_m",
+                "r_ref of sigma_R(r) = sigma_R (r / r_ref)^p in metres: the slant range at which "
+                "the range noise is sensor.range_sigma_m; required with range_sigma_exponent");
+      }
+    }
+    if (reference != nullptr) {
+      limits.range_sigma_reference_m =
+          number(*reference, "sensor.range_sigma_reference_m",
+                 "r_ref of sigma_R(r) = sigma_R (r / r_ref)^p in metres");
+    }
   }
 
   void read_estimation(const json& section, EstimationOptions& estimation) const {
@@ -610,48 +709,7 @@ double degrees_for(double radians) {
   return best;
 }
 
-std::string lower(std::string_view text) {
-  std::string result(text);
-  std::transform(result.begin(), result.end(), result.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return result;
-}
-
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::size_t> row(b.size() + 1);
-  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    std::size_t diagonal = row[0];
-    row[0] = i;
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t above = row[j];
-      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-      diagonal = above;
-    }
-  }
-  return row[b.size()];
-}
-
 }  // namespace
-
-std::string closest_name(std::string_view word, std::span<const std::string_view> candidates) {
-  const std::string needle = lower(word);
-  std::string best;
-  std::size_t best_distance = std::numeric_limits<std::size_t>::max();
-  for (const auto candidate : candidates) {
-    const std::string name = lower(candidate);
-    const std::size_t distance = edit_distance(needle, name);
-    const std::size_t length = std::max(needle.size(), name.size());
-    const bool prefix =
-        needle.size() >= 3 && (name.starts_with(needle) || needle.starts_with(name));
-    const bool close = distance <= std::max<std::size_t>(2, length / 3) || prefix;
-    if (close && distance < best_distance && distance < length) {
-      best = std::string(candidate);
-      best_distance = distance;
-    }
-  }
-  return best;
-}
 
 Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source_name) {
   return Reader(source_name, nullptr).read(tree);
@@ -701,6 +759,7 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
         {"speed_limits_mps", json::array({spec.limits.min_speed_mps, spec.limits.max_speed_mps})},
         {"nominal_speed_mps", spec.nominal_speed_mps},
         {"turn_rate_limit_radps", spec.limits.turn_rate_limit_radps},
+        {"altitude_m", spec.altitude_m},
     });
   }
   const EstimationOptions& estimation = scenario.estimation;
@@ -727,25 +786,44 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
   if (estimation.process_noise_position_sigma_m) {
     estimation_json["process_noise_position_sigma_m"] = *estimation.process_noise_position_sigma_m;
   }
-  const double bearing_sigma_deg = std::isinf(scenario.sensor.bearing_sigma_rad)
-                                       ? scenario.sensor.bearing_sigma_rad
-                                       : degrees_for(scenario.sensor.bearing_sigma_rad);
+  const SensorModel& sensor = scenario.sensor;
+  const auto angle_degrees = [](double radians) {
+    return std::isinf(radians) ? radians : degrees_for(radians);
+  };
+  json sensor_json = {{"range_sigma_m", sigma_json(sensor.range_sigma_m)},
+                      {"bearing_sigma_deg", sigma_json(angle_degrees(sensor.bearing_sigma_rad))}};
+  if (!std::isinf(sensor.elevation_sigma_rad)) {
+    sensor_json["elevation_sigma_deg"] = angle_degrees(sensor.elevation_sigma_rad);
+  }
+  const SensorLimits& limits = sensor.limits;
+  if (!std::isinf(limits.max_range_m)) sensor_json["max_range_m"] = limits.max_range_m;
+  if (limits.field_of_regard_rad) {
+    sensor_json["field_of_regard_deg"] =
+        json::array({degrees_for((*limits.field_of_regard_rad)[0]),
+                     degrees_for((*limits.field_of_regard_rad)[1])});
+  }
+  if (limits.detection_probability != 1.0) {
+    sensor_json["detection_probability"] = limits.detection_probability;
+  }
+  if (limits.range_sigma_exponent != 0.0) {
+    sensor_json["range_sigma_exponent"] = limits.range_sigma_exponent;
+    sensor_json["range_sigma_reference_m"] = limits.range_sigma_reference_m;
+  }
+  json policy_json = {{"name", scenario.policy.name},
+                      {"standoff_m", scenario.policy.standoff_m},
+                      {"separation_deg", degrees_for(scenario.policy.separation_rad)}};
+  const json options = resolve_policy_options(scenario.policy);
+  for (const auto& item : options.items()) policy_json[item.key()] = item.value();
   return {
       {"time", {{"step_s", scenario.time.step_s}, {"steps", scenario.time.steps}}},
       {"target",
        {{"position_m", vector_json(scenario.target.position_m)},
-        {"velocity_mps", vector_json(scenario.target.velocity_mps)}}},
+        {"velocity_mps", vector_json(scenario.target.velocity_mps)},
+        {"altitude_m", scenario.target.altitude_m}}},
       {"wind", {{"velocity_mps", vector_json(scenario.wind_velocity_mps)}}},
       {"aircraft", aircraft},
-      {"policy",
-       {{"name", scenario.policy.name},
-        {"standoff_m", scenario.policy.standoff_m},
-        {"separation_deg", degrees_for(scenario.policy.separation_rad)},
-        {"heading_gain_per_s", scenario.policy.heading_gain_per_s},
-        {"phase_gain", scenario.policy.phase_gain}}},
-      {"sensor",
-       {{"range_sigma_m", sigma_json(scenario.sensor.range_sigma_m)},
-        {"bearing_sigma_deg", sigma_json(bearing_sigma_deg)}}},
+      {"policy", policy_json},
+      {"sensor", sensor_json},
       {"estimation", estimation_json},
   };
 }

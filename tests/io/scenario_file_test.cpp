@@ -1,7 +1,7 @@
 // Scenario files: parsing, defaults, every rejected input, the JSON round trip.
 // References: the format in docs/scenario-files.md and the struct defaults of simulation.hpp;
 // expected values are exact (parsing copies numbers; degree conversions are stated where used).
-#include "standoff/io/scenario.hpp"
+#include "standoff/io/scenario_file.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

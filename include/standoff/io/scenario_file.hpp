@@ -1,5 +1,6 @@
 #pragma once
-// Scenario files (docs/scenario-files.md): TOML in, JSON out, one validating parser.
+// Scenario files (docs/scenario-files.md): TOML in, JSON out, one validating parser. This is
+// file io over the Scenario struct of standoff/scenario.hpp.
 //
 // TOML is converted in memory, node by node, into nlohmann::json (so `inf` and `nan` survive:
 // the in-memory tree holds them, only JSON text cannot) and read by the same parser that
@@ -14,13 +15,9 @@
 #include <string>
 #include <string_view>
 
-#include "standoff/simulation.hpp"
+#include "standoff/scenario.hpp"
 
 namespace standoff {
-
-// Upper bound on TimeOptions::steps: every step stores each aircraft's state, so a typo such as
-// steps = 4500000000 is refused up front instead of exhausting memory.
-inline constexpr int max_time_steps = 10'000'000;
 
 // Parses and validates a scenario written in TOML. Messages start with "<source_name>:<line>:
 // <column>: " pointing at the offending key (or its section when the key is missing); broken
@@ -43,10 +40,5 @@ Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source
 // accepts it back and gives the same scenario (degrees are written so that they convert back
 // to the same radians whenever a double allows it). Does not validate.
 nlohmann::json scenario_to_json(const Scenario& scenario);
-
-// The candidate nearest to `word` by edit distance (case-insensitive), or "" when none is close
-// enough to be a plausible typo (distance <= max(2, length / 3), or one is a prefix of the other).
-// For the "did you mean" part of messages.
-std::string closest_name(std::string_view word, std::span<const std::string_view> candidates);
 
 }  // namespace standoff

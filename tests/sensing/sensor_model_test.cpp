@@ -1,5 +1,5 @@
 // Range–bearing sensor (Sec. III, Eqs. 17–19, 35).
-#include "standoff/sensing/range_bearing.hpp"
+#include "standoff/sensing/sensor_model.hpp"
 
 #include <gtest/gtest.h>
 
@@ -119,7 +119,7 @@ TEST(RangeBearingInformation, IsHtRinvHAndTheCorrectedEq19) {
   std::mt19937_64 random(3);
   std::uniform_real_distribution<double> range(1.0, 2000.0), angle(-kPi, kPi), log_sigma(-2.0, 2.0);
   for (int trial = 0; trial < 200; ++trial) {
-    RangeBearingSensor sensor;
+    SensorModel sensor;
     sensor.range_sigma_m = std::pow(10.0, log_sigma(random));
     sensor.bearing_sigma_rad = 1e-2 * std::pow(10.0, log_sigma(random));
     const double r = range(random), theta = angle(random);
@@ -154,32 +154,32 @@ TEST(RangeBearingInformation, InfiniteSigmaChannelCarriesNothing) {
   // σ_θ⁻² = 0 pure trilateration), so the information is exactly the other channel.
   const double r = 300.0, theta = 0.4;
   const ChannelInformation channels = channel_information(r, theta);
-  RangeBearingSensor bearings_only{kInf, 0.01};
+  SensorModel bearings_only{kInf, 0.01};
   EXPECT_EQ(bearings_only.range_weight(), 0.0);
   EXPECT_TRUE(MatricesNear(measurement_information(bearings_only, r, theta), 1e4 * channels.bearing,
                            0.0, Compare::absolute));
-  RangeBearingSensor range_only{5.0, kInf};
+  SensorModel range_only{5.0, kInf};
   EXPECT_EQ(range_only.bearing_weight(), 0.0);
   EXPECT_TRUE(MatricesNear(measurement_information(range_only, r, theta),
                            (1.0 / 25.0) * channels.range, 0.0, Compare::absolute));
   EXPECT_FALSE(measurement_information(range_only, r, theta).hasNaN());
 }
 
-TEST(RangeBearingSensor, SigmaHatOfFigure9AndRoundTrip) {
+TEST(SensorModel, SigmaHatOfFigure9AndRoundTrip) {
   // Paper, Fig. 9: σ_R = 52.35 m and σ_θ = 1° at r_min = 300 m give σ̂ = 0.1 (to the 4 digits
   // printed: 300 · 0.0174533 / 52.35 = 0.100019).
-  const RangeBearingSensor fig9{52.35, std::numbers::pi / 180.0};
+  const SensorModel fig9{52.35, std::numbers::pi / 180.0};
   EXPECT_NEAR(fig9.sigma_hat(300.0), 0.1, 5e-5);
   // Round trip: from_sigma_hat inverts sigma_hat (a division and a multiplication: 4 ε).
   for (double s : {1e-3, 0.1, 1.0, 17.0, 1e3}) {
-    const RangeBearingSensor sensor = RangeBearingSensor::from_sigma_hat(s, 300.0, 0.02);
+    const SensorModel sensor = SensorModel::from_sigma_hat(s, 300.0, 0.02);
     EXPECT_EQ(sensor.bearing_sigma_rad, 0.02);
     EXPECT_NEAR(sensor.sigma_hat(300.0), s, 4e-16 * s);
   }
   // Limits: σ̂ = 0 is bearings only; σ_θ = inf gives σ̂ = inf.
-  EXPECT_EQ(RangeBearingSensor::from_sigma_hat(0.0, 300.0, 0.02).range_sigma_m, kInf);
-  EXPECT_EQ((RangeBearingSensor{kInf, 0.02}).sigma_hat(300.0), 0.0);
-  EXPECT_EQ((RangeBearingSensor{3.0, kInf}).sigma_hat(300.0), kInf);
+  EXPECT_EQ(SensorModel::from_sigma_hat(0.0, 300.0, 0.02).range_sigma_m, kInf);
+  EXPECT_EQ((SensorModel{kInf, 0.02}).sigma_hat(300.0), 0.0);
+  EXPECT_EQ((SensorModel{3.0, kInf}).sigma_hat(300.0), kInf);
 }
 
 // The message of an InputError names the field, the value and what is allowed.
@@ -196,28 +196,22 @@ void expect_input_error(Function&& function, const std::string& field, const std
   }
 }
 
-TEST(RangeBearingSensor, RejectsBadInputWithClearMessages) {
+TEST(SensorModel, RejectsBadInputWithClearMessages) {
+  expect_input_error([] { SensorModel{-1.0, 0.01}.validate(); }, "sensor.range_sigma_m", "-1");
+  expect_input_error([] { SensorModel{0.0, 0.01}.validate(); }, "sensor.range_sigma_m", "0");
   expect_input_error(
       [] {
-        RangeBearingSensor{-1.0, 0.01}.validate();
-      },
-      "sensor.range_sigma_m", "-1");
-  expect_input_error([] { RangeBearingSensor{0.0, 0.01}.validate(); }, "sensor.range_sigma_m", "0");
-  expect_input_error(
-      [] {
-        RangeBearingSensor{1.0, std::nan("")}.validate();
+        SensorModel{1.0, std::nan("")}.validate();
       },
       "sensor.bearing_sigma_rad", "nan");
-  expect_input_error([] { RangeBearingSensor{kInf, kInf}.validate(); }, "sensor", "inf");
+  expect_input_error([] { SensorModel{kInf, kInf}.validate(); }, "sensor", "inf");
   expect_input_error([] { measurement_jacobian_position(0.0, 1.0); }, "range_m", "0");
   expect_input_error([] { measurement_jacobian_position(-5.0, 1.0); }, "range_m", "-5");
   expect_input_error([] { channel_information(10.0, kInf); }, "theta_rad", "inf");
-  expect_input_error([] { RangeBearingSensor::from_sigma_hat(-0.5, 300.0, 0.01); }, "sigma_hat",
-                     "-0.5");
-  expect_input_error([] { RangeBearingSensor::from_sigma_hat(kInf, 300.0, 0.01); }, "sigma_hat",
-                     "inf");
-  expect_input_error([] { RangeBearingSensor::from_sigma_hat(1.0, 0.0, 0.01); }, "standoff_m", "0");
-  expect_input_error([] { (void)RangeBearingSensor{}.sigma_hat(-300.0); }, "standoff_m", "-300");
+  expect_input_error([] { SensorModel::from_sigma_hat(-0.5, 300.0, 0.01); }, "sigma_hat", "-0.5");
+  expect_input_error([] { SensorModel::from_sigma_hat(kInf, 300.0, 0.01); }, "sigma_hat", "inf");
+  expect_input_error([] { SensorModel::from_sigma_hat(1.0, 0.0, 0.01); }, "standoff_m", "0");
+  expect_input_error([] { (void)SensorModel{}.sigma_hat(-300.0); }, "standoff_m", "-300");
 }
 
 }  // namespace

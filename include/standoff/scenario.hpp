@@ -1,0 +1,73 @@
+#pragma once
+// A scenario: everything a run needs — time, target, wind, aircraft, policy, sensor and the
+// estimation model — as plain structs with defaults, and their validation. Files are io's
+// business (io/scenario_file.hpp reads TOML and JSON into this struct); this header parses
+// nothing.
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "standoff/information/fisher.hpp"
+#include "standoff/kinematics.hpp"
+#include "standoff/policies/policy.hpp"
+#include "standoff/sensing/sensor_model.hpp"
+
+namespace standoff {
+
+// Upper bound on TimeOptions::steps, so that a typo such as steps = 4500000000 is refused up
+// front. simulate() stores every step; simulate_summary() streams, in O(aircraft + state²)
+// memory, and runs the cap.
+inline constexpr int max_time_steps = 10'000'000;
+
+struct TimeOptions {
+  double step_s = 1.0;  // T_s
+  int steps = 450;      // trajectory rows k = 0..steps
+};
+
+struct TargetOptions {
+  Eigen::Vector2d position_m{0.0, 0.0};
+  Eigen::Vector2d velocity_mps{10.0, 0.0};  // zero for a static target
+  double altitude_m = 0.0;                  // height of the target above the reference plane
+};
+
+// The [estimation] section: the target model the bound is computed for, its prior and process
+// noise.
+struct EstimationOptions {
+  TargetModel target_model = TargetModel::constant_velocity;
+  // Unset: the model's default prior (none for static; Eq. 36 for constant velocity).
+  std::optional<double> prior_position_sigma_m;
+  std::optional<double> prior_velocity_sigma_mps;
+  // Process noise (beyond the paper, which uses a deterministic target; Sec. VI points to the
+  // posterior CRLB). Unset or 0: none. Constant velocity: discrete white-noise acceleration of
+  // standard deviation σ_a held over each step, Q = σ_a² Γ Γᵀ with Γ = [T²/2 I₂; T I₂].
+  // Static: a position random walk of σ_p per step, Q = σ_p² I₂.
+  std::optional<double> process_noise_acceleration_sigma_mps2;  // constant_velocity only
+  std::optional<double> process_noise_position_sigma_m;         // static only
+
+  // Throws InputError naming "estimation.<key>".
+  void validate() const;
+  // The information options of this estimation model at sample time step_s.
+  InformationOptions information_options(double step_s) const;
+};
+
+// Everything a run needs; what a scenario file describes. Plain struct with defaults.
+struct Scenario {
+  TimeOptions time;
+  TargetOptions target;
+  Eigen::Vector2d wind_velocity_mps{0.0, 0.0};
+  std::vector<AircraftSpec> aircraft;  // initial state, limits and altitude of each aircraft
+  PolicyParameters policy;
+  SensorModel sensor;
+  EstimationOptions estimation;
+
+  // Throws InputError naming the field ("aircraft[2].speed_limits_mps", "policy.standoff_m", ...),
+  // or InfeasibleError when the target (relative to the wind) outruns an aircraft.
+  void validate() const;
+  // The information options of the scenario (its estimation model at its sample time).
+  InformationOptions information_options() const {
+    return estimation.information_options(time.step_s);
+  }
+};
+
+}  // namespace standoff
