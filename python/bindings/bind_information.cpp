@@ -1,7 +1,11 @@
+#include <limits>
+#include <vector>
+
 #include "bindings.hpp"
 #include "standoff/error.hpp"
 #include "standoff/information/basis.hpp"
 #include "standoff/information/criteria.hpp"
+#include "standoff/information/filter.hpp"
 #include "standoff/information/fisher.hpp"
 #include "standoff/information/history.hpp"
 
@@ -34,14 +38,21 @@ void bind_information(py::module_& module) {
                               "Relative geometry of each sensing epoch: row j is epoch k = j + 1, "
                               "column i aircraft i. range_m (m) > 0; bearing_rad (rad) is the "
                               "polar angle of the aircraft seen from the target.")
-      .def(py::init([](Eigen::MatrixXd range_m, Eigen::MatrixXd bearing_rad) {
-             SensingGeometry geometry{std::move(range_m), std::move(bearing_rad)};
+      .def(py::init([](Eigen::MatrixXd range_m, Eigen::MatrixXd bearing_rad,
+                       Eigen::MatrixXd height_m, Eigen::MatrixXd heading_rad) {
+             SensingGeometry geometry{std::move(range_m), std::move(bearing_rad),
+                                      std::move(height_m), std::move(heading_rad)};
              geometry.validate();
              return geometry;
            }),
-           py::arg("range_m"), py::arg("bearing_rad"))
+           py::arg("range_m"), py::arg("bearing_rad"), py::arg("height_m") = Eigen::MatrixXd(),
+           py::arg("heading_rad") = Eigen::MatrixXd(),
+           "height_m (aircraft above target, m) and heading_rad (aircraft heading, for a field "
+           "of regard) are optional: empty means 0 / unknown.")
       .def_readwrite("range_m", &SensingGeometry::range_m)
       .def_readwrite("bearing_rad", &SensingGeometry::bearing_rad)
+      .def_readwrite("height_m", &SensingGeometry::height_m)
+      .def_readwrite("heading_rad", &SensingGeometry::heading_rad)
       .def_property_readonly("epochs", &SensingGeometry::epochs)
       .def_property_readonly("aircraft", &SensingGeometry::aircraft)
       .def("validate", &SensingGeometry::validate);
@@ -92,19 +103,24 @@ void bind_information(py::module_& module) {
       "(aircraft/2)(1/sigma_R^2 + 1/(r_min^2 sigma_theta^2)) I on the position at every epoch.");
 
   py::class_<Criteria>(module, "Criteria",
-                       "det, log_det, a_criterion (trace J^-1), e_criterion (smallest eigenvalue "
-                       "of J), rho_max_m (sqrt of the largest eigenvalue of the position block "
-                       "of J^-1, m), singular.")
+                       "det, log_det; per block of J^-1: a_position_m2 (trace, m^2), "
+                       "e_position_m (sqrt of the largest eigenvalue, m; = rho_max_m), "
+                       "a_velocity_m2ps2 ((m/s)^2), e_velocity_mps (m/s; 0 without velocity "
+                       "states); singular.")
       .def_readonly("det", &Criteria::det)
       .def_readonly("log_det", &Criteria::log_det)
-      .def_readonly("a_criterion", &Criteria::a_criterion)
-      .def_readonly("e_criterion", &Criteria::e_criterion)
+      .def_readonly("a_position_m2", &Criteria::a_position_m2)
+      .def_readonly("e_position_m", &Criteria::e_position_m)
+      .def_readonly("a_velocity_m2ps2", &Criteria::a_velocity_m2ps2)
+      .def_readonly("e_velocity_mps", &Criteria::e_velocity_mps)
       .def_readonly("rho_max_m", &Criteria::rho_max_m)
+      .def_readonly("has_velocity", &Criteria::has_velocity)
       .def_readonly("singular", &Criteria::singular)
       .def("__repr__", [](const Criteria& c) {
         return "Criteria(det=" + format_value(c.det) + ", log_det=" + format_value(c.log_det) +
-               ", a_criterion=" + format_value(c.a_criterion) +
-               ", e_criterion=" + format_value(c.e_criterion) +
+               ", a_position_m2=" + format_value(c.a_position_m2) +
+               ", a_velocity_m2ps2=" + format_value(c.a_velocity_m2ps2) +
+               ", e_velocity_mps=" + format_value(c.e_velocity_mps) +
                ", rho_max_m=" + format_value(c.rho_max_m) +
                ", singular=" + (c.singular ? "True" : "False") + ")";
       });
@@ -118,8 +134,8 @@ void bind_information(py::module_& module) {
       module, "InformationBasis",
       "J_k(sigma_R, sigma_theta) = C_k + A_k/sigma_R^2 + B_k/sigma_theta^2 "
       "accumulated once per trajectory (no process noise).")
-      .def(py::init<const SensingGeometry&, const InformationOptions&>(), py::arg("geometry"),
-           py::arg("options"))
+      .def(py::init<const SensingGeometry&, const InformationOptions&, const SensorLimits&>(),
+           py::arg("geometry"), py::arg("options"), py::arg("limits") = SensorLimits{})
       .def_property_readonly("epochs", &InformationBasis::epochs)
       .def_property_readonly("dimension", &InformationBasis::dimension)
       .def("information", &InformationBasis::information, py::arg("k"), py::arg("sensor"),
@@ -129,6 +145,7 @@ void bind_information(py::module_& module) {
       .def("bearing_part", &InformationBasis::bearing_part, py::arg("k"))
       .def("eta_hat", &InformationBasis::eta_hat, py::arg("k"), py::arg("sigma_hat"),
            py::arg("standoff_m"), py::arg("bearing_sigma_rad"),
+           py::arg("elevation_sigma_rad") = std::numeric_limits<double>::infinity(),
            "eta_hat_k = det J_k / det J_k^ideal for each sigma_hat of the array "
            "(sigma_theta = bearing_sigma_rad, sigma_R = r_min sigma_theta / sigma_hat).",
            py::call_guard<py::gil_scoped_release>());
@@ -140,10 +157,34 @@ void bind_information(py::module_& module) {
       .def_readonly("log_det", &InformationHistory::log_det)
       .def_readonly("eta_hat", &InformationHistory::eta_hat)
       .def_readonly("rho_max_m", &InformationHistory::rho_max_m)
-      .def_readonly("a_criterion", &InformationHistory::a_criterion)
-      .def_readonly("e_criterion", &InformationHistory::e_criterion)
+      .def_readonly("a_position_m2", &InformationHistory::a_position_m2)
+      .def_readonly("a_velocity_m2ps2", &InformationHistory::a_velocity_m2ps2)
+      .def_readonly("e_velocity_mps", &InformationHistory::e_velocity_mps)
+      .def_readonly("has_velocity", &InformationHistory::has_velocity)
       .def_readonly("singular", &InformationHistory::singular)
       .def_property_readonly("epochs", &InformationHistory::epochs);
+  py::class_<InformationFilter>(module, "InformationFilter",
+                                "The step-wise information filter: predict() (Phi, Q), then "
+                                "update(sensor, poses) with one SensingPose per aircraft; "
+                                "information() is J_k, criteria() its criteria.")
+      .def(py::init<const InformationOptions&>(), py::arg("options"))
+      .def_property_readonly("dimension", &InformationFilter::dimension)
+      .def_property_readonly("epoch", &InformationFilter::epoch)
+      .def("predict", &InformationFilter::predict)
+      .def("add_position_information", &InformationFilter::add_position_information,
+           py::arg("information"))
+      .def(
+          "update",
+          [](InformationFilter& filter, const SensorModel& sensor,
+             const std::vector<SensingPose>& poses) { filter.update(sensor, poses); },
+          py::arg("sensor"), py::arg("poses"))
+      .def(
+          "step",
+          [](InformationFilter& filter, const SensorModel& sensor,
+             const std::vector<SensingPose>& poses) { filter.step(sensor, poses); },
+          py::arg("sensor"), py::arg("poses"))
+      .def("information", &InformationFilter::information)
+      .def("criteria", &InformationFilter::criteria);
   module.def("information_history", &information_history, py::arg("geometry"), py::arg("sensor"),
              py::arg("options"), py::arg("standoff_m"),
              "Criteria and eta_hat (normalised by the ideal team at r_min = standoff_m) at every "

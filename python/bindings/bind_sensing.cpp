@@ -1,3 +1,5 @@
+#include <pybind11/stl.h>
+
 #include "bindings.hpp"
 #include "standoff/error.hpp"
 #include "standoff/sensing/sensor_model.hpp"
@@ -5,19 +7,41 @@
 namespace standoff::python {
 
 void bind_sensing(py::module_& module) {
+  py::class_<SensorLimits>(module, "SensorLimits",
+                           "What the sensor sees: max_range_m (slant, m; inf = no limit), "
+                           "field_of_regard_rad ([from, to] azimuth from the heading, "
+                           "counter-clockwise, rad; None = all around), detection_probability "
+                           "in (0, 1], range noise sigma_R (r / range_sigma_reference_m)^"
+                           "range_sigma_exponent.")
+      .def(py::init<>())
+      .def_readwrite("max_range_m", &SensorLimits::max_range_m)
+      .def_readwrite("field_of_regard_rad", &SensorLimits::field_of_regard_rad)
+      .def_readwrite("detection_probability", &SensorLimits::detection_probability)
+      .def_readwrite("range_sigma_exponent", &SensorLimits::range_sigma_exponent)
+      .def_readwrite("range_sigma_reference_m", &SensorLimits::range_sigma_reference_m)
+      .def("unlimited", &SensorLimits::unlimited)
+      .def("validate", &SensorLimits::validate);
+
   py::class_<SensorModel>(module, "SensorModel",
-                          "Range-bearing sensor of Eq. 17: z = [r, theta] + noise with "
-                          "standard deviations range_sigma_m (m) and bearing_sigma_rad "
-                          "(rad). Either may be inf: that channel carries no information.")
-      .def(py::init([](double range_sigma_m, double bearing_sigma_rad) {
-             SensorModel sensor{range_sigma_m, bearing_sigma_rad};
+                          "Measurement model: slant range (range_sigma_m, m), bearing "
+                          "(azimuth, bearing_sigma_rad) and elevation (elevation_sigma_rad; "
+                          "inf = not measured) with Gaussian noise, and SensorLimits. Any sigma "
+                          "may be inf: that channel carries no information.")
+      .def(py::init([](double range_sigma_m, double bearing_sigma_rad, double elevation_sigma_rad,
+                       const SensorLimits& limits) {
+             SensorModel sensor{range_sigma_m, bearing_sigma_rad, elevation_sigma_rad, limits};
              sensor.validate();
              return sensor;
            }),
            py::arg("range_sigma_m") = SensorModel{}.range_sigma_m,
-           py::arg("bearing_sigma_rad") = SensorModel{}.bearing_sigma_rad)
+           py::arg("bearing_sigma_rad") = SensorModel{}.bearing_sigma_rad,
+           py::arg("elevation_sigma_rad") = SensorModel{}.elevation_sigma_rad,
+           py::arg("limits") = SensorLimits{})
       .def_readwrite("range_sigma_m", &SensorModel::range_sigma_m, "sigma_R (m)")
       .def_readwrite("bearing_sigma_rad", &SensorModel::bearing_sigma_rad, "sigma_theta (rad)")
+      .def_readwrite("elevation_sigma_rad", &SensorModel::elevation_sigma_rad,
+                     "sigma_epsilon (rad), inf = not measured")
+      .def_readwrite("limits", &SensorModel::limits)
       .def("validate", &SensorModel::validate, "Raise ValueError unless the sigmas are valid.")
       .def("range_weight", &SensorModel::range_weight, "1/sigma_R^2 (1/m^2), 0 when inf")
       .def("bearing_weight", &SensorModel::bearing_weight, "1/sigma_theta^2 (1/rad^2), 0 when inf")
@@ -39,9 +63,34 @@ void bind_sensing(py::module_& module) {
   module.def("measurement_jacobian_constant_velocity", &measurement_jacobian_constant_velocity,
              py::arg("range_m"), py::arg("theta_rad"),
              "Eq. 35: 2x4 Jacobian for the state [x, y, vx, vy].");
-  module.def("measurement_information", &measurement_information, py::arg("sensor"),
-             py::arg("range_m"), py::arg("theta_rad"),
+  module.def("measurement_information",
+             py::overload_cast<const SensorModel&, double, double>(&measurement_information),
+             py::arg("sensor"), py::arg("range_m"), py::arg("theta_rad"),
              "Eq. 19 for one aircraft: H^T R^-1 H on the target position (1/m^2).");
+
+  py::class_<SensingPose>(module, "SensingPose",
+                          "One aircraft seen from the target: range_m (horizontal, m), "
+                          "bearing_rad, height_m (aircraft above target, m), heading_rad.")
+      .def(py::init([](double range_m, double bearing_rad, double height_m, double heading_rad) {
+             return SensingPose{range_m, bearing_rad, height_m, heading_rad};
+           }),
+           py::arg("range_m"), py::arg("bearing_rad"), py::arg("height_m") = 0.0,
+           py::arg("heading_rad") = 0.0)
+      .def_readwrite("range_m", &SensingPose::range_m)
+      .def_readwrite("bearing_rad", &SensingPose::bearing_rad)
+      .def_readwrite("height_m", &SensingPose::height_m)
+      .def_readwrite("heading_rad", &SensingPose::heading_rad);
+  module.def("measure", &measure, py::arg("pose"),
+             "h = [slant range (m), bearing (rad), elevation (rad)] of one aircraft.");
+  module.def("measurement_jacobian", &measurement_jacobian, py::arg("pose"),
+             "3x2 Jacobian of [slant range, bearing, elevation] with respect to the target's "
+             "ground position.");
+  module.def("pose_information",
+             py::overload_cast<const SensorModel&, const SensingPose&>(&measurement_information),
+             py::arg("sensor"), py::arg("pose"),
+             "H^T R^-1 H of one measurement from this pose, every channel, limits and P_d.");
+  module.def("in_view", &in_view, py::arg("limits"), py::arg("pose"),
+             "Whether the sensor sees the target (max range, field of regard).");
 }
 
 }  // namespace standoff::python

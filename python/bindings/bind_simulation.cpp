@@ -3,6 +3,7 @@
 #include "bindings.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/io/scenario_file.hpp"
+#include "standoff/policies/registry.hpp"
 #include "standoff/simulation.hpp"
 
 namespace standoff::python {
@@ -19,16 +20,42 @@ void bind_simulation(py::module_& module) {
       .def_readwrite("position_m", &AircraftSpec::position_m)
       .def_readwrite("heading_rad", &AircraftSpec::heading_rad)
       .def_readwrite("limits", &AircraftSpec::limits)
-      .def_readwrite("nominal_speed_mps", &AircraftSpec::nominal_speed_mps);
+      .def_readwrite("nominal_speed_mps", &AircraftSpec::nominal_speed_mps)
+      .def_readwrite("altitude_m", &AircraftSpec::altitude_m);
   py::class_<PolicyParameters>(module, "PolicyParameters",
-                               "Policy name (gvf, rad, gvf_rad, ideal), standoff_m, "
-                               "separation_rad, heading_gain_per_s, phase_gain.")
+                               "Policy name (see available_policies()), standoff_m, "
+                               "separation_rad, and options: a dict of the policy's own keys "
+                               "(e.g. {'phase_gain': 0.02}; absent keys take the defaults).")
       .def(py::init<>())
       .def_readwrite("name", &PolicyParameters::name)
       .def_readwrite("standoff_m", &PolicyParameters::standoff_m)
       .def_readwrite("separation_rad", &PolicyParameters::separation_rad)
-      .def_readwrite("heading_gain_per_s", &PolicyParameters::heading_gain_per_s)
-      .def_readwrite("phase_gain", &PolicyParameters::phase_gain);
+      .def_property(
+          "options", [](const PolicyParameters& p) { return from_json(p.options); },
+          [](PolicyParameters& p, const py::dict& options) {
+            p.options = to_json(options, "policy");
+          })
+      .def(
+          "resolved_options",
+          [](const PolicyParameters& p) { return from_json(resolve_policy_options(p)); },
+          "The policy's own keys with every default filled in (ValueError for an unknown key).");
+  module.def("available_policies", &available_policies,
+             "The registered policy names (gvf, rad, gvf_rad, ideal, ...).");
+  module.def(
+      "policy_keys",
+      [](const std::string& name) {
+        py::list keys;
+        for (const PolicyKey& key : find_policy(name).keys) {
+          py::dict entry;
+          entry["name"] = key.name;
+          entry["default"] = from_json(key.default_value);
+          entry["unit"] = key.unit;
+          entry["description"] = key.description;
+          keys.append(entry);
+        }
+        return keys;
+      },
+      py::arg("name"), "The policy's own [policy] keys: name, default, unit, description.");
 
   py::class_<Scenario>(module, "Scenario",
                        "A complete run: time, target, wind, aircraft, policy, sensor, "
@@ -101,16 +128,42 @@ void bind_simulation(py::module_& module) {
       .def_property_readonly(
           "gamma_rad", [](const Trajectory& t) -> const Eigen::VectorXd& { return t.gamma_rad; },
           view)
+      .def_property_readonly(
+          "aircraft_altitude_m",
+          [](const Trajectory& t) -> const Eigen::VectorXd& { return t.aircraft_altitude_m; }, view)
+      .def_readonly("target_altitude_m", &Trajectory::target_altitude_m)
+      .def("slant_range_m", &Trajectory::slant_range_m,
+           "sqrt(r^2 + dh^2) per row and aircraft (m).")
       .def_property_readonly("rows", &Trajectory::rows)
       .def_property_readonly("aircraft", &Trajectory::aircraft)
       .def("sensing_geometry", &Trajectory::sensing_geometry,
            "Geometry of the sensing epochs k = 1..steps.")
       .def(
-          "columns", [](const Trajectory& t) { return table_to_dict(trajectory_table(t)); },
+          "columns",
+          [](const Trajectory& t, const SensorLimits& limits) {
+            return table_to_dict(trajectory_table(t, limits));
+          },
+          py::arg("limits") = SensorLimits{},
           "dict: column name of trajectory.csv -> 1-D array (k, t_s, x1_m, ..., gamma_rad).");
   module.def("simulate", &simulate, py::arg("scenario"),
              "Run the scenario (Sec. II). Raises ValueError for an invalid scenario or an "
              "infeasible run (a target faster than the aircraft).",
+             py::call_guard<py::gil_scoped_release>());
+  py::class_<RunSummary>(module, "RunSummary",
+                         "A streamed run: final_criteria, final_eta_hat, min/max_range_m and "
+                         "measured_epochs per aircraft, min/max_gamma_rad, placed_steps.")
+      .def_readonly("steps", &RunSummary::steps)
+      .def_readonly("final_criteria", &RunSummary::final_criteria)
+      .def_readonly("final_eta_hat", &RunSummary::final_eta_hat)
+      .def_readonly("min_range_m", &RunSummary::min_range_m)
+      .def_readonly("max_range_m", &RunSummary::max_range_m)
+      .def_readonly("measured_epochs", &RunSummary::measured_epochs)
+      .def_readonly("min_gamma_rad", &RunSummary::min_gamma_rad)
+      .def_readonly("max_gamma_rad", &RunSummary::max_gamma_rad)
+      .def_readonly("placed_steps", &RunSummary::placed_steps);
+  module.def("simulate_summary", &simulate_summary, py::arg("scenario"),
+             "Simulate and compute the information without storing the trajectory (memory does "
+             "not grow with the steps).",
              py::call_guard<py::gil_scoped_release>());
   module.def("scenario_information", &scenario_information, py::arg("scenario"),
              py::arg("trajectory"),

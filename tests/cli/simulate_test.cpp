@@ -27,10 +27,12 @@ TEST(SimulateCli, WritesTrajectoryInformationAndRunRecord) {
   EXPECT_EQ(header(trajectory),
             "k,t_s,x1_m,y1_m,psi1_rad,speed1_mps,turn_rate1_radps,placed1,x2_m,y2_m,psi2_rad,"
             "speed2_mps,turn_rate2_radps,placed2,target_x_m,target_y_m,r1_m,theta1_rad,r2_m,"
-            "theta2_rad,gamma_rad");
+            "theta2_rad,gamma_rad,slant_range1_m,measured1,slant_range2_m,measured2");
   EXPECT_EQ(count_lines(trajectory), 1 + 451);  // rows k = 0..450
   const std::string information = read_text_file(dir / "information.csv");
-  EXPECT_EQ(header(information), "k,t_s,t_hat,log_det_J,eta_hat,rho_max_m,a_criterion,e_criterion");
+  EXPECT_EQ(
+      header(information),
+      "k,t_s,t_hat,log_det_J,eta_hat,rho_max_m,a_position_m2,a_velocity_m2ps2,e_velocity_mps");
   EXPECT_EQ(count_lines(information), 1 + 450);  // epochs k = 1..450
   const auto run = nlohmann::json::parse(read_text_file(dir / "run.json"));
   EXPECT_NEAR(run["sigma_hat"].get<double>(), 0.1, 1e-3);  // 300 m · 1° / 52.35 m

@@ -26,19 +26,33 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kPi = std::numbers::pi;
 
 // Reference criteria in long double: explicit LLT inverse, log det from the Cholesky diagonal,
-// eigenvalues from the long-double eigensolver.
+// eigenvalues of each block of the inverse from the long-double eigensolver.
 struct ReferenceCriteria {
-  double log_det, a, e, rho;
+  double log_det, a, rho, a_velocity, e_velocity;
 };
 
 ReferenceCriteria reference_criteria(const Eigen::MatrixXd& information) {
   const LongMatrix j = testing::to_long(information);
   const LongMatrix inverse = testing::long_inverse(j);
-  const Eigen::SelfAdjointEigenSolver<LongMatrix> inverse_spectrum(inverse);
   const Eigen::SelfAdjointEigenSolver<LongMatrix> position_spectrum(inverse.topLeftCorner(2, 2));
-  return {static_cast<double>(testing::long_log_det(j)), static_cast<double>(inverse.trace()),
-          static_cast<double>(1.0L / inverse_spectrum.eigenvalues()(inverse.rows() - 1)),
-          static_cast<double>(std::sqrt(position_spectrum.eigenvalues()(1)))};
+  ReferenceCriteria reference{static_cast<double>(testing::long_log_det(j)),
+                              static_cast<double>(inverse.topLeftCorner(2, 2).trace()),
+                              static_cast<double>(std::sqrt(position_spectrum.eigenvalues()(1))),
+                              0.0, 0.0};
+  if (inverse.rows() == 4) {
+    const Eigen::SelfAdjointEigenSolver<LongMatrix> velocity_spectrum(
+        inverse.bottomRightCorner(2, 2));
+    reference.a_velocity = static_cast<double>(inverse.bottomRightCorner(2, 2).trace());
+    reference.e_velocity = static_cast<double>(std::sqrt(velocity_spectrum.eigenvalues()(1)));
+  }
+  return reference;
+}
+
+void expect_blocks_near(const Criteria& c, const ReferenceCriteria& r, double tolerance) {
+  EXPECT_NEAR(c.a_position_m2, r.a, tolerance * r.a);
+  EXPECT_NEAR(c.e_position_m, r.rho, tolerance * r.rho);
+  EXPECT_NEAR(c.a_velocity_m2ps2, r.a_velocity, tolerance * r.a_velocity);
+  EXPECT_NEAR(c.e_velocity_mps, r.e_velocity, tolerance * r.e_velocity);
 }
 
 Eigen::MatrixXd random_spd(std::mt19937_64& random, int n, double log10_condition) {
@@ -59,9 +73,13 @@ void expect_singular(const Criteria& criteria) {
   EXPECT_TRUE(criteria.singular);
   EXPECT_EQ(criteria.det, 0.0);
   EXPECT_EQ(criteria.log_det, -kInf);
-  EXPECT_EQ(criteria.a_criterion, kInf);
+  EXPECT_EQ(criteria.a_position_m2, kInf);
+  EXPECT_EQ(criteria.e_position_m, kInf);
   EXPECT_EQ(criteria.rho_max_m, kInf);
-  EXPECT_EQ(criteria.e_criterion, 0.0);
+  if (criteria.has_velocity) {
+    EXPECT_EQ(criteria.a_velocity_m2ps2, kInf);
+    EXPECT_EQ(criteria.e_velocity_mps, kInf);
+  }
 }
 
 TEST(Criteria, MatchLongDoubleReferenceOnRandomWellConditionedMatrices) {
@@ -78,8 +96,8 @@ TEST(Criteria, MatchLongDoubleReferenceOnRandomWellConditionedMatrices) {
       ASSERT_FALSE(c.singular);
       EXPECT_NEAR(c.log_det, r.log_det, 1e-11);
       EXPECT_NEAR(c.det, std::exp(r.log_det), 1e-11 * std::exp(r.log_det));
-      EXPECT_NEAR(c.a_criterion, r.a, 1e-11 * r.a);
-      EXPECT_NEAR(c.e_criterion, r.e, 1e-11 * r.e);
+      expect_blocks_near(c, r, 1e-11);
+      EXPECT_EQ(c.has_velocity, n == 4);
       EXPECT_NEAR(c.rho_max_m, r.rho, 1e-11 * r.rho);
       EXPECT_NEAR(log_determinant(j), r.log_det, 1e-11);
       const Eigen::Matrix2d bound = position_covariance_bound(j);
@@ -107,21 +125,21 @@ TEST(Criteria, AccurateOnBadlyGradedInformation) {
     const ReferenceCriteria r = reference_criteria(j);
     ASSERT_FALSE(c.singular) << "k = " << k;
     EXPECT_NEAR(c.log_det, r.log_det, 1e-12 * std::max(1.0, std::abs(r.log_det)));
-    EXPECT_NEAR(c.a_criterion, r.a, 1e-12 * r.a) << "k = " << k;
-    EXPECT_NEAR(c.e_criterion, r.e, 1e-12 * r.e) << "k = " << k;
+    SCOPED_TRACE(k);
+    expect_blocks_near(c, r, 1e-12);
     EXPECT_NEAR(c.rho_max_m, r.rho, 1e-12 * r.rho) << "k = " << k;
   }
 }
 
 TEST(Criteria, GradedDiagonalIsRegular) {
   // diag(1e-20, 1e20) is perfectly determined (each state separately); scaling to unit diagonal
-  // must not call it singular. Closed form: det = 1, A = 1e20 + 1e-20, E = 1e-20, ρ = 1e10.
+  // must not call it singular. Closed form: det = 1, A = 1e20 + 1e-20, E = ρ = 1e10.
   Eigen::Matrix2d j = Eigen::Vector2d(1e-20, 1e20).asDiagonal();
   const Criteria c = evaluate_criteria(j);
   EXPECT_FALSE(c.singular);
   EXPECT_NEAR(c.log_det, 0.0, 1e-15);
-  EXPECT_NEAR(c.a_criterion, 1e20, 1e5);
-  EXPECT_NEAR(c.e_criterion, 1e-20, 1e-35);
+  EXPECT_NEAR(c.a_position_m2, 1e20, 1e5);
+  EXPECT_NEAR(c.e_position_m, 1e10, 1e-5);
   EXPECT_NEAR(c.rho_max_m, 1e10, 1e-5);
 }
 
@@ -130,11 +148,11 @@ TEST(Criteria, ZeroAndRankDeficientMatricesAreSingularNeverNaN) {
   expect_singular(evaluate_criteria(Eigen::Matrix4d::Zero()));
   // One range-only measurement: u uᵀ, rank 1 (rounded entries make det ≈ ε, not 0).
   const ChannelInformation channels = channel_information(300.0, 0.7);
-  expect_singular(evaluate_criteria(1e3 * channels.range));
-  expect_singular(evaluate_criteria(channels.bearing));
+  expect_singular(evaluate_criteria(1e3 * channels.range()));
+  expect_singular(evaluate_criteria(channels.bearing()));
   // 450 accumulated rank-one measurements from the same direction (round-off builds up).
   Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
-  for (int k = 0; k < 450; ++k) sum += channel_information(300.0, 2.3).range;
+  for (int k = 0; k < 450; ++k) sum += channel_information(300.0, 2.3).range();
   expect_singular(evaluate_criteria(sum));
   // 4-state: position measured, velocity never (no prior, no propagation).
   Eigen::Matrix4d position_only = Eigen::Matrix4d::Zero();
@@ -183,8 +201,11 @@ TEST(Criteria, RotationInvariance) {
   r.bottomRightCorner<2, 2>() = r2;
   const Criteria a = evaluate_criteria(j), b = evaluate_criteria(r * j * r.transpose());
   EXPECT_NEAR(a.log_det, b.log_det, 1e-12);
-  EXPECT_NEAR(a.a_criterion, b.a_criterion, 1e-12 * a.a_criterion);
-  EXPECT_NEAR(a.e_criterion, b.e_criterion, 1e-12 * a.e_criterion);
+  // The trace of each block is invariant under a rotation of that block, and so is its largest
+  // eigenvalue.
+  EXPECT_NEAR(a.a_position_m2, b.a_position_m2, 1e-12 * a.a_position_m2);
+  EXPECT_NEAR(a.a_velocity_m2ps2, b.a_velocity_m2ps2, 1e-12 * a.a_velocity_m2ps2);
+  EXPECT_NEAR(a.e_velocity_mps, b.e_velocity_mps, 1e-12 * a.e_velocity_mps);
   EXPECT_NEAR(a.rho_max_m, b.rho_max_m, 1e-12 * a.rho_max_m);
 }
 

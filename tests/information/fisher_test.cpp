@@ -101,8 +101,8 @@ TEST(FisherRecursion, ConstantVelocityMatchesLongDoubleBatchAtBadScaling) {
       const double rho =
           std::sqrt(Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(position).eigenvalues()(1));
       EXPECT_NEAR(criteria.rho_max_m, rho, 1e-11 * rho) << "k = " << k;
-      const double trace = static_cast<double>(covariance.trace());
-      EXPECT_NEAR(criteria.a_criterion, trace, 1e-11 * trace) << "k = " << k;
+      const double trace = static_cast<double>(covariance.topLeftCorner(2, 2).trace());
+      EXPECT_NEAR(criteria.a_position_m2, trace, 1e-11 * trace) << "k = " << k;
     }
   }
 }
@@ -288,7 +288,8 @@ TEST(FisherRecursion, RotatingTheSceneRotatesTheInformation) {
       const Criteria a = evaluate_criteria(actual), b = evaluate_criteria(j);
       EXPECT_NEAR(a.log_det, b.log_det, 1e-11);
       EXPECT_NEAR(a.rho_max_m, b.rho_max_m, 1e-11 * b.rho_max_m);
-      EXPECT_NEAR(a.a_criterion, b.a_criterion, 1e-11 * b.a_criterion);
+      EXPECT_NEAR(a.a_position_m2, b.a_position_m2, 1e-11 * b.a_position_m2);
+      EXPECT_NEAR(a.a_velocity_m2ps2, b.a_velocity_m2ps2, 1e-11 * b.a_velocity_m2ps2);
     }
   }
 }

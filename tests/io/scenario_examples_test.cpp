@@ -64,7 +64,10 @@ TEST(ScenarioExamples, Fig3FilesHoldThePaperSetupAndDifferOnlyInThePolicy) {
     EXPECT_EQ(scenario.estimation.target_model, TargetModel::constant_velocity);
 
     nlohmann::json resolved = scenario_to_json(scenario);
-    resolved["policy"].erase("name");
+    // The policy's own keys differ by policy (μ_ideal has none, μ_rad no phase gain); the
+    // defaults they take are the registry's, tested there.
+    resolved["policy"] = {{"standoff_m", resolved["policy"]["standoff_m"]},
+                          {"separation_deg", resolved["policy"]["separation_deg"]}};
     if (reference.is_null()) reference = resolved;
     EXPECT_EQ(resolved, reference);
   }

@@ -17,6 +17,7 @@
 
 #include "compare.hpp"
 #include "standoff/error.hpp"
+#include "standoff/policies/registry.hpp"
 
 namespace standoff {
 namespace {
@@ -138,8 +139,7 @@ void expect_same(const Scenario& actual, const Scenario& expected) {
   EXPECT_EQ(actual.policy.name, expected.policy.name);
   EXPECT_EQ(actual.policy.standoff_m, expected.policy.standoff_m);
   EXPECT_EQ(actual.policy.separation_rad, expected.policy.separation_rad);
-  EXPECT_EQ(actual.policy.heading_gain_per_s, expected.policy.heading_gain_per_s);
-  EXPECT_EQ(actual.policy.phase_gain, expected.policy.phase_gain);
+  EXPECT_EQ(resolve_policy_options(actual.policy), resolve_policy_options(expected.policy));
   EXPECT_EQ(actual.sensor.range_sigma_m, expected.sensor.range_sigma_m);
   EXPECT_EQ(actual.sensor.bearing_sigma_rad, expected.sensor.bearing_sigma_rad);
   EXPECT_EQ(actual.estimation.target_model, expected.estimation.target_model);
@@ -175,8 +175,7 @@ TEST(ParseScenarioToml, FullFileGivesEveryValue) {
   expected.policy.name = "gvf_rad";
   expected.policy.standoff_m = 250;
   expected.policy.separation_rad = 60 * radians_per_degree;  // the parser's conversion
-  expected.policy.heading_gain_per_s = 0.8;
-  expected.policy.phase_gain = 0.02;
+  expected.policy.options = {{"heading_gain_per_s", 0.8}, {"phase_gain", 0.02}};
   expected.sensor.range_sigma_m = 40;
   expected.sensor.bearing_sigma_rad = 2 * radians_per_degree;
   expected.estimation.target_model = TargetModel::constant_velocity;
@@ -194,8 +193,8 @@ TEST(ParseScenarioToml, OmittedKeysTakeTheDocumentedDefaults) {
     EXPECT_EQ(spec.limits.turn_rate_limit_radps, 0.2);
     EXPECT_EQ(spec.nominal_speed_mps, 20.0);
   }
-  EXPECT_EQ(scenario.policy.heading_gain_per_s, 1.0);
-  EXPECT_EQ(scenario.policy.phase_gain, 0.01275);
+  EXPECT_EQ(resolve_policy_options(scenario.policy).at("heading_gain_per_s"), 1.0);
+  EXPECT_EQ(resolve_policy_options(scenario.policy).at("phase_gain"), 0.01275);
   EXPECT_EQ(scenario.policy.separation_rad, M_PI / 2);  // 90 · (π/180) is exactly π/2 in doubles
   EXPECT_EQ(scenario.sensor.range_sigma_m, 52.35);
   EXPECT_EQ(scenario.sensor.bearing_sigma_rad, M_PI / 180.0);
@@ -760,10 +759,11 @@ TEST(ParseScenarioToml, ErrorsPointAtTheOffendingLine) {
   EXPECT_THAT(message_of([&] { parse_scenario_toml(text, "s.toml"); }),
               StartsWith("s.toml:13:1: aircraft[2].heading_rad: required key is missing"));
   // An unknown key points at itself.
-  EXPECT_THAT(message_of([] {
-                parse_scenario_toml(std::string(minimal_toml) + "turn_rate = 0.3\n", "s.toml");
-              }),
-              StartsWith("s.toml:21:13: policy.turn_rate = 0.3: unknown key in policy"));
+  EXPECT_THAT(
+      message_of(
+          [] { parse_scenario_toml(std::string(minimal_toml) + "turn_rate = 0.3\n", "s.toml"); }),
+      StartsWith(
+          "s.toml:21:13: policy.turn_rate = 0.3: unknown key in [policy] for policy \"gvf\""));
 }
 
 TEST(ParseScenarioToml, SingleBracketAircraftTableIsExplained) {

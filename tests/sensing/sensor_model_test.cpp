@@ -143,10 +143,10 @@ TEST(RangeBearingInformation, ChannelsAreRankOneUnitProjectors) {
   const double r = 150.0, theta = 2.2;
   const ChannelInformation channels = channel_information(r, theta);
   const Eigen::Vector2d u(std::cos(theta), std::sin(theta)), v(std::sin(theta), -std::cos(theta));
-  EXPECT_TRUE(MatricesNear(channels.range, u * u.transpose(), 1e-15));
-  EXPECT_TRUE(MatricesNear(channels.bearing * r * r, v * v.transpose(), 1e-15));
-  EXPECT_NEAR((channels.range + channels.bearing * r * r).trace(), 2.0, 1e-15);
-  EXPECT_NEAR(channels.range.determinant(), 0.0, 1e-16);
+  EXPECT_TRUE(MatricesNear(channels.range(), u * u.transpose(), 1e-15));
+  EXPECT_TRUE(MatricesNear(channels.bearing() * r * r, v * v.transpose(), 1e-15));
+  EXPECT_NEAR((channels.range() + channels.bearing() * r * r).trace(), 2.0, 1e-15);
+  EXPECT_NEAR(channels.range().determinant(), 0.0, 1e-16);
 }
 
 TEST(RangeBearingInformation, InfiniteSigmaChannelCarriesNothing) {
@@ -156,12 +156,12 @@ TEST(RangeBearingInformation, InfiniteSigmaChannelCarriesNothing) {
   const ChannelInformation channels = channel_information(r, theta);
   SensorModel bearings_only{kInf, 0.01};
   EXPECT_EQ(bearings_only.range_weight(), 0.0);
-  EXPECT_TRUE(MatricesNear(measurement_information(bearings_only, r, theta), 1e4 * channels.bearing,
-                           0.0, Compare::absolute));
+  EXPECT_TRUE(MatricesNear(measurement_information(bearings_only, r, theta),
+                           1e4 * channels.bearing(), 0.0, Compare::absolute));
   SensorModel range_only{5.0, kInf};
   EXPECT_EQ(range_only.bearing_weight(), 0.0);
   EXPECT_TRUE(MatricesNear(measurement_information(range_only, r, theta),
-                           (1.0 / 25.0) * channels.range, 0.0, Compare::absolute));
+                           (1.0 / 25.0) * channels.range(), 0.0, Compare::absolute));
   EXPECT_FALSE(measurement_information(range_only, r, theta).hasNaN());
 }
 

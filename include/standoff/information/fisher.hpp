@@ -5,6 +5,7 @@
 // Without Q this is J_k = Φ⁻ᵀ J_{k-1} Φ⁻¹ + M_k, computed without any inverse of J.
 #include <Eigen/Core>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "standoff/sensing/sensor_model.hpp"
@@ -25,6 +26,14 @@ int state_dimension(TargetModel model);
 // height_m (Δh = h_aircraft − h_target) and heading_rad (the aircraft's ψ, for a field of regard)
 // are optional: empty means Δh = 0 and no heading known.
 struct SensingGeometry {
+  SensingGeometry() = default;
+  SensingGeometry(Eigen::MatrixXd range, Eigen::MatrixXd bearing, Eigen::MatrixXd height = {},
+                  Eigen::MatrixXd heading = {})
+      : range_m(std::move(range)),
+        bearing_rad(std::move(bearing)),
+        height_m(std::move(height)),
+        heading_rad(std::move(heading)) {}
+
   Eigen::MatrixXd range_m;
   Eigen::MatrixXd bearing_rad;
   Eigen::MatrixXd height_m;     // empty or the shape of range_m

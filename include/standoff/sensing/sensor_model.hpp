@@ -48,6 +48,16 @@ struct SensorLimits {
 };
 
 struct SensorModel {
+  SensorModel() = default;
+  // The paper's range–bearing sensor (and optionally the elevation channel and limits).
+  SensorModel(double range_sigma, double bearing_sigma,
+              double elevation_sigma = std::numeric_limits<double>::infinity(),
+              SensorLimits sensor_limits = {})
+      : range_sigma_m(range_sigma),
+        bearing_sigma_rad(bearing_sigma),
+        elevation_sigma_rad(elevation_sigma),
+        limits(sensor_limits) {}
+
   double range_sigma_m = 52.35;                     // σ_R (inf: not measured)
   double bearing_sigma_rad = 0.017453292519943295;  // σ_θ = 1° (inf: not measured)
   double elevation_sigma_rad = std::numeric_limits<double>::infinity();  // σ_ε (inf: not measured)
