@@ -3,7 +3,9 @@
 #   PYTHONPATH=<build>/python /usr/bin/python3 -c "import standoff"
 # works right after the build.
 set(STANDOFF_PYTHON_OUT ${PROJECT_BINARY_DIR}/python/standoff)
-file(GLOB STANDOFF_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.py)
+# paper_facts.json (the paper's printed numbers) ships beside the modules that read it.
+file(GLOB STANDOFF_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.py
+     ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.json)
 set(copied)
 foreach(py IN LISTS STANDOFF_PY_FILES)
   get_filename_component(name ${py} NAME)

@@ -28,7 +28,12 @@ from matplotlib.lines import Line2D  # noqa: E402
 from matplotlib.ticker import FuncFormatter, LogLocator, MultipleLocator  # noqa: E402
 from matplotlib.transforms import offset_copy  # noqa: E402
 
-from .tables import MissingArtifactError, Table, as_table, settling_parts  # noqa: E402
+from .checks import log_crossing, table1_comparison  # noqa: E402
+from .facts import (FIG9_RHO_THRESHOLD_M, FIG9_SETTLING_WINDOW_S, FIG9_SIGMA_HAT,  # noqa: E402
+                    FIG10_ORBITS, FIG10_THREE_ORBITS_T_HAT, FIG11_SIGMA_SPLIT,
+                    PHASE_RANGE_THRESHOLD, TABLE1_DECIMALS, TABLE1_QUANTITIES)
+from .tables import (FIGURE_ARTIFACTS, MissingArtifactError, Table, as_table,  # noqa: E402
+                     settling_parts)
 
 __all__ = [
     "FIGURES",
@@ -301,9 +306,7 @@ _VERDICT_TINT = {"reproduced": "#cde8d6", "approximately": "#f7e5b0",
 @_styled
 def table1(source: Any) -> Figure:
     """Table 1 as an image: standoff's numbers beside the paper's, each standoff cell tinted by
-    its own verdict (the tolerances of :mod:`standoff.report`), and a verdict per row."""
-    from . import report  # the tolerances live with the checklist
-
+    its own verdict (the tolerances of :mod:`standoff.checks`), and a verdict per row."""
     if isinstance(source, (str, os.PathLike)):
         tables = {}
         for name in ("table1", "fig3"):
@@ -315,10 +318,10 @@ def table1(source: Any) -> Figure:
         tables = {k: as_table(source, k) for k in ("table1", "fig3") if k in source}
     else:
         tables = {"table1": as_table(source, "table1")}
-    rows = report.table1_comparison(tables)
+    rows = table1_comparison(tables)
     if not rows:
         raise MissingArtifactError("Table 1 needs table1.csv or fig3.csv")
-    quantities = report.TABLE1_QUANTITIES
+    quantities = TABLE1_QUANTITIES
     header = ["Policy"]
     for _key, label, unit, _kind, _plain in quantities:
         header += [f"{label} [{unit}]\nstandoff", f"{label} [{unit}]\npaper"]
@@ -329,7 +332,7 @@ def table1(source: Any) -> Figure:
         tint = ["white"]
         for key, _label, _unit, _kind, _plain in quantities:
             ours, paper, grade = row["standoff"][key], row["paper"][key], row["grades"][key]
-            line += [_num(ours, 2), _num(paper, 1)]
+            line += [_num(ours, 2), _num(paper, TABLE1_DECIMALS)]
             tint += [_VERDICT_TINT.get(grade, "white"), "#f4f4f4"]
         line.append(row["verdict"])
         tint.append(_VERDICT_TINT.get(row["verdict"], "white"))
@@ -467,20 +470,8 @@ def fig6(source: Any) -> Figure:
 
 
 # -- Fig. 7 -------------------------------------------------------------------------------------
-PAPER_THRESHOLD = 2.0
-
-
-def _log_crossing(s: np.ndarray, f: np.ndarray, g: np.ndarray) -> float | None:
-    """First σ̂ where f - g changes sign, interpolated in log σ̂."""
-    keep = _finite(s, f, g) & (s > 0)
-    s, d = s[keep], (f - g)[keep]
-    for i in range(len(d) - 1):
-        if d[i] == 0:
-            return float(s[i])
-        if (d[i] < 0) != (d[i + 1] < 0) and d[i + 1] != 0:
-            ls = np.log10(s[i]) - d[i] * (np.log10(s[i + 1]) - np.log10(s[i])) / (d[i + 1] - d[i])
-            return float(10 ** ls)
-    return None
+PAPER_THRESHOLD = PHASE_RANGE_THRESHOLD  # Sec. IV / Fig. 7: σ̂ ≤ 2 (standoff.facts)
+_log_crossing = log_crossing  # the same crossing the sec4.threshold check reads
 
 
 @_styled
@@ -500,7 +491,7 @@ def fig7(source: Any) -> Figure:
         ax.axvline(crossing, color="black", linestyle=":", linewidth=1.0,
                    label=rf"curves cross: $\hat\sigma$ = {crossing:.3g}")
     ax.axvline(PAPER_THRESHOLD, color="#888888", linestyle="-.", linewidth=1.0,
-               label=r"paper: $\hat\sigma \leq 2$")
+               label=rf"paper: $\hat\sigma \leq {PAPER_THRESHOLD:g}$")
     ax.set_xlabel(r"$\hat\sigma$")
     ax.set_ylabel(r"minimum of $\hat J$")
     ax.set_ylim(-0.03, 1.08)
@@ -559,7 +550,7 @@ def fig8(source: Any) -> Figure:
 
 
 # -- Fig. 9 -------------------------------------------------------------------------------------
-SETTLING_THRESHOLD_M = 2.0
+SETTLING_THRESHOLD_M = FIG9_RHO_THRESHOLD_M  # Fig. 9: ρ_max < 2 m (standoff.facts)
 
 
 def _optional(source: Any, name: str) -> Table | None:
@@ -610,7 +601,8 @@ def _ramp(sweep: str, i: int, n: int) -> str:
 
 
 def _fig9a(ax, table: Table | None) -> None:
-    ax.set_title(r"a)  $\rho_{\mathrm{max}}$ vs time ($\hat\sigma$ = 0.1)", loc="left")
+    ax.set_title(rf"a)  $\rho_{{\mathrm{{max}}}}$ vs time ($\hat\sigma$ = {FIG9_SIGMA_HAT:g})",
+                 loc="left")
     if table is None or table.nrows == 0:
         _note(ax, "fig9.csv missing")
         return
@@ -635,7 +627,7 @@ def _fig9a(ax, table: Table | None) -> None:
                          "linestyle": "-" if sweep == "r_hat" else "--"}
             ax.plot(line["t_s"][keep], line["rho_max_m"][keep], label=label, **style)
     ax.axhline(SETTLING_THRESHOLD_M, color="#666666", linestyle=":", linewidth=1.0)
-    ax.annotate("2 m", (1.0, SETTLING_THRESHOLD_M), xycoords=("axes fraction", "data"),
+    ax.annotate(f"{SETTLING_THRESHOLD_M:g} m", (1.0, SETTLING_THRESHOLD_M), xycoords=("axes fraction", "data"),
                 xytext=(-2, 2), textcoords="offset points", ha="right", va="bottom",
                 fontsize=7.5, color="#444444")
     ax.set_yscale("log")
@@ -657,7 +649,7 @@ def _fig9a(ax, table: Table | None) -> None:
               handlelength=2.2, frameon=False)
 
 
-PAPER_SETTLING_S = (5.0, 25.0)  # the paper's Fig. 9b: settled within 5-25 s
+PAPER_SETTLING_S = FIG9_SETTLING_WINDOW_S  # the paper's Fig. 9b: settled within 5-25 s
 
 
 def _settled_times(rows: Table) -> np.ndarray:
@@ -665,7 +657,8 @@ def _settled_times(rows: Table) -> np.ndarray:
 
 
 def _fig9b(ax, parts) -> None:
-    ax.set_title(r"b)  settling time to $\rho_{\mathrm{max}}$ < 2 m", loc="left")
+    ax.set_title(rf"b)  settling time to $\rho_{{\mathrm{{max}}}}$ < {SETTLING_THRESHOLD_M:g} m",
+                 loc="left")
     if parts is None:
         _note(ax, "fig9_settling.csv missing")
         return
@@ -674,7 +667,7 @@ def _fig9b(ax, parts) -> None:
         _note(ax, "fig9_settling.csv has no sweep rows")
         return
     ax.axhspan(*PAPER_SETTLING_S, color="#bbbbbb", alpha=0.25, linewidth=0,
-               label="paper: 5–25 s")
+               label=f"paper: {PAPER_SETTLING_S[0]:g}–{PAPER_SETTLING_S[1]:g} s")
     highest = []
     lines = ((r_rows, "r_hat", r"vs $\hat r$ ($\hat\gamma$ = 0)", OKABE_ITO["blue"], "-", "o"),
              (g_rows, "gamma_hat_rad", r"vs $\hat\gamma$ [rad] ($\hat r$ = 0)",
@@ -769,7 +762,7 @@ def fig10(source: Any) -> Figure:
                     ax.plot(line["t_hat"], line["eta_hat"],
                             label=rf"$\gamma_{{\mathrm{{des}}}}$ = {sep:g}°", **_series(i),
                             **_marks(i, len(separations), line.nrows))
-            ax.axvline(6 * math.pi, color="#999999", linestyle=":", linewidth=0.9)
+            ax.axvline(FIG10_THREE_ORBITS_T_HAT, color="#999999", linestyle=":", linewidth=0.9)
             if r == 0:
                 ax.set_title(POLICY_LABELS.get(policy, policy), loc="center")
             if r == nrows - 1:
@@ -782,7 +775,7 @@ def fig10(source: Any) -> Figure:
     if len(sigmas) and len(policies):
         handles, labels = axes[0, 0].get_legend_handles_labels()
         handles.append(Line2D([], [], color="#999999", linestyle=":", linewidth=0.9))
-        labels.append(r"$\hat t = 6\pi$ (3 orbits)")
+        labels.append(rf"$\hat t = {2 * FIG10_ORBITS}\pi$ ({FIG10_ORBITS} orbits)")
         axes[min(1, nrows - 1), -1].legend(handles, labels, loc="center left",
                                            bbox_to_anchor=(1.03, 0.5))
     else:
@@ -827,7 +820,7 @@ def fig11(source: Any) -> Figure:
             ax_b.plot(s[keep], np.where(positive, error, np.nan)[keep], label=label, **style)
     for ax in (ax_a, ax_b):
         ax.set_xscale("log")
-        ax.axvline(10.0, color="#999999", linestyle=":", linewidth=0.9)
+        ax.axvline(FIG11_SIGMA_SPLIT, color="#999999", linestyle=":", linewidth=0.9)
         ax.set_xlabel(r"$\hat\sigma$")
     ax_b.set_yscale("log")
     ax_a.set_ylabel(r"$\hat\eta_{450}$")
@@ -851,18 +844,14 @@ def fig11(source: Any) -> Figure:
 
 
 # -- registry, saving ---------------------------------------------------------------------------
-#: figure name -> (function, the artifacts it draws; any one present is enough).
-FIGURES: dict[str, tuple[Callable[..., Figure], tuple[str, ...]]] = {
-    "fig3": (fig3, ("fig3",)),
-    "table1": (table1, ("table1", "fig3")),
-    "fig5": (fig5, ("fig5",)),
-    "fig6": (fig6, ("fig6",)),
-    "fig7": (fig7, ("fig7",)),
-    "fig8": (fig8, ("fig8",)),
-    "fig9": (fig9, ("fig9", "fig9_settling")),
-    "fig10": (fig10, ("fig10",)),
-    "fig11": (fig11, ("fig11",)),
+_FUNCTIONS: dict[str, Callable[..., Figure]] = {
+    "fig3": fig3, "table1": table1, "fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8,
+    "fig9": fig9, "fig10": fig10, "fig11": fig11,
 }
+#: figure name -> (function, the artifacts it draws; any one present is enough), in the order
+#: of :data:`standoff.tables.FIGURE_ARTIFACTS`.
+FIGURES: dict[str, tuple[Callable[..., Figure], tuple[str, ...]]] = {
+    name: (_FUNCTIONS[name], sources) for name, sources in FIGURE_ARTIFACTS.items()}
 
 
 def save_figure(fig: Figure, directory: str | os.PathLike, name: str,

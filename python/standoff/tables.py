@@ -25,6 +25,7 @@ import numpy as np
 __all__ = [
     "ARTIFACTS",
     "ArtifactSpec",
+    "FIGURE_ARTIFACTS",
     "MissingArtifactError",
     "SETTLING_GRID",
     "SETTLING_SWEEPS",
@@ -95,6 +96,21 @@ ARTIFACTS: dict[str, ArtifactSpec] = dict(
               "Fig. 11: moving target, final cost vs sigma_hat"),
     ]
 )
+
+
+#: Every figure :mod:`standoff.figures` draws -> the artifacts it draws (any one present is
+#: enough), in report order.
+FIGURE_ARTIFACTS: dict[str, tuple[str, ...]] = {
+    "fig3": ("fig3",),
+    "table1": ("table1", "fig3"),
+    "fig5": ("fig5",),
+    "fig6": ("fig6",),
+    "fig7": ("fig7",),
+    "fig8": ("fig8",),
+    "fig9": ("fig9", "fig9_settling"),
+    "fig10": ("fig10",),
+    "fig11": ("fig11",),
+}
 
 
 class TableError(ValueError):
