@@ -138,5 +138,5 @@ CAPTIONS: dict[str, tuple[str, str, str]] = {
 
 def paper_text(values: tuple[float, ...] | list[float], decimals: int,
                separator: str = " / ") -> str:
-    """Numbers as the paper prints them (fixed decimals), e.g. ``56.6 / 147.1 / 300.0``."""
+    """Numbers as the paper prints them (fixed decimals): ``(1, 2.25), 1`` -> ``1.0 / 2.2``."""
     return separator.join(f"{v:.{decimals}f}" for v in values)

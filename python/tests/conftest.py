@@ -23,6 +23,8 @@ try:  # PYTHONPATH may point at build/python or python/; fall back to the source
 except ImportError:  # pragma: no cover - depends on how pytest is started
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
+from standoff.facts import PAPER_TABLE1, PHASE_RANGE_THRESHOLD, SEC4_CROSSINGS  # noqa: E402
+
 TEST_VERSION = "0.0.0-synthetic"
 SIGMAS = (0.01, 1.0, 100.0)
 POLICIES = ("gvf", "gvf_rad", "rad")
@@ -60,12 +62,8 @@ def _fig3():
                             "gamma_rad".split()}
     t = np.arange(0, 451, dtype=float)
     w = 20.0 / 300.0
-    shapes = {  # (min gamma, max gamma, max r1, max r2) as Table 1
-        "gvf": (56.6, 147.1, 300.0, 300.0),
-        "gvf_rad": (58.1, 100.5, 440.5, 556.8),
-        "rad": (90.0, 90.0, 488.8, 634.8),
-    }
-    for policy, (gmin, gmax, r1max, r2max) in shapes.items():
+    # (min gamma, max gamma, max r1, max r2) as the paper's Table 1 (standoff.facts)
+    for policy, (gmin, gmax, r1max, r2max) in PAPER_TABLE1.items():
         wave = np.clip(0.5 + 0.6 * np.sin(1.3 * w * t), 0.0, 1.0)  # attains 0 and 1 exactly
         gamma = np.deg2rad(gmin + (gmax - gmin) * wave)
         r1 = 300.0 + (r1max - 300.0) * np.clip(0.5 + 0.6 * np.sin(w * t + 1.0), 0, 1)
@@ -87,13 +85,6 @@ def _fig3():
     return cols
 
 
-PAPER_TABLE1 = {
-    "gvf": (56.6, 147.1, 300.0, 300.0),
-    "gvf_rad": (58.1, 100.5, 440.5, 556.8),
-    "rad": (90.0, 90.0, 488.8, 634.8),
-}
-
-
 def _table1():
     cols = {c: [] for c in "policy min_gamma_deg max_gamma_deg max_r1_m max_r2_m "
                            "paper_min_gamma_deg paper_max_gamma_deg paper_max_r1_m "
@@ -109,9 +100,13 @@ def _table1():
 
 
 def _sec4():
-    rows = [("crossing", 0.01, 1.08, 1.1), ("crossing", 0.01, 1.82, 1.8),
-            ("crossing", 0.1, 1.11, 1.1), ("crossing", 0.1, 1.79, 1.8),
-            ("phase_range_threshold", math.nan, 1.98, 2.0)]
+    """The paper's crossings and threshold (standoff.facts), each off by less than its
+    rounding."""
+    low, high = SEC4_CROSSINGS
+    rows = [("crossing", 0.01, low - 0.02, low), ("crossing", 0.01, high + 0.02, high),
+            ("crossing", 0.1, low + 0.01, low), ("crossing", 0.1, high - 0.01, high),
+            ("phase_range_threshold", math.nan, PHASE_RANGE_THRESHOLD - 0.02,
+             PHASE_RANGE_THRESHOLD)]
     return {"quantity": [r[0] for r in rows], "sigma_hat": [r[1] for r in rows],
             "value": [r[2] for r in rows], "paper_value": [r[3] for r in rows]}
 

@@ -15,6 +15,7 @@ import pytest
 
 import standoff
 from standoff import figures, tables
+from standoff.facts import FIG9_SETTLING_WINDOW_S
 from standoff.tables import ARTIFACTS, MissingArtifactError, Table, TableError
 
 from conftest import TEST_VERSION, synthetic_data, write_all, write_artifact
@@ -216,7 +217,8 @@ def test_fig9_draws_the_sweeps_and_the_grid(data):
     assert any(t.startswith("c)") and "beyond the paper" in t for t in titles)
     ax_b = next(ax for ax in fig.axes if ax.get_title(loc="left").startswith("b)"))
     labels = ax_b.get_legend_handles_labels()[1]
-    assert "paper: 5–25 s" in labels and len(ax_b.get_lines()) == 2
+    low, high = FIG9_SETTLING_WINDOW_S
+    assert f"paper: {low:g}–{high:g} s" in labels and len(ax_b.get_lines()) == 2
     # the sweep lines hold the sweep rows only (6 points each), not the 36 grid points
     assert [len(line.get_xdata()) for line in ax_b.get_lines()] == [6, 6]
     ax_c = next(ax for ax in fig.axes if ax.get_title(loc="left").startswith("c)"))

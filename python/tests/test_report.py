@@ -10,10 +10,12 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from standoff import report
+from standoff import checks, report
+from standoff.checks import Check, MissingDataError, Result
+from standoff.facts import PAPER_TABLE1, TABLE1_DECIMALS
 from standoff.report import (APPROXIMATELY, CHECKS, NO_DATA, NOT_COMPUTED, NOT_REPRODUCED,
                              REPRODUCED, run_checks)
-from standoff.tables import ARTIFACTS
+from standoff.tables import ARTIFACTS, Table
 
 from conftest import write_all, write_artifact
 
@@ -228,7 +230,7 @@ def _real_threshold(d):
 
 
 def _table1_half_degree(d):
-    d["table1"]["min_gamma_deg"][0] = 57.0
+    d["table1"]["min_gamma_deg"][0] = PAPER_TABLE1["gvf"][0] + 0.4
 
 
 def _settling_28(d):
@@ -345,7 +347,8 @@ def test_fig10_notes_eta_above_one(data, tables_of):
 
 
 def test_design_numbers_for_gvf_rad_are_not_reproduced(data, tables_of):
-    """The commanded-radius-in-both-places reading of μ_gvf_rad gives 60.2/98.0/439.9/550.2 against 58.1/100.5/..."""
+    """The commanded-radius-in-both-places reading of μ_gvf_rad gives 60.2/98.0/439.9/550.2,
+    too far from the paper's row."""
     t = data["table1"]
     i = list(t["policy"]).index("gvf_rad")
     for column, value in zip(("min_gamma_deg", "max_gamma_deg", "max_r1_m", "max_r2_m"),
@@ -353,7 +356,7 @@ def test_design_numbers_for_gvf_rad_are_not_reproduced(data, tables_of):
         t[column][i] = value
     outcome = verdicts(tables_of(data))["table1.gvf_rad"]
     assert outcome.verdict == NOT_REPRODUCED
-    assert "min γ: 60.20 vs 58.1" in outcome.detail
+    assert f"min γ: 60.20 vs {PAPER_TABLE1['gvf_rad'][0]:.{TABLE1_DECIMALS}f}" in outcome.detail
 
 
 def test_grading_rules():
@@ -400,6 +403,75 @@ def test_rows_missing_inside_a_table(data, tables_of):
     assert outcomes["fig10.three_orbits.0.01"].verdict == REPRODUCED
 
 
+# -- only missing data is "not computed"; anything else inside a check propagates ---------------
+def _nan_epochs(d):
+    d["fig8"]["k"] = np.full_like(d["fig8"]["k"], np.nan)  # no final epoch can be found
+
+
+def _text_eta(d):
+    d["fig10"]["eta_hat"] = np.array(["n/a"] * len(d["fig10"]["eta_hat"]))
+
+
+def _no_r2_column(d):
+    del d["fig3"]["r2_m"]
+    del d["table1"]  # Table 1 then comes from fig3 too
+
+
+@pytest.mark.parametrize("malform, error, check_id", [
+    (_nan_epochs, ValueError, "fig8.r0_limit"),        # All-NaN slice in np.nanargmax
+    (_text_eta, TypeError, "fig10.three_orbits.0.01"),  # text where numbers belong
+    (_no_r2_column, KeyError, "table1.gvf"),            # a column the check reads is absent
+])
+def test_malformed_data_raises_instead_of_not_computed(data, tables_of, malform, error,
+                                                       check_id):
+    malform(data)
+    with pytest.raises(error) as raised:
+        run_checks(tables_of(data))
+    # the exception says which check met it (the first check reading the malformed table)
+    assert any(f"while evaluating check '{check_id}'" in note
+               for note in getattr(raised.value, "__notes__", [])), raised.value
+
+
+def test_a_failing_check_propagates_and_missing_data_does_not(data, tables_of):
+    tables = tables_of(data, ["fig7"])
+
+    def broken(_tables):
+        return 1 / 0
+
+    def wants_rows(_tables):
+        raise MissingDataError("fig7.csv has no rows with sigma_hat=1e9")
+
+    needs = (("fig7",),)
+    with pytest.raises(ZeroDivisionError) as raised:
+        run_checks(tables, [Check("custom.broken", "s", "p", "t", needs, broken)])
+    assert raised.value.__notes__ == ["while evaluating check 'custom.broken' on fig7.csv"]
+    [outcome] = run_checks(tables, [Check("custom.rows", "s", "p", "t", needs, wants_rows)])
+    assert (outcome.verdict, outcome.detail, outcome.standoff, outcome.headline) == \
+        (NO_DATA, "fig7.csv has no rows with sigma_hat=1e9", "—", ())
+    # the table being absent is the other "not computed"
+    [outcome] = run_checks({}, [Check("custom.rows", "s", "p", "t", needs, wants_rows)])
+    assert outcome.verdict == NOT_COMPUTED and outcome.detail == "needs fig7.csv"
+    assert checks.NoData is MissingDataError  # the earlier name still works
+
+
+def test_empty_tables_are_missing_data_not_errors(data, tables_of):
+    """A table with the right columns and no rows lacks data; it is not malformed."""
+    empty = {name: {c: v[:0] for c, v in columns.items()} for name, columns in data.items()}
+    outcomes = verdicts(tables_of(empty))
+    assert {o.verdict for o in outcomes.values()} == {NO_DATA}, \
+        {i: o.detail for i, o in outcomes.items() if o.verdict != NO_DATA}
+
+
+def test_every_check_reports_its_headline_numbers(data, tables_of):
+    for check in CHECKS:
+        assert check.headline, f"{check.id}: Check.headline does not say what the numbers are"
+    for outcome in verdicts(tables_of(data)).values():
+        assert outcome.headline and all(isinstance(v, float) for v in outcome.headline), \
+            outcome.id
+    result = checks._check_fig7_closed_form({"fig7": Table(data["fig7"], name="fig7")})
+    assert isinstance(result, Result) and result.headline == (0.0, 0.0)
+
+
 def test_summary_counts_every_verdict(data, tables_of):
     outcomes = run_checks(tables_of(data, ["fig5", "fig7"]))
     counts = report.summary(outcomes)
@@ -421,7 +493,9 @@ def test_html_report_is_self_contained_and_complete(rendered_dir):
         assert f"<code>{name}</code>" in text
     assert "0.0.0-synthetic" in text
     assert f"{len(CHECKS)} quantitative statements" in text
-    assert "56.6" in text and "634.8" in text  # Table 1, paper side
+    for row in PAPER_TABLE1.values():  # Table 1, paper side, as printed
+        for value in row:
+            assert f"<td class='num'>{value:.{TABLE1_DECIMALS}f}</td>" in text
 
 
 def test_markdown_report_references_the_pngs(rendered_dir):
