@@ -1,0 +1,267 @@
+"""Verdicts pinned on the real outputs.
+
+Every paper artifact is computed through the library (``standoff._core.compute_artifact`` for
+each name of ``artifact_catalog()``, default options -- the tables ``standoff reproduce``
+writes), graded by :mod:`standoff.checks`, and each checklist row's verdict and headline numbers
+(``Outcome.headline``: the unrounded numbers behind the verdict) are compared with
+``python/tests/data/expected_verdicts.json``.  A change in the science that moves a number or
+flips a verdict fails here, with a row-by-row diff.
+
+Regenerate the file (a person must then review its diff before it is committed)::
+
+    STANDOFF_UPDATE_EXPECTATIONS=1 PYTHONPATH=build-py/python /usr/bin/python3 -m pytest -q python/tests/test_verdicts.py
+
+Tolerance: numbers agree when ``|a - b| <= RTOL * max(|a|, |b|) + ATOL`` with ``RTOL = 1e-9``
+and ``ATOL = 1e-12``.  The computation is deterministic double arithmetic: the same build gives
+bit-identical numbers, and another compiler, libm or SIMD width changes them only by round-off
+-- about 1e-15 relative for sums and closed forms, ~1e-13 through the closed-loop trajectories
+(they are contracting, so round-off does not grow; see tests/simulation/table1_test.cpp), and at
+most ~1e-11 relative for the derived ratios of small 1 - η̂ (fig11.rad_improves).  1e-9 leaves
+two or more orders of magnitude above that, while any change of a model, gain, sample or formula
+moves these numbers by far more than 1e-6.  ``ATOL`` covers headline numbers that are zero up
+to round-off (fig5.flat's phase effect, fig7.closed_form's residuals, ~1e-16), whose exact
+value is meaningless.
+"""
+from __future__ import annotations
+
+import copy
+import json
+import math
+import os
+import subprocess
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import pytest
+
+import standoff
+from standoff.checks import CHECKS, REPRODUCED, Outcome, run_checks
+from standoff.tables import Table, load_all
+
+EXPECTED = Path(__file__).resolve().parent / "data" / "expected_verdicts.json"
+SHOWN = "python/tests/data/expected_verdicts.json"
+UPDATE_VARIABLE = "STANDOFF_UPDATE_EXPECTATIONS"
+REGENERATE = (f"{UPDATE_VARIABLE}=1 PYTHONPATH=build-py/python /usr/bin/python3 -m pytest -q "
+              "python/tests/test_verdicts.py")
+RTOL = 1e-9
+ATOL = 1e-12
+
+
+def _core():
+    try:
+        from standoff import _core
+    except ImportError as error:  # the pinning must not vanish silently
+        pytest.fail(f"standoff._core is not importable ({error}): build it and run with "
+                    "PYTHONPATH=build-py/python", pytrace=False)
+    return _core
+
+
+def compute_tables() -> dict[str, Table]:
+    """Every artifact's tables, computed in memory with the CLI's default options."""
+    core = _core()
+    tables: dict[str, Table] = {}
+    for name in core.artifact_catalog():
+        for table_name, columns in core.compute_artifact(name).items():
+            tables[table_name] = Table(columns, name=table_name)
+    return tables
+
+
+@pytest.fixture(scope="module")
+def real_tables() -> dict[str, Table]:
+    return compute_tables()
+
+
+@pytest.fixture(scope="module")
+def real_outcomes(real_tables) -> list[Outcome]:
+    return run_checks(real_tables)
+
+
+# -- the expectation file ---------------------------------------------------------------------
+def _encode(value: float) -> float | str:
+    """JSON has no nan/inf: they are stored as the strings "nan", "inf", "-inf"."""
+    return value if math.isfinite(value) else repr(value)
+
+
+def _decode(value: float | str) -> float:
+    return float(value)
+
+
+def expectation_record(outcomes: Sequence[Outcome]) -> dict[str, Any]:
+    headline_is = {c.id: c.headline for c in CHECKS}
+    return {
+        "_readme": [
+            "Expected verdict and headline numbers of every checklist row on the real outputs",
+            "(standoff._core.compute_artifact for every artifact, default options, graded by",
+            "standoff.checks), compared by python/tests/test_verdicts.py. Numbers are unrounded;",
+            "'standoff' is the checklist text, stored for the reviewer and not compared.",
+            "Written by the command below. A PERSON MUST REVIEW THE DIFF of this file (git diff)",
+            "before committing it: a changed verdict or number means the science changed.",
+        ],
+        "regenerate": REGENERATE,
+        "tolerance": {"rtol": RTOL, "atol": ATOL,
+                      "rule": "|a - b| <= rtol * max(|a|, |b|) + atol (see test_verdicts.py)"},
+        "rows": [{"id": o.id, "verdict": o.verdict,
+                  "headline": [_encode(v) for v in o.headline],
+                  "headline_is": headline_is.get(o.id, ""), "standoff": o.standoff}
+                 for o in outcomes],
+    }
+
+
+def load_expectations(path: Path = EXPECTED) -> dict[str, Any]:
+    if not path.is_file():
+        pytest.fail(f"{SHOWN} is missing; create it with\n  {REGENERATE}\nand review it",
+                    pytrace=False)
+    return json.loads(path.read_text(encoding="utf-8"))
+
+
+def write_expectations(outcomes: Sequence[Outcome], path: Path = EXPECTED) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    text = json.dumps(expectation_record(outcomes), indent=1, ensure_ascii=False,
+                      allow_nan=False)
+    temporary = path.with_name(f".{path.name}.tmp-{os.getpid()}")
+    temporary.write_text(text + "\n", encoding="utf-8")
+    os.replace(temporary, path)
+
+
+def _close(a: float, b: float, rtol: float, atol: float) -> bool:
+    if math.isnan(a) or math.isnan(b):
+        return math.isnan(a) and math.isnan(b)
+    if math.isinf(a) or math.isinf(b):
+        return a == b
+    return abs(a - b) <= rtol * max(abs(a), abs(b)) + atol
+
+
+def differences(expected: Mapping[str, Any], outcomes: Sequence[Outcome],
+                rtol: float = RTOL, atol: float = ATOL) -> list[str]:
+    """Readable lines, one block per checklist row that differs (empty if none)."""
+    wanted = {row["id"]: row for row in expected["rows"]}
+    got = {o.id: o for o in outcomes}
+    blocks: list[str] = []
+    for check_id in list(wanted) + [i for i in got if i not in wanted]:
+        if check_id not in got:
+            blocks.append(f"  {check_id}: expected ({wanted[check_id]['verdict']}), but there is "
+                          "no such checklist row any more")
+            continue
+        outcome = got[check_id]
+        if check_id not in wanted:
+            blocks.append(f"  {check_id}: new checklist row ({outcome.verdict}, headline "
+                          f"{list(outcome.headline)}), not in the expectation file")
+            continue
+        row, lines = wanted[check_id], []
+        if row["verdict"] != outcome.verdict:
+            lines.append(f"    verdict:  expected {row['verdict']!r}, got {outcome.verdict!r}")
+        numbers = [_decode(v) for v in row["headline"]]
+        if len(numbers) != len(outcome.headline):
+            lines.append(f"    headline: expected {len(numbers)} numbers {numbers}, got "
+                         f"{len(outcome.headline)} {list(outcome.headline)}")
+        else:
+            for i, (a, b) in enumerate(zip(numbers, outcome.headline)):
+                if not _close(a, b, rtol, atol):
+                    scale = max(abs(a), abs(b))
+                    relative = abs(a - b) / scale if scale and math.isfinite(scale) else math.inf
+                    lines.append(f"    headline[{i}]: expected {a!r}, got {b!r} (relative "
+                                 f"difference {relative:.2g})")
+        if lines:
+            if row.get("headline_is"):
+                lines.append(f"    (headline = {row['headline_is']})")
+            if row.get("standoff") != outcome.standoff:
+                lines.append(f"    standoff: expected {row.get('standoff')!r}, got "
+                             f"{outcome.standoff!r}")
+            blocks.append(f"  {check_id}\n" + "\n".join(lines))
+    if rows_out_of_order(expected, outcomes) and not blocks:
+        blocks.append("  the checklist rows are in another order: "
+                      + ", ".join(o.id for o in outcomes))
+    return blocks
+
+
+def rows_out_of_order(expected: Mapping[str, Any], outcomes: Sequence[Outcome]) -> bool:
+    return [row["id"] for row in expected["rows"]] != [o.id for o in outcomes]
+
+
+def report_text(blocks: Sequence[str], total: int) -> str:
+    return (f"{len(blocks)} of {total} checklist rows differ from {SHOWN} (numbers compared with "
+            f"rtol {RTOL:g}, atol {ATOL:g}):\n" + "\n".join(blocks) +
+            f"\nIf the science changed on purpose, regenerate the file with\n  {REGENERATE}\n"
+            f"and have a person review the diff (git diff {SHOWN}) before committing it.")
+
+
+# -- the pinning --------------------------------------------------------------------------------
+def test_verdicts_on_the_real_outputs_match_the_expectations(real_outcomes):
+    assert len(real_outcomes) == len(CHECKS)
+    if os.environ.get(UPDATE_VARIABLE) == "1":
+        old = differences(load_expectations(), real_outcomes) if EXPECTED.is_file() else None
+        write_expectations(real_outcomes)
+        changed = ("no row changed" if old == [] else "new file" if old is None else
+                   report_text(old, len(real_outcomes)))
+        pytest.skip(f"{UPDATE_VARIABLE}=1: rewrote {SHOWN} ({changed}); review "
+                    f"`git diff {SHOWN}` before committing it")
+    expected = load_expectations()
+    assert expected["tolerance"] == {"rtol": RTOL, "atol": ATOL,
+                                     "rule": expectation_record([])["tolerance"]["rule"]}
+    blocks = differences(expected, real_outcomes)
+    assert not blocks, report_text(blocks, len(real_outcomes))
+
+
+def test_the_real_outputs_are_graded_by_every_check(real_outcomes):
+    """Every row is computed on the real tables (none says "not computed"), so the pinning
+    covers every check."""
+    assert [o.id for o in real_outcomes] == [c.id for c in CHECKS]
+    assert all(not o.verdict.startswith("not computed") and o.headline for o in real_outcomes), \
+        [(o.id, o.verdict, o.detail) for o in real_outcomes if not o.headline]
+
+
+# -- the pinning can fail -------------------------------------------------------------------------
+def test_a_changed_number_or_verdict_is_a_difference(real_outcomes):
+    expected = expectation_record(real_outcomes)
+    assert differences(expected, real_outcomes) == []
+    row = next(r for r in expected["rows"] if r["id"] == "table1.gvf")
+    within = copy.deepcopy(expected)
+    next(r for r in within["rows"] if r["id"] == "table1.gvf")["headline"][0] *= 1 + 1e-11
+    assert differences(within, real_outcomes) == []  # round-off is no difference
+    beyond = copy.deepcopy(expected)
+    next(r for r in beyond["rows"] if r["id"] == "table1.gvf")["headline"][0] *= 1 + 1e-8
+    [block] = differences(beyond, real_outcomes)
+    assert block.startswith("  table1.gvf\n    headline[0]: expected ") and \
+        "relative difference 1e-08" in block and row["headline_is"] in block
+    flipped = copy.deepcopy(expected)
+    next(r for r in flipped["rows"] if r["id"] == "fig9.settling")["verdict"] = "approximately"
+    [block] = differences(flipped, real_outcomes)
+    assert f"verdict:  expected 'approximately', got '{REPRODUCED}'" in block
+    dropped = copy.deepcopy(expected)
+    dropped["rows"] = [r for r in dropped["rows"] if r["id"] != "fig5.flat"]
+    [block] = differences(dropped, real_outcomes)
+    assert block.startswith("  fig5.flat: new checklist row")
+    extra = copy.deepcopy(expected)
+    extra["rows"].append(dict(row, id="table1.ideal"))
+    [block] = differences(extra, real_outcomes)
+    assert "table1.ideal: expected" in block and "no such checklist row" in block
+
+
+def test_a_perturbed_table_fails_the_pinning(real_tables):
+    """A change in the science as small as 1e-7 relative, in one table value, fails the
+    comparison with the stored file -- on that row only."""
+    tables = dict(real_tables)
+    table1 = Table(real_tables["table1"], name="table1")
+    table1["min_gamma_deg"] = table1["min_gamma_deg"] * (1 + 1e-7)
+    tables["table1"] = table1
+    blocks = differences(load_expectations(), run_checks(tables))
+    assert [b.split("\n")[0].strip() for b in blocks] == ["table1.gvf", "table1.gvf_rad",
+                                                          "table1.rad"], blocks
+    assert all("headline[0]" in b and "verdict" not in b.split("(headline")[0] for b in blocks)
+
+
+def test_the_cli_tables_grade_the_same(tmp_path, real_outcomes):
+    """What the test pins (tables in memory) is what users grade: `standoff reproduce
+    --no-render` writes tables whose checklist is identical, text and numbers."""
+    cli = Path(os.environ.get("STANDOFF_CLI") or
+               Path(standoff.__file__).resolve().parents[2] / "standoff")
+    if not cli.is_file():
+        pytest.fail(f"the standoff CLI is not at {cli} (set STANDOFF_CLI)", pytrace=False)
+    result = subprocess.run([str(cli), "reproduce", "--out", str(tmp_path), "--no-render"],
+                            capture_output=True, text=True, timeout=600)
+    assert result.returncode == 0, result.stderr
+    errors: dict[str, str] = {}
+    from_files = run_checks(load_all(tmp_path, errors=errors))
+    assert not errors
+    assert [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in from_files] == \
+        [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in real_outcomes]
