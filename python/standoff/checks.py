@@ -1046,8 +1046,9 @@ def run_checks(tables: Mapping[str, Table], checks: Sequence[Check] = CHECKS) ->
         except MissingDataError as missing:
             value, verdict, detail, headline = "—", NO_DATA, str(missing), ()
         except Exception as error:
-            error.add_note(f"while evaluating check '{check.id}' on "
-                           f"{', '.join(n + '.csv' for n in used)}")
+            if hasattr(error, "add_note"):  # Python >= 3.11; the error propagates either way
+                error.add_note(f"while evaluating check '{check.id}' on "
+                               f"{', '.join(n + '.csv' for n in used)}")
             raise
         outcomes.append(Outcome(**base, standoff=value, verdict=verdict, detail=detail,
                                 artifacts=used, headline=tuple(float(v) for v in headline)))
