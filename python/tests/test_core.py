@@ -132,7 +132,7 @@ def test_basis_matches_direct_recursion():
     sigma_hat = np.array([0.01, 1.0, 100.0])
     eta = basis.eta_hat(basis.epochs, sigma_hat, 300.0, math.radians(1.0))
     for s, value in zip(sigma_hat, eta):
-        sensor = _core.RangeBearingSensor.from_sigma_hat(float(s), 300.0, math.radians(1.0))
+        sensor = _core.SensorModel.from_sigma_hat(float(s), 300.0, math.radians(1.0))
         history = _core.information_history(geometry, sensor, options, 300.0)
         assert value == pytest.approx(history.eta_hat[-1], rel=1e-9)
 
