@@ -54,6 +54,19 @@ void InformationFilter::update(const SensorModel& sensor, std::span<const Sensin
       detail::epoch_information(detail::pose_channels(sensor.limits, poses), sensor.weights());
 }
 
+void InformationFilter::set_information(const Eigen::MatrixXd& information) {
+  if (information.rows() != dimension_ || information.cols() != dimension_) {
+    throw InputError("information",
+                     fmt::format("{}x{} matrix", information.rows(), information.cols()),
+                     fmt::format("must be {0}x{0} (the state dimension)", dimension_));
+  }
+  if (!information.allFinite() || information != information.transpose()) {
+    throw InputError("information", "a non-finite or asymmetric matrix",
+                     "must be finite and exactly symmetric");
+  }
+  information_.topLeftCorner(dimension_, dimension_) = information;
+}
+
 Eigen::MatrixXd InformationFilter::information() const {
   return information_.topLeftCorner(dimension_, dimension_);
 }

@@ -42,6 +42,10 @@ class InformationFilter {
     update(sensor, poses);
   }
 
+  // Replaces J_k (e.g. an information from elsewhere, or a test's matrix): dimension² symmetric,
+  // finite. InputError otherwise. The epoch count is kept.
+  void set_information(const Eigen::MatrixXd& information);
+
   // J_k (dimension² copy).
   Eigen::MatrixXd information() const;
   // The criteria of J_k (criteria.hpp).
