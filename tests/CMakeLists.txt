@@ -34,3 +34,9 @@ if(NOT STANDOFF_SANITIZE)
              -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
   set_tests_properties(consumer_find_package PROPERTIES LABELS integration TIMEOUT 600)
 endif()
+
+# The one-way module order of docs/design.md, checked on the sources.
+add_test(NAME architecture_layers
+         COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py
+                 ${PROJECT_SOURCE_DIR})
+set_tests_properties(architecture_layers PROPERTIES LABELS unit)

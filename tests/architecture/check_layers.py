@@ -1,0 +1,69 @@
+#!/usr/bin/env python3
+"""The one-way module order of docs/design.md ("Dependencies"), checked on the sources.
+
+Every `#include "standoff/..."` in include/standoff and src must point at a module at the same or
+a lower layer; peers on one layer (analysis and paper) must not include each other. Exits 1 and
+names each offending include otherwise. Run by CTest (architecture_layers).
+"""
+import pathlib
+import re
+import sys
+
+# Layer of each module (docs/design.md); a header's module is its folder, or its file for the
+# top-level headers. io/ is split: its table headers sit below paper, the scenario-file reader on
+# top.
+LAYERS = {
+    "error": 0, "version": 0,
+    "kinematics": 1, "sensing": 1,
+    "information": 2,
+    "guidance": 3,
+    "policies": 4,
+    "scenario": 5,
+    "simulation": 6,
+    "io/table": 7, "io/run_tables": 7,
+    "analysis": 8,
+    "paper": 9,  # builds on analysis (Figs. 5-7) and on the tables
+    "io/scenario_file": 10,
+    "standoff": 11,  # the umbrella header
+}
+PEERS: set = set()  # modules on one layer that must not include each other (none today)
+
+
+def module_of(relative: str) -> str:
+    path = pathlib.PurePosixPath(relative)
+    stem = path.with_suffix("").as_posix()
+    if stem.startswith("io/"):
+        return stem
+    return path.parts[0] if len(path.parts) > 1 else path.stem
+
+
+def main(root: pathlib.Path) -> int:
+    problems = []
+    include = re.compile(r'#include\s+"standoff/([^"]+)"')
+    for base in (root / "include" / "standoff", root / "src"):
+        for source in sorted(base.rglob("*.[ch]pp")):
+            own = module_of(source.relative_to(base).as_posix())
+            if own not in LAYERS:
+                problems.append(f"{source}: module {own!r} is not in the layer table")
+                continue
+            for number, line in enumerate(source.read_text().splitlines(), 1):
+                match = include.search(line)
+                if not match:
+                    continue
+                target = module_of(match.group(1))
+                if target not in LAYERS:
+                    problems.append(f"{source}:{number}: includes unknown module {target!r}")
+                elif LAYERS[target] > LAYERS[own]:
+                    problems.append(f"{source}:{number}: {own} (layer {LAYERS[own]}) includes "
+                                    f"{target} (layer {LAYERS[target]}), which sits above it")
+                elif target != own and {own, target} <= PEERS:
+                    problems.append(f"{source}:{number}: peers {own} and {target} must not "
+                                    "include each other")
+    for problem in problems:
+        print(problem)
+    print(f"{len(problems)} layering problem(s)")
+    return 1 if problems else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(pathlib.Path(sys.argv[1]) if len(sys.argv) > 1 else pathlib.Path.cwd()))
