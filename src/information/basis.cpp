@@ -33,9 +33,7 @@ constexpr int kParts = 2 + channel_count;  // C, A_range, A_bearing, A_elevation
 
 template <int N>
 void build(const SensingGeometry& geometry, const InformationOptions& options,
-           const SensorLimits& limits, std::vector<Eigen::MatrixXd>& prior,
-           std::array<std::vector<Eigen::MatrixXd>, channel_count>& channels,
-           std::vector<Eigen::MatrixXd>& ideal, std::vector<double>& packed) {
+           const SensorLimits& limits, std::vector<double>& packed) {
   using Matrix = detail::Square<N>;
   const int epochs = geometry.epochs();
   const bool planar = detail::is_planar_unlimited(geometry, limits);
@@ -44,9 +42,6 @@ void build(const SensingGeometry& geometry, const InformationOptions& options,
   for (Matrix& part : a) part.setZero();
   Matrix d = Matrix::Zero();
   const std::size_t count = static_cast<std::size_t>(epochs);
-  prior.reserve(count);
-  for (auto& list : channels) list.reserve(count);
-  ideal.reserve(count);
   packed.resize(count * kParts * N * N);
   double* out = packed.data();
   for (int row = 0; row < epochs; ++row) {
@@ -59,12 +54,6 @@ void build(const SensingGeometry& geometry, const InformationOptions& options,
     detail::add_to_position<N>(a[2], epoch.elevation);
     detail::add_to_position<N>(
         d, detail::ideal_team_scale(geometry.aircraft()) * Eigen::Matrix2d::Identity());
-    prior.emplace_back(c);
-    for (int channel = 0; channel < channel_count; ++channel) {
-      channels[static_cast<std::size_t>(channel)].emplace_back(
-          a[static_cast<std::size_t>(channel)]);
-    }
-    ideal.emplace_back(d);
     for (const Matrix* part : {&c, &a[0], &a[1], &a[2], &d}) {
       Eigen::Map<Matrix> destination(out);
       destination = *part;
@@ -150,15 +139,25 @@ InformationBasis::InformationBasis(const SensingGeometry& geometry,
                      "information is not linear in the sensor weights; use fisher_information)");
   }
   dimension_ = state_dimension(options.model);
+  epochs_ = geometry.epochs();
   prior_is_zero_ = options.prior_information().cwiseAbs().maxCoeff() == 0.0;
   if (dimension_ == 2) {
-    build<2>(geometry, options, limits_, prior_, channels_, ideal_, packed_);
+    build<2>(geometry, options, limits_, packed_);
   } else {
-    build<4>(geometry, options, limits_, prior_, channels_, ideal_, packed_);
+    build<4>(geometry, options, limits_, packed_);
   }
 }
 
-int InformationBasis::epochs() const { return static_cast<int>(prior_.size()); }
+int InformationBasis::epochs() const { return epochs_; }
+
+Eigen::MatrixXd InformationBasis::part(int k, int index) const {
+  check_epoch(k);
+  const int n = dimension_;
+  const double* start =
+      packed_.data() + (static_cast<std::size_t>(k - 1) * kParts + static_cast<std::size_t>(index)) *
+                           static_cast<std::size_t>(n * n);
+  return Eigen::Map<const Eigen::MatrixXd>(start, n, n);
+}
 
 int InformationBasis::dimension() const { return dimension_; }
 
@@ -177,30 +176,23 @@ Eigen::MatrixXd InformationBasis::information(int k, const SensorModel& sensor) 
                      "must equal the limits the basis was built with (they are part of its "
                      "channel parts); build a basis for these limits");
   }
-  const auto index = static_cast<std::size_t>(k - 1);
-  Eigen::MatrixXd information = prior_[index];
+  Eigen::MatrixXd information = part(k, 0);
   const std::array<double, channel_count> weights = sensor.weights();
-  for (std::size_t c = 0; c < weights.size(); ++c) {
-    if (weights[c] != 0.0) information += weights[c] * channels_[c][index];
+  for (int c = 0; c < channel_count; ++c) {
+    if (weights[static_cast<std::size_t>(c)] != 0.0) {
+      information += weights[static_cast<std::size_t>(c)] * part(k, 1 + c);
+    }
   }
   return information;
 }
 
-const Eigen::MatrixXd& InformationBasis::prior_part(int k) const {
-  check_epoch(k);
-  return prior_[static_cast<std::size_t>(k - 1)];
+Eigen::MatrixXd InformationBasis::prior_part(int k) const { return part(k, 0); }
+
+Eigen::MatrixXd InformationBasis::channel_part(Channel channel, int k) const {
+  return part(k, 1 + static_cast<int>(channel));
 }
 
-const Eigen::MatrixXd& InformationBasis::channel_part(Channel channel, int k) const {
-  check_epoch(k);
-  return channels_[static_cast<std::size_t>(channel)][static_cast<std::size_t>(k - 1)];
-}
-
-const Eigen::MatrixXd& InformationBasis::ideal_part(int k) const {
-  check_epoch(k);
-  return ideal_[static_cast<std::size_t>(k - 1)];
-}
-
+Eigen::MatrixXd InformationBasis::ideal_part(int k) const { return part(k, kParts - 1); }
 Eigen::VectorXd InformationBasis::eta_hat(int k, const Eigen::VectorXd& sigma_hat,
                                           double standoff_m, double bearing_sigma_rad,
                                           double elevation_sigma_rad) const {

@@ -75,13 +75,20 @@ ProcessNoiseFactor<N> factor_process_noise(const Eigen::MatrixXd& process_noise)
 template <int N>
 Square<N> add_process_noise(const Square<N>& predicted, const ProcessNoiseFactor<N>& noise) {
   if (!noise.active) return predicted;
-  const Eigen::LDLT<Square<N>> ldlt(predicted);
-  Eigen::Matrix<double, N, 1> root = ldlt.vectorD();
-  for (int i = 0; i < N; ++i) root(i) = root(i) > 0.0 ? std::sqrt(root(i)) : 0.0;
-  // F = Pᵀ L D^{1/2}.
-  Square<N> factor = ldlt.matrixL();
-  factor = factor * root.asDiagonal();
-  factor = ldlt.transpositionsP().transpose() * factor;
+  // F: the Cholesky factor when Ĵ is positive definite (the usual case, and the cheap one);
+  // otherwise Pᵀ L D^{1/2} from the pivoted LDLᵀ (singular or round-off-indefinite Ĵ).
+  Square<N> factor;
+  const Eigen::LLT<Square<N>> cholesky_of_predicted(predicted);
+  if (cholesky_of_predicted.info() == Eigen::Success) {
+    factor = cholesky_of_predicted.matrixL();
+  } else {
+    const Eigen::LDLT<Square<N>> ldlt(predicted);
+    Eigen::Matrix<double, N, 1> root = ldlt.vectorD();
+    for (int i = 0; i < N; ++i) root(i) = root(i) > 0.0 ? std::sqrt(root(i)) : 0.0;
+    factor = ldlt.matrixL();
+    factor = factor * root.asDiagonal();
+    factor = ldlt.transpositionsP().transpose() * factor;
+  }
   const Square<N> gf = noise.g.transpose() * factor;
   Square<N> inner = gf.transpose() * gf;
   inner.diagonal().array() += 1.0;

@@ -26,14 +26,14 @@ class InformationBasis {
   int dimension() const;
   // J_k for epoch k in 1..epochs(). The sensor's limits must be the basis's (InputError else).
   Eigen::MatrixXd information(int k, const SensorModel& sensor) const;
-  const Eigen::MatrixXd& prior_part(int k) const;                     // C_k
-  const Eigen::MatrixXd& channel_part(Channel channel, int k) const;  // A_{c,k} (per 1/σ_c²)
-  const Eigen::MatrixXd& range_part(int k) const { return channel_part(Channel::range, k); }
-  const Eigen::MatrixXd& bearing_part(int k) const { return channel_part(Channel::bearing, k); }
+  Eigen::MatrixXd prior_part(int k) const;                     // C_k
+  Eigen::MatrixXd channel_part(Channel channel, int k) const;  // A_{c,k} (per 1/σ_c²)
+  Eigen::MatrixXd range_part(int k) const { return channel_part(Channel::range, k); }
+  Eigen::MatrixXd bearing_part(int k) const { return channel_part(Channel::bearing, k); }
   // D_k: the ideal team's measurement part ((N/2) I₂ on the position every epoch for the
   // geometry's N aircraft, propagated), so that J_k^ideal = C_k + w D_k with
   // w = P_d (f_R/σ_R² + 1/(r_min² σ_θ²)) (see ideal_fisher_information).
-  const Eigen::MatrixXd& ideal_part(int k) const;
+  Eigen::MatrixXd ideal_part(int k) const;
   const SensorLimits& limits() const { return limits_; }
 
   // η̂_k = det J_k / det J_k^ideal (Eq. 33 for the static model; the ideal normalisation of
@@ -47,15 +47,15 @@ class InformationBasis {
       double elevation_sigma_rad = std::numeric_limits<double>::infinity()) const;
 
  private:
-  std::vector<Eigen::MatrixXd> prior_, ideal_;
-  std::array<std::vector<Eigen::MatrixXd>, channel_count> channels_;
   SensorLimits limits_;
+  int epochs_ = 0;
   int dimension_ = 2;
   bool prior_is_zero_ = true;
   // Per epoch, C, A_range, A_bearing, A_elevation, D (column-major, d² doubles each)
-  // contiguous, for eta_hat's hot path.
+  // contiguous: the only storage (no per-epoch allocation), read by eta_hat's hot path.
   std::vector<double> packed_;
   void check_epoch(int k) const;
+  Eigen::MatrixXd part(int k, int index) const;  // index 0 = C, 1..3 = A_c, 4 = D
 };
 
 }  // namespace standoff
