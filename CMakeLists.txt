@@ -51,10 +51,19 @@ add_executable(standoff_cli ${STANDOFF_APP_SOURCES})
 set_target_properties(standoff_cli PROPERTIES OUTPUT_NAME standoff)
 target_link_libraries(standoff_cli PRIVATE standoff fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11
                       standoff_warnings)
-# Where `standoff reproduce` finds the Python figure package (build tree, then install tree).
+# Where the installed Python package goes, relative to the install prefix. Debian's python3 looks
+# in <prefix>/lib/python3/dist-packages for the prefix /usr; for another prefix, put that folder
+# on PYTHONPATH (the installed CLI finds it by itself, relative to its own location).
+include(GNUInstallDirs)
+set(STANDOFF_INSTALL_PYTHONDIR "lib/python3/dist-packages" CACHE STRING
+    "Install folder of the standoff Python package, relative to CMAKE_INSTALL_PREFIX")
+# The CLI finds the Python figure package relative to its own executable (no absolute path is
+# compiled in, so build and install trees can move): <exe dir>/python in the build tree,
+# <exe dir>/../${STANDOFF_INSTALL_PYTHONDIR} in an install tree, <exe dir>/../.. inside a
+# pip-installed package (<site-packages>/standoff/bin/standoff).
+file(RELATIVE_PATH STANDOFF_PYTHON_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${STANDOFF_INSTALL_PYTHONDIR})
 target_compile_definitions(standoff_cli PRIVATE
-  STANDOFF_PYTHON_BUILD_DIR="${PROJECT_BINARY_DIR}/python"
-  STANDOFF_PYTHON_INSTALL_DIR="${CMAKE_INSTALL_PREFIX}/lib/standoff/python")
+  STANDOFF_PYTHON_FROM_BIN="${STANDOFF_PYTHON_FROM_BIN}")
 
 # ---- Python ------------------------------------------------------------------
 if(STANDOFF_BUILD_PYTHON)
@@ -62,7 +71,6 @@ if(STANDOFF_BUILD_PYTHON)
 endif()
 
 # ---- install -----------------------------------------------------------------
-include(GNUInstallDirs)
 include(CMakePackageConfigHelpers)
 install(TARGETS standoff EXPORT standoffTargets
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})

@@ -27,5 +27,5 @@ if(STANDOFF_BINDING_SOURCES)
   set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${STANDOFF_PYTHON_OUT})
   add_dependencies(_core standoff_python_files)
 endif()
-install(DIRECTORY ${PROJECT_BINARY_DIR}/python/standoff DESTINATION lib/standoff/python
-        PATTERN "__pycache__" EXCLUDE)
+install(DIRECTORY ${PROJECT_BINARY_DIR}/python/standoff DESTINATION ${STANDOFF_INSTALL_PYTHONDIR}
+        PATTERN "__pycache__" EXCLUDE PATTERN "bin" EXCLUDE)

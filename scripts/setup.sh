@@ -7,6 +7,7 @@ packages=(
   libeigen3-dev libcli11-dev libtomlplusplus-dev nlohmann-json3-dev libfmt-dev
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
+  python3-pip python3-venv python3-setuptools
 )
 missing=()
 for package in "${packages[@]}"; do

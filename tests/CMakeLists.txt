@@ -31,8 +31,17 @@ if(NOT STANDOFF_SANITIZE)
            COMMAND ${CMAKE_COMMAND}
              -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DBINARY_DIR=${PROJECT_BINARY_DIR}
              -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer_work
+             -DPYTHON_PACKAGE=${STANDOFF_BUILD_PYTHON}
              -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer/run_consumer.cmake)
   set_tests_properties(consumer_find_package PROPERTIES LABELS integration TIMEOUT 600)
+endif()
+
+# pip install . and pip install -e . into venvs with system site packages, reusing this build.
+if(STANDOFF_BUILD_PYTHON AND NOT STANDOFF_SANITIZE)
+  add_test(NAME pip_install
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/pip_install.sh ${PROJECT_SOURCE_DIR}
+                   ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip_work)
+  set_tests_properties(pip_install PROPERTIES LABELS integration TIMEOUT 600)
 endif()
 
 # The one-way module order of docs/design.md, checked on the sources.

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 
 #include <cerrno>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 
@@ -13,11 +14,32 @@ extern char** environ;
 
 namespace standoff::cli {
 
+namespace {
+
+// The folder of this executable (Linux: /proc/self/exe), or empty.
+std::filesystem::path executable_directory() {
+  std::error_code error;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", error);
+  return error ? std::filesystem::path() : self.parent_path();
+}
+
+std::vector<std::filesystem::path> package_candidates() {
+  const std::filesystem::path bin = executable_directory();
+  if (bin.empty()) return {};
+  return {bin / "python",                  // build tree: <build>/standoff, <build>/python
+          bin / STANDOFF_PYTHON_FROM_BIN,  // install tree: <prefix>/bin, <prefix>/lib/python3/...
+          bin / ".." / ".."};              // pip: <site-packages>/standoff/bin/standoff
+}
+
+}  // namespace
+
 std::filesystem::path python_package_root() {
-  for (const char* candidate : {STANDOFF_PYTHON_BUILD_DIR, STANDOFF_PYTHON_INSTALL_DIR}) {
-    const std::filesystem::path root(candidate);
+  for (const std::filesystem::path& root : package_candidates()) {
     std::error_code error;
-    if (std::filesystem::exists(root / "standoff" / "__init__.py", error)) return root;
+    if (std::filesystem::exists(root / "standoff" / "__init__.py", error) &&
+        std::filesystem::exists(root / "standoff" / "render.py", error)) {
+      return std::filesystem::weakly_canonical(root, error);
+    }
   }
   return {};
 }
@@ -27,9 +49,15 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
   const std::string interpreter = interpreter_env ? interpreter_env : "/usr/bin/python3";
   const std::filesystem::path root = python_package_root();
   if (root.empty()) {
-    throw Error("cannot find the standoff Python package (looked in " +
-                std::string(STANDOFF_PYTHON_BUILD_DIR) + " and " + STANDOFF_PYTHON_INSTALL_DIR +
-                "); rebuild, or pass --no-render");
+    std::string looked;
+    for (const auto& candidate : package_candidates()) {
+      looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
+    }
+    throw Error("cannot find the standoff Python package (looked in " + looked +
+                "); rebuild or reinstall, or pass --no-render");
+  }
+  if (std::getenv("STANDOFF_VERBOSE_PYTHON") != nullptr) {
+    std::fprintf(stderr, "standoff: rendering with the Python package in %s\n", root.c_str());
   }
   const char* old_path = std::getenv("PYTHONPATH");
   std::string python_path = root.string();
