@@ -114,11 +114,13 @@ struct EpochChannels {
   Eigen::Matrix2d elevation = Eigen::Matrix2d::Zero();
 };
 
-inline EpochChannels planar_epoch_channels(const SensingGeometry& geometry, int row) {
+// Σ u uᵀ and Σ v vᵀ / r² over aircraft i = 0..count−1 at (range(i), bearing(i)).
+template <typename Range, typename Bearing>
+EpochChannels planar_channels(int count, Range&& range_of, Bearing&& bearing_of) {
   EpochChannels sum;
-  for (int i = 0; i < geometry.aircraft(); ++i) {
-    const double range = geometry.range_m(row, i);
-    const double theta = geometry.bearing_rad(row, i);
+  for (int i = 0; i < count; ++i) {
+    const double range = range_of(i);
+    const double theta = bearing_of(i);
     const double c = std::cos(theta), s = std::sin(theta);
     const double inverse_range_squared = 1.0 / (range * range);
     sum.range(0, 0) += c * c;
@@ -131,6 +133,12 @@ inline EpochChannels planar_epoch_channels(const SensingGeometry& geometry, int 
   sum.range(1, 0) = sum.range(0, 1);
   sum.bearing(1, 0) = sum.bearing(0, 1);
   return sum;
+}
+
+inline EpochChannels planar_epoch_channels(const SensingGeometry& geometry, int row) {
+  return planar_channels(
+      geometry.aircraft(), [&](int i) { return geometry.range_m(row, i); },
+      [&](int i) { return geometry.bearing_rad(row, i); });
 }
 
 // Whether the geometry and the limits reduce to the paper's planar, unlimited case.
@@ -156,22 +164,13 @@ inline EpochChannels epoch_channels(const SensingGeometry& geometry, const Senso
 inline EpochChannels pose_channels(const SensorLimits& limits, std::span<const SensingPose> poses) {
   bool planar = limits.unlimited();
   for (const SensingPose& pose : poses) planar = planar && pose.height_m == 0.0;
-  EpochChannels sum;
   if (planar) {
-    for (const SensingPose& pose : poses) {
-      const double c = std::cos(pose.bearing_rad), s = std::sin(pose.bearing_rad);
-      const double inverse_range_squared = 1.0 / (pose.range_m * pose.range_m);
-      sum.range(0, 0) += c * c;
-      sum.range(0, 1) += c * s;
-      sum.range(1, 1) += s * s;
-      sum.bearing(0, 0) += s * s * inverse_range_squared;
-      sum.bearing(0, 1) -= c * s * inverse_range_squared;
-      sum.bearing(1, 1) += c * c * inverse_range_squared;
-    }
-    sum.range(1, 0) = sum.range(0, 1);
-    sum.bearing(1, 0) = sum.bearing(0, 1);
-    return sum;
+    const int count = static_cast<int>(poses.size());
+    return planar_channels(
+        count, [&](int i) { return poses[static_cast<std::size_t>(i)].range_m; },
+        [&](int i) { return poses[static_cast<std::size_t>(i)].bearing_rad; });
   }
+  EpochChannels sum;
   for (const SensingPose& pose : poses) {
     const ChannelInformation channels = channel_information(limits, pose);
     sum.range += channels.range();
