@@ -1,0 +1,113 @@
+#pragma once
+// What the Monte Carlo study simulates: the true target and the measurements the team receives
+// (docs/estimation.md, "Truth and measurements").
+//
+// The aircraft fly the scenario's nominal closed loop once (simulate(); the paper's policies use
+// the true target state, Fact 1). Per run:
+//  - Truth. Without process noise the target is the scenario's (static, or constant velocity
+//    from target.position_m/velocity_mps). With process noise the target is propagated as
+//    x_{k+1} = Φ x_k + w_k, w_k ~ N(0, Q): for constant velocity the DWNA model w = Γ a with
+//    a ~ N(0, σ_a² I₂), Γ = [T²/2 I₂; T I₂] (so Cov w = Q of the bound exactly); for the static
+//    model a random walk w ~ N(0, σ_p² I₂). The aircraft keep their nominal path (they do not
+//    react to the drawn target), and the posterior CRLB is the library's, evaluated along the
+//    nominal path as information/ does.
+//  - Measurements at epochs k = 1..K (trajectory row k). Aircraft i measures only when the
+//    target is in view (in_view(): slant range <= max_range_m and inside the field of regard,
+//    from the drawn target's pose), and then with probability detection_probability (one
+//    uniform per aircraft and epoch; all channels of a measurement arrive together). Each
+//    measured channel (finite σ) gets independent Gaussian noise: range σ_R(s) = σ_R (s/r_ref)^p
+//    at the true slant range s, bearing σ_θ (the measured bearing is wrapped to (−π, π]),
+//    elevation σ_ε.
+//  - Stream order per run, fixed so that every estimator sees the same measurements for the same
+//    (seed, run): the initial-estimate draw (d normals), then per epoch the process noise (2
+//    normals when active), then per aircraft one uniform and one normal per measured channel,
+//    drawn whether or not the measurement arrives.
+#include <Eigen/Core>
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <random>
+#include <span>
+#include <vector>
+
+#include "standoff/information/fisher.hpp"
+#include "standoff/scenario.hpp"
+#include "standoff/sensing/sensor_model.hpp"
+#include "standoff/simulation.hpp"
+
+namespace standoff {
+
+// One arrived measurement of one aircraft, with what the estimator knows about the aircraft.
+struct Observation {
+  Eigen::Vector2d aircraft_position_m{0.0, 0.0};
+  double height_m = 0.0;  // Δh = h_aircraft − h_target (known)
+  // [slant range m, bearing rad, elevation rad]; a channel that is not measured is NaN.
+  Eigen::Vector3d value{0.0, 0.0, 0.0};
+};
+
+// The noise-free measurement of a target at `target_position_m` by the aircraft of `observation`
+// and its Jacobian with respect to the target position (the formulas of sensing/, fixed-size and
+// without checks, for the estimators' inner loops). Requires a horizontal distance > 0.
+struct PredictedMeasurement {
+  Eigen::Vector3d value;                 // [s, θ, ε]
+  Eigen::Matrix<double, 3, 2> jacobian;  // ∂h/∂p_t
+  double slant_range_m = 0.0;
+};
+PredictedMeasurement predict_measurement(const Eigen::Vector2d& target_position_m,
+                                         const Observation& observation);
+
+// The estimation problem of a scenario, built once and shared (read-only) by every run.
+struct EstimationProblem {
+  TargetModel model = TargetModel::constant_velocity;
+  int dimension = 4;  // 2 or 4
+  double step_s = 1.0;
+  int epochs = 0;  // K: measurement epochs 1..K
+  int aircraft = 0;
+  // Rows: epochs 1..K (row j is epoch j + 1); columns: aircraft.
+  Eigen::MatrixXd aircraft_x_m, aircraft_y_m, aircraft_heading_rad;
+  Eigen::VectorXd aircraft_altitude_m;
+  double target_altitude_m = 0.0;
+  Eigen::Vector4d initial_state = Eigen::Vector4d::Zero();  // [x, y, ẋ, ẏ] (velocity 0: static)
+  SensorModel sensor;
+  InformationOptions information;  // model, T_s, prior, Q (the bound's options)
+  bool has_prior = false;          // a finite P₀ (always for constant velocity)
+  Eigen::Matrix4d prior_covariance = Eigen::Matrix4d::Zero();   // top-left d×d used
+  Eigen::Matrix4d prior_information = Eigen::Matrix4d::Zero();  // P₀⁻¹ (top-left d×d)
+  double process_noise_sigma = 0.0;  // σ_a (m/s², constant velocity) or σ_p (m, static); 0: none
+  bool has_process_noise() const { return process_noise_sigma > 0.0; }
+
+  // From a validated scenario and its simulated trajectory.
+  static EstimationProblem from_scenario(const Scenario& scenario, const Trajectory& trajectory);
+};
+
+// The per-run simulation of truth and measurements (one per thread; reused across runs). It
+// owns the run's random stream, so nothing random outlives a run.
+class MeasurementSimulator {
+ public:
+  explicit MeasurementSimulator(const EstimationProblem& problem);
+  // Starts run `run` of a study seeded with `seed` (random.hpp): truth at k = 0, a fresh
+  // engine and a fresh normal distribution (its cached spare value must not cross runs).
+  void reset(std::uint64_t seed, std::uint64_t run);
+  // The initial estimate x̂₀ = x₀ + L w, P₀ = L Lᵀ (Cholesky), w ~ N(0, I_d); zero velocity
+  // for the static model. Without a prior it still draws d normals (keeping the stream order)
+  // and returns x₀. Call once, right after reset().
+  Eigen::Vector4d draw_initial_estimate();
+  // Advances the truth to epoch k (called for k = 1, 2, ... in order) and writes the arrived
+  // measurements into `out` (cleared first).
+  void advance(int k, std::vector<Observation>& out);
+  // The true state [x, y, ẋ, ẏ] at the current epoch.
+  const Eigen::Vector4d& truth() const { return truth_; }
+
+ private:
+  double normal() { return normal_(engine_); }
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  const EstimationProblem& problem_;
+  std::mt19937_64 engine_;
+  std::normal_distribution<double> normal_;
+  Eigen::Vector4d truth_ = Eigen::Vector4d::Zero();
+  Eigen::Matrix4d prior_factor_ = Eigen::Matrix4d::Zero();
+  std::array<bool, channel_count> measured_{};
+  std::array<double, channel_count> sigma_{};
+};
+
+}  // namespace standoff

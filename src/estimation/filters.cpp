@@ -1,0 +1,244 @@
+// The EKF and the UKF (docs/estimation.md). Both share the linear prediction (the target models
+// are linear: x ← Φx, P ← ΦPΦᵀ + Q, exact) and the initialisation; they differ in the update.
+#include <Eigen/Cholesky>
+#include <cmath>
+
+#include "common.hpp"
+
+namespace standoff::detail {
+namespace {
+
+template <int D>
+class KalmanFilterBase : public Estimator {
+ public:
+  using Vector = Eigen::Matrix<double, D, 1>;
+  using Matrix = Eigen::Matrix<double, D, D>;
+
+  KalmanFilterBase(const EstimationProblem& problem, const EstimatorSettings& settings)
+      : problem_(problem),
+        settings_(settings),
+        noise_(problem.sensor),
+        phi_(transition<D>(problem)),
+        q_(process_noise<D>(problem)) {}
+
+  void reset(const Eigen::Vector4d& prior_mean) override {
+    if (problem_.has_prior) {
+      x_ = prior_mean.head<D>();
+      p_ = problem_.prior_covariance.topLeftCorner<D, D>();
+      phase_ = settings_.init == Initialisation::prior ? Phase::tracking : Phase::prior_only;
+    } else {
+      // No prior (static model without one): the first fix starts the filter.
+      x_.setZero();
+      p_.setZero();
+      phase_ = Phase::none;
+    }
+  }
+
+  void process(int k, std::span<const Observation> observations) override {
+    if (phase_ != Phase::none) {
+      x_ = phi_ * x_;
+      p_ = phi_ * p_ * phi_.transpose() + q_;
+    }
+    if (phase_ == Phase::tracking) {
+      update(observations);
+      return;
+    }
+    // Measurement initialisation (docs/estimation.md): the first fix replaces the position
+    // (and, for constant velocity, keeps the prior's velocity); the second fix gives the
+    // velocity by two-point differencing.
+    const std::optional<PositionFix> fix = position_fix(problem_, observations);
+    if (!fix) return;
+    if constexpr (D == 2) {
+      x_ = fix->position_m;
+      p_ = fix->covariance;
+      phase_ = Phase::tracking;
+    } else {
+      if (phase_ == Phase::one_fix) {
+        const int steps = k - fix_epoch_;
+        const double dt = steps * problem_.step_s;
+        x_.template head<2>() = fix->position_m;
+        x_.template tail<2>() = (fix->position_m - fix_position_) / dt;
+        p_.template topLeftCorner<2, 2>() = fix->covariance;
+        p_.template topRightCorner<2, 2>() = fix->covariance / dt;
+        p_.template bottomLeftCorner<2, 2>() = fix->covariance / dt;
+        // Position errors of both fixes, plus the velocity change the white acceleration makes
+        // over the gap (exact for one step: (p_b − p_a)/T − v_b = −T a/2; n steps: n times it).
+        const double sigma_a = problem_.process_noise_sigma;
+        p_.template bottomRightCorner<2, 2>() =
+            (fix->covariance + fix_covariance_) / (dt * dt) +
+            Eigen::Matrix2d::Identity() *
+                (steps * 0.25 * sigma_a * sigma_a * problem_.step_s * problem_.step_s);
+        phase_ = Phase::tracking;
+      } else {
+        x_.template head<2>() = fix->position_m;
+        p_.template topLeftCorner<2, 2>() = fix->covariance;
+        p_.template topRightCorner<2, 2>().setZero();
+        p_.template bottomLeftCorner<2, 2>().setZero();
+        fix_position_ = fix->position_m;
+        fix_covariance_ = fix->covariance;
+        fix_epoch_ = k;
+        phase_ = Phase::one_fix;
+      }
+    }
+  }
+
+  Estimate estimate() const override {
+    Estimate out;
+    out.available = phase_ != Phase::none;
+    out.covariance_valid = out.available;
+    out.state.head<D>() = x_;
+    out.covariance.topLeftCorner<D, D>() = settings_.covariance_scale * p_;
+    return out;
+  }
+
+ protected:
+  virtual void update(std::span<const Observation> observations) = 0;
+
+  enum class Phase { none, prior_only, one_fix, tracking };
+  const EstimationProblem& problem_;
+  EstimatorSettings settings_;
+  ChannelNoise noise_;
+  Matrix phi_, q_;
+  Vector x_ = Vector::Zero();
+  Matrix p_ = Matrix::Zero();
+  Phase phase_ = Phase::none;
+  Eigen::Vector2d fix_position_ = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d fix_covariance_ = Eigen::Matrix2d::Zero();
+  int fix_epoch_ = 0;
+};
+
+// EKF in covariance form with the Joseph update, one scalar channel at a time, every channel
+// linearised at the predicted state x⁻ (so the sequence equals the joint update: the innovation
+// of each scalar is z − h(x⁻) − H (x − x⁻)). Why Joseph and not the information form: the
+// estimate itself is wanted at every epoch (for the errors and the NEES), which the information
+// form gives only after a solve; and the first update shrinks P₀ = 1000² m² to a few m² — five
+// decades — where the short form P − K H P loses symmetry and definiteness to cancellation,
+// while (I − KH) P (I − KH)ᵀ + K R Kᵀ is a sum of PSD terms. Scalar updates need no matrix
+// inverse (R is diagonal: channels and aircraft are independent).
+template <int D>
+class ExtendedKalmanFilter final : public KalmanFilterBase<D> {
+  using Base = KalmanFilterBase<D>;
+  using typename Base::Matrix;
+  using typename Base::Vector;
+
+ public:
+  using Base::Base;
+
+ protected:
+  void update(std::span<const Observation> observations) override {
+    const Vector predicted_state = this->x_;
+    for (const Observation& o : observations) {
+      const PredictedMeasurement predicted =
+          predict_measurement(predicted_state.template head<2>(), o);
+      if (!predicted.value.allFinite() || !predicted.jacobian.allFinite()) continue;
+      for (int c = 0; c < 3; ++c) {
+        if (!std::isfinite(o.value(c))) continue;
+        const double sigma = this->noise_.sigma_at(c, predicted.slant_range_m);
+        const double r = sigma * sigma;
+        Eigen::Matrix<double, 1, D> h = Eigen::Matrix<double, 1, D>::Zero();
+        h.template head<2>() = predicted.jacobian.row(c);
+        const double y =
+            innovation(c, o.value(c), predicted.value(c)) - h.dot(this->x_ - predicted_state);
+        const Vector ph = this->p_ * h.transpose();
+        const double s = h.dot(ph) + r;
+        const Vector gain = ph / s;
+        this->x_ += gain * y;
+        const Matrix a = Matrix::Identity() - gain * h;
+        this->p_ = a * this->p_ * a.transpose() + r * gain * gain.transpose();
+      }
+    }
+  }
+};
+
+// UKF with the spherical–radial cubature rule (the "cubature Kalman filter"; in Julier's scaled
+// unscented transform α = 1, β = 0, κ = 0): 2d points x ± √d · L e_j (P = L Lᵀ by Cholesky),
+// all with weight 1/(2d). Every weight is positive, so the predicted covariances are PSD by
+// construction (the classic κ = 3 − d gives a negative centre weight for d = 4), and the rule is
+// exact for polynomials of degree 3. The prediction is linear (exact). The update is sequential
+// over aircraft (their noises are independent), jointly over an aircraft's channels, with fresh
+// points from the current estimate each time; bearings are averaged as the centre's bearing
+// plus the mean wrapped difference, and the innovation is wrapped.
+template <int D>
+class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
+  using Base = KalmanFilterBase<D>;
+  using typename Base::Matrix;
+  using typename Base::Vector;
+  using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
+  using MeasurementMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
+  using CrossMatrix = Eigen::Matrix<double, D, Eigen::Dynamic, 0, D, 3>;
+
+ public:
+  using Base::Base;
+
+ protected:
+  void update(std::span<const Observation> observations) override {
+    constexpr int points = 2 * D;
+    const double spread = std::sqrt(static_cast<double>(D));
+    const double weight = 1.0 / points;
+    for (const Observation& o : observations) {
+      std::array<int, 3> channels{};
+      int m = 0;
+      for (int c = 0; c < 3; ++c) {
+        if (std::isfinite(o.value(c))) channels[m++] = c;
+      }
+      if (m == 0) continue;
+      const Eigen::LLT<Matrix> factor(this->p_);
+      if (factor.info() != Eigen::Success) continue;
+      const Matrix l = factor.matrixL();
+      const PredictedMeasurement centre = predict_measurement(this->x_.template head<2>(), o);
+      Eigen::Matrix<double, D, points> sigma_points;
+      Eigen::Matrix<double, Eigen::Dynamic, points, 0, 3, points> z(m, points);
+      for (int j = 0; j < D; ++j) {
+        sigma_points.col(j) = this->x_ + spread * l.col(j);
+        sigma_points.col(j + D) = this->x_ - spread * l.col(j);
+      }
+      for (int i = 0; i < points; ++i) {
+        const PredictedMeasurement p =
+            predict_measurement(sigma_points.col(i).template head<2>(), o);
+        for (int row = 0; row < m; ++row) {
+          const int c = channels[row];
+          z(row, i) =
+              c == 1 ? centre.value(1) + wrap_angle_rad(p.value(1) - centre.value(1)) : p.value(c);
+        }
+      }
+      if (!z.allFinite()) continue;
+      const MeasurementVector mean = z.rowwise().mean();
+      MeasurementMatrix pzz = MeasurementMatrix::Zero(m, m);
+      CrossMatrix pxz = CrossMatrix::Zero(D, m);
+      for (int i = 0; i < points; ++i) {
+        const MeasurementVector dz = z.col(i) - mean;
+        pzz += weight * dz * dz.transpose();
+        pxz += weight * (sigma_points.col(i) - this->x_) * dz.transpose();
+      }
+      MeasurementVector nu(m);
+      for (int row = 0; row < m; ++row) {
+        const int c = channels[row];
+        const double sigma = this->noise_.sigma_at(c, centre.slant_range_m);
+        pzz(row, row) += sigma * sigma;
+        nu(row) = innovation(c, o.value(c), mean(row));
+      }
+      const Eigen::LLT<MeasurementMatrix> pzz_factor(pzz);
+      if (pzz_factor.info() != Eigen::Success) continue;
+      const CrossMatrix gain = pzz_factor.solve(pxz.transpose()).transpose();
+      this->x_ += gain * nu;
+      this->p_ -= gain * pzz * gain.transpose();
+      this->p_ = 0.5 * (this->p_ + this->p_.transpose()).eval();
+    }
+  }
+};
+
+}  // namespace
+
+std::unique_ptr<Estimator> make_ekf(const EstimationProblem& problem,
+                                    const EstimatorSettings& settings) {
+  if (problem.dimension == 2) return std::make_unique<ExtendedKalmanFilter<2>>(problem, settings);
+  return std::make_unique<ExtendedKalmanFilter<4>>(problem, settings);
+}
+
+std::unique_ptr<Estimator> make_ukf(const EstimationProblem& problem,
+                                    const EstimatorSettings& settings) {
+  if (problem.dimension == 2) return std::make_unique<UnscentedKalmanFilter<2>>(problem, settings);
+  return std::make_unique<UnscentedKalmanFilter<4>>(problem, settings);
+}
+
+}  // namespace standoff::detail

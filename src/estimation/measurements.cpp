@@ -1,0 +1,137 @@
+#include "standoff/estimation/measurements.hpp"
+
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+
+#include "standoff/error.hpp"
+#include "standoff/estimation/random.hpp"
+#include "standoff/kinematics.hpp"
+
+namespace standoff {
+
+PredictedMeasurement predict_measurement(const Eigen::Vector2d& target_position_m,
+                                         const Observation& observation) {
+  const Eigen::Vector2d d = observation.aircraft_position_m - target_position_m;
+  const double rho = d.norm();
+  const double c = d.x() / rho, s = d.y() / rho;
+  const double dh = observation.height_m;
+  const double slant = dh == 0.0 ? rho : std::sqrt(rho * rho + dh * dh);
+  PredictedMeasurement out;
+  out.slant_range_m = slant;
+  out.value << slant, std::atan2(d.y(), d.x()), std::atan2(dh, rho);
+  const double elevation_rate = dh / (slant * slant);
+  out.jacobian << -(rho / slant) * c, -(rho / slant) * s,  // ∂s/∂p_t = −(ρ/s) uᵀ
+      s / rho, -c / rho,                                   // ∂θ/∂p_t = vᵀ/ρ
+      elevation_rate * c, elevation_rate * s;              // ∂ε/∂p_t = (Δh/s²) uᵀ
+  return out;
+}
+
+EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
+                                                   const Trajectory& trajectory) {
+  EstimationProblem problem;
+  problem.information = scenario.information_options();
+  problem.information.validate();
+  problem.model = problem.information.model;
+  problem.dimension = state_dimension(problem.model);
+  problem.step_s = scenario.time.step_s;
+  problem.epochs = trajectory.rows() - 1;
+  problem.aircraft = trajectory.aircraft();
+  const int epochs = problem.epochs;
+  problem.aircraft_x_m = trajectory.x_m.bottomRows(epochs);
+  problem.aircraft_y_m = trajectory.y_m.bottomRows(epochs);
+  problem.aircraft_heading_rad = trajectory.heading_rad.bottomRows(epochs);
+  problem.aircraft_altitude_m = trajectory.aircraft_altitude_m;
+  problem.target_altitude_m = trajectory.target_altitude_m;
+  problem.initial_state << scenario.target.position_m, scenario.target.velocity_mps;
+  if (problem.model == TargetModel::static_position) problem.initial_state.tail<2>().setZero();
+  problem.sensor = scenario.sensor;
+  const int d = problem.dimension;
+  const Eigen::MatrixXd prior_information = problem.information.prior_information();
+  problem.has_prior = prior_information.cwiseAbs().maxCoeff() > 0.0;
+  if (problem.has_prior) {
+    problem.prior_information.topLeftCorner(d, d) = prior_information;
+    problem.prior_covariance.topLeftCorner(d, d) =
+        prior_information.llt().solve(Eigen::MatrixXd::Identity(d, d));
+  }
+  const EstimationOptions& estimation = scenario.estimation;
+  if (problem.model == TargetModel::constant_velocity) {
+    problem.process_noise_sigma = estimation.process_noise_acceleration_sigma_mps2.value_or(0.0);
+  } else {
+    problem.process_noise_sigma = estimation.process_noise_position_sigma_m.value_or(0.0);
+  }
+  return problem;
+}
+
+MeasurementSimulator::MeasurementSimulator(const EstimationProblem& problem) : problem_(problem) {
+  const SensorModel& sensor = problem.sensor;
+  sigma_ = {sensor.range_sigma_m, sensor.bearing_sigma_rad, sensor.elevation_sigma_rad};
+  for (int c = 0; c < channel_count; ++c) measured_[c] = std::isfinite(sigma_[c]);
+  if (problem.has_prior) {
+    const int d = problem.dimension;
+    prior_factor_.topLeftCorner(d, d) =
+        Eigen::MatrixXd(problem.prior_covariance.topLeftCorner(d, d)).llt().matrixL();
+  }
+}
+
+void MeasurementSimulator::reset(std::uint64_t seed, std::uint64_t run) {
+  engine_.seed(run_stream_seed(seed, run));
+  normal_.reset();
+  truth_ = problem_.initial_state;
+}
+
+Eigen::Vector4d MeasurementSimulator::draw_initial_estimate() {
+  Eigen::Vector4d w = Eigen::Vector4d::Zero();
+  for (int i = 0; i < problem_.dimension; ++i) w(i) = normal();
+  if (!problem_.has_prior) return truth_;
+  return truth_ + prior_factor_ * w;
+}
+
+void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
+  out.clear();
+  const double step = problem_.step_s;
+  if (problem_.model == TargetModel::constant_velocity) {
+    truth_.head<2>() += step * truth_.tail<2>();
+    if (problem_.has_process_noise()) {
+      const Eigen::Vector2d a(problem_.process_noise_sigma * normal(),
+                              problem_.process_noise_sigma * normal());
+      truth_.head<2>() += 0.5 * step * step * a;
+      truth_.tail<2>() += step * a;
+    }
+  } else if (problem_.has_process_noise()) {
+    truth_.x() += problem_.process_noise_sigma * normal();
+    truth_.y() += problem_.process_noise_sigma * normal();
+  }
+  const SensorLimits& limits = problem_.sensor.limits;
+  const int row = k - 1;
+  for (int i = 0; i < problem_.aircraft; ++i) {
+    Observation observation;
+    observation.aircraft_position_m << problem_.aircraft_x_m(row, i), problem_.aircraft_y_m(row, i);
+    observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
+    const Eigen::Vector2d d = observation.aircraft_position_m - truth_.head<2>();
+    SensingPose pose;
+    pose.range_m = d.norm();
+    pose.bearing_rad = std::atan2(d.y(), d.x());
+    pose.height_m = observation.height_m;
+    pose.heading_rad = problem_.aircraft_heading_rad(row, i);
+    const double slant = slant_range_m(pose);
+    const double detection = uniform();
+    std::array<double, channel_count> noise{};
+    for (int c = 0; c < channel_count; ++c) noise[c] = measured_[c] ? normal() : 0.0;
+    if (!(pose.range_m > 0.0) || !in_view(limits, pose) ||
+        !(detection < limits.detection_probability)) {
+      continue;
+    }
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    double range_sigma = sigma_[0];
+    if (limits.range_sigma_exponent != 0.0) {
+      range_sigma *= std::pow(slant / limits.range_sigma_reference_m, limits.range_sigma_exponent);
+    }
+    observation.value << (measured_[0] ? slant + range_sigma * noise[0] : nan),
+        (measured_[1] ? wrap_angle_rad(pose.bearing_rad + sigma_[1] * noise[1]) : nan),
+        (measured_[2] ? std::atan2(pose.height_m, pose.range_m) + sigma_[2] * noise[2] : nan);
+    out.push_back(observation);
+  }
+}
+
+}  // namespace standoff

@@ -1,0 +1,186 @@
+// The batch maximum-likelihood estimator (docs/estimation.md, "Batch MLE").
+//
+// At epoch k it maximises the likelihood of every measurement of epochs 1..k over the state at
+// epoch k (2 parameters static, 4 for the deterministic constant-velocity model: the state at
+// epoch j is Φ^{j−k} θ). When the scenario has a prior P₀ it enters as one more Gaussian term
+// (x₀(θ) − x̂₀)ᵀ P₀⁻¹ (x₀(θ) − x̂₀) with x̂₀ the drawn initial estimate, so that the estimator
+// uses exactly the information of the bound J_k (strictly it is then a MAP estimate; with
+// Eq. 36's P₀ this term is 1e-4 of one epoch's information). Solver: Gauss–Newton with step
+// halving, in Eigen. With d <= 4 parameters the normal matrix N = Σ aᵀa is 4×4, so each
+// iteration is one pass over the stored measurements plus a 4×4 Cholesky; a general
+// least-squares library (Ceres) would add a dependency and buy nothing here: no robust loss is
+// wanted (the noise is Gaussian by construction) and there is no sparsity to exploit.
+// Warm start: the previous epoch's solution propagated by Φ (exact for this model). The
+// iteration stops when the Newton decrement gᵀN⁻¹g falls below mle_decrement_tolerance (after
+// taking that last step): Gauss–Newton's error after a step from Mahalanobis distance δ is of
+// order κδ², with κ ~ σ/ρ the measurement's curvature relative to its noise (≈ 0.02 for the
+// Table 1 geometry), so a decrement of 1e-2 (δ = 0.1) leaves an error far below 1e-3 of the
+// estimate's standard deviation.
+#include <Eigen/Cholesky>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+#include "common.hpp"
+
+namespace standoff::detail {
+namespace {
+
+template <int D>
+class BatchMle final : public Estimator {
+  using Vector = Eigen::Matrix<double, D, 1>;
+  using Matrix = Eigen::Matrix<double, D, D>;
+
+ public:
+  BatchMle(const EstimationProblem& problem, const EstimatorSettings& settings)
+      : problem_(problem),
+        settings_(settings),
+        noise_(problem.sensor),
+        phi_(transition<D>(problem)),
+        prior_information_(problem.prior_information.topLeftCorner<D, D>()) {
+    observations_.reserve(static_cast<std::size_t>(problem.epochs) * problem.aircraft);
+    epochs_.reserve(observations_.capacity());
+  }
+
+  void reset(const Eigen::Vector4d& prior_mean) override {
+    observations_.clear();
+    epochs_.clear();
+    prior_mean_ = prior_mean.head<D>();
+    theta_ = prior_mean_;
+    prior_covariance_ = problem_.prior_covariance.topLeftCorner<D, D>();
+    started_ = problem_.has_prior && settings_.init == Initialisation::prior;
+    covariance_valid_ = false;
+    epoch_ = 0;
+  }
+
+  void process(int k, std::span<const Observation> observations) override {
+    epoch_ = k;
+    for (const Observation& o : observations) {
+      observations_.push_back(o);
+      epochs_.push_back(k);
+    }
+    theta_ = phi_ * theta_;  // warm start (or the prior mean, predicted)
+    if (!started_) {
+      prior_covariance_ = phi_ * prior_covariance_ * phi_.transpose();
+      const std::optional<PositionFix> fix = position_fix(problem_, observations);
+      if (!fix) return;
+      theta_.template head<2>() = fix->position_m;  // velocity: the prior mean's, predicted
+      started_ = true;
+    }
+    solve();
+  }
+
+  Estimate estimate() const override {
+    Estimate out;
+    out.state.head<D>() = theta_;
+    if (started_) {
+      out.available = true;
+      out.covariance_valid = covariance_valid_;
+      out.covariance.topLeftCorner<D, D>() = settings_.covariance_scale * covariance_;
+    } else if (problem_.has_prior) {  // not started yet: the prior, predicted
+      out.available = true;
+      out.covariance_valid = true;
+      out.covariance.topLeftCorner<D, D>() = settings_.covariance_scale * prior_covariance_;
+    }
+    return out;
+  }
+
+ private:
+  // Cost (twice the negative log-likelihood up to a constant), normal matrix and gradient at θ.
+  double evaluate(const Vector& theta, Matrix& normal, Vector& gradient) const {
+    normal.setZero();
+    gradient.setZero();
+    double cost = 0.0;
+    const double step = problem_.step_s;
+    for (std::size_t n = 0; n < observations_.size(); ++n) {
+      const Observation& o = observations_[n];
+      const double tau = (epochs_[n] - epoch_) * step;  // x_j = Φ^{j−k} θ
+      Eigen::Vector2d position = theta.template head<2>();
+      if constexpr (D == 4) position += tau * theta.template tail<2>();
+      const PredictedMeasurement predicted = predict_measurement(position, o);
+      for (int c = 0; c < 3; ++c) {
+        if (!std::isfinite(o.value(c))) continue;
+        const double sigma = noise_.sigma_at(c, predicted.slant_range_m);
+        const double r = innovation(c, o.value(c), predicted.value(c)) / sigma;
+        Eigen::Matrix<double, 1, D> a;
+        a.template head<2>() = predicted.jacobian.row(c) / sigma;
+        if constexpr (D == 4) a.template tail<2>() = tau * a.template head<2>();
+        normal.noalias() += a.transpose() * a;
+        gradient.noalias() += a.transpose() * r;
+        cost += r * r;
+      }
+    }
+    if (problem_.has_prior) {
+      // x₀(θ) = Φ^{−k} θ = B θ; residual x̂₀ − Bθ.
+      Matrix b = Matrix::Identity();
+      if constexpr (D == 4) {
+        b.template topRightCorner<2, 2>().diagonal().setConstant(-epoch_ * step);
+      }
+      const Vector e = prior_mean_ - b * theta;
+      const Matrix bj = b.transpose() * prior_information_;
+      normal.noalias() += bj * b;
+      gradient.noalias() += bj * e;
+      cost += e.dot(prior_information_ * e);
+    }
+    return cost;
+  }
+
+  void solve() {
+    Matrix normal;
+    Vector gradient;
+    Vector previous = theta_, step = Vector::Zero();
+    double previous_cost = std::numeric_limits<double>::infinity();
+    int halvings = 0;
+    covariance_valid_ = false;
+    for (int iteration = 0; iteration < settings_.mle_max_iterations; ++iteration) {
+      const double cost = evaluate(theta_, normal, gradient);
+      if (!(cost <= previous_cost)) {  // no decrease (or nan): halve the last step
+        if (++halvings > 40) {
+          theta_ = previous;
+          evaluate(theta_, normal, gradient);
+          break;
+        }
+        step *= 0.5;
+        theta_ = previous + step;
+        continue;
+      }
+      const Eigen::LLT<Matrix> factor(normal);
+      if (factor.info() != Eigen::Success) return;
+      step = factor.solve(gradient);
+      const double decrement = gradient.dot(step);
+      previous = theta_;
+      previous_cost = cost;
+      theta_ += step;
+      if (decrement < settings_.mle_decrement_tolerance) break;
+    }
+    const Eigen::LLT<Matrix> factor(normal);
+    if (factor.info() != Eigen::Success) return;
+    covariance_ = factor.solve(Matrix::Identity());
+    covariance_valid_ = covariance_.allFinite();
+  }
+
+  const EstimationProblem& problem_;
+  EstimatorSettings settings_;
+  ChannelNoise noise_;
+  Matrix phi_;
+  Matrix prior_information_;
+  std::vector<Observation> observations_;
+  std::vector<int> epochs_;
+  Vector prior_mean_ = Vector::Zero();
+  Vector theta_ = Vector::Zero();
+  Matrix prior_covariance_ = Matrix::Zero();
+  Matrix covariance_ = Matrix::Zero();
+  bool started_ = false;
+  bool covariance_valid_ = false;
+  int epoch_ = 0;
+};
+
+}  // namespace
+
+std::unique_ptr<Estimator> make_mle(const EstimationProblem& problem,
+                                    const EstimatorSettings& settings) {
+  if (problem.dimension == 2) return std::make_unique<BatchMle<2>>(problem, settings);
+  return std::make_unique<BatchMle<4>>(problem, settings);
+}
+
+}  // namespace standoff::detail

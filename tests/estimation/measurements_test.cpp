@@ -1,0 +1,189 @@
+// Truth and measurement simulation, the fixed-size measurement function, the per-run streams.
+#include "standoff/estimation/measurements.hpp"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/LU>
+#include <cmath>
+#include <random>
+#include <set>
+
+#include "compare.hpp"
+#include "standoff/estimation/estimators.hpp"
+#include "standoff/estimation/random.hpp"
+#include "standoff/io/scenario_file.hpp"
+#include "standoff/simulation.hpp"
+
+namespace standoff {
+namespace {
+
+using testing::Compare;
+using testing::MatricesNear;
+
+Scenario fig3() { return load_scenario(STANDOFF_SOURCE_DIR "/examples/fig3_gvf.toml"); }
+
+TEST(Measurements, PredictionMatchesTheSensingModule) {
+  // predict_measurement re-implements measure() and measurement_jacobian() of sensing/ without
+  // checks; they must agree at random poses, negative heights and the ±π cut included.
+  std::mt19937_64 random(7);
+  std::uniform_real_distribution<double> coordinate(-800.0, 800.0), height(-300.0, 300.0);
+  for (int i = 0; i < 500; ++i) {
+    Observation o;
+    o.aircraft_position_m << coordinate(random), coordinate(random);
+    o.height_m = height(random);
+    const Eigen::Vector2d target(coordinate(random), coordinate(random));
+    const Eigen::Vector2d d = o.aircraft_position_m - target;
+    SensingPose pose;
+    pose.range_m = d.norm();
+    pose.bearing_rad = std::atan2(d.y(), d.x());
+    pose.height_m = o.height_m;
+    const PredictedMeasurement p = predict_measurement(target, o);
+    EXPECT_TRUE(MatricesNear(p.value, measure(pose), 1e-12));
+    EXPECT_TRUE(MatricesNear(p.jacobian, measurement_jacobian(pose), 1e-12, Compare::absolute));
+  }
+}
+
+TEST(Measurements, RunStreamsDependOnSeedAndRunOnly) {
+  std::set<std::uint64_t> seeds;
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    for (std::uint64_t run = 0; run < 50; ++run) seeds.insert(run_stream_seed(seed, run));
+  }
+  EXPECT_EQ(seeds.size(), 1000u);  // no collisions among neighbouring (seed, run)
+  EXPECT_EQ(run_stream(3, 9)(), run_stream(3, 9)());
+  // splitmix64 reference value: the first output of the generator seeded with 0 (Vigna's
+  // splitmix64.c) is 0xE220A8397B1DCDAF.
+  EXPECT_EQ(splitmix64_mix(0), 0xE220A8397B1DCDAFULL);
+}
+
+TEST(Measurements, DeterministicTruthIsTheScenarioTarget) {
+  const Scenario scenario = fig3();
+  const Trajectory trajectory = simulate(scenario);
+  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
+  MeasurementSimulator simulator(problem);
+  simulator.reset(1, 0);
+  simulator.draw_initial_estimate();
+  std::vector<Observation> observations;
+  for (int k = 1; k <= problem.epochs; ++k) {
+    simulator.advance(k, observations);
+    ASSERT_EQ(observations.size(), 2u);
+    // Positions accumulate k additions of T v: agreement to 1e-9 m over 450 steps.
+    EXPECT_NEAR(simulator.truth().x(), trajectory.target_x_m(k), 1e-9);
+    EXPECT_NEAR(simulator.truth().y(), trajectory.target_y_m(k), 1e-9);
+    EXPECT_DOUBLE_EQ(observations[0].aircraft_position_m.x(), trajectory.x_m(k, 0));
+  }
+}
+
+TEST(Measurements, NoiseHasTheModelsStatistics) {
+  // 4000 epochs × 2 aircraft of the Fig. 3 geometry: the standardised range and bearing
+  // residuals have mean 0 and variance 1 within 4 standard errors (SE of a mean 1/√n, of a
+  // variance √(2/n) for Gaussian data).
+  Scenario scenario = fig3();
+  scenario.time.steps = 4000;
+  scenario.sensor.range_sigma_m = 7.0;
+  const Trajectory trajectory = simulate(scenario);
+  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
+  MeasurementSimulator simulator(problem);
+  simulator.reset(11, 3);
+  simulator.draw_initial_estimate();
+  std::vector<Observation> observations;
+  double sum[2] = {0, 0}, sum2[2] = {0, 0};
+  int n = 0;
+  for (int k = 1; k <= problem.epochs; ++k) {
+    simulator.advance(k, observations);
+    for (const Observation& o : observations) {
+      const PredictedMeasurement truth = predict_measurement(simulator.truth().head<2>(), o);
+      const double r = (o.value(0) - truth.value(0)) / 7.0;
+      const double b =
+          std::remainder(o.value(1) - truth.value(1), 2 * M_PI) / scenario.sensor.bearing_sigma_rad;
+      EXPECT_TRUE(std::isnan(o.value(2)));  // elevation not measured
+      sum[0] += r, sum2[0] += r * r, sum[1] += b, sum2[1] += b * b;
+      ++n;
+    }
+  }
+  for (int c = 0; c < 2; ++c) {
+    EXPECT_NEAR(sum[c] / n, 0.0, 4.0 / std::sqrt(n));
+    EXPECT_NEAR(sum2[c] / n, 1.0, 4.0 * std::sqrt(2.0 / n));
+  }
+}
+
+TEST(Measurements, DropOutsAndLimits) {
+  Scenario scenario = fig3();
+  scenario.time.steps = 2000;
+  scenario.sensor.limits.detection_probability = 0.7;
+  const Trajectory trajectory = simulate(scenario);
+  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
+  MeasurementSimulator simulator(problem);
+  simulator.reset(5, 0);
+  simulator.draw_initial_estimate();
+  std::vector<Observation> observations;
+  long arrived = 0;
+  for (int k = 1; k <= problem.epochs; ++k) {
+    simulator.advance(k, observations);
+    arrived += static_cast<long>(observations.size());
+  }
+  // Binomial(4000, 0.7): within 4 standard deviations √(n p (1 − p)).
+  const double n = 2.0 * problem.epochs;
+  EXPECT_NEAR(arrived, 0.7 * n, 4.0 * std::sqrt(n * 0.7 * 0.3));
+
+  // Nothing beyond max_range_m: with a limit below every aircraft's range, nothing arrives.
+  scenario.sensor.limits.detection_probability = 1.0;
+  scenario.sensor.limits.max_range_m = 250.0;
+  const Trajectory near = simulate(scenario);
+  const EstimationProblem limited = EstimationProblem::from_scenario(scenario, near);
+  MeasurementSimulator blind(limited);
+  blind.reset(5, 0);
+  blind.draw_initial_estimate();
+  for (int k = 1; k <= limited.epochs; ++k) {
+    blind.advance(k, observations);
+    EXPECT_TRUE(observations.empty()) << "k = " << k;
+  }
+}
+
+TEST(Measurements, ProcessNoiseDrawsTheModelsAcceleration) {
+  // DWNA: over one step the velocity changes by T a, a ~ N(0, σ_a² I); over many runs the
+  // velocity change after K steps has variance K σ_a² T² per axis (within 4 SE, √(2/n)).
+  Scenario scenario = load_scenario(STANDOFF_SOURCE_DIR "/examples/process_noise_gvf.toml");
+  scenario.time.steps = 50;
+  const Trajectory trajectory = simulate(scenario);
+  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
+  const double sigma_a = *scenario.estimation.process_noise_acceleration_sigma_mps2;
+  MeasurementSimulator simulator(problem);
+  std::vector<Observation> observations;
+  double sum2 = 0.0;
+  const int runs = 2000;
+  for (int run = 0; run < runs; ++run) {
+    simulator.reset(2, static_cast<std::uint64_t>(run));
+    simulator.draw_initial_estimate();
+    for (int k = 1; k <= problem.epochs; ++k) simulator.advance(k, observations);
+    sum2 += (simulator.truth().z() - scenario.target.velocity_mps.x()) *
+            (simulator.truth().z() - scenario.target.velocity_mps.x());
+  }
+  const double expected = problem.epochs * sigma_a * sigma_a;
+  EXPECT_NEAR(sum2 / runs / expected, 1.0, 4.0 * std::sqrt(2.0 / runs));
+}
+
+TEST(Measurements, PositionFixInvertsRangeAndBearing) {
+  // One aircraft with range and bearing, noise-free: the fix is the target, and its
+  // covariance is the inverse of the measurement information of sensing/.
+  Scenario scenario = fig3();
+  const Trajectory trajectory = simulate(scenario);
+  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
+  Observation o;
+  o.aircraft_position_m << 250.0, 120.0;
+  const Eigen::Vector2d target(10.0, -30.0);
+  o.value = predict_measurement(target, o).value;
+  o.value(2) = std::numeric_limits<double>::quiet_NaN();
+  const std::optional<PositionFix> fix = position_fix(problem, std::span(&o, 1));
+  ASSERT_TRUE(fix);
+  EXPECT_TRUE(MatricesNear(fix->position_m, target, 1e-9, Compare::absolute));
+  const Eigen::Vector2d d = o.aircraft_position_m - target;
+  const Eigen::Matrix2d information =
+      measurement_information(scenario.sensor, d.norm(), std::atan2(d.y(), d.x()));
+  EXPECT_TRUE(MatricesNear(fix->covariance, Eigen::Matrix2d(information.inverse()), 1e-9));
+  // A single bearing fixes nothing.
+  o.value(0) = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(position_fix(problem, std::span(&o, 1)));
+}
+
+}  // namespace
+}  // namespace standoff
