@@ -1,0 +1,264 @@
+// `standoff montecarlo SCENARIO.toml --runs N --seed S --out DIR`: an estimator in Monte Carlo
+// against the Cramér–Rao bound (docs/estimation.md).
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+
+#include "commands.hpp"
+#include "standoff/error.hpp"
+#include "standoff/estimation/monte_carlo.hpp"
+#include "standoff/io/scenario_file.hpp"
+#include "standoff/io/table.hpp"
+#include "standoff/version.hpp"
+
+namespace standoff::cli {
+namespace {
+
+struct MonteCarloArguments {
+  std::string scenario_path;
+  std::string out;
+  long long runs = 0;
+  long long seed = 0;
+  std::string estimator = "ekf";
+  std::string init = "prior";
+  int threads = 1;
+  bool progress = false;
+};
+
+nlohmann::json number(double value) {
+  if (std::isfinite(value)) return value;
+  return format_value(value);
+}
+
+// runs.csv, streamed: rows go to a hidden temporary file in DIR that is renamed when complete.
+class RunsFile {
+ public:
+  explicit RunsFile(const std::filesystem::path& path)
+      : path_(path), temporary_(path.parent_path() / ("." + path.filename().string() + ".part")) {
+    stream_.open(temporary_, std::ios::out | std::ios::trunc);
+    if (!stream_) throw Error(fmt::format("cannot write {}", temporary_.string()));
+    stream_ << "run,final_position_error_m,final_velocity_error_mps,final_nees,diverged,"
+               "first_diverged_epoch\n";
+  }
+  ~RunsFile() {
+    if (!committed_) {
+      stream_.close();
+      std::error_code ignored;
+      std::filesystem::remove(temporary_, ignored);
+    }
+  }
+  void add(const RunRecord& r) {
+    stream_ << r.run << ',' << format_value(r.final_position_error_m) << ','
+            << format_value(r.final_velocity_error_mps) << ',' << format_value(r.final_nees) << ','
+            << (r.diverged ? 1 : 0) << ',' << r.first_diverged_epoch << '\n';
+  }
+  void commit() {
+    stream_.flush();
+    stream_.close();
+    if (!stream_) throw Error(fmt::format("writing {} failed", temporary_.string()));
+    std::filesystem::rename(temporary_, path_);
+    committed_ = true;
+  }
+
+ private:
+  std::filesystem::path path_, temporary_;
+  std::ofstream stream_;
+  bool committed_ = false;
+};
+
+}  // namespace
+
+Runner add_montecarlo_command(CLI::App& app) {
+  auto arguments = std::make_shared<MonteCarloArguments>();
+  app.footer(
+      "Run an estimator N times on simulated measurements of the scenario (same aircraft paths,\n"
+      "fresh noise, drop-outs and initial estimate per run) and compare it with the Cramer-Rao\n"
+      "bound of the same trajectory. Writes:\n"
+      "  DIR/montecarlo.csv  one row per epoch k = 1..steps: k, t_s, rmse_position_m,\n"
+      "                      crlb_position_m (sqrt trace of the bound's position block),\n"
+      "                      rmse_velocity_mps, crlb_velocity_mps, anees (mean NEES / state\n"
+      "                      dimension; 1 when consistent), anees_lower_95, anees_upper_95 (chi^2\n"
+      "                      band for N runs), runs_diverged (error > 5 sqrt trace CRLB_pos),\n"
+      "                      runs_estimated, rmse_position_se_m, rmse_velocity_se_mps (Monte\n"
+      "                      Carlo standard errors)\n"
+      "  DIR/runs.csv        one row per run: final errors, NEES, diverged, first diverged epoch\n"
+      "  DIR/run.json        every parameter, the seed, the estimator's settings, the totals\n"
+      "                      (written last: its presence means the study is complete)\n"
+      "Run r draws from mt19937_64 seeded by splitmix64(splitmix64(seed) xor r): the outputs are\n"
+      "bit-identical for any --threads. Progress (runs, runs/s, ETA) goes to stderr when it is a\n"
+      "terminal, or with --progress. See docs/estimation.md.\n"
+      "Exit status: 0 done, 2 bad input (e.g. --runs 0, a negative --seed, --estimator mle with\n"
+      "process noise).");
+  app.add_option("scenario", arguments->scenario_path, "scenario file (TOML)")
+      ->required()
+      ->type_name("SCENARIO.toml");
+  app.add_option("--runs", arguments->runs, "Monte Carlo runs N >= 1")->required()->type_name("N");
+  app.add_option("--seed", arguments->seed, "seed of the study, an integer >= 0")
+      ->required()
+      ->type_name("S");
+  app.add_option("--estimator", arguments->estimator, "ekf (default), ukf or mle")
+      ->type_name("NAME");
+  app.add_option("--init", arguments->init,
+                 "prior (default: initial estimate drawn from P0) or measurements (the first "
+                 "epochs' fixes)")
+      ->type_name("HOW");
+  app.add_option("--threads", arguments->threads, "worker threads (results do not depend on it)")
+      ->type_name("T");
+  app.add_flag("--progress", arguments->progress,
+               "print progress on stderr even when it is not a terminal");
+  app.add_option("--out", arguments->out, "output folder (created if missing)")
+      ->required()
+      ->type_name("DIR");
+
+  return [arguments]() {
+    const MonteCarloArguments& a = *arguments;
+    const Scenario scenario = load_scenario(a.scenario_path);
+    if (a.runs < 1) {
+      throw InputError("--runs", std::to_string(a.runs), "must be an integer >= 1");
+    }
+    if (a.seed < 0) {
+      throw InputError("--seed", std::to_string(a.seed),
+                       "must be an integer in [0, 9223372036854775807]");
+    }
+    if (a.threads < 1 || a.threads > 256) {
+      throw InputError("--threads", std::to_string(a.threads), "must be an integer in [1, 256]");
+    }
+    MonteCarloOptions options;
+    options.runs = a.runs;
+    options.seed = static_cast<std::uint64_t>(a.seed);
+    options.threads = a.threads;
+    options.estimator.kind = parse_estimator(a.estimator, "--estimator");
+    options.estimator.init = parse_initialisation(a.init, "--init");
+    options.validate();
+    // A misfit (mle with process noise) is refused before anything is written.
+    {
+      const InformationOptions information = scenario.information_options();
+      const bool noise =
+          information.process_noise && information.process_noise->cwiseAbs().maxCoeff() > 0.0;
+      if (options.estimator.kind == EstimatorKind::mle && noise) {
+        throw InputError("--estimator", "mle",
+                         "needs a deterministic target: the scenario sets estimation."
+                         "process_noise_*; use ekf or ukf, or remove the process noise");
+      }
+    }
+    prepare_output_directory(a.out);
+    const std::filesystem::path out(a.out);
+    std::error_code ignored;
+    std::filesystem::remove(out / "run.json", ignored);  // would vouch for files not yet written
+
+    const bool show_progress = a.progress || ::isatty(::fileno(stderr)) != 0;
+    const auto start = std::chrono::steady_clock::now();
+    auto last_print = start;
+    if (show_progress) {
+      options.progress = [&](long long done) {
+        const auto now = std::chrono::steady_clock::now();
+        if (now - last_print < std::chrono::seconds(1) && done < a.runs) return;
+        if (now - start < std::chrono::seconds(1)) return;  // quiet for short studies
+        last_print = now;
+        const double elapsed = std::chrono::duration<double>(now - start).count();
+        const double rate = done / elapsed;
+        print_progress(fmt::format("montecarlo: {}/{} runs, {:.0f} runs/s, ETA {:.0f} s", done,
+                                   a.runs, rate, (a.runs - done) / rate));
+      };
+    }
+    RunsFile runs_file(out / "runs.csv");
+    options.on_run = [&](const RunRecord& record) { runs_file.add(record); };
+    const MonteCarloResult result = run_monte_carlo(scenario, options);
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+    const Table table = monte_carlo_table(result);
+    write_file_atomically(out / "montecarlo.csv", table.to_csv());
+    runs_file.commit();
+
+    const Eigen::Index last = result.epoch.size() - 1;
+    nlohmann::json run;
+    run["standoff_version"] = kVersion;
+    run["scenario_file"] = a.scenario_path;
+    run["scenario"] = scenario_to_json(scenario);
+    run["sigma_hat"] = number(scenario.sensor.sigma_hat(scenario.policy.standoff_m));
+    run["runs"] = a.runs;
+    run["seed"] = a.seed;
+    run["threads"] = a.threads;
+    run["random"] = {{"generator", "std::mt19937_64"},
+                     {"run_seed", "splitmix64(splitmix64(seed) xor run)"}};
+    nlohmann::json estimator = {
+        {"name", a.estimator},
+        {"init", a.init},
+        {"covariance_scale", options.estimator.covariance_scale},
+    };
+    const bool has_prior =
+        scenario.information_options().prior_information().cwiseAbs().maxCoeff() > 0.0;
+    estimator["init_used"] =
+        has_prior ? a.init : "measurements (the model has no prior to draw from)";
+    if (options.estimator.kind == EstimatorKind::ekf) {
+      estimator["form"] =
+          "covariance form, Joseph update, sequential scalar channels "
+          "linearised at the predicted state";
+    } else if (options.estimator.kind == EstimatorKind::ukf) {
+      estimator["sigma_points"] =
+          "spherical-radial cubature: 2d points, weights 1/(2d) "
+          "(alpha = 1, beta = 0, kappa = 0); sequential over aircraft";
+    } else {
+      estimator["solver"] = "Gauss-Newton with step halving over epochs 1..k, warm-started";
+      estimator["decrement_tolerance"] = options.estimator.mle_decrement_tolerance;
+      estimator["max_iterations"] = options.estimator.mle_max_iterations;
+      estimator["prior_term"] = has_prior;
+    }
+    run["estimator"] = estimator;
+    run["divergence"] = {
+        {"factor", options.divergence_factor},
+        {"definition",
+         "position estimate not finite, or position error > factor * sqrt(trace CRLB_pos,k)"}};
+    nlohmann::json final_epoch = {
+        {"k", result.epoch(last)},
+        {"rmse_position_m", number(result.rmse_position_m(last))},
+        {"rmse_position_se_m", number(result.rmse_position_se_m(last))},
+        {"crlb_position_m", number(result.crlb_position_m(last))},
+        {"position_efficiency_ratio",
+         number(result.rmse_position_m(last) / result.crlb_position_m(last))},
+        {"position_efficiency_ratio_se",
+         number(result.rmse_position_se_m(last) / result.crlb_position_m(last))},
+        {"anees", number(result.anees(last))},
+        {"anees_lower_95", number(result.anees_lower_95(last))},
+        {"anees_upper_95", number(result.anees_upper_95(last))},
+        {"runs_estimated", result.runs_estimated(last)},
+    };
+    if (result.has_velocity) {
+      final_epoch["rmse_velocity_mps"] = number(result.rmse_velocity_mps(last));
+      final_epoch["rmse_velocity_se_mps"] = number(result.rmse_velocity_se_mps(last));
+      final_epoch["crlb_velocity_mps"] = number(result.crlb_velocity_mps(last));
+      final_epoch["velocity_efficiency_ratio"] =
+          number(result.rmse_velocity_mps(last) / result.crlb_velocity_mps(last));
+    }
+    int epochs_outside_band = 0;
+    for (Eigen::Index j = 0; j < result.anees.size(); ++j) {
+      epochs_outside_band += !(result.anees(j) >= result.anees_lower_95(j) &&
+                               result.anees(j) <= result.anees_upper_95(j));
+    }
+    run["totals"] = {
+        {"final_epoch", final_epoch},
+        {"runs_ever_diverged", result.runs_ever_diverged},
+        {"runs_diverged_final", result.runs_diverged_final},
+        {"epochs_anees_outside_band", epochs_outside_band},
+        {"epochs", result.epoch.size()},
+        {"elapsed_s", elapsed},
+        {"run_epochs_per_s", elapsed > 0.0 ? a.runs * result.epoch.size() / elapsed : 0.0}};
+    run["files"] = {"montecarlo.csv", "runs.csv"};
+    run["columns"] = table.names();
+    write_file_atomically(out / "run.json", run.dump(2) + "\n");  // last
+    print_progress(fmt::format(
+        "montecarlo: {} runs of {} ({} init), {} epochs in {:.1f} s; final RMSE/sqrt(CRLB) "
+        "position {:.3f} +- {:.3f}; wrote {}",
+        a.runs, a.estimator, a.init, result.epoch.size(), elapsed,
+        result.rmse_position_m(last) / result.crlb_position_m(last),
+        result.rmse_position_se_m(last) / result.crlb_position_m(last), out.string()));
+    return 0;
+  };
+}
+
+}  // namespace standoff::cli
