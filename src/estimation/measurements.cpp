@@ -19,7 +19,7 @@ PredictedMeasurement predict_measurement(const Eigen::Vector2d& target_position_
   const double slant = dh == 0.0 ? rho : std::sqrt(rho * rho + dh * dh);
   PredictedMeasurement out;
   out.slant_range_m = slant;
-  out.value << slant, std::atan2(d.y(), d.x()), std::atan2(dh, rho);
+  out.value << slant, std::atan2(d.y(), d.x()), dh == 0.0 ? 0.0 : std::atan2(dh, rho);
   const double elevation_rate = dh / (slant * slant);
   out.jacobian << -(rho / slant) * c, -(rho / slant) * s,  // ∂s/∂p_t = −(ρ/s) uᵀ
       s / rho, -c / rho,                                   // ∂θ/∂p_t = vᵀ/ρ

@@ -17,6 +17,7 @@
 // Table 1 geometry), so a decrement of 1e-2 (δ = 0.1) leaves an error far below 1e-3 of the
 // estimate's standard deviation.
 #include <Eigen/Cholesky>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -39,6 +40,9 @@ class BatchMle final : public Estimator {
         phi_(transition<D>(problem)),
         prior_information_(problem.prior_information.topLeftCorner<D, D>()) {
     observations_.reserve(static_cast<std::size_t>(problem.epochs) * problem.aircraft);
+    const SensorModel& sensor = problem.sensor;
+    measured_ = {std::isfinite(sensor.range_sigma_m), std::isfinite(sensor.bearing_sigma_rad),
+                 std::isfinite(sensor.elevation_sigma_rad)};
     epochs_.reserve(observations_.capacity());
   }
 
@@ -97,13 +101,32 @@ class BatchMle final : public Estimator {
       const double tau = (epochs_[n] - epoch_) * step;  // x_j = Φ^{j−k} θ
       Eigen::Vector2d position = theta.template head<2>();
       if constexpr (D == 4) position += tau * theta.template tail<2>();
-      const PredictedMeasurement predicted = predict_measurement(position, o);
+      // h and ∂h/∂p_t of predict_measurement(), only for the measured channels (this loop is
+      // the MLE's whole cost): with d = a − p_t, ∂s/∂p_t = −dᵀ/s, ∂θ/∂p_t = [d_y, −d_x]/ρ²,
+      // ∂ε/∂p_t = Δh dᵀ/(s² ρ).
+      const Eigen::Vector2d d = o.aircraft_position_m - position;
+      const double rho2 = d.squaredNorm();
+      const double dh = o.height_m;
+      const double slant2 = rho2 + dh * dh, slant = std::sqrt(slant2);
       for (int c = 0; c < 3; ++c) {
-        if (!std::isfinite(o.value(c))) continue;
-        const double sigma = noise_.sigma_at(c, predicted.slant_range_m);
-        const double r = innovation(c, o.value(c), predicted.value(c)) / sigma;
+        if (!measured_[c]) continue;
+        double predicted = 0.0;
+        Eigen::RowVector2d jacobian;
+        if (c == 0) {
+          predicted = slant;
+          jacobian = -d.transpose() / slant;
+        } else if (c == 1) {
+          predicted = std::atan2(d.y(), d.x());
+          jacobian << d.y() / rho2, -d.x() / rho2;
+        } else {
+          const double rho = std::sqrt(rho2);
+          predicted = std::atan2(dh, rho);
+          jacobian = (dh / (slant2 * rho)) * d.transpose();
+        }
+        const double sigma = noise_.sigma_at(c, slant);
+        const double r = innovation(c, o.value(c), predicted) / sigma;
         Eigen::Matrix<double, 1, D> a;
-        a.template head<2>() = predicted.jacobian.row(c) / sigma;
+        a.template head<2>() = jacobian / sigma;
         if constexpr (D == 4) a.template tail<2>() = tau * a.template head<2>();
         normal.noalias() += a.transpose() * a;
         gradient.noalias() += a.transpose() * r;
@@ -162,6 +185,7 @@ class BatchMle final : public Estimator {
   const EstimationProblem& problem_;
   EstimatorSettings settings_;
   ChannelNoise noise_;
+  std::array<bool, 3> measured_{};  // channels with a finite sigma (every arrived value is set)
   Matrix phi_;
   Matrix prior_information_;
   std::vector<Observation> observations_;
