@@ -108,4 +108,5 @@ PYBIND11_MODULE(_core, module) {
   bind_analysis(module);
   bind_simulation(module);
   bind_paper(module);
+  bind_estimation(module);
 }

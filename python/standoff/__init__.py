@@ -14,7 +14,10 @@ Closed forms of Sec. III-IV: ``eta_d``, ``eta_d_star``, ``eta_hat_d``, ``j_r``, 
 ``j_r_min``, ``j_gamma_min``, ``j_crossings``, ``phase_versus_range_threshold``. Information:
 ``fisher_information``, ``InformationBasis`` (fast sweeps over sigma_hat), ``evaluate_criteria``,
 ``information_history``. Paper artifacts as tables: ``compute_artifact(name)``,
-``artifact_catalog()``. Bad input raises ``ValueError`` with the CLI's message.
+``artifact_catalog()``. Estimators against the bound: ``monte_carlo(scenario, runs=, seed=,
+estimator='ekf'|'ukf'|'mle', init='prior'|'measurements', threads=)`` returns the columns of
+``standoff montecarlo``'s montecarlo.csv as NumPy arrays (docs/estimation.md). Bad input raises
+``ValueError`` with the CLI's message.
 
 The pure-Python part renders the tables of ``standoff reproduce --out DIR`` into figures and a
 report::

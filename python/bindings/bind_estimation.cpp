@@ -1,0 +1,43 @@
+// Monte Carlo estimation against the CRLB (standoff/estimation/monte_carlo.hpp).
+#include "bindings.hpp"
+#include "standoff/error.hpp"
+#include "standoff/estimation/monte_carlo.hpp"
+
+namespace standoff::python {
+
+void bind_estimation(py::module_& module) {
+  module.def(
+      "monte_carlo",
+      [](const Scenario& scenario, long long runs, long long seed, const std::string& estimator,
+         const std::string& init, int threads, double covariance_scale) {
+        if (seed < 0) {
+          throw InputError("seed", std::to_string(seed),
+                           "must be an integer in [0, 9223372036854775807]");
+        }
+        MonteCarloOptions options;
+        options.runs = runs;
+        options.seed = static_cast<std::uint64_t>(seed);
+        options.threads = threads;
+        options.estimator.kind = parse_estimator(estimator, "estimator");
+        options.estimator.init = parse_initialisation(init, "init");
+        options.estimator.covariance_scale = covariance_scale;
+        MonteCarloResult result;
+        {
+          py::gil_scoped_release release;
+          result = run_monte_carlo(scenario, options);
+        }
+        return table_to_dict(monte_carlo_table(result));
+      },
+      py::arg("scenario"), py::arg("runs"), py::arg("seed"), py::arg("estimator") = "ekf",
+      py::arg("init") = "prior", py::arg("threads") = 1, py::arg("covariance_scale") = 1.0,
+      "Runs `estimator` ('ekf', 'ukf' or 'mle') `runs` times on simulated measurements of the "
+      "scenario and returns the columns of montecarlo.csv as a dict of NumPy arrays: k, t_s, "
+      "rmse_position_m, crlb_position_m, rmse_velocity_mps, crlb_velocity_mps, anees, "
+      "anees_lower_95, anees_upper_95, runs_diverged, runs_estimated, rmse_position_se_m, "
+      "rmse_velocity_se_mps. init: 'prior' (initial estimate drawn from P0) or 'measurements' "
+      "(the first epochs' fixes). Bit-identical for any `threads`. covariance_scale scales the "
+      "reported covariances (tests of the ANEES check only). ValueError on bad input, e.g. "
+      "estimator='mle' with process noise.");
+}
+
+}  // namespace standoff::python
