@@ -143,9 +143,13 @@ class ExtendedKalmanFilter final : public KalmanFilterBase<D> {
         const double s = h.dot(ph) + r;
         const Vector gain = ph / s;
         this->x_ += gain * y;
-        const Matrix a = Matrix::Identity() - gain * h;
-        this->p_ = a * this->p_ * a.transpose() + r * gain * gain.transpose();
+        // Joseph: (I − K h) P (I − K h)ᵀ + r K Kᵀ, with the congruence evaluated as two
+        // rank-one corrections, B = P − K (P hᵀ)ᵀ = (I − K h) P and B (I − K h)ᵀ =
+        // B − (B hᵀ) Kᵀ (the same products as forming I − K h, without the 4×4×4 multiplies).
+        const Matrix b = this->p_ - gain * ph.transpose();
+        this->p_ = b - (b * h.transpose()) * gain.transpose() + r * gain * gain.transpose();
       }
+      this->p_ = (0.5 * (this->p_ + this->p_.transpose())).eval();
     }
   }
 };
