@@ -193,6 +193,7 @@ Runner add_montecarlo_command(CLI::App& app) {
     };
     const bool has_prior =
         scenario.information_options().prior_information().cwiseAbs().maxCoeff() > 0.0;
+    const std::string init_used = has_prior ? a.init : "measurements";
     estimator["init_used"] =
         has_prior ? a.init : "measurements (the model has no prior to draw from)";
     if (options.estimator.kind == EstimatorKind::ekf) {
@@ -210,6 +211,11 @@ Runner add_montecarlo_command(CLI::App& app) {
       estimator["prior_term"] = has_prior;
     }
     run["estimator"] = estimator;
+    run["bound"] =
+        scenario.estimation.process_noise_acceleration_sigma_mps2.value_or(0.0) > 0.0 ||
+                scenario.estimation.process_noise_position_sigma_m.value_or(0.0) > 0.0
+            ? "posterior CRLB with E[H^T R^-1 H] averaged over the runs' true targets"
+            : "CRLB along the scenario's (deterministic) target path, as standoff simulate";
     run["divergence"] = {
         {"factor", options.divergence_factor},
         {"definition",
@@ -254,7 +260,7 @@ Runner add_montecarlo_command(CLI::App& app) {
     print_progress(fmt::format(
         "montecarlo: {} runs of {} ({} init), {} epochs in {:.1f} s; final RMSE/sqrt(CRLB) "
         "position {:.3f} +- {:.3f}; wrote {}",
-        a.runs, a.estimator, a.init, result.epoch.size(), elapsed,
+        a.runs, a.estimator, init_used, result.epoch.size(), elapsed,
         result.rmse_position_m(last) / result.crlb_position_m(last),
         result.rmse_position_se_m(last) / result.crlb_position_m(last), out.string()));
     return 0;

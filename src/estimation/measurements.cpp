@@ -134,4 +134,20 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
   }
 }
 
+Eigen::Matrix2d MeasurementSimulator::truth_information(int k) const {
+  Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
+  const int row = k - 1;
+  for (int i = 0; i < problem_.aircraft; ++i) {
+    const Eigen::Vector2d d(problem_.aircraft_x_m(row, i) - truth_.x(),
+                            problem_.aircraft_y_m(row, i) - truth_.y());
+    SensingPose pose;
+    pose.range_m = d.norm();
+    pose.bearing_rad = std::atan2(d.y(), d.x());
+    pose.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
+    pose.heading_rad = problem_.aircraft_heading_rad(row, i);
+    if (pose.range_m > 0.0) information += measurement_information(problem_.sensor, pose);
+  }
+  return information;
+}
+
 }  // namespace standoff

@@ -12,6 +12,7 @@
 #include "standoff/error.hpp"
 #include "standoff/estimation/chi_square.hpp"
 #include "standoff/estimation/measurements.hpp"
+#include "standoff/information/filter.hpp"
 #include "standoff/simulation.hpp"
 
 namespace standoff {
@@ -25,7 +26,8 @@ constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
 struct Sums {
   explicit Sums(int epochs = 0) { resize(epochs); }
   void resize(int epochs) {
-    for (auto* v : {&p2, &p4, &v2, &v4, &nees, &nees_runs, &estimated, &diverged}) {
+    for (auto* v :
+         {&p2, &p4, &v2, &v4, &nees, &nees_runs, &estimated, &diverged, &m00, &m01, &m11}) {
       v->assign(static_cast<std::size_t>(epochs), 0.0);
     }
   }
@@ -40,9 +42,13 @@ struct Sums {
       nees_runs[j] += other.nees_runs[j];
       estimated[j] += other.estimated[j];
       diverged[j] += other.diverged[j];
+      m00[j] += other.m00[j];
+      m01[j] += other.m01[j];
+      m11[j] += other.m11[j];
     }
   }
   std::vector<double> p2, p4, v2, v4, nees, nees_runs, estimated, diverged;
+  std::vector<double> m00, m01, m11;  // Σ over runs of the measurement information at the truth
 };
 
 // One worker's state: simulator, estimator and scratch, reused over its runs.
@@ -56,6 +62,22 @@ class Worker {
         simulator_(problem),
         estimator_(make_estimator(problem, options.estimator)) {
     observations_.reserve(static_cast<std::size_t>(problem.aircraft));
+  }
+
+  // Pass 1 with process noise: the truth of run `index` only, adding the team's measurement
+  // information at the true target, Σ_i P_d·vis·H_iᵀR⁻¹H_i (sensing/'s measurement_information),
+  // to the sums.
+  void truth_information(long long index, Sums& sums) {
+    simulator_.reset(options_.seed, static_cast<std::uint64_t>(index));
+    simulator_.draw_initial_estimate();
+    for (int k = 1; k <= problem_.epochs; ++k) {
+      simulator_.advance(k, observations_);
+      const Eigen::Matrix2d m = simulator_.truth_information(k);
+      const std::size_t j = static_cast<std::size_t>(k - 1);
+      sums.m00[j] += m(0, 0);
+      sums.m01[j] += m(0, 1);
+      sums.m11[j] += m(1, 1);
+    }
   }
 
   RunRecord run(long long index, Sums& sums) {
@@ -140,41 +162,35 @@ void MonteCarloOptions::validate() const {
   }
 }
 
-MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options) {
-  options.validate();
-  scenario.validate();
-  const Trajectory trajectory = simulate(scenario);
-  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
-  make_estimator(problem, options.estimator);  // refuses a misfit before any run
-  const InformationHistory bound = scenario_information(scenario, trajectory);
-  const int epochs = problem.epochs;
-  const Eigen::VectorXd crlb_position = bound.a_position_m2.cwiseSqrt();
-  const Eigen::VectorXd threshold = options.divergence_factor * crlb_position;
+namespace {
 
-  Sums total(epochs);
+// Runs `one(worker, run, sums, records)` for every run, in chunks of 64 and rounds of 64 chunks;
+// after each round the chunks' sums are added to `total` and their records passed to `merge` in
+// chunk order. The result does not depend on `threads`.
+void for_each_run(
+    const EstimationProblem& problem, const MonteCarloOptions& options,
+    const Eigen::VectorXd& threshold, Sums& total,
+    const std::function<void(Worker&, long long, Sums&, std::vector<RunRecord>&)>& one,
+    const std::function<void(const RunRecord&)>& merge, bool report_progress) {
+  const int epochs = problem.epochs;
   std::vector<Sums> slots(static_cast<std::size_t>(kRoundChunks), Sums(epochs));
   std::vector<std::vector<RunRecord>> records(static_cast<std::size_t>(kRoundChunks));
   std::mutex progress_mutex;
   std::atomic<long long> runs_done{0};
-  long long ever_diverged = 0, diverged_final = 0;
   const long long chunks = (options.runs + kChunkRuns - 1) / kChunkRuns;
-
   for (long long round_start = 0; round_start < chunks; round_start += kRoundChunks) {
     const long long round_end = std::min(chunks, round_start + kRoundChunks);
     std::atomic<long long> next{round_start};
     auto work = [&](Worker& worker) {
       for (long long chunk = next++; chunk < round_end; chunk = next++) {
         const std::size_t slot = static_cast<std::size_t>(chunk - round_start);
-        Sums& sums = slots[slot];
-        sums.clear();
+        slots[slot].clear();
         records[slot].clear();
         const long long first = chunk * kChunkRuns;
         const long long last = std::min(options.runs, first + kChunkRuns);
-        for (long long run = first; run < last; ++run) {
-          records[slot].push_back(worker.run(run, sums));
-        }
+        for (long long run = first; run < last; ++run) one(worker, run, slots[slot], records[slot]);
         const long long done = runs_done += last - first;
-        if (options.progress) {
+        if (report_progress && options.progress) {
           const std::lock_guard<std::mutex> lock(progress_mutex);
           options.progress(done);
         }
@@ -207,13 +223,64 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
     for (long long chunk = round_start; chunk < round_end; ++chunk) {
       const std::size_t slot = static_cast<std::size_t>(chunk - round_start);
       total.add(slots[slot]);
-      for (const RunRecord& record : records[slot]) {
+      for (const RunRecord& record : records[slot]) merge(record);
+    }
+  }
+}
+
+}  // namespace
+
+MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options) {
+  options.validate();
+  scenario.validate();
+  const Trajectory trajectory = simulate(scenario);
+  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
+  make_estimator(problem, options.estimator);  // refuses a misfit before any run
+  const InformationHistory nominal = scenario_information(scenario, trajectory);
+  const int epochs = problem.epochs;
+  Eigen::VectorXd a_position = nominal.a_position_m2, a_velocity = nominal.a_velocity_m2ps2;
+  if (problem.has_process_noise()) {
+    // The posterior CRLB of the simulated problem (Tichavský et al. 1998): with linear-Gaussian
+    // dynamics J_k = (Φ J_{k−1}⁻¹ Φᵀ + Q)⁻¹ + E[Σ_i H_iᵀR⁻¹H_i], the expectation over the true
+    // (drawn) target. The aircraft fly the nominal path while the target drifts from it, so
+    // the nominal-path bound would be optimistic; the expectation is the mean over the same N
+    // truths the estimators see (pass 1, summed in the same fixed order).
+    Sums truth(epochs);
+    for_each_run(
+        problem, options, Eigen::VectorXd::Zero(epochs), truth,
+        [](Worker& worker, long long run, Sums& sums, std::vector<RunRecord>&) {
+          worker.truth_information(run, sums);
+        },
+        [](const RunRecord&) {}, false);
+    InformationFilter filter(problem.information);
+    const double n = static_cast<double>(options.runs);
+    for (int j = 0; j < epochs; ++j) {
+      const std::size_t s = static_cast<std::size_t>(j);
+      filter.predict();
+      Eigen::Matrix2d mean;
+      mean << truth.m00[s] / n, truth.m01[s] / n, truth.m01[s] / n, truth.m11[s] / n;
+      filter.add_position_information(mean);
+      const Criteria criteria = filter.criteria();
+      a_position(j) = criteria.a_position_m2;
+      a_velocity(j) = criteria.a_velocity_m2ps2;
+    }
+  }
+  const Eigen::VectorXd crlb_position = a_position.cwiseSqrt();
+  const Eigen::VectorXd threshold = options.divergence_factor * crlb_position;
+
+  Sums total(epochs);
+  long long ever_diverged = 0, diverged_final = 0;
+  for_each_run(
+      problem, options, threshold, total,
+      [](Worker& worker, long long run, Sums& sums, std::vector<RunRecord>& records) {
+        records.push_back(worker.run(run, sums));
+      },
+      [&](const RunRecord& record) {
         ever_diverged += record.first_diverged_epoch != 0;
         diverged_final += record.diverged;
         if (options.on_run) options.on_run(record);
-      }
-    }
-  }
+      },
+      true);
 
   MonteCarloResult result;
   result.runs = options.runs;
@@ -221,12 +288,11 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
   result.has_velocity = problem.dimension == 4;
   result.runs_ever_diverged = ever_diverged;
   result.runs_diverged_final = diverged_final;
-  result.epoch = bound.epoch;
-  result.time_s = bound.epoch.cast<double>() * problem.step_s;
+  result.epoch = nominal.epoch;
+  result.time_s = nominal.epoch.cast<double>() * problem.step_s;
   result.crlb_position_m = crlb_position;
-  result.crlb_velocity_mps = result.has_velocity
-                                 ? Eigen::VectorXd(bound.a_velocity_m2ps2.cwiseSqrt())
-                                 : Eigen::VectorXd::Constant(epochs, kNan);
+  result.crlb_velocity_mps = result.has_velocity ? Eigen::VectorXd(a_velocity.cwiseSqrt())
+                                                 : Eigen::VectorXd::Constant(epochs, kNan);
   for (auto* v : {&result.rmse_position_m, &result.rmse_position_se_m, &result.rmse_velocity_mps,
                   &result.rmse_velocity_se_mps, &result.anees, &result.anees_lower_95,
                   &result.anees_upper_95, &result.runs_diverged, &result.runs_estimated}) {

@@ -104,6 +104,39 @@ TEST(Efficiency, EveryEstimatorAttainsTheBoundInTheLinearCase) {
   }
 }
 
+TEST(Efficiency, FiltersAttainThePosteriorBoundWithProcessNoiseInTheLinearCase) {
+  // DWNA truth (σ_a = 0.01 m/s²) in the nearly linear set-up: the drift from the nominal path
+  // over 60 s (≈ σ_a t^{3/2}/√3 ≈ 3 cm) leaves the geometry unchanged, so the Kalman filter with
+  // the same Q attains the posterior CRLB.
+  Scenario scenario = nearly_linear(60);
+  scenario.estimation.process_noise_acceleration_sigma_mps2 = 0.01;
+  for (EstimatorKind kind : {EstimatorKind::ekf, EstimatorKind::ukf}) {
+    const MonteCarloResult r = study(scenario, kind, Initialisation::prior, 2000);
+    const Eigen::Index last = r.epoch.size() - 1;
+    expect_efficient(r, last, std::string(estimator_name(kind)).c_str());
+    expect_efficient(r, 9, std::string(estimator_name(kind)).c_str());
+    EXPECT_GE(r.anees(last), r.anees_lower_95(last));
+    EXPECT_LE(r.anees(last), r.anees_upper_95(last));
+  }
+}
+
+TEST(Efficiency, StaticTargetWithoutPriorStartsFromTheFirstFix) {
+  // Static target, no prior: every estimator starts from the epoch-1 fix (the bound has
+  // J₀ = 0), and all are efficient at k = 60 (two aircraft at 90°, σ̂ = 0.1).
+  Scenario scenario = fig3();
+  scenario.time.steps = 60;
+  scenario.target.velocity_mps.setZero();
+  scenario.estimation = EstimationOptions{};
+  scenario.estimation.target_model = TargetModel::static_position;
+  for (EstimatorKind kind : {EstimatorKind::ekf, EstimatorKind::ukf, EstimatorKind::mle}) {
+    const MonteCarloResult r = study(scenario, kind, Initialisation::prior, 2000);
+    EXPECT_EQ(r.runs_estimated(0), 2000.0);
+    EXPECT_TRUE(std::isnan(r.rmse_velocity_mps(0)));
+    expect_efficient(r, r.epoch.size() - 1, std::string(estimator_name(kind)).c_str());
+    expect_efficient(r, 0, std::string(estimator_name(kind)).c_str());
+  }
+}
+
 TEST(Consistency, AneesInsideTheBandAndAMistunedFilterOutside) {
   const Scenario scenario = nearly_linear(60);
   const MonteCarloResult good = study(scenario, EstimatorKind::ekf, Initialisation::prior, 2000);

@@ -95,6 +95,9 @@ class MeasurementSimulator {
   // Advances the truth to epoch k (called for k = 1, 2, ... in order) and writes the arrived
   // measurements into `out` (cleared first).
   void advance(int k, std::vector<Observation>& out);
+  // Σ_i of sensing/'s measurement_information() at the current truth, epoch k (visibility and
+  // P_d included): what the posterior CRLB averages when the truth is random.
+  Eigen::Matrix2d truth_information(int k) const;
   // The true state [x, y, ẋ, ẏ] at the current epoch.
   const Eigen::Vector4d& truth() const { return truth_; }
 
