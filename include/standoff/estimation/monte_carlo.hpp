@@ -2,12 +2,14 @@
 // Monte Carlo study of an estimator against the Cramér–Rao bound (docs/estimation.md).
 //
 // The scenario is simulated once (the aircraft's nominal closed loop) and its bound J_k
-// computed once (scenario_information()). Then N runs each draw their truth and measurements
-// from their own stream (random.hpp) and run the estimator; per epoch k the driver accumulates
-// Σ‖e_pos‖², Σ‖e_pos‖⁴, Σ‖e_vel‖², Σ‖e_vel‖⁴, Σ NEES, and counts. Memory is O(epochs · threads),
-// whatever N: runs are processed in chunks of 64, 64 chunks per round; each chunk accumulates
-// its runs in run order and the chunks' sums are added in chunk order after each round, so the
-// floating-point summation order — and every output bit — is the same for any thread count.
+// computed once (scenario_information(); with process noise, the posterior CRLB with
+// E[Σ HᵀR⁻¹H] averaged over the N runs' drawn targets, in a first pass). Then N runs each draw
+// their truth and measurements from their own stream (random.hpp) and run the estimator; per epoch
+// k the driver accumulates Σ‖e_pos‖², Σ‖e_pos‖⁴, Σ‖e_vel‖², Σ‖e_vel‖⁴, Σ NEES, and counts. Memory
+// is O(epochs) (64 chunk slots of per-epoch sums), whatever N: runs are processed in chunks of 64,
+// 64 chunks per round; each chunk accumulates its runs in run order and the chunks' sums are added
+// in chunk order after each round, so the floating-point summation order — and every output bit —
+// is the same for any thread count.
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
@@ -56,7 +58,7 @@ struct MonteCarloResult {
   Eigen::VectorXi epoch;
   Eigen::VectorXd time_s;
   Eigen::VectorXd rmse_position_m, rmse_position_se_m;  // RMSE and its Monte Carlo standard error
-  Eigen::VectorXd crlb_position_m;                      // √trace (J_k⁻¹)_pos
+  Eigen::VectorXd crlb_position_m;                      // √trace (J_k⁻¹)_pos (posterior CRLB)
   Eigen::VectorXd rmse_velocity_mps, rmse_velocity_se_mps, crlb_velocity_mps;  // nan if static
   Eigen::VectorXd anees;  // (1/(n d)) Σ NEES over the n runs with a covariance; expected 1
   Eigen::VectorXd anees_lower_95, anees_upper_95;  // χ² band for n runs (chi_square.hpp)
