@@ -33,7 +33,8 @@ int main(int argc, char** argv) {
       "  standoff reproduce --out out/paper            every figure and table, and a report\n"
       "  standoff reproduce --out out --only fig5,fig7 some artifacts\n"
       "  standoff simulate examples/fig3_gvf.toml --out out/gvf\n"
-      "  standoff policies                             the policies and their [policy] keys\n\n"
+      "  standoff policies                             the policies and their [policy] keys\n"
+      "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc\n\n"
       "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
       "stderr names the field, the value and what is allowed); 3 capability not built yet;\n"
       "4 rendering failed (the CSV and JSON tables are complete); 1 internal error.\n"
@@ -53,6 +54,9 @@ int main(int argc, char** argv) {
     auto* policies = app.add_subcommand(
         "policies", "the coordination policies, what each does, and the keys each accepts");
     runners[policies] = cli::add_policies_command(*policies);
+    auto* montecarlo = app.add_subcommand(
+        "montecarlo", "an estimator (ekf, ukf, mle) in Monte Carlo against the Cramer-Rao bound");
+    runners[montecarlo] = cli::add_montecarlo_command(*montecarlo);
   }
   try {
     app.parse(argc, argv);
