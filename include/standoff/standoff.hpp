@@ -2,6 +2,7 @@
 // Umbrella header: everything a user of the standoff library needs.
 #include "standoff/analysis/sensitivity.hpp"
 #include "standoff/error.hpp"
+#include "standoff/estimation/monte_carlo.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/basis.hpp"
 #include "standoff/information/criteria.hpp"

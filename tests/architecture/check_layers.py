@@ -22,6 +22,7 @@ LAYERS = {
     "simulation": 6,
     "io/table": 7, "io/run_tables": 7,
     "analysis": 8,
+    "estimation": 8,  # measurement simulation, EKF/UKF/MLE, Monte Carlo (on simulation, tables)
     "paper": 9,  # builds on analysis (Figs. 5-7) and on the tables
     "io/scenario_file": 10,
     "standoff": 11,  # the umbrella header
