@@ -12,14 +12,17 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "standoff/error.hpp"
+#include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/fisher.hpp"
 #include "standoff/policies/registry.hpp"
 
 namespace standoff {
 namespace {
 
+constexpr double degrees_per_radian = 180.0 / M_PI;
 constexpr double default_prior_position_sigma_m = 1000.0;   // Eq. 36
 constexpr double default_prior_velocity_sigma_mps = 100.0;  // Eq. 36
 
@@ -132,6 +135,13 @@ void Scenario::validate() const {
       throw InputError(prefix + "heading_rad", format_value(spec.heading_rad),
                        "must be finite (radians, counter-clockwise from +x)");
     }
+    if (std::abs(spec.heading_rad) > max_plausible_heading_rad) {
+      throw InputError(
+          prefix + "heading_rad", format_value(spec.heading_rad),
+          fmt::format("must be within [-2pi, 2pi] = [-6.2832, 6.2832] radians (one turn either "
+                      "way); this looks like degrees: {}° is heading_rad = {:.6g}",
+                      format_value(spec.heading_rad), spec.heading_rad / degrees_per_radian));
+    }
     const AircraftLimits& limits = spec.limits;
     if (!(std::isfinite(limits.min_speed_mps) && std::isfinite(limits.max_speed_mps) &&
           limits.min_speed_mps > 0.0 && limits.min_speed_mps <= limits.max_speed_mps)) {
@@ -146,6 +156,14 @@ void Scenario::validate() const {
     }
     require_positive(limits.turn_rate_limit_radps, prefix + "turn_rate_limit_radps",
                      "turn-rate limit in rad/s");
+    if (limits.turn_rate_limit_radps > max_plausible_turn_rate_radps) {
+      throw InputError(
+          prefix + "turn_rate_limit_radps", format_value(limits.turn_rate_limit_radps),
+          fmt::format("must be at most pi = 3.1416 rad/s (half a turn per second); this looks "
+                      "like deg/s: {} deg/s is turn_rate_limit_radps = {:.6g}",
+                      format_value(limits.turn_rate_limit_radps),
+                      limits.turn_rate_limit_radps / degrees_per_radian));
+    }
     if (!(std::isfinite(spec.altitude_m) && spec.altitude_m >= 0.0)) {
       throw InputError(prefix + "altitude_m", format_value(spec.altitude_m),
                        "must be finite and >= 0 (flight altitude in metres above the reference "
@@ -195,7 +213,132 @@ void Scenario::validate() const {
             format_value(limits.max_speed_mps)));
       }
     }
+    // Eq. 9 commands u_nom when the phase is right; the field has no solution at u_nom once
+    // |v_m| ≥ u_nom, so the run would stop at its first step.
+    for (std::size_t index = 0; index < aircraft.size(); ++index) {
+      const AircraftSpec& spec = aircraft[index];
+      if (relative_speed >= spec.nominal_speed_mps) {
+        throw InfeasibleError(fmt::format(
+            "aircraft[{}].nominal_speed_mps = {}: must exceed the target's speed relative to the "
+            "air, |v_target - v_wind| = {} m/s (target.velocity_mps = {}, wind.velocity_mps = "
+            "{}); the vector field (Eq. 7) has no solution at the nominal airspeed, so the run "
+            "would stop mid-way; raise nominal_speed_mps above {} m/s (within "
+            "speed_limits_mps = {})",
+            index + 1, format_value(spec.nominal_speed_mps), format_value(relative_speed),
+            format_vector(target.velocity_mps), format_vector(wind_velocity_mps),
+            format_value(relative_speed), format_limits(spec.limits)));
+      }
+    }
+    // The turn limit: no airspeed within the limits holds a circle smaller than
+    // min_u (u + |v_m|)²/(u ω_max), reached at u = clamp(|v_m|, v_min, v_max).
+    for (std::size_t index = 0; index < aircraft.size(); ++index) {
+      const AircraftLimits& limits = aircraft[index].limits;
+      const double easiest_speed =
+          std::clamp(relative_speed, limits.min_speed_mps, limits.max_speed_mps);
+      const double tightest =
+          tightest_orbit_radius_m(easiest_speed, relative_speed, limits.turn_rate_limit_radps);
+      if (policy.standoff_m < tightest) {
+        throw InfeasibleError(fmt::format(
+            "policy.standoff_m = {}: below the tightest circle aircraft[{}] can fly about this "
+            "target, (u + |v_m|)^2/(u w_max) = {:.1f} m at its easiest airspeed u = {} m/s "
+            "(speed_limits_mps = {}, turn_rate_limit_radps = {}, |v_target - v_wind| = {} m/s); "
+            "the orbit would be wider than asked and the bound optimistic; raise standoff_m to "
+            "at least {:.0f} m or the turn-rate limit",
+            format_value(policy.standoff_m), index + 1, tightest, format_value(easiest_speed),
+            format_limits(limits), format_value(limits.turn_rate_limit_radps),
+            format_value(relative_speed), std::ceil(tightest)));
+      }
+    }
   }
+}
+
+double tightest_orbit_radius_m(double speed_mps, double relative_speed_mps,
+                               double turn_rate_limit_radps) {
+  const double ground = speed_mps + relative_speed_mps;
+  return ground * ground / (speed_mps * turn_rate_limit_radps);
+}
+
+std::vector<std::string> Scenario::warnings() const {
+  std::vector<std::string> messages;
+  // Two aircraft at one point: legal (Sec. V.B starts both at θ = 0 for γ_des = 0 on purpose),
+  // but in a user's file usually a copy-paste slip.
+  for (std::size_t second = 1; second < aircraft.size(); ++second) {
+    for (std::size_t first = 0; first < second; ++first) {
+      const AircraftSpec& a = aircraft[first];
+      const AircraftSpec& b = aircraft[second];
+      if ((a.position_m - b.position_m).norm() < 1.0 && a.altitude_m == b.altitude_m) {
+        messages.push_back(fmt::format(
+            "aircraft[{}].position_m = {}: starts within 1 m of aircraft[{}].position_m = {} at "
+            "the same altitude, so the two begin as one point (the paper's gamma_des = 0 set-up "
+            "does this on purpose); give each aircraft its own start if you did not mean it",
+            second + 1, format_vector(b.position_m), first + 1, format_vector(a.position_m)));
+        break;
+      }
+    }
+  }
+  if (!find_policy(policy.name).flies_vector_field) return messages;
+  const double relative_speed = (target.velocity_mps - wind_velocity_mps).norm();
+  for (std::size_t index = 0; index < aircraft.size(); ++index) {
+    const AircraftSpec& spec = aircraft[index];
+    const AircraftLimits& limits = spec.limits;
+    // The phase law may command any speed in the limits; the circle that every one of them holds
+    // is the largest of (u + |v_m|)²/(u ω_max) over [v_min, v_max], at an end of the interval.
+    const double at_min =
+        tightest_orbit_radius_m(limits.min_speed_mps, relative_speed, limits.turn_rate_limit_radps);
+    const double at_max =
+        tightest_orbit_radius_m(limits.max_speed_mps, relative_speed, limits.turn_rate_limit_radps);
+    const double widest = std::max(at_min, at_max);
+    if (policy.standoff_m < widest) {
+      messages.push_back(fmt::format(
+          "policy.standoff_m = {}: aircraft[{}] holds this circle only at some airspeeds; at u = "
+          "{} m/s it needs (u + |v_m|)^2/(u w_max) = {:.1f} m (turn_rate_limit_radps = {}, "
+          "|v_target - v_wind| = {} m/s), so when the phase law commands that speed it drifts "
+          "outside the standoff",
+          format_value(policy.standoff_m), index + 1,
+          format_value(at_max >= at_min ? limits.max_speed_mps : limits.min_speed_mps), widest,
+          format_value(limits.turn_rate_limit_radps), format_value(relative_speed)));
+    }
+    if (relative_speed >= limits.min_speed_mps && relative_speed < spec.nominal_speed_mps) {
+      messages.push_back(fmt::format(
+          "aircraft[{}].speed_limits_mps = {}: the phase law (Eq. 9) may command down to {} m/s, "
+          "not faster than the target relative to the air (|v_target - v_wind| = {} m/s); the run "
+          "stops if it does; raise the minimum airspeed above {} m/s",
+          index + 1, format_limits(limits), format_value(limits.min_speed_mps),
+          format_value(relative_speed), format_value(relative_speed)));
+    }
+  }
+  return messages;
+}
+
+AircraftState Scenario::on_orbit_start(const AircraftSpec& spec, double polar_angle_rad) const {
+  if (!std::isfinite(polar_angle_rad)) {
+    throw InputError("start.polar_angle_rad", format_value(polar_angle_rad), "must be finite");
+  }
+  require_positive(policy.standoff_m, "policy.standoff_m", "standoff radius r_des in metres");
+  // Exact at multiples of 90° (so that 90° gives [0, r], not [1.8e-14, r]).
+  Eigen::Vector2d direction(std::cos(polar_angle_rad), std::sin(polar_angle_rad));
+  const double quarters = polar_angle_rad / (M_PI / 2.0);
+  if (std::abs(quarters - std::round(quarters)) < 1e-12) {
+    const long turn = ((std::lround(quarters) % 4) + 4) % 4;
+    constexpr double cosines[4] = {1.0, 0.0, -1.0, 0.0};
+    constexpr double sines[4] = {0.0, 1.0, 0.0, -1.0};
+    direction = Eigen::Vector2d(cosines[turn], sines[turn]);
+  }
+  const Eigen::Vector2d offset = policy.standoff_m * direction;
+  AircraftState state;
+  state.position_m = target.position_m + offset;
+  const Eigen::Vector2d relative_velocity = target.velocity_mps - wind_velocity_mps;
+  const auto field =
+      evaluate_field(offset, relative_velocity, spec.nominal_speed_mps, policy.standoff_m);
+  if (!field) {
+    throw InfeasibleError(fmt::format(
+        "nominal_speed_mps = {}: the vector field (Eq. 7) has no heading on the orbit when the "
+        "target moves at |v_target - v_wind| = {} m/s relative to the air; raise "
+        "nominal_speed_mps",
+        format_value(spec.nominal_speed_mps), format_value(relative_velocity.norm())));
+  }
+  state.heading_rad = field->heading_rad;
+  return state;
 }
 
 InformationOptions EstimationOptions::information_options(double step_s) const {

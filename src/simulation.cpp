@@ -203,6 +203,7 @@ RunSummary simulate_summary(const Scenario& scenario) {
   summary.steps = scenario.time.steps;
   summary.min_range_m.setConstant(count, std::numeric_limits<double>::infinity());
   summary.max_range_m.setConstant(count, 0.0);
+  summary.min_range_t_s.setZero(count);
   summary.measured_epochs.setZero(count);
   summary.min_gamma_rad = std::numeric_limits<double>::infinity();
   summary.max_gamma_rad = -std::numeric_limits<double>::infinity();
@@ -211,7 +212,10 @@ RunSummary simulate_summary(const Scenario& scenario) {
     for (int i = 0; i < count; ++i) {
       poses[static_cast<std::size_t>(i)] = run.pose(i);
       const double range = poses[static_cast<std::size_t>(i)].range_m;
-      summary.min_range_m(i) = std::min(summary.min_range_m(i), range);
+      if (range < summary.min_range_m(i)) {
+        summary.min_range_m(i) = range;
+        summary.min_range_t_s(i) = run.time_s();
+      }
       summary.max_range_m(i) = std::max(summary.max_range_m(i), range);
       if (run.placed()[static_cast<std::size_t>(i)]) ++summary.placed_steps;
     }

@@ -11,6 +11,7 @@ using Runner = std::function<int()>;
 
 Runner add_reproduce_command(CLI::App& app);
 Runner add_simulate_command(CLI::App& app);
+Runner add_plot_command(CLI::App& app);
 
 // One line on stderr, prefixed with "standoff: ".
 void print_error(const std::string& message);

@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
       "Examples:\n"
       "  standoff reproduce --out out/paper            every figure and table, and a report\n"
       "  standoff reproduce --out out --only fig5,fig7 some artifacts\n"
-      "  standoff simulate examples/fig3_gvf.toml --out out/gvf\n\n"
+      "  standoff simulate examples/fig3_gvf.toml --out out/gvf --plot\n"
+      "  standoff plot out/gvf                          run.png/run.svg of a simulate folder\n\n"
       "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
       "stderr names the field, the value and what is allowed); 3 capability not built yet;\n"
       "4 rendering failed (the CSV and JSON tables are complete); 1 internal error.\n"
@@ -49,6 +50,9 @@ int main(int argc, char** argv) {
     auto* simulate = app.add_subcommand(
         "simulate", "run a scenario file: trajectory, Fisher information, criteria");
     runners[simulate] = cli::add_simulate_command(*simulate);
+    auto* plot = app.add_subcommand(
+        "plot", "draw run.png/run.svg of a simulate folder (tracks, ellipses, criteria)");
+    runners[plot] = cli::add_plot_command(*plot);
   }
   try {
     app.parse(argc, argv);

@@ -1,10 +1,14 @@
 // `standoff simulate SCENARIO.toml --out DIR`: one closed-loop run and the information it yields.
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
+#include <string_view>
 #include <vector>
 
 #include "commands.hpp"
+#include "python_runner.hpp"
 #include "standoff/error.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/io/scenario_file.hpp"
@@ -18,7 +22,67 @@ struct SimulateArguments {
   std::string scenario_path;
   std::string out;
   bool summary_only = false;
+  bool force = false;
+  bool plot = false;
 };
+
+// What `standoff simulate` writes into --out; anything else there is someone else's.
+constexpr std::array<std::string_view, 5> kRunFiles{"run.json", "trajectory.csv", "information.csv",
+                                                    "run.png", "run.svg"};
+
+bool is_run_file(const std::string& name) {
+  if (std::find(kRunFiles.begin(), kRunFiles.end(), name) != kRunFiles.end()) return true;
+  // A temporary of an interrupted atomic write ("run.json.tmp-<pid>-<hex>").
+  return std::any_of(kRunFiles.begin(), kRunFiles.end(), [&](std::string_view file) {
+    return name.rfind(std::string(file) + ".tmp-", 0) == 0;
+  });
+}
+
+// Refuses an --out folder that holds files a simulate run did not write (unless --force), so
+// that old and new outputs never mix; then removes the previous run's files, run.json first.
+void claim_run_directory(const std::filesystem::path& out, bool force) {
+  std::error_code error;
+  if (!std::filesystem::is_directory(out, error)) return;
+  std::vector<std::string> foreign;
+  for (const auto& entry : std::filesystem::directory_iterator(out, error)) {
+    const std::string name = entry.path().filename().string();
+    if (!is_run_file(name)) foreign.push_back(name);
+  }
+  std::sort(foreign.begin(), foreign.end());
+  if (!foreign.empty() && !force) {
+    throw InputError(
+        "--out", out.string(),
+        fmt::format("holds {} that standoff simulate did not write ('{}'{}); choose a new or "
+                    "empty folder, or pass --force to write the run beside them",
+                    foreign.size() == 1 ? "a file" : fmt::format("{} files", foreign.size()),
+                    foreign.front(), foreign.size() > 1 ? ", ..." : ""));
+  }
+  std::filesystem::remove(out / "run.json", error);  // first: its presence vouches for the rest
+  for (const std::string_view file : kRunFiles) std::filesystem::remove(out / file, error);
+}
+
+void print_warnings(const std::vector<std::string>& warnings) {
+  for (const std::string& warning : warnings) print_progress("warning: " + warning);
+}
+
+// Draws DIR/run.png and DIR/run.svg with the Python package; 0, or 4 when rendering failed.
+int render_run_plot(const std::string& out) {
+  int status = 0;
+  try {
+    status = run_python_module("standoff.render", {out});
+  } catch (const Error& error) {
+    print_error(
+        fmt::format("plotting failed: {}; the run's tables in {} are complete", error.what(), out));
+    return 4;
+  }
+  if (status != 0) {
+    print_error(
+        fmt::format("plotting failed (python exit status {}); the run's tables in {} are complete",
+                    status, out));
+    return 4;
+  }
+  return 0;
+}
 
 nlohmann::json finite_or_text(double value) {
   if (std::isfinite(value)) return value;
@@ -34,6 +98,8 @@ nlohmann::json streamed_summary(const RunSummary& summary) {
     json["max_gamma_deg"] = summary.max_gamma_rad * kDegreesPerRadian;
   }
   json["min_range_m"] = std::vector<double>(summary.min_range_m.begin(), summary.min_range_m.end());
+  json["min_range_t_s"] =
+      std::vector<double>(summary.min_range_t_s.begin(), summary.min_range_t_s.end());
   json["max_range_m"] = std::vector<double>(summary.max_range_m.begin(), summary.max_range_m.end());
   json["measured_epochs"] =
       std::vector<double>(summary.measured_epochs.begin(), summary.measured_epochs.end());
@@ -73,13 +139,21 @@ Runner add_simulate_command(CLI::App& app) {
       "largest\n"
       "                       eigenvalue of the position CRLB), a_position_m2 (its trace); with "
       "the\n"
-      "                       constant-velocity model a_velocity_m2ps2, e_velocity_mps\n"
+      "                       constant-velocity model a_velocity_m2ps2, e_velocity_mps; then\n"
+      "                       p_xx_m2, p_xy_m2, p_yy_m2 (the 2x2 position CRLB)\n"
       "  DIR/run.json         the scenario as resolved, sigma_hat, standoff's version, a summary\n"
+      "                       (min/max range per aircraft, ...), and the warnings printed\n"
+      "  DIR/run.png, .svg    with --plot: ground tracks with CRLB ellipses, ranges, gamma,\n"
+      "                       eta_hat and rho_max against time\n"
+      "Legal but probably unintended settings (a radian value in a degree key, a run that came\n"
+      "inside the standoff, ...) print one 'warning:' line each on stderr.\n"
+      "An --out folder holding files simulate did not write is refused unless --force.\n"
       "With --summary-only the run streams: nothing per step is stored (memory does not grow with\n"
       "time.steps) and only DIR/run.json is written, with the final criteria.\n"
       "The scenario is validated in full first; errors name the key, the value and what is "
       "allowed.\n"
-      "Exit status: 0 done, 2 bad scenario or infeasible run.");
+      "Exit status: 0 done, 2 bad scenario or infeasible run, 4 plotting failed (tables "
+      "complete).");
   app.add_option("scenario", arguments->scenario_path, "scenario file (TOML)")
       ->required()
       ->type_name("SCENARIO.toml");
@@ -89,21 +163,44 @@ Runner add_simulate_command(CLI::App& app) {
   app.add_flag("--summary-only", arguments->summary_only,
                "stream the run and write only run.json with the final criteria (for runs of "
                "millions of steps)");
+  app.add_flag("--force", arguments->force,
+               "write into an --out folder even if it holds files simulate did not write");
+  app.add_flag("--plot", arguments->plot,
+               "also draw DIR/run.png and DIR/run.svg (needs the Python package and matplotlib)");
 
   return [arguments]() {
-    const Scenario scenario = load_scenario(arguments->scenario_path);
-    prepare_output_directory(arguments->out);
+    std::vector<std::string> warnings;
+    const Scenario scenario = load_scenario(arguments->scenario_path, warnings);
+    if (arguments->summary_only && arguments->plot) {
+      throw InputError("--plot", "with --summary-only",
+                       "a streamed run stores no trajectory to plot; drop one of the two");
+    }
     const std::filesystem::path out(arguments->out);
+    claim_run_directory(out, arguments->force);
+    prepare_output_directory(arguments->out);
+    print_warnings(warnings);
     if (arguments->summary_only) {
-      std::error_code ignored;
-      std::filesystem::remove(out / "run.json", ignored);
       const RunSummary summary = simulate_summary(scenario);
+      std::vector<std::string> run_warnings;
+      for (int i = 0; i < summary.min_range_m.size(); ++i) {
+        const double inside = scenario.policy.standoff_m - summary.min_range_m(i);
+        if (inside > 1.0) {
+          run_warnings.push_back(fmt::format(
+              "aircraft[{}] came {:.1f} m inside policy.standoff_m = {}: min range {:.1f} m at t "
+              "= {} s; the bound there is better than the standoff allows",
+              i + 1, inside, format_value(scenario.policy.standoff_m), summary.min_range_m(i),
+              format_value(summary.min_range_t_s(i))));
+        }
+      }
+      print_warnings(run_warnings);
+      warnings.insert(warnings.end(), run_warnings.begin(), run_warnings.end());
       nlohmann::json run;
       run["standoff_version"] = kVersion;
       run["scenario_file"] = arguments->scenario_path;
       run["scenario"] = scenario_to_json(scenario);
       run["sigma_hat"] = finite_or_text(scenario.sensor.sigma_hat(scenario.policy.standoff_m));
       run["summary"] = streamed_summary(summary);
+      run["warnings"] = warnings;
       run["files"] = nlohmann::json::array();
       write_file_atomically(out / "run.json", run.dump(2) + "\n");
       print_progress(fmt::format("streamed {} steps of {} aircraft; wrote {}", scenario.time.steps,
@@ -112,9 +209,10 @@ Runner add_simulate_command(CLI::App& app) {
     }
     const Trajectory trajectory = simulate(scenario);
     const InformationHistory history = scenario_information(scenario, trajectory);
-    // A run.json left by an earlier run would vouch for files this run has not written yet.
-    std::error_code ignored;
-    std::filesystem::remove(out / "run.json", ignored);
+    const std::vector<std::string> run_warnings =
+        range_warnings(trajectory, scenario.policy.standoff_m);
+    print_warnings(run_warnings);
+    warnings.insert(warnings.end(), run_warnings.begin(), run_warnings.end());
 
     nlohmann::json run;
     run["standoff_version"] = kVersion;
@@ -123,6 +221,7 @@ Runner add_simulate_command(CLI::App& app) {
     const double sigma_hat = scenario.sensor.sigma_hat(scenario.policy.standoff_m);
     run["sigma_hat"] = std::isfinite(sigma_hat) ? nlohmann::json(sigma_hat) : nlohmann::json("inf");
     run["summary"] = run_summary(trajectory, history);
+    run["warnings"] = warnings;
     run["files"] = {"trajectory.csv", "information.csv"};
 
     write_file_atomically(out / "trajectory.csv",
@@ -136,7 +235,39 @@ Runner add_simulate_command(CLI::App& app) {
     write_file_atomically(out / "run.json", run.dump(2) + "\n");
     print_progress(fmt::format("simulated {} steps of {} aircraft; wrote {}", scenario.time.steps,
                                scenario.aircraft.size(), out.string()));
+    if (arguments->plot) {
+      const int status = render_run_plot(arguments->out);
+      if (status != 0) return status;
+      print_progress(fmt::format("plot: {}/run.png", arguments->out));
+    }
     return 0;
+  };
+}
+
+Runner add_plot_command(CLI::App& app) {
+  auto directory = std::make_shared<std::string>();
+  app.footer(
+      "Draw RUN_DIR/run.png and RUN_DIR/run.svg from the tables of `standoff simulate` (the same\n"
+      "as simulate --plot): ground tracks with the target path and CRLB error ellipses, the\n"
+      "range of each aircraft against the standoff, gamma, eta_hat and rho_max against time.\n"
+      "Exit status: 0 done, 2 not a simulate folder, 4 plotting failed.");
+  app.add_option("run_dir", *directory, "folder written by standoff simulate")
+      ->required()
+      ->type_name("RUN_DIR");
+  return [directory]() {
+    const std::filesystem::path path(*directory);
+    std::error_code error;
+    for (const char* file : {"run.json", "trajectory.csv", "information.csv"}) {
+      if (!std::filesystem::exists(path / file, error)) {
+        throw InputError("run_dir", *directory,
+                         fmt::format("has no {}; give a folder written by standoff simulate "
+                                     "(without --summary-only)",
+                                     file));
+      }
+    }
+    const int status = render_run_plot(*directory);
+    if (status == 0) print_progress(fmt::format("plot: {}/run.png", *directory));
+    return status;
   };
 }
 

@@ -51,6 +51,20 @@ struct EstimationOptions {
   InformationOptions information_options(double step_s) const;
 };
 
+// Plausibility bounds (docs/scenario-files.md, "Plausible values"): values beyond them are legal
+// numbers but almost always a unit slip, so validate() refuses them and names the slip.
+inline constexpr double max_plausible_heading_rad = 2.0 * 3.14159265358979323846;  // one turn
+inline constexpr double max_plausible_turn_rate_radps = 3.14159265358979323846;    // 180°/s
+
+// The radius of the smallest circle about the target that an aircraft flying at airspeed u with
+// turn-rate limit ω_max can hold when the target moves at |v_m| = |v_target − v_wind| relative
+// to the air: (u + |v_m|)² / (u ω_max). Relative to the target the aircraft moves at
+// w = u e_ψ − v_m; holding a circle of radius r needs the direction of w to turn at |w|/r, i.e.
+// ψ̇ = |w|³ / (r u (u − v_m·e_ψ)), largest where e_ψ = −v_m/|v_m| (|w| = u + |v_m|). With a
+// static target in calm air this is u/ω_max. Domain: u > 0, ω_max > 0.
+double tightest_orbit_radius_m(double speed_mps, double relative_speed_mps,
+                               double turn_rate_limit_radps);
+
 // Everything a run needs; what a scenario file describes. Plain struct with defaults.
 struct Scenario {
   TimeOptions time;
@@ -64,6 +78,15 @@ struct Scenario {
   // Throws InputError naming the field ("aircraft[2].speed_limits_mps", "policy.standoff_m", ...),
   // or InfeasibleError when the target (relative to the wind) outruns an aircraft.
   void validate() const;
+  // Settings that are legal but probably unintended, one message each in the validate() form
+  // ("<field> = <value>: <why>"), e.g. a standoff the turn limit can hold only at some of the
+  // speeds the policy may command. Call on a valid scenario.
+  std::vector<std::string> warnings() const;
+  // The start on the standoff circle at polar angle θ (counter-clockwise from +x, seen from the
+  // target at t = 0): position target + r_des [cos θ, sin θ] and the vector field's heading there
+  // (Eq. 7 at the aircraft's nominal airspeed). Throws InputError for a non-finite angle or
+  // standoff, InfeasibleError when the field has no solution (|v_m| ≥ nominal speed).
+  AircraftState on_orbit_start(const AircraftSpec& spec, double polar_angle_rad) const;
   // The information options of the scenario (its estimation model at its sample time).
   InformationOptions information_options() const {
     return estimation.information_options(time.step_s);

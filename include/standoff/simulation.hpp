@@ -105,6 +105,7 @@ struct RunSummary {
   double final_eta_hat = 0.0;  // η̂_K
   double final_log_det = 0.0;
   Eigen::VectorXd min_range_m, max_range_m;         // per aircraft, horizontal, over rows 0..K
+  Eigen::VectorXd min_range_t_s;                    // per aircraft: first time of min_range_m
   Eigen::VectorXd measured_epochs;                  // per aircraft: epochs in view
   double min_gamma_rad = 0.0, max_gamma_rad = 0.0;  // 2 aircraft only (else 0)
   int placed_steps = 0;                             // rows in which the policy placed an aircraft

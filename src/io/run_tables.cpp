@@ -6,6 +6,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "standoff/error.hpp"
+
 namespace standoff {
 Table trajectory_table(const Trajectory& trajectory, const SensorLimits& limits) {
   Table table;
@@ -60,7 +62,30 @@ Table information_table(const InformationHistory& history, double step_s, double
     table.add("a_velocity_m2ps2", to_number_column(history.a_velocity_m2ps2))
         .add("e_velocity_mps", to_number_column(history.e_velocity_mps));
   }
+  if (history.position_covariance_m2.rows() == history.epochs()) {
+    table.add("p_xx_m2", to_number_column(history.position_covariance_m2.col(0)))
+        .add("p_xy_m2", to_number_column(history.position_covariance_m2.col(1)))
+        .add("p_yy_m2", to_number_column(history.position_covariance_m2.col(2)));
+  }
   return table;
+}
+
+std::vector<std::string> range_warnings(const Trajectory& trajectory, double standoff_m,
+                                        double tolerance_m) {
+  std::vector<std::string> messages;
+  for (int i = 0; i < trajectory.aircraft(); ++i) {
+    if (trajectory.rows() == 0) break;
+    Eigen::Index row = 0;
+    const double closest = trajectory.range_m.col(i).minCoeff(&row);
+    if (closest < standoff_m - tolerance_m) {
+      messages.push_back(fmt::format(
+          "aircraft[{}] came {:.1f} m inside policy.standoff_m = {}: min range {:.1f} m at t = {} "
+          "s (k = {}); the bound there is better than the standoff allows",
+          i + 1, standoff_m - closest, format_value(standoff_m), closest,
+          format_value(trajectory.time_s(row)), row));
+    }
+  }
+  return messages;
 }
 
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history) {

@@ -174,10 +174,11 @@ constexpr std::array<std::string_view, 7> section_keys{"time",   "target", "wind
                                                        "policy", "sensor", "estimation"};
 constexpr std::array<std::string_view, 2> time_keys{"step_s", "steps"};
 constexpr std::array<std::string_view, 3> target_keys{"position_m", "velocity_mps", "altitude_m"};
-constexpr std::array<std::string_view, 1> wind_keys{"velocity_mps"};
-constexpr std::array<std::string_view, 6> aircraft_keys{
-    "position_m",        "heading_rad",           "speed_limits_mps",
-    "nominal_speed_mps", "turn_rate_limit_radps", "altitude_m"};
+constexpr std::array<std::string_view, 3> wind_keys{"velocity_mps", "speed_mps", "from_deg"};
+constexpr std::array<std::string_view, 7> aircraft_keys{
+    "position_m", "heading_rad", "speed_limits_mps", "nominal_speed_mps", "turn_rate_limit_radps",
+    "altitude_m", "start"};
+constexpr std::array<std::string_view, 2> start_keys{"on_orbit", "polar_angle_deg"};
 // The keys every policy shares; a policy's own keys are its definition's (policies/registry.hpp).
 constexpr std::array<std::string_view, 4> shared_policy_keys{"name", "standoff_m", "separation_deg",
                                                              "separation_rad"};
@@ -198,7 +199,12 @@ class Reader {
   Reader(std::string_view source_name, const LocationMap* locations)
       : source_name_(source_name), locations_(locations) {}
 
-  Scenario read(const json& root) const {
+  // Legal but probably unintended settings found by the last read(), located like errors.
+  const std::vector<std::string>& warnings() const { return warnings_; }
+
+  Scenario read(const json& root) {
+    warnings_.clear();
+    on_orbit_.clear();
     if (!root.is_object()) {
       fail("scenario", describe(root),
            "must be a table of sections (time, target, aircraft, policy; optional wind, "
@@ -210,9 +216,7 @@ class Reader {
     read_time(require_section(root, "time", "step_s, steps"), scenario.time);
     read_target(require_section(root, "target", "position_m, velocity_mps"), scenario.target);
     if (const json* wind = optional_section(root, "wind")) {
-      check_keys(*wind, "wind", wind_keys);
-      scenario.wind_velocity_mps = vector2(require(*wind, "wind", "velocity_mps", "wind velocity"),
-                                           "wind.velocity_mps", "[x, y] in m/s");
+      scenario.wind_velocity_mps = read_wind(*wind);
     }
     read_aircraft(root, scenario.aircraft);
     read_policy(require_section(root, "policy", "name, standoff_m, separation_deg"),
@@ -225,12 +229,14 @@ class Reader {
 
     // Range checks: the struct-level ones, with this source's location in front.
     try {
+      resolve_on_orbit_starts(scenario);
       scenario.validate();
     } catch (const InputError& error) {
       throw InputError(locate(error.what()));
     } catch (const InfeasibleError& error) {
       throw InfeasibleError(locate(error.what()));
     }
+    for (const std::string& warning : scenario.warnings()) warnings_.push_back(locate(warning));
     return scenario;
   }
 
@@ -450,12 +456,18 @@ class Reader {
       }
       check_keys(table, path, aircraft_keys);
       AircraftSpec spec;
-      spec.position_m = vector2(require(table, path, "position_m", "initial position [x, y] in m"),
-                                join(path, "position_m"), "[x, y] in metres");
-      spec.heading_rad = number(require(table, path, "heading_rad",
-                                        "initial heading in radians, counter-clockwise "
-                                        "from +x"),
-                                join(path, "heading_rad"), "radians, counter-clockwise from +x");
+      if (const json* start = find(table, "start")) {
+        on_orbit_.emplace_back(index, read_start(*start, table, path));
+      } else {
+        spec.position_m = vector2(require(table, path, "position_m",
+                                          "initial position [x, y] in m; or start = { on_orbit = "
+                                          "true, polar_angle_deg = ... }"),
+                                  join(path, "position_m"), "[x, y] in metres");
+        spec.heading_rad = number(require(table, path, "heading_rad",
+                                          "initial heading in radians, counter-clockwise "
+                                          "from +x"),
+                                  join(path, "heading_rad"), "radians, counter-clockwise from +x");
+      }
       if (const json* limits = find(table, "speed_limits_mps")) {
         const Eigen::Vector2d pair =
             vector2(*limits, join(path, "speed_limits_mps"), "[min, max] airspeed in m/s");
@@ -520,10 +532,26 @@ class Reader {
         fail(field, format_value(degrees),
              "must be finite, in [-180, 180] (desired phase separation γ_des in degrees)");
       }
+      if (degrees != 0.0 && std::abs(degrees) <= 2.0 * M_PI) {
+        // 1.5708 is π/2 written in the degree key: legal (a 1.6° separation), rarely meant.
+        warnings_.push_back(
+            prefix(field) +
+            fmt::format("{} = {}: a separation of only {}°; if you meant radians, write "
+                        "policy.separation_rad = {} ({:.4g}°)",
+                        field, format_value(degrees), format_value(degrees), format_value(degrees),
+                        degrees * degrees_per_radian));
+      }
       policy.separation_rad = degrees * radians_per_degree;
     } else {
       policy.separation_rad =
           number(*separation->second, field, "desired phase separation γ_des in radians");
+      if (std::isfinite(policy.separation_rad) && std::abs(policy.separation_rad) > M_PI &&
+          std::abs(policy.separation_rad) <= 180.0) {
+        fail(field, format_value(policy.separation_rad),
+             fmt::format("must be in [-pi, pi] radians; this looks like degrees: write "
+                         "policy.separation_deg = {}",
+                         format_value(policy.separation_rad)));
+      }
     }
     // Everything else is the policy's: resolve_policy_options() checks types, the definition
     // ranges (both through Scenario::validate(), located there).
@@ -667,8 +695,115 @@ class Reader {
     }
   }
 
+  // [wind]: velocity_mps = [x, y], or speed_mps and from_deg (meteorological: the compass
+  // direction the wind blows from, degrees clockwise from north = +y; east = +x).
+  Eigen::Vector2d read_wind(const json& wind) const {
+    check_keys(wind, "wind", wind_keys);
+    const json* velocity = find(wind, "velocity_mps");
+    const json* speed = find(wind, "speed_mps");
+    const json* from = find(wind, "from_deg");
+    if (velocity != nullptr) {
+      if (speed != nullptr || from != nullptr) {
+        const std::string key = speed != nullptr ? "wind.speed_mps" : "wind.from_deg";
+        fail(key, describe(speed != nullptr ? *speed : *from),
+             "give wind.velocity_mps = [x, y], or wind.speed_mps with wind.from_deg, not both");
+      }
+      return vector2(*velocity, "wind.velocity_mps", "[x, y] in m/s");
+    }
+    if (speed == nullptr && from == nullptr) {
+      missing("wind.velocity_mps",
+              "wind velocity [x, y] in m/s, or wind.speed_mps and wind.from_deg");
+    }
+    if (speed == nullptr) missing("wind.speed_mps", "wind speed in m/s, with wind.from_deg");
+    if (from == nullptr) {
+      missing("wind.from_deg",
+              "compass direction the wind blows from, degrees clockwise from north (+y), with "
+              "wind.speed_mps");
+    }
+    const double magnitude = number(*speed, "wind.speed_mps", "wind speed in m/s");
+    if (!(std::isfinite(magnitude) && magnitude >= 0.0)) {
+      fail("wind.speed_mps", format_value(magnitude), "must be finite and >= 0 (m/s)");
+    }
+    const double compass = number(*from, "wind.from_deg", "compass degrees");
+    if (!(std::isfinite(compass) && std::abs(compass) <= 360.0)) {
+      fail("wind.from_deg", format_value(compass),
+           "must be finite, in [-360, 360] (compass direction the wind blows from, degrees "
+           "clockwise from north: 0 north, 90 east, 180 south, 270 west)");
+    }
+    // From compass φ the air moves towards φ + 180°: v = −speed [sin φ, cos φ] (x east, y north),
+    // exact at multiples of 90° so that "from the north" has no 1e-16 east component.
+    const auto exact_sin_cos = [](double degrees) -> std::pair<double, double> {
+      const double quarter = degrees / 90.0;
+      if (quarter == std::floor(quarter)) {
+        const int q = ((static_cast<int>(quarter) % 4) + 4) % 4;
+        constexpr std::array<std::pair<double, double>, 4> table{
+            std::pair{0.0, 1.0}, std::pair{1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{-1.0, 0.0}};
+        return table[static_cast<std::size_t>(q)];
+      }
+      return {std::sin(degrees * radians_per_degree), std::cos(degrees * radians_per_degree)};
+    };
+    const auto [sine, cosine] = exact_sin_cos(compass);
+    return Eigen::Vector2d(-magnitude * sine + 0.0, -magnitude * cosine + 0.0);
+  }
+
+  // [[aircraft]] start = { on_orbit = true, polar_angle_deg = θ }: the polar angle in degrees.
+  double read_start(const json& start, const json& table, const std::string& path) const {
+    const std::string field = join(path, "start");
+    if (!start.is_object()) {
+      fail(field, describe(start),
+           fmt::format("must be a table, start = {{ on_orbit = true, polar_angle_deg = 90 }}, not "
+                       "{}",
+                       type_name(start)));
+    }
+    check_keys(start, field, start_keys);
+    for (const std::string_view key : {"position_m", "heading_rad"}) {
+      if (const json* given = find(table, key)) {
+        fail(join(path, key), describe(*given),
+             fmt::format("not allowed with {}: the on-orbit start computes the position and "
+                         "heading; give one or the other",
+                         field));
+      }
+    }
+    const json& on_orbit = require(start, field, "on_orbit", "true");
+    if (!on_orbit.is_boolean() || !on_orbit.get<bool>()) {
+      fail(join(field, "on_orbit"), describe(on_orbit),
+           "must be true (to start elsewhere, give position_m and heading_rad instead of start)");
+    }
+    const std::string angle_field = join(field, "polar_angle_deg");
+    const double degrees = number(
+        require(start, field, "polar_angle_deg",
+                "polar angle of the start seen from the target, degrees counter-clockwise from +x"),
+        angle_field, "degrees counter-clockwise from +x, seen from the target");
+    if (!(std::isfinite(degrees) && std::abs(degrees) <= 360.0)) {
+      fail(angle_field, format_value(degrees),
+           "must be finite, in [-360, 360] (polar angle of the start seen from the target, "
+           "degrees counter-clockwise from +x)");
+    }
+    return degrees * radians_per_degree;
+  }
+
+  // Position and heading of the on-orbit starts, once the target, wind and policy are read. A
+  // bad standoff or nominal speed is left for validate() to report with its own key.
+  void resolve_on_orbit_starts(Scenario& scenario) const {
+    for (const auto& [index, angle] : on_orbit_) {
+      AircraftSpec& spec = scenario.aircraft[index];
+      try {
+        const AircraftState start = scenario.on_orbit_start(spec, angle);
+        spec.position_m = start.position_m;
+        spec.heading_rad = start.heading_rad;
+      } catch (const Error&) {
+        // A bad standoff, or no field heading at the nominal speed: validate() reports it with
+        // its own key (policy.standoff_m, aircraft[i].nominal_speed_mps).
+      }
+    }
+  }
+
   std::string source_name_;
   const LocationMap* locations_;
+  // Filled while reading (read_* are const readers of the tree; these are their side results).
+  mutable std::vector<std::string> warnings_;
+  mutable std::vector<std::pair<std::size_t, double>>
+      on_orbit_;  // aircraft index, polar angle (rad)
 };
 
 // ---- writing ------------------------------------------------------------------------------------
@@ -715,7 +850,16 @@ Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source
   return Reader(source_name, nullptr).read(tree);
 }
 
-Scenario parse_scenario_toml(std::string_view text, std::string_view source_name) {
+Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source_name,
+                             std::vector<std::string>& warnings) {
+  Reader reader(source_name, nullptr);
+  Scenario scenario = reader.read(tree);
+  warnings = reader.warnings();
+  return scenario;
+}
+
+Scenario parse_scenario_toml(std::string_view text, std::string_view source_name,
+                             std::vector<std::string>& warnings) {
   toml::table document;
   try {
     document = toml::parse(text, source_name);
@@ -726,10 +870,23 @@ Scenario parse_scenario_toml(std::string_view text, std::string_view source_name
   }
   LocationMap locations;
   const json tree = toml_to_json(document, "", locations);
-  return Reader(source_name, &locations).read(tree);
+  Reader reader(source_name, &locations);
+  Scenario scenario = reader.read(tree);
+  warnings = reader.warnings();
+  return scenario;
+}
+
+Scenario parse_scenario_toml(std::string_view text, std::string_view source_name) {
+  std::vector<std::string> ignored;
+  return parse_scenario_toml(text, source_name, ignored);
 }
 
 Scenario load_scenario(const std::filesystem::path& path) {
+  std::vector<std::string> ignored;
+  return load_scenario(path, ignored);
+}
+
+Scenario load_scenario(const std::filesystem::path& path, std::vector<std::string>& warnings) {
   std::error_code status_error;
   if (std::filesystem::is_directory(path, status_error)) {
     throw InputError("scenario file", path.string(), "is a folder, not a .toml scenario file");
@@ -747,7 +904,7 @@ Scenario load_scenario(const std::filesystem::path& path) {
   if (file.bad()) {
     throw InputError("scenario file", path.string(), "could not be read to the end");
   }
-  return parse_scenario_toml(contents.str(), path.string());
+  return parse_scenario_toml(contents.str(), path.string(), warnings);
 }
 
 nlohmann::json scenario_to_json(const Scenario& scenario) {

@@ -34,10 +34,12 @@ void throw_outrun(const PolicyContext& step, int index, double speed_mps,
       "target moves relative to the air at |v_target - v_wind| = {} m/s, not slower than the "
       "commanded airspeed u = {} m/s; see target.velocity_mps = {}, wind.velocity_mps = {} and "
       "aircraft[{}].speed_limits_mps = [{}, {}] (the aircraft must be faster than the target "
-      "relative to the air)",
+      "relative to the air: raise the minimum airspeed, which the phase law may command, and "
+      "nominal_speed_mps above {} m/s)",
       policy_name, step.step, index + 1, format_value(drift_mps), format_value(speed_mps),
       format_vector(step.target_velocity_mps), format_vector(step.wind_velocity_mps), index + 1,
-      format_value(limits.min_speed_mps), format_value(limits.max_speed_mps)));
+      format_value(limits.min_speed_mps), format_value(limits.max_speed_mps),
+      format_value(drift_mps)));
 }
 
 FieldCommand field_command_or_throw(const PolicyContext& step, int index,

@@ -453,9 +453,9 @@ std::vector<BadCase> bad_cases() {
        {"wind.velocity_mps: required key is missing"}},
       {"wind_unknown_key",
        [](json& t) {
-         t["wind"] = {{"speed_mps", 3}};
+         t["wind"] = {{"direction_deg", 3}};  // speed_mps/from_deg are keys now
        },
-       {"wind.speed_mps = 3", "unknown key in wind", "velocity_mps"}},
+       {"wind.direction_deg = 3", "unknown key in wind", "velocity_mps, speed_mps, from_deg"}},
       // aircraft
       {"aircraft_empty",
        [](json& t) { t["aircraft"] = json::array(); },

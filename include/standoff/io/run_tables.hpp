@@ -2,6 +2,8 @@
 // The tables `standoff simulate` writes, as library functions so that C++ and Python users get
 // exactly what the CLI writes.
 #include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
 
 #include "standoff/information/history.hpp"
 #include "standoff/io/table.hpp"
@@ -18,9 +20,17 @@ Table trajectory_table(const Trajectory& trajectory, const SensorLimits& limits 
 
 // information.csv: k, t_s, t_hat (k T_s u_nom / r_des), log_det_J, eta_hat, rho_max_m (the
 // position E criterion, m), a_position_m2; for the constant-velocity model also
-// a_velocity_m2ps2 and e_velocity_mps.
+// a_velocity_m2ps2 and e_velocity_mps; then p_xx_m2, p_xy_m2, p_yy_m2, the position block of
+// J_k⁻¹ (the 2×2 position CRLB, m²; inf on the diagonal when J_k is singular), from which the
+// error ellipses of the run plot are drawn.
 Table information_table(const InformationHistory& history, double step_s, double nominal_speed_mps,
                         double standoff_m);
+
+// One warning per aircraft whose horizontal range came more than tolerance_m inside the standoff,
+// saying by how much and when (the first row of the minimum): such a run measures closer than
+// r_min, so its bound is better than the standoff allows.
+std::vector<std::string> range_warnings(const Trajectory& trajectory, double standoff_m,
+                                        double tolerance_m = 1.0);
 
 // Summary for run.json: min/max γ (deg), min/max r_i (m), placed steps, final η̂, final ρ_max.
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history);

@@ -14,6 +14,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "standoff/scenario.hpp"
 
@@ -25,15 +26,24 @@ namespace standoff {
 // InfeasibleError when the target (relative to the wind) is at least as fast as an aircraft can
 // fly.
 Scenario parse_scenario_toml(std::string_view text, std::string_view source_name = "scenario");
+// The same, also returning the settings that are legal but probably unintended (a degree key
+// given a radian value, a standoff the turn limit holds only at some speeds, ...), one located
+// line each ("<source>:<line>:<col>: <key> = <value>: <why>"). The CLI prints them on stderr
+// and records them in run.json under "warnings".
+Scenario parse_scenario_toml(std::string_view text, std::string_view source_name,
+                             std::vector<std::string>& warnings);
 
 // Reads and parses a TOML scenario file; the path is the source name of the messages. An
 // unreadable file throws InputError naming the path.
 Scenario load_scenario(const std::filesystem::path& path);
+Scenario load_scenario(const std::filesystem::path& path, std::vector<std::string>& warnings);
 
 // The same parser over a JSON tree (what Python dictionaries are converted to): same keys, same
 // defaults, same messages. Sigmas may be +inf as a number or as the string "inf". Messages
 // start with "<source_name>: " (nothing when source_name is empty).
 Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source_name = "scenario");
+Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source_name,
+                             std::vector<std::string>& warnings);
 
 // The scenario as resolved: every default filled in, the file's key names, degrees where the
 // file uses degrees; an infinite sigma is written as the string "inf". parse_scenario_json
