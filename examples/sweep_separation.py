@@ -1,9 +1,11 @@
 """Sweep the desired phase separation gamma_des over [0, 90] deg for mu_gvf and mu_rad and plot
 the final information eta_hat_450 at three sensor ratios sigma_hat.
 
-The set-up is that of Sec. V.B except the initial headings, which here point along the orbit
-(theta + pi/2) instead of along the vector field, as a user building scenarios by hand would;
-the numbers therefore differ slightly from standoff's fig11.
+The set-up is that of Sec. V.B: both aircraft start on the 300 m circle at theta_1 = 0 and
+theta_2 = gamma_des with the vector field's heading, written with the scenario's on-orbit start
+(``"start": {"on_orbit": True, "polar_angle_deg": ...}``) instead of an atan2 by hand. At
+gamma_des = 0 both start at one point, as in the paper; standoff warns about that (a
+UserWarning) and runs it.
 
 Run after the build (see README):
     PYTHONPATH=build/python /usr/bin/python3 examples/sweep_separation.py --out out/sweep.png
@@ -21,22 +23,18 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-import standoff  # noqa: E402
-from standoff import _core  # noqa: E402
+import standoff  # noqa: E402  (the public package only)
 
 STANDOFF_M = 300.0
 BEARING_SIGMA_RAD = math.radians(1.0)
 SIGMA_HATS = np.array([0.01, 1.0, 100.0])
 
 
-def scenario(policy: str, separation_deg: float) -> "_core.Scenario":
+def scenario(policy: str, separation_deg: float) -> "standoff.Scenario":
     """Both aircraft on the 300 m circle at theta_1 = 0, theta_2 = gamma_des (Sec. V.B)."""
-    aircraft = []
-    for theta in (0.0, math.radians(separation_deg)):
-        aircraft.append({"position_m": [STANDOFF_M * math.cos(theta), STANDOFF_M * math.sin(theta)],
-                         # heading along the orbit; the vector field corrects it in a step or two
-                         "heading_rad": theta + math.pi / 2})
-    return _core.Scenario.from_dict({
+    aircraft = [{"start": {"on_orbit": True, "polar_angle_deg": theta_deg}}
+                for theta_deg in (0.0, separation_deg)]
+    return standoff.Scenario.from_dict({
         "time": {"step_s": 1.0, "steps": 450},
         "target": {"position_m": [0.0, 0.0], "velocity_mps": [10.0, 0.0]},
         "aircraft": aircraft,
@@ -51,9 +49,10 @@ def sweep(separations_deg):
         eta = np.empty((len(separations_deg), len(SIGMA_HATS)))
         for i, separation in enumerate(separations_deg):
             case = scenario(policy, float(separation))
-            trajectory = _core.simulate(case)
-            options = _core.InformationOptions(_core.TargetModel.constant_velocity, case.step_s)
-            basis = _core.InformationBasis(trajectory.sensing_geometry(), options)
+            trajectory = standoff.simulate(case)
+            # The scenario's own information options (its estimation model at its step).
+            basis = standoff.InformationBasis(trajectory.sensing_geometry(),
+                                              case.information_options())
             eta[i] = basis.eta_hat(basis.epochs, SIGMA_HATS, STANDOFF_M, BEARING_SIGMA_RAD)
             print(f"{policy:>4} gamma_des = {separation:5.1f} deg: eta_hat_450 = "
                   + ", ".join(f"{v:.4f}" for v in eta[i]), file=sys.stderr)

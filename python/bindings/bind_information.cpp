@@ -160,6 +160,8 @@ void bind_information(py::module_& module) {
       .def_readonly("a_position_m2", &InformationHistory::a_position_m2)
       .def_readonly("a_velocity_m2ps2", &InformationHistory::a_velocity_m2ps2)
       .def_readonly("e_velocity_mps", &InformationHistory::e_velocity_mps)
+      .def_readonly("position_covariance_m2", &InformationHistory::position_covariance_m2,
+                    "epochs x 3: xx, xy, yy of the 2x2 position CRLB (m^2)")
       .def_readonly("has_velocity", &InformationHistory::has_velocity)
       .def_readonly("singular", &InformationHistory::singular)
       .def_property_readonly("epochs", &InformationHistory::epochs);

@@ -1,12 +1,63 @@
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "bindings.hpp"
+#include "standoff/error.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/policies/registry.hpp"
 #include "standoff/simulation.hpp"
 
 namespace standoff::python {
+namespace {
+
+// Emits each parser warning as a Python UserWarning (the CLI prints them on stderr).
+void emit_warnings(const std::vector<std::string>& warnings) {
+  if (warnings.empty()) return;
+  const py::object warn = py::module_::import("warnings").attr("warn");
+  for (const std::string& warning : warnings)
+    warn(warning, py::module_::import("builtins").attr("UserWarning"), 2);
+}
+
+Scenario parse_with_warnings(const nlohmann::json& tree) {
+  std::vector<std::string> warnings;
+  Scenario scenario = parse_scenario_json(tree, "", warnings);
+  emit_warnings(warnings);
+  return scenario;
+}
+
+// One section of the scenario as the file writes it (resolved).
+py::object section(const Scenario& scenario, const char* name) {
+  return from_json(scenario_to_json(scenario)[name]);
+}
+
+// Sets one section through the file parser, so the value is validated exactly as from a file.
+// merge: the given keys update the section (a degree key replaces its radian twin and back);
+// otherwise the section is replaced.
+void set_section(Scenario& scenario, const char* name, const py::dict& values, bool merge) {
+  nlohmann::json tree = scenario_to_json(scenario);
+  const nlohmann::json given = to_json(values, name);
+  if (merge) {
+    for (const auto& item : given.items()) {
+      const std::string& key = item.key();
+      for (const auto& [from, to] : {std::pair{"_deg", "_rad"}, std::pair{"_rad", "_deg"}}) {
+        const std::string suffix(from);
+        if (key.size() > suffix.size() &&
+            key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0) {
+          tree[name].erase(key.substr(0, key.size() - suffix.size()) + to);
+        }
+      }
+      tree[name][key] = item.value();
+    }
+  } else {
+    tree[name] = given;
+  }
+  scenario = parse_with_warnings(tree);
+}
+
+}  // namespace
 
 void bind_simulation(py::module_& module) {
   py::class_<AircraftLimits>(module, "AircraftLimits",
@@ -63,19 +114,78 @@ void bind_simulation(py::module_& module) {
                        "see docs/scenario-files.md) or load_scenario(path).")
       .def_static(
           "from_dict",
-          [](const py::dict& tree) { return parse_scenario_json(to_json(tree, "scenario"), ""); },
+          [](const py::dict& tree) { return parse_with_warnings(to_json(tree, "scenario")); },
           py::arg("tree"),
           "Validate and build a scenario from a dict with the keys of a scenario file; raises "
-          "ValueError naming the key, the value and what is allowed.")
-      .def_static("from_toml", &parse_scenario_toml, py::arg("text"),
-                  py::arg("source_name") = "scenario", "Parse TOML text.")
+          "ValueError naming the key, the value and what is allowed, and issues a UserWarning "
+          "for each setting that is legal but probably unintended.")
+      .def_static(
+          "from_toml",
+          [](const std::string& text, const std::string& source_name) {
+            std::vector<std::string> warnings;
+            Scenario scenario = parse_scenario_toml(text, source_name, warnings);
+            emit_warnings(warnings);
+            return scenario;
+          },
+          py::arg("text"), py::arg("source_name") = "scenario",
+          "Parse TOML text (a UserWarning for each setting that is legal but probably "
+          "unintended).")
       .def(
           "to_dict", [](const Scenario& scenario) { return from_json(scenario_to_json(scenario)); },
           "The scenario as resolved (defaults filled in), with the file's keys.")
       .def("validate", &Scenario::validate)
+      .def("warnings", &Scenario::warnings,
+           "Settings that are legal but probably unintended (list of one-line messages).")
+      .def("information_options", &Scenario::information_options,
+           "The InformationOptions of this scenario (its estimation model at its step), never "
+           "rebuilt by hand.")
+      .def(
+          "on_orbit_start",
+          [](const Scenario& scenario, int aircraft, double polar_angle_rad) {
+            if (aircraft < 1 || aircraft > static_cast<int>(scenario.aircraft.size())) {
+              throw InputError(
+                  "aircraft", std::to_string(aircraft),
+                  "must be an aircraft number, 1.." + std::to_string(scenario.aircraft.size()));
+            }
+            const AircraftState state = scenario.on_orbit_start(
+                scenario.aircraft[static_cast<std::size_t>(aircraft - 1)], polar_angle_rad);
+            return py::make_tuple(state.position_m, state.heading_rad);
+          },
+          py::arg("aircraft"), py::arg("polar_angle_rad"),
+          "(position_m, heading_rad) on the standoff circle at this polar angle with the vector "
+          "field's heading; aircraft counts from 1.")
+      .def_property(
+          "target", [](const Scenario& s) { return section(s, "target"); },
+          [](Scenario& s, const py::dict& values) { set_section(s, "target", values, true); },
+          "dict of [target] keys (position_m, velocity_mps, altitude_m); assigning a dict "
+          "updates those keys, validated as from a file.")
+      .def_property(
+          "wind", [](const Scenario& s) { return section(s, "wind"); },
+          [](Scenario& s, const py::dict& values) { set_section(s, "wind", values, false); },
+          "dict of [wind] keys; assigning replaces the section: {'velocity_mps': [x, y]} or "
+          "{'speed_mps': 5, 'from_deg': 270} (meteorological), validated as from a file.")
+      .def_property(
+          "sensor_settings", [](const Scenario& s) { return section(s, "sensor"); },
+          [](Scenario& s, const py::dict& values) { set_section(s, "sensor", values, true); },
+          "dict of [sensor] keys (range_sigma_m, bearing_sigma_deg, ...); assigning a dict "
+          "updates those keys, validated as from a file.")
+      .def_property(
+          "estimation", [](const Scenario& s) { return section(s, "estimation"); },
+          [](Scenario& s, const py::dict& values) { set_section(s, "estimation", values, true); },
+          "dict of [estimation] keys (target_model, priors, process noise); assigning a dict "
+          "updates those keys, validated as from a file.")
       .def_readwrite("aircraft", &Scenario::aircraft)
       .def_readwrite("policy", &Scenario::policy)
-      .def_readwrite("sensor", &Scenario::sensor)
+      .def_property(
+          "sensor", [](const Scenario& s) { return s.sensor; },
+          [](Scenario& s, const SensorModel& sensor) {
+            Scenario candidate = s;
+            candidate.sensor = sensor;
+            candidate.validate();  // the same checks as a file's [sensor]
+            s = std::move(candidate);
+          },
+          "The SensorModel (a copy); assigning one validates it with the scenario. For the "
+          "file's keys use sensor_settings.")
       .def_readwrite("wind_velocity_mps", &Scenario::wind_velocity_mps)
       .def_property(
           "steps", [](const Scenario& s) { return s.time.steps; },
@@ -88,8 +198,26 @@ void bind_simulation(py::module_& module) {
       });
   module.def(
       "load_scenario",
-      [](const std::string& path) { return load_scenario(std::filesystem::path(path)); },
-      py::arg("path"), "Read and validate a TOML scenario file.");
+      [](const std::string& path) {
+        std::vector<std::string> warnings;
+        Scenario scenario = load_scenario(std::filesystem::path(path), warnings);
+        emit_warnings(warnings);
+        return scenario;
+      },
+      py::arg("path"),
+      "Read and validate a TOML scenario file (a UserWarning for each setting that is legal "
+      "but probably unintended, located file:line:col).");
+  module.def("tightest_orbit_radius_m", &tightest_orbit_radius_m, py::arg("speed_mps"),
+             py::arg("relative_speed_mps"), py::arg("turn_rate_limit_radps"),
+             "(u + |v_m|)^2 / (u w_max): the smallest circle about the target an aircraft at "
+             "airspeed u holds when the target moves at |v_m| relative to the air.");
+  module.def(
+      "range_warnings",
+      [](const Trajectory& trajectory, double standoff_m, double tolerance_m) {
+        return range_warnings(trajectory, standoff_m, tolerance_m);
+      },
+      py::arg("trajectory"), py::arg("standoff_m"), py::arg("tolerance_m") = 1.0,
+      "One message per aircraft that came more than tolerance_m inside the standoff.");
 
   const auto view = py::return_value_policy::reference_internal;
   py::class_<Trajectory>(module, "Trajectory",
@@ -156,6 +284,7 @@ void bind_simulation(py::module_& module) {
       .def_readonly("final_criteria", &RunSummary::final_criteria)
       .def_readonly("final_eta_hat", &RunSummary::final_eta_hat)
       .def_readonly("min_range_m", &RunSummary::min_range_m)
+      .def_readonly("min_range_t_s", &RunSummary::min_range_t_s)
       .def_readonly("max_range_m", &RunSummary::max_range_m)
       .def_readonly("measured_epochs", &RunSummary::measured_epochs)
       .def_readonly("min_gamma_rad", &RunSummary::min_gamma_rad)

@@ -7,6 +7,10 @@ Draws every figure whose table is in DIR (or only those listed; an artifact name
 DIR/report.html, DIR/report.md and DIR/checklist.csv from every table present.  Progress goes to
 stderr.  Exit status: 0 on success, 1 if a table could not be read or a figure failed, 2 (one
 line on stderr) for a missing DIR or an unknown artifact name.
+
+On a folder written by ``standoff simulate`` (run.json, trajectory.csv, information.csv) it
+draws the run plot instead, DIR/run.png and DIR/run.svg (:mod:`standoff.run_plot`), and writes
+no paper report.
 """
 from __future__ import annotations
 
@@ -48,8 +52,22 @@ def main(argv: Sequence[str] | None = None) -> int:
         return _fail(f"folder '{directory}' does not exist" if not directory.exists()
                      else f"'{directory}' is not a folder")
 
-    from .tables import ARTIFACTS, load_all  # numpy only
+    from .tables import ARTIFACTS, load_all, present_artifacts  # numpy only
     from . import figures, report  # matplotlib
+    from . import run_plot
+
+    if run_plot.is_run_directory(directory) and not present_artifacts(directory):
+        if args.only is not None:
+            return _fail("--only selects paper figures; a simulate folder has one run plot")
+        start = time.perf_counter()
+        try:
+            paths = run_plot.save_run_plot(directory)
+        except Exception as error:  # one line, like the figures
+            _progress(f"run plot: failed: {type(error).__name__}: {error}")
+            return 1
+        _progress(f"run plot: wrote {', '.join(p.name for p in paths)} "
+                  f"({time.perf_counter() - start:.1f} s)")
+        return 0
 
     selected: list[str] | None = None
     if args.only is not None:

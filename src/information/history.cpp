@@ -4,6 +4,8 @@
 #include <limits>
 #include <vector>
 
+#include "standoff/error.hpp"
+#include "standoff/information/criteria.hpp"
 #include "standoff/information/filter.hpp"
 
 namespace standoff {
@@ -29,6 +31,7 @@ InformationHistory information_history(const SensingGeometry& geometry, const Se
   history.a_velocity_m2ps2.resize(epochs);
   history.e_velocity_mps.resize(epochs);
   history.singular.resize(epochs);
+  history.position_covariance_m2.resize(epochs, 3);
   history.has_velocity = team.dimension() == 4;
   std::vector<SensingPose> poses(static_cast<std::size_t>(geometry.aircraft()));
   for (int j = 0; j < epochs; ++j) {
@@ -48,6 +51,17 @@ InformationHistory information_history(const SensingGeometry& geometry, const Se
     history.a_velocity_m2ps2[j] = criteria.a_velocity_m2ps2;
     history.e_velocity_mps[j] = criteria.e_velocity_mps;
     history.singular[j] = criteria.singular;
+    constexpr double inf = std::numeric_limits<double>::infinity();
+    history.position_covariance_m2.row(j) << inf, 0.0, inf;
+    if (!criteria.singular) {
+      try {
+        const Eigen::Matrix2d bound = position_covariance_bound(team.information());
+        history.position_covariance_m2.row(j) << bound(0, 0), 0.5 * (bound(0, 1) + bound(1, 0)),
+            bound(1, 1);
+      } catch (const InfeasibleError&) {
+        // Singular by the bound's own test: keep the unbounded row.
+      }
+    }
   }
   return history;
 }

@@ -30,9 +30,9 @@ TEST(SimulateCli, WritesTrajectoryInformationAndRunRecord) {
             "theta2_rad,gamma_rad,slant_range1_m,measured1,slant_range2_m,measured2");
   EXPECT_EQ(count_lines(trajectory), 1 + 451);  // rows k = 0..450
   const std::string information = read_text_file(dir / "information.csv");
-  EXPECT_EQ(
-      header(information),
-      "k,t_s,t_hat,log_det_J,eta_hat,rho_max_m,a_position_m2,a_velocity_m2ps2,e_velocity_mps");
+  EXPECT_EQ(header(information),
+            "k,t_s,t_hat,log_det_J,eta_hat,rho_max_m,a_position_m2,a_velocity_m2ps2,e_velocity_mps,"
+            "p_xx_m2,p_xy_m2,p_yy_m2");
   EXPECT_EQ(count_lines(information), 1 + 450);  // epochs k = 1..450
   const auto run = nlohmann::json::parse(read_text_file(dir / "run.json"));
   EXPECT_NEAR(run["sigma_hat"].get<double>(), 0.1, 1e-3);  // 300 m · 1° / 52.35 m

@@ -17,6 +17,9 @@ struct InformationHistory {
   Eigen::VectorXd a_position_m2;     // trace (J_k⁻¹)_pos, m²: the position A criterion
   Eigen::VectorXd a_velocity_m2ps2;  // trace (J_k⁻¹)_vel, (m/s)² (0 for the static model)
   Eigen::VectorXd e_velocity_mps;    // √λ_max (J_k⁻¹)_vel, m/s (0 for the static model)
+  // The position block of J_k⁻¹ (the 2×2 CRLB of the target position, m²), one row per epoch:
+  // columns xx, xy, yy. inf on the diagonal (0 off it) when J_k is singular.
+  Eigen::Matrix<double, Eigen::Dynamic, 3> position_covariance_m2;
   Eigen::Matrix<bool, Eigen::Dynamic, 1> singular;
   bool has_velocity = false;  // constant-velocity model: the velocity columns mean something
   int epochs() const { return static_cast<int>(epoch.size()); }

@@ -1,0 +1,254 @@
+"""The plot of one run: what ``standoff simulate --plot`` and ``standoff plot RUN_DIR`` draw.
+
+One figure, five panels:
+
+(a) ground tracks of the aircraft, the target's path, the standoff circle about the target's
+    start, and the position CRLB as 1-sigma error ellipses centred on the target at a few
+    epochs, magnified by a stated factor (the bound is metres, the tracks hundreds of metres);
+(b) the horizontal range of each aircraft against the standoff r_des;
+(c) the phase separation gamma against gamma_des (two aircraft);
+(d) eta_hat = det J / det J_ideal;
+(e) rho_max, the largest 1-sigma position error (log scale).
+
+Everything is drawn from the columns of ``trajectory.csv`` and ``information.csv`` (the ellipses
+from ``p_xx_m2``, ``p_xy_m2``, ``p_yy_m2``), so a simulate folder renders without the compiled
+library::
+
+    from standoff import run_plot
+    fig = run_plot.plot_run_directory("out/gvf")                        # a simulate folder
+    fig = run_plot.plot_run(trajectory, history, scenario)              # standoff objects
+    run_plot.save_run_plot("out/gvf")                                   # run.png + run.svg
+"""
+from __future__ import annotations
+
+import json
+import math
+import os
+from pathlib import Path
+from typing import Any, Mapping, Sequence
+
+import numpy as np
+from matplotlib.figure import Figure
+from matplotlib.patches import Circle, Ellipse
+from matplotlib.ticker import FuncFormatter, LogLocator
+
+from .figures import OKABE_ITO, SERIES_COLOURS, _new_figure, _styled, save_figure
+from .tables import read_csv
+
+__all__ = ["RUN_PLOT_NAME", "ellipse_epochs", "ellipse_scale", "is_run_directory",
+           "plot_run", "plot_run_columns", "plot_run_directory", "save_run_plot"]
+
+#: The file stem the run plot is saved under (run.png, run.svg).
+RUN_PLOT_NAME = "run"
+_RUN_FILES = ("run.json", "trajectory.csv", "information.csv")
+_TARGET = OKABE_ITO["vermillion"]
+
+
+def is_run_directory(directory: str | os.PathLike) -> bool:
+    """True when ``directory`` holds the tables of ``standoff simulate`` (not ``--summary-only``)."""
+    directory = Path(directory)
+    return all((directory / name).is_file() for name in _RUN_FILES)
+
+
+def ellipse_epochs(count: int, epochs: int = 4) -> list[int]:
+    """Row indices of ``information.csv`` (0-based) at which ellipses are drawn: ``epochs``
+    indices spread geometrically from 5 % of the run to its end, so both the early, large bound
+    and the settled one show."""
+    if count <= 0:
+        return []
+    first = max(0, int(round(0.05 * count)) - 1)
+    picks = np.unique(np.round(np.geomspace(first + 1, count, num=min(epochs, count))) - 1)
+    return [int(p) for p in picks]
+
+
+def _nice(value: float) -> float:
+    """The largest of 1, 2, 5 x 10^n not above ``value`` (>= 1)."""
+    if not (value > 1.0) or not math.isfinite(value):
+        return 1.0
+    exponent = math.floor(math.log10(value))
+    for mantissa in (5.0, 2.0, 1.0):
+        candidate = mantissa * 10.0 ** exponent
+        if candidate <= value:
+            return candidate
+    return 10.0 ** exponent
+
+
+def ellipse_scale(largest_semi_axis_m: float, extent_m: float) -> float:
+    """Magnification of the ellipses: a round number (1, 2, 5 x 10^n, at least 1) that makes the
+    largest 1-sigma semi-axis about 8 % of the track's extent."""
+    if not (largest_semi_axis_m > 0.0 and math.isfinite(largest_semi_axis_m)):
+        return 1.0
+    return _nice(0.08 * extent_m / largest_semi_axis_m)
+
+
+def _ellipse(pxx: float, pxy: float, pyy: float):
+    """(semi-axis major, semi-axis minor, angle in degrees) of the 1-sigma ellipse."""
+    values, vectors = np.linalg.eigh(np.array([[pxx, pxy], [pxy, pyy]]))
+    values = np.clip(values, 0.0, None)
+    angle = math.degrees(math.atan2(vectors[1, 1], vectors[0, 1]))
+    return math.sqrt(values[1]), math.sqrt(values[0]), angle
+
+
+def _count(columns: Mapping[str, Any]) -> int:
+    n = 0
+    while f"x{n + 1}_m" in columns:
+        n += 1
+    return n
+
+
+@_styled
+def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, Any], *,
+                     standoff_m: float, separation_deg: float | None = None,
+                     title: str | None = None, epochs: int = 4) -> Figure:
+    """The run plot from the columns of trajectory.csv and information.csv (dicts of arrays)."""
+    traj = {k: np.asarray(v) for k, v in trajectory.items()}
+    info = {k: np.asarray(v) for k, v in information.items()}
+    aircraft = _count(traj)
+    if aircraft == 0:
+        raise ValueError("trajectory: no x1_m column (not the columns of trajectory.csv)")
+    t = traj["t_s"]
+    xs = np.concatenate([traj[f"x{i + 1}_m"] for i in range(aircraft)] + [traj["target_x_m"]])
+    ys = np.concatenate([traj[f"y{i + 1}_m"] for i in range(aircraft)] + [traj["target_y_m"]])
+    wide = float(np.ptp(xs)) > 1.8 * max(float(np.ptp(ys)), 1e-9)
+    if wide:  # a long track (a moving target): the map across the top, the criteria below
+        fig = _new_figure(11.0, 7.2)
+        grid = fig.add_gridspec(3, 2, height_ratios=(1.0, 1.0, 1.0))
+        ax_map = fig.add_subplot(grid[0, :])
+        ax_range = fig.add_subplot(grid[1, 0])
+        ax_gamma = fig.add_subplot(grid[1, 1], sharex=ax_range)
+        ax_eta = fig.add_subplot(grid[2, 0], sharex=ax_range)
+        ax_rho = fig.add_subplot(grid[2, 1], sharex=ax_range)
+        unlabelled = (ax_range, ax_gamma)
+    else:
+        fig = _new_figure(11.0, 6.6)
+        grid = fig.add_gridspec(4, 2, width_ratios=(1.25, 1.0))
+        ax_map = fig.add_subplot(grid[:, 0])
+        ax_range = fig.add_subplot(grid[0, 1])
+        ax_gamma = fig.add_subplot(grid[1, 1], sharex=ax_range)
+        ax_eta = fig.add_subplot(grid[2, 1], sharex=ax_range)
+        ax_rho = fig.add_subplot(grid[3, 1], sharex=ax_range)
+        unlabelled = (ax_range, ax_gamma, ax_eta)
+
+    # (a) tracks, target, standoff circle, ellipses
+    colours = [SERIES_COLOURS[(i + 1) % len(SERIES_COLOURS)] for i in range(aircraft)]
+    for i in range(aircraft):
+        x, y = traj[f"x{i + 1}_m"], traj[f"y{i + 1}_m"]
+        ax_map.plot(x, y, color=colours[i], lw=1.0, label=f"aircraft {i + 1}")
+        ax_map.plot(x[0], y[0], "o", color=colours[i], ms=5)
+    tx, ty = traj["target_x_m"], traj["target_y_m"]
+    ax_map.plot(tx, ty, color=_TARGET, lw=2.0, label="target path")
+    ax_map.plot(tx[0], ty[0], "x", color=_TARGET, ms=8, mew=2, label="target at t = 0")
+    ax_map.add_patch(Circle((tx[0], ty[0]), standoff_m, fill=False, ls="--", lw=0.8,
+                            color="#777777", label=f"standoff {standoff_m:g} m at t = 0"))
+    extent = float(max(np.ptp(xs), np.ptp(ys), 2.0 * standoff_m))
+    scale = 1.0
+    picks: list[int] = []
+    if all(c in info for c in ("p_xx_m2", "p_xy_m2", "p_yy_m2")):
+        finite = np.isfinite(info["p_xx_m2"]) & np.isfinite(info["p_yy_m2"])
+        picks = [p for p in ellipse_epochs(len(info["k"]), epochs) if finite[p]]
+        if picks:
+            largest = max(_ellipse(info["p_xx_m2"][p], info["p_xy_m2"][p],
+                                   info["p_yy_m2"][p])[0] for p in picks)
+            scale = ellipse_scale(largest, extent)
+        for n, p in enumerate(picks):
+            k = int(info["k"][p])
+            major, minor, angle = _ellipse(info["p_xx_m2"][p], info["p_xy_m2"][p],
+                                           info["p_yy_m2"][p])
+            row = min(k, len(tx) - 1)
+            shade = 0.35 + 0.65 * (n + 1) / len(picks)
+            ax_map.add_patch(Ellipse((tx[row], ty[row]), 2 * scale * major, 2 * scale * minor,
+                                     angle=angle, fill=False, lw=1.3, color="black",
+                                     alpha=shade,
+                                     label=(f"CRLB 1σ ellipse ×{scale:g} (t = "
+                                            + ", ".join(f"{info['t_s'][q]:g}" for q in picks)
+                                            + " s)") if n == 0 else None))
+    ax_map.set_aspect("equal", adjustable="box" if wide else "datalim")
+    ax_map.set_xlabel("x [m]")
+    ax_map.set_ylabel("y [m]")
+    ax_map.set_title("(a) ground tracks" + (f" — ellipses magnified ×{scale:g}" if picks else
+                                            " — no finite CRLB to draw"))
+    ax_map.legend(loc="upper left", fontsize=7, bbox_to_anchor=(1.0, 1.0) if wide else None)
+
+    # (b) range against the standoff
+    for i in range(aircraft):
+        ax_range.plot(t, traj[f"r{i + 1}_m"], color=colours[i], lw=1.0, label=f"$r_{i + 1}$")
+    ax_range.axhline(standoff_m, color="#777777", ls="--", lw=0.8, label="$r_{des}$")
+    ax_range.set_ylabel("range [m]")
+    ax_range.set_title("(b) horizontal range of each aircraft")
+    ax_range.legend(loc="upper right", fontsize=7, ncol=aircraft + 1)
+
+    # (c) gamma
+    if "gamma_rad" in traj:
+        ax_gamma.plot(t, np.degrees(traj["gamma_rad"]), color="black", lw=1.0, label="γ")
+        if separation_deg is not None:
+            ax_gamma.axhline(separation_deg, color="#777777", ls="--", lw=0.8,
+                             label="$γ_{des}$")
+        ax_gamma.legend(loc="upper right", fontsize=7)
+    else:
+        ax_gamma.text(0.5, 0.5, "γ is defined for two aircraft", transform=ax_gamma.transAxes,
+                      ha="center", va="center", color="#555555")
+    ax_gamma.set_ylabel("γ [deg]")
+    ax_gamma.set_title("(c) phase separation γ = θ₂ − θ₁")
+
+    # (d) eta_hat, (e) rho_max
+    ax_eta.plot(info["t_s"], info["eta_hat"], color=OKABE_ITO["blue"], lw=1.2)
+    ax_eta.set_ylabel("η̂")
+    ax_eta.set_title("(d) η̂ = det J / det J_ideal")
+    rho = np.where(np.isfinite(info["rho_max_m"]), info["rho_max_m"], np.nan)
+    ax_rho.plot(info["t_s"], rho, color=OKABE_ITO["green"], lw=1.2)
+    if np.any(rho > 0):
+        ax_rho.set_yscale("log")
+        ax_rho.yaxis.set_major_locator(LogLocator(subs=(1.0, 2.0, 5.0)))
+        ax_rho.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:g}"))
+        ax_rho.yaxis.set_minor_formatter(FuncFormatter(lambda _v, _pos: ""))
+    ax_rho.set_ylabel("ρ_max [m]")
+    ax_rho.set_xlabel("t [s]")
+    if wide:
+        ax_eta.set_xlabel("t [s]")
+    ax_rho.set_title("(e) ρ_max: largest 1σ position error bound")
+    for ax in unlabelled:
+        ax.tick_params(labelbottom=False)
+    if title:
+        fig.suptitle(title, x=0.01, ha="left", fontsize=10)
+    return fig
+
+
+def plot_run(trajectory: Any, history: Any, scenario: Any, *, title: str | None = None,
+             epochs: int = 4) -> Figure:
+    """The run plot from standoff objects: a ``Trajectory`` (``standoff.simulate``), its
+    ``InformationHistory`` (``standoff.scenario_information``) and the ``Scenario``."""
+    import standoff  # the compiled module, re-exported by the package
+    resolved = scenario.to_dict()
+    policy = resolved["policy"]
+    columns = trajectory.columns(scenario.sensor.limits)
+    information = standoff.information_columns(history, scenario.step_s,
+                                               scenario.aircraft[0].nominal_speed_mps,
+                                               policy["standoff_m"])
+    return plot_run_columns(columns, information, standoff_m=policy["standoff_m"],
+                            separation_deg=policy["separation_deg"],
+                            title=title or f"policy {policy['name']}", epochs=epochs)
+
+
+def plot_run_directory(directory: str | os.PathLike, *, epochs: int = 4) -> Figure:
+    """The run plot of a folder written by ``standoff simulate``."""
+    directory = Path(directory)
+    if not is_run_directory(directory):
+        missing = [n for n in _RUN_FILES if not (directory / n).is_file()]
+        raise FileNotFoundError(f"{directory}: not a simulate folder (missing "
+                                f"{', '.join(missing)})")
+    run = json.loads((directory / "run.json").read_text(encoding="utf-8"))
+    policy = run["scenario"]["policy"]
+    trajectory = read_csv(directory / "trajectory.csv")
+    information = read_csv(directory / "information.csv")
+    source = run.get("scenario_file") or directory.name
+    title = f"{Path(str(source)).name}: policy {policy['name']}"
+    return plot_run_columns(trajectory, information, standoff_m=float(policy["standoff_m"]),
+                            separation_deg=float(policy["separation_deg"]), title=title,
+                            epochs=epochs)
+
+
+def save_run_plot(directory: str | os.PathLike,
+                  formats: Sequence[str] = ("png", "svg")) -> list[Path]:
+    """Draw the run plot of a simulate folder and write DIR/run.png and DIR/run.svg."""
+    fig = plot_run_directory(directory)
+    return save_figure(fig, directory, RUN_PLOT_NAME, formats=formats)
