@@ -2,7 +2,9 @@
 verdict computed from the tables.  NumPy only (no matplotlib): :mod:`standoff.report` writes
 the results into files, :mod:`standoff.figures` tints Table 1 with them.
 
-Verdicts: ``reproduced``, ``approximately``, ``not reproduced``; a check whose tables are absent
+Verdicts: ``reproduced``, ``calibrated`` (a row a parameter was fitted to: Table 1's μ_gvf row
+fixed k_p), ``approximately``, ``not reproduced``; every row that is not ``reproduced`` carries
+a one-sentence ``why`` (:data:`WHY`), shown in the report.  A check whose tables are absent
 says ``not computed (artifact missing)``, one whose tables lack the rows it needs (it raises
 :class:`MissingDataError`) says ``not computed (data missing)``.  Any other exception inside a
 check is a defect -- of the tables or of the check -- and propagates out of :func:`run_checks`
@@ -47,7 +49,8 @@ from .tables import Table, settling_parts
 
 __all__ = [
     "APPROXIMATELY", "CHECKS", "Check", "MissingDataError", "NOT_COMPUTED", "NO_DATA",
-    "NOT_REPRODUCED", "NoData", "Outcome", "REPRODUCED", "Result", "VERDICTS", "grade",
+    "CALIBRATED", "NOT_REPRODUCED", "NoData", "Outcome", "REPRODUCED", "Result", "VERDICTS",
+    "WHY", "grade",
     "grade_inequality", "log_crossing", "run_checks", "summary", "summary_text",
     "table1_comparison", "worst",
 ]
@@ -57,8 +60,74 @@ APPROXIMATELY = "approximately"
 NOT_REPRODUCED = "not reproduced"
 NOT_COMPUTED = "not computed (artifact missing)"
 NO_DATA = "not computed (data missing)"
-VERDICTS = (REPRODUCED, APPROXIMATELY, NOT_REPRODUCED, NO_DATA, NOT_COMPUTED)
-_RANK = {REPRODUCED: 0, APPROXIMATELY: 1, NOT_REPRODUCED: 2}
+#: A row whose numbers were used to fit a parameter (Table 1's μ_gvf row fixed k_p): agreement
+#: there is by construction, not a reproduction.
+CALIBRATED = "calibrated"
+VERDICTS = (REPRODUCED, CALIBRATED, APPROXIMATELY, NOT_REPRODUCED, NO_DATA, NOT_COMPUTED)
+_RANK = {REPRODUCED: 0, CALIBRATED: 0, APPROXIMATELY: 1, NOT_REPRODUCED: 2}
+#: Table 1 rows used for a calibration: the phase gain k_p was fitted to μ_gvf's min/max γ.
+CALIBRATED_TABLE1_ROWS = ("gvf",)
+
+#: Why a row is not "reproduced": one sentence each, shown in the report itself (a reader should
+#: not need the repository to understand a deviation).  Numbers that move with the tables stay
+#: in the row's detail; these sentences state the cause.
+WHY: dict[str, str] = {
+    "sec4.crossings.0.01": (
+        "Our crossings are the exact roots of Eqs. 31–32, while the paper reads one decimal off "
+        "Fig. 6: the lower one rounds to its 1.1, the upper one (1.92) to 1.9, not the printed "
+        "1.8."),
+    "sec4.crossings.0.1": (
+        "Our crossings are the exact roots of Eqs. 31–32, while the paper reads one decimal off "
+        "Fig. 6: the lower one (1.104) matches its 1.1, the upper one (1.882) rounds to 1.9, "
+        "not the printed 1.8."),
+    "sec4.threshold": (
+        "Setting min Ĵ_γ = 4s/(1+s)² equal to min Ĵ_r = s/(1+s) (s = σ̂², Eqs. 31–32) gives "
+        "exactly σ̂ = √3 ≈ 1.73, so the paper's \"σ̂ ≤ 2\" is a rounded reading of Fig. 7: at "
+        "σ̂ = 2 the phase minimum (0.64) is already below the range minimum (0.8)."),
+    "fig10.three_orbits.0.01": (
+        "μ_gvf holds the range but lets the phase swing (56°–147° in Table 1), so after three "
+        "orbits η̂ still oscillates with the phase error and its low points sit just beyond the "
+        "0.05 we allow for \"≈ 1\"."),
+    "fig10.three_orbits.100": (
+        "μ_gvf holds the range but lets the phase swing (56°–147° in Table 1), so after three "
+        "orbits η̂ still oscillates with the phase error and its low points sit just beyond the "
+        "0.05 we allow for \"≈ 1\"."),
+    "fig11.gamma0_095": (
+        "The three policies do coincide at γ_des = 0, but at a level of 0.97–1.00 rather than "
+        "the ≈ 0.95 read off the paper's plot; a likely cause is the normalisation, since we "
+        "divide by an ideal team run through the same recursion where the paper's Eq. 37 "
+        "divides a 4×4 determinant by k²η_D*, which is dimensionally inconsistent."),
+    "fig11.rad90_poor": (
+        "With γ_des = 90° the radial policies hold the phase by pushing one aircraft out to the "
+        "Eq. 11 radius (about twice r_des), where it keeps its range information but collects "
+        "roughly a quarter of the bearing information (∝ 1/r²); so η̂_450 stays below 0.3 only "
+        "where bearings dominate (small σ̂, about a third of the log-spaced axis) and climbs "
+        "towards 1 as range takes over, which contradicts \"most of the range\"."),
+    "fig11.rad_best_large": (
+        "Our curves cross slightly above σ̂ = 10, so at the first σ̂ points past the split μ_gvf "
+        "is still marginally ahead of the radial policies."),
+    "fig11.rad_improves": (
+        "μ_gvf_rad also holds its phase near γ_des (57°–99° in Table 1), so as range "
+        "information takes over its error falls too, by more than the half we count as "
+        "\"plateau\", though much less than μ_rad's."),
+    "table1.gvf": (
+        "The phase gain k_p = 0.01275 was fitted so that min/max γ match this row (the paper "
+        "gives no gain), so only its ranges test anything; max r = 300.44 m against the printed "
+        "300.0 m is the sub-metre ripple of the sampled, turn-limited loop (0.2 rad/s at a 1 s "
+        "step) around r_des."),
+    "table1.gvf_rad": (
+        "No reading of Eq. 9 we tried for μ_gvf_rad (commanded radius in both places, r_des in "
+        "both, the two swapped, no phase keeping, the Eq. 11 radius a step late) reproduces the "
+        "printed row; ours, the literal reading of the subscripts, is 0.5°/1.0° and 0.4 %/0.8 % "
+        "off and an independent re-implementation agrees with it to 0.001."),
+    "table1.rad": (
+        "μ_rad places the faster aircraft on the Eq. 11 radius from the field's v_θ at the "
+        "actual positions; the printed maxima are 0.2–0.4 % larger, and every other ranking of "
+        "Eqs. 10–11 we tried was further off."),
+    "table1.min_range": (
+        "The sampled, turn-limited μ_gvf loop dips just inside r_des (by under a metre), "
+        "whereas the paper says the minimum range is exactly the desired standoff."),
+}
 
 # -- tolerances (standoff's; the paper's numbers are in standoff.facts) ------------------------
 ETA_TOL = 0.05          # "≈ v" on the η̂ axis: reproduced
@@ -293,8 +362,12 @@ def table1_comparison(tables: Mapping[str, Table]) -> list[dict[str, Any]]:
                 gap = max(abs(derived[k] - ours[policy][k]) for k in derived)
                 if gap > 0.01:
                     notes.append(f"fig3.csv gives values up to {gap:.3g} away from table1.csv")
+        verdict = worst(*grades.values())
+        if policy in CALIBRATED_TABLE1_ROWS and verdict in (REPRODUCED, APPROXIMATELY):
+            notes.insert(0, f"k_p fitted to this row (fit: {verdict})")
+            verdict = CALIBRATED
         rows.append({"policy": policy, "standoff": ours[policy], "paper": paper,
-                     "grades": grades, "verdict": worst(*grades.values()), "source": source,
+                     "grades": grades, "verdict": verdict, "source": source,
                      "detail": "; ".join(notes)})
     return rows
 
@@ -338,6 +411,8 @@ class Outcome:
     artifacts: list[str] = field(default_factory=list)
     #: the unrounded numbers behind the verdict (empty when not computed)
     headline: tuple[float, ...] = ()
+    #: one sentence: why the row is not "reproduced" (WHY; "" when it is, or not computed)
+    why: str = ""
 
 
 def _numbers(*values: Any) -> tuple[float, ...]:
@@ -1050,8 +1125,11 @@ def run_checks(tables: Mapping[str, Table], checks: Sequence[Check] = CHECKS) ->
                 error.add_note(f"while evaluating check '{check.id}' on "
                                f"{', '.join(n + '.csv' for n in used)}")
             raise
+        why = WHY.get(check.id, "") if verdict in (CALIBRATED, APPROXIMATELY,
+                                                   NOT_REPRODUCED) else ""
         outcomes.append(Outcome(**base, standoff=value, verdict=verdict, detail=detail,
-                                artifacts=used, headline=tuple(float(v) for v in headline)))
+                                artifacts=used, headline=tuple(float(v) for v in headline),
+                                why=why))
     return outcomes
 
 

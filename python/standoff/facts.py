@@ -91,7 +91,7 @@ PAPER_TABLE1: dict[str, tuple[float, ...]] = {
     policy: tuple(_number("table1", "rows", policy, q[0]) for q in TABLE1_QUANTITIES)
     for policy in _get("table1", "rows")}
 #: The paper's names of the policies, as plain text.
-POLICY_TEXT = {"gvf": "μ_gvf", "gvf_rad": "μ_gvf_rad", "rad": "μ_rad"}
+POLICY_TEXT = {"gvf": "μ_gvf", "gvf_rad": "μ_gvf-rad", "rad": "μ_rad"}
 
 #: Sec. II: "in all cases the minimum range is the desired" standoff distance [m].
 DESIRED_RANGE_M = _number("sec2", "desired_range_m")

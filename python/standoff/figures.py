@@ -58,7 +58,7 @@ SERIES_DASHES = ("-", "--", "-.", ":", (0, (5, 1.5, 1, 1.5, 1, 1.5)), (0, (8, 2)
 POLICY_ORDER = ("gvf", "gvf_rad", "rad")
 POLICY_LABELS = {
     "gvf": r"$\mu_{\mathrm{gvf}}$",
-    "gvf_rad": r"$\mu_{\mathrm{gvf}_{\mathrm{rad}}}$",
+    "gvf_rad": r"$\mu_{\mathrm{gvf,rad}}$",
     "rad": r"$\mu_{\mathrm{rad}}$",
     "ideal": r"$\mu_{\mathrm{ideal}}$",
 }
@@ -222,10 +222,11 @@ def _deviation_events(rows: Table) -> dict[str, int]:
     if np.isfinite(gamma).any() and np.nanmax(gamma) - np.nanmin(gamma) > 0.5:
         events["min_gamma"] = int(np.nanargmin(gamma))
         events["max_gamma"] = int(np.nanargmax(gamma))
+    # The max-r snapshots are drawn in every panel, even where the range hardly varies (μ_gvf's
+    # sub-metre ripple): the legend promises them, and "max r = 300.4 m" is a statement too.
     for key, column in (("max_r1", "r1_m"), ("max_r2", "r2_m")):
         r = rows[column]
-        if np.isfinite(r).any() and np.nanmax(r) - np.nanmin(r) > max(1.0,
-                                                                     0.01 * np.nanmedian(r)):
+        if np.isfinite(r).any():
             events[key] = int(np.nanargmax(r))
     return events
 
@@ -285,7 +286,9 @@ def fig3(source: Any) -> Figure:
                Line2D([], [], color=ua[1], label="UA 2"),
                Line2D([], [], color="#555555", linestyle="--", label="target"),
                Line2D([], [], marker="o", color="#555555", markerfacecolor="white",
-                      linestyle="none", label="start")]
+                      linestyle="none", label="start"),
+               Line2D([], [], marker="x", color="black", markersize=5, linestyle="none",
+                      label="target at a snapshot")]
     for key, label, marker in _EVENTS:
         if key in used_events:
             handles.append(Line2D([], [], marker=marker, color="white", markeredgecolor="black",
@@ -293,13 +296,14 @@ def fig3(source: Any) -> Figure:
     # Above the panel titles: anchored a fixed distance above the top axes.
     above = offset_copy(axes[0].transAxes, fig=fig, y=15, units="points")
     axes[0].legend(handles=handles, loc="lower center", bbox_to_anchor=(0.5, 1.0),
-                   bbox_transform=above, ncol=len(handles), borderaxespad=0.0, frameon=False,
+                   bbox_transform=above, ncol=(len(handles) + 1) // 2, borderaxespad=0.0,
+                   frameon=False,
                    handlelength=1.6, columnspacing=1.2)
     return fig
 
 
 # -- Table 1 as an image ------------------------------------------------------------------------
-_VERDICT_TINT = {"reproduced": "#cde8d6", "approximately": "#f7e5b0",
+_VERDICT_TINT = {"reproduced": "#cde8d6", "calibrated": "#cfe3f3", "approximately": "#f7e5b0",
                  "not reproduced": "#f3c6b5"}
 
 
@@ -373,12 +377,14 @@ def fig5(source: Any) -> Figure:
     sigmas = table.unique("sigma_hat")
     n = max(len(sigmas), 1)
     # 3-D axes and constrained layout do not mix well: place the panels by hand.
-    fig = Figure(figsize=(PAPER_WIDTH_IN, 2.55))
+    # Top row: the surfaces (the paper's view); bottom row: the same η̂_D as contour maps, which
+    # read without the perspective's distortion (where the cost is flat, where it falls).
+    fig = Figure(figsize=(PAPER_WIDTH_IN, 4.7))
     FigureCanvasAgg(fig)
     width = 0.87 / n
     mappable = None
     for index, sigma in enumerate(sigmas):
-        ax = fig.add_axes([0.035 + index * width, -0.02, width, 1.06], projection="3d")
+        ax = fig.add_axes([0.035 + index * width, 0.43, width, 0.62], projection="3d")
         rows = table.where(sigma_hat=sigma)
         grid = _grid(rows, "r_hat", "gamma_hat_rad", "eta_hat")
         common = dict(cmap="viridis", vmin=0.0, vmax=1.0, linewidth=0, antialiased=False,
@@ -411,6 +417,21 @@ def fig5(source: Any) -> Figure:
         for axis in (ax.xaxis, ax.yaxis, ax.zaxis):
             axis.pane.set_facecolor("#f7f7f7")
             axis._axinfo["grid"]["linewidth"] = 0.4
+        flat = fig.add_axes([0.075 + index * width, 0.07, width - 0.065, 0.34])
+        if grid is not None:
+            X, Y, Z = grid
+            flat.contourf(X, Y, np.clip(Z, 0, 1), levels=np.linspace(0, 1, 11), cmap="viridis",
+                          vmin=0.0, vmax=1.0)
+            lines = flat.contour(X, Y, np.clip(Z, 0, 1), levels=(0.25, 0.5, 0.75, 0.9),
+                                 colors="white", linewidths=0.6)
+            flat.clabel(lines, fontsize=6, fmt="%.2g")
+        flat.set_xlabel(r"$\hat r$", labelpad=1)
+        if index == 0:
+            flat.set_ylabel(r"$\hat\gamma$ [rad]")
+        _pi_axis(flat.yaxis, math.pi / 2 if gmax > math.pi / 2 + 1e-9 else math.pi / 4)
+        flat.tick_params(labelsize=7.5)
+        flat.grid(False)
+        flat.set_title(f"{chr(ord('a') + index)}′)  contours", fontsize=8)
     if mappable is None:
         _note(fig.add_subplot(), "fig5.csv has no rows")
     else:
@@ -828,11 +849,20 @@ def fig11(source: Any) -> Figure:
     ax_a.set_ylim(top=1.02)
     ax_a.set_title("a)  final information cost", loc="left")
     ax_b.set_title("b)  information error (log)", loc="left")
+    # 1 − η̂ ≤ 0 has no place on a log axis, and just before η̂ crosses 1 the error plunges
+    # towards 0: both are the closed loop dipping inside r_min, not an error that vanishes. Say
+    # so under the panel (where no curve is covered) and keep the axis above 1e-4.
+    finite_errors = [ln.get_ydata() for ln in ax_b.get_lines()]
+    values = np.concatenate([np.asarray(v, dtype=float) for v in finite_errors]) \
+        if finite_errors else np.array([])
+    values = values[np.isfinite(values) & (values > 0)]
+    if values.size:
+        ax_b.set_ylim(bottom=max(1e-4, float(values.min()) * 0.8))
     if hidden:
-        ax_b.annotate(f"{hidden} point(s) with $\\hat\\eta \\geq 1$ not shown",
-                      (0.98, 0.98), xycoords="axes fraction", ha="right", va="top",
-                      fontsize=7, color="#555555",
-                      bbox={"facecolor": "white", "edgecolor": "none", "alpha": 0.8, "pad": 1})
+        ax_b.set_xlabel(r"$\hat\sigma$" + f"\n{hidden} point(s) with " + r"$\hat\eta \geq 1$"
+                        + " omitted; a curve plunging down\nmarks " + r"$\hat\eta$"
+                        + " crossing 1 (the loop dips inside " + r"$r_{\min}$" + "),\nnot a "
+                        "vanishing error", fontsize=7.5)
     if table.nrows:  # below both panels, where it cannot cover a curve
         handles, labels = ax_a.get_legend_handles_labels()  # column-major: one column a policy
         ax_legend.legend(handles, labels, loc="upper center", bbox_to_anchor=(0.5, 1.0),

@@ -42,7 +42,8 @@ __all__ = [
 ]
 
 
-CHECKLIST_COLUMNS = ("statement", "paper", "standoff", "verdict", "tolerance", "detail", "id")
+CHECKLIST_COLUMNS = ("statement", "paper", "standoff", "verdict", "tolerance", "detail", "why",
+                     "id")
 
 
 def write_checklist(path: str | os.PathLike, outcomes: Sequence[Outcome]) -> Path:
@@ -73,6 +74,7 @@ th{background:#f0f0f0;text-align:left}td.num{text-align:right;font-variant-numer
 .v{font-weight:600;white-space:nowrap;padding:.05em .4em;border-radius:3px}
 .v-reproduced{background:#cde8d6}.v-approximately{background:#f7e5b0}
 .v-not-reproduced{background:#f3c6b5}.v-not-computed{background:#e4e4e4}
+.v-calibrated{background:#cfe3f3}.why{color:#222;font-size:.92em;margin-top:.3em}
 figure{margin:1.5em 0}figure img{max-width:100%;border:1px solid #eee}
 figcaption{font-size:.92em;color:#333}.muted{color:#666;font-size:.9em}
 details{font-size:.85em;color:#444}code{font-size:.9em}
@@ -223,7 +225,9 @@ def _html(directory, tables, errors, outcomes, counts, version, missing) -> str:
     for i, o in enumerate(outcomes, start=1):
         parts.append(f"<tr><td>{i}</td><td>{_e(o.statement)}</td><td>{_e(o.paper)}</td>"
                      f"<td>{_e(o.standoff)}</td><td><span class='v {_verdict_class(o.verdict)}'>"
-                     f"{_e(o.verdict)}</span></td><td class='muted'>{_e(o.detail)}</td></tr>")
+                     f"{_e(o.verdict)}</span></td><td class='muted'>{_e(o.detail)}"
+                     + (f"<div class='why'><b>Why:</b> {_e(o.why)}</div>" if o.why else "")
+                     + "</td></tr>")
     parts.append("</table>")
     # table 1 and sec 4
     parts.append("<h2>Table 1 — deviations from the optimal configuration</h2>")
@@ -288,7 +292,8 @@ def _markdown(directory, tables, errors, outcomes, counts, version, missing) -> 
               "|---|---|---|---|---|---|"]
     for i, o in enumerate(outcomes, start=1):
         lines.append(f"| {i} | {_md(o.statement)} | {_md(o.paper)} | {_md(o.standoff)} | "
-                     f"**{_md(o.verdict)}** | {_md(o.detail)} |")
+                     f"**{_md(o.verdict)}** | {_md(o.detail)}"
+                     + (f" **Why:** {_md(o.why)}" if o.why else "") + " |")
     lines += ["", "## Table 1 — deviations from the optimal configuration", ""]
     rows = table1_comparison(tables)
     if rows:

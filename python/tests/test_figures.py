@@ -246,8 +246,10 @@ def test_figures_survive_nan_and_inf(data, tmp_path):
     fig11["eta_hat"][3] = np.inf
     fig11["eta_hat"][5] = 1.0  # 1 − η̂ = 0 cannot be drawn on a log axis
     fig = figures.fig11(fig11)
-    notes = [t.get_text() for ax in fig.axes for t in ax.texts]
-    assert any("not shown" in n for n in notes)
+    # The omitted points are stated under panel b (where no curve is covered), with what a
+    # curve plunging towards 0 means.
+    ax_b = next(ax for ax in fig.axes if ax.get_title(loc="left").startswith("b)"))
+    assert "omitted" in ax_b.get_xlabel() and "crossing 1" in ax_b.get_xlabel()
     data["fig9"]["rho_max_m"][:3] = np.inf
     data["fig9_settling"]["settled"][[0, 8, -1]] = 0  # r̂ sweep, γ̂ sweep, grid
     data["fig9_settling"]["settling_time_s"][[0, 8, -1]] = np.nan

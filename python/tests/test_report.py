@@ -17,6 +17,14 @@ from standoff.report import (APPROXIMATELY, CHECKS, NO_DATA, NOT_COMPUTED, NOT_R
                              REPRODUCED, run_checks)
 from standoff.tables import ARTIFACTS, Table
 
+CALIBRATED = checks.CALIBRATED
+
+
+def good_verdict(check_id: str) -> str:
+    """What good data earns: "reproduced", except Table 1's μ_gvf row, which k_p was fitted to
+    and which is therefore "calibrated" however well it agrees."""
+    return CALIBRATED if check_id == "table1.gvf" else REPRODUCED
+
 from conftest import write_all, write_artifact
 
 CHECK_IDS = [c.id for c in CHECKS]
@@ -39,8 +47,9 @@ def test_good_data_reproduces_every_statement(data, tables_of):
     outcomes = verdicts(tables_of(data))
     assert set(outcomes) == set(CHECK_IDS)
     bad = {i: (o.verdict, o.standoff, o.detail) for i, o in outcomes.items()
-           if o.verdict != REPRODUCED}
+           if o.verdict != good_verdict(i)}
     assert not bad
+    assert "k_p fitted to this row (fit: reproduced)" in outcomes["table1.gvf"].detail
 
 
 def _break_crossing(sigma):
@@ -214,7 +223,7 @@ def test_every_check_has_a_breaker():
 
 @pytest.mark.parametrize("check_id", CHECK_IDS)
 def test_breaking_the_data_flips_the_verdict(data, tables_of, check_id):
-    assert verdicts(tables_of(data))[check_id].verdict == REPRODUCED
+    assert verdicts(tables_of(data))[check_id].verdict == good_verdict(check_id)
     BREAKERS[check_id](data)
     outcome = verdicts(tables_of(data))[check_id]
     assert outcome.verdict == NOT_REPRODUCED, (outcome.standoff, outcome.detail)
@@ -264,6 +273,10 @@ APPROXIMATE = {
 def test_near_misses_are_approximately(data, tables_of, check_id):
     APPROXIMATE[check_id](data)
     outcome = verdicts(tables_of(data))[check_id]
+    if check_id == "table1.gvf":  # a near miss of the fitted row stays "calibrated", says so
+        assert outcome.verdict == CALIBRATED, (outcome.standoff, outcome.detail)
+        assert "(fit: approximately)" in outcome.detail
+        return
     assert outcome.verdict == APPROXIMATELY, (outcome.standoff, outcome.detail)
 
 
@@ -387,7 +400,7 @@ def test_missing_artifacts_are_not_computed(data, tables_of):
 def test_table1_falls_back_on_the_trajectories(data, tables_of):
     outcomes = verdicts(tables_of(data, [n for n in data if n != "table1"]))
     for policy in ("gvf", "gvf_rad", "rad"):
-        assert outcomes[f"table1.{policy}"].verdict == REPRODUCED
+        assert outcomes[f"table1.{policy}"].verdict == good_verdict(f"table1.{policy}")
         assert "fig3.csv (computed)" in outcomes[f"table1.{policy}"].detail
     outcomes = verdicts(tables_of(data, ["fig5"]))
     assert outcomes["table1.gvf"].verdict == NOT_COMPUTED
@@ -504,7 +517,8 @@ def test_markdown_report_references_the_pngs(rendered_dir):
         assert f"]({name}.png)" in text
     for name in ARTIFACTS:
         assert f"`{name}`" in text
-    assert f"{len(CHECKS)} statements: {len(CHECKS)} reproduced" in text
+    assert f"{len(CHECKS)} statements: {len(CHECKS) - 1} reproduced, 1 calibrated" in text
+    assert "**Why:** The phase gain k_p = 0.01275 was fitted" in text
 
 
 def test_checklist_csv(rendered_dir):
@@ -512,8 +526,11 @@ def test_checklist_csv(rendered_dir):
         rows = list(csv.DictReader(stream))
     assert list(rows[0])[:4] == ["statement", "paper", "standoff", "verdict"]
     assert [r["id"] for r in rows] == CHECK_IDS
-    assert {r["verdict"] for r in rows} == {REPRODUCED}
+    assert {r["id"]: r["verdict"] for r in rows} == {i: good_verdict(i) for i in CHECK_IDS}
     assert all(r["tolerance"] for r in rows)
+    # every row that is not "reproduced" says why, in the checklist itself
+    assert all(r["why"] for r in rows if r["verdict"] != REPRODUCED)
+    assert not any(r["why"] for r in rows if r["verdict"] == REPRODUCED)
 
 
 def test_report_on_a_partial_folder(tmp_path, data):

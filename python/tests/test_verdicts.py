@@ -265,3 +265,30 @@ def test_the_cli_tables_grade_the_same(tmp_path, real_outcomes):
     assert not errors
     assert [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in from_files] == \
         [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in real_outcomes]
+
+
+# -- the report explains its deviations ---------------------------------------------------------
+def test_every_row_not_reproduced_says_why_in_the_report(real_tables, real_outcomes, tmp_path):
+    """Each row whose verdict is not "reproduced" carries one sentence of why, and that sentence
+    is in report.html and report.md themselves (not a path into the repository)."""
+    from standoff.checks import CALIBRATED, WHY
+    from standoff.report import write_report
+    deviating = [o for o in real_outcomes if o.verdict != REPRODUCED]
+    assert deviating, "expected some rows that are not reproduced"
+    for outcome in deviating:
+        assert outcome.why, f"{outcome.id} ({outcome.verdict}) has no why"
+        assert outcome.why == WHY[outcome.id]
+        assert outcome.why.endswith("."), outcome.id
+        assert "docs/" not in outcome.why and ".md" not in outcome.why, outcome.id
+    assert all(not o.why for o in real_outcomes if o.verdict == REPRODUCED)
+    # Table 1's μ_gvf row fitted k_p: calibrated, never "reproduced".
+    gvf = next(o for o in real_outcomes if o.id == "table1.gvf")
+    assert gvf.verdict == CALIBRATED
+    assert "k_p fitted to this row" in gvf.detail
+    result = write_report(tmp_path, real_tables)
+    html = result["html"].read_text(encoding="utf-8")
+    markdown = result["markdown"].read_text(encoding="utf-8")
+    from html import escape
+    for outcome in deviating:
+        assert escape(outcome.why) in html, outcome.id
+        assert outcome.why.replace("|", "\\|") in markdown, outcome.id
