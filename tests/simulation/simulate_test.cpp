@@ -94,9 +94,9 @@ TEST(Simulate, UnknownPolicyIsAnInputError) {
 }
 
 TEST(Simulate, TargetAsFastAsCommandedSpeedIsInfeasible) {
-  // |v_m| = 22 m/s: within v_max = 25 m/s (so the scenario is valid), but the commanded
-  // speed at step 0 is u_nom = 20 m/s — Eq. 7 has no α. The message names the step, both
-  // speeds and the scenario keys involved.
+  // |v_m| = 22 m/s: within v_max = 25 m/s, but above u_nom = 20 m/s, which Eq. 9 commands
+  // whenever the phase is right, so Eq. 7 has no α at the first step. This used to fail mid-run;
+  // validation now refuses it up front, naming the key to change and the speeds.
   for (const char* name : {"gvf", "gvf_rad", "rad"}) {
     Scenario scenario = testing::fig3_scenario(name);
     scenario.target.velocity_mps = {16.0, 0.0};
@@ -107,8 +107,9 @@ TEST(Simulate, TargetAsFastAsCommandedSpeedIsInfeasible) {
     } catch (const InfeasibleError& error) {
       const std::string message = error.what();
       for (const char* part :
-           {"step 0", "aircraft[1]", "= 22 m/s", "u = 20 m/s", "target.velocity_mps = [16, 0]",
-            "wind.velocity_mps = [-6, 0]", "aircraft[1].speed_limits_mps = [15, 25]"}) {
+           {"aircraft[1].nominal_speed_mps = 20", "|v_target - v_wind| = 22 m/s",
+            "target.velocity_mps = [16, 0]", "wind.velocity_mps = [-6, 0]",
+            "raise nominal_speed_mps above 22 m/s", "speed_limits_mps = [15, 25]"}) {
         EXPECT_NE(message.find(part), std::string::npos) << name << ": " << message;
       }
     }
