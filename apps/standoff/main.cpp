@@ -32,7 +32,8 @@ int main(int argc, char** argv) {
       "Examples:\n"
       "  standoff reproduce --out out/paper            every figure and table, and a report\n"
       "  standoff reproduce --out out --only fig5,fig7 some artifacts\n"
-      "  standoff simulate examples/fig3_gvf.toml --out out/gvf\n"
+      "  standoff simulate examples/fig3_gvf.toml --out out/gvf --plot\n"
+      "  standoff plot out/gvf                         run.png/run.svg of a simulate folder\n"
       "  standoff policies                             the policies and their [policy] keys\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc\n\n"
       "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
@@ -57,6 +58,9 @@ int main(int argc, char** argv) {
     auto* montecarlo = app.add_subcommand(
         "montecarlo", "an estimator (ekf, ukf, mle) in Monte Carlo against the Cramer-Rao bound");
     runners[montecarlo] = cli::add_montecarlo_command(*montecarlo);
+    auto* plot = app.add_subcommand(
+        "plot", "draw run.png/run.svg of a simulate folder (tracks, ellipses, criteria)");
+    runners[plot] = cli::add_plot_command(*plot);
   }
   try {
     app.parse(argc, argv);
