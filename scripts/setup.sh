@@ -8,13 +8,32 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
   python3-pip python3-venv python3-setuptools
+  # The browser explorer (web/, scripts/test-web.sh): emscripten compiles the library to
+  # WebAssembly, its optimizer needs node's acorn parser; chromium runs the browser test.
+  emscripten node-acorn chromium
 )
 missing=()
 for package in "${packages[@]}"; do
   status=$(dpkg-query -W -f='${Status}' "$package" 2>/dev/null || true)
   [[ "$status" == "install ok installed" ]] || missing+=("$package")
 done
+# npm (with node) only when no npm is on PATH: a node from another source (e.g. nodesource)
+# brings its own npm, which Debian's npm package would conflict with.
+command -v npm >/dev/null || missing+=(npm)
+
+# The explorer's npm packages (uPlot, puppeteer-core), at the versions web/package-lock.json pins.
+install_npm_packages() {
+  local web
+  web="$(cd "$(dirname "$0")/.." && pwd)/web"
+  if [[ -f "$web/package-lock.json" ]] && command -v npm >/dev/null &&
+     [[ ! -f "$web/node_modules/.package-lock.json" || "$web/package-lock.json" -nt "$web/node_modules/.package-lock.json" ]]; then
+    echo "setup: npm ci in web/ (uPlot, puppeteer-core)" >&2
+    (cd "$web" && npm ci --no-audit --no-fund --loglevel=error) \
+      || echo "setup: npm ci failed in web/; the browser explorer's test will be skipped" >&2
+  fi
+}
 if ((${#missing[@]} == 0)); then
+  install_npm_packages
   exit 0
 fi
 echo "setup: installing ${missing[*]}" >&2
@@ -33,3 +52,4 @@ if ! "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@
   "${sudo_cmd[@]}" apt-get install -y -q --no-install-recommends "${missing[@]}" >>/tmp/standoff-apt.log 2>&1 \
     || { echo "setup: apt-get failed; see /tmp/standoff-apt.log" >&2; tail -20 /tmp/standoff-apt.log >&2; exit 1; }
 fi
+install_npm_packages

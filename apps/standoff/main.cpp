@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
       "  standoff simulate examples/fig3_gvf.toml --out out/gvf --plot\n"
       "  standoff plot out/gvf                         run.png/run.svg of a simulate folder\n"
       "  standoff policies                             the policies and their [policy] keys\n"
-      "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc\n\n"
+      "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc\n"
+      "  standoff explore                              the browser explorer on 127.0.0.1\n\n"
       "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
       "stderr names the field, the value and what is allowed); 3 capability not built yet;\n"
       "4 rendering failed (the CSV and JSON tables are complete); 1 internal error.\n"
@@ -61,6 +62,9 @@ int main(int argc, char** argv) {
     auto* plot = app.add_subcommand(
         "plot", "draw run.png/run.svg of a simulate folder (tracks, ellipses, criteria)");
     runners[plot] = cli::add_plot_command(*plot);
+    auto* explore = app.add_subcommand(
+        "explore", "the browser explorer: move a control, see the orbits and the bound change");
+    runners[explore] = cli::add_explore_command(*explore);
   }
   try {
     app.parse(argc, argv);

@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -983,6 +984,73 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
       {"sensor", sensor_json},
       {"estimation", estimation_json},
   };
+}
+
+namespace {
+
+// One value of scenario_to_json's tree as TOML text. Numbers are shortest round-trip ({fmt}'s
+// default), with ".0" added to an integral float so that it stays a float; integers stay
+// integers (time.steps); the string "inf" (an infinite sigma, which JSON text cannot hold)
+// becomes the TOML float inf, which the reader accepts wherever it accepts the string. JSON's
+// string escapes are valid TOML basic-string escapes. Arrays and objects are written inline.
+std::string toml_value(const json& value) {
+  switch (value.type()) {
+    case json::value_t::number_float: {
+      const double number = value.get<double>();
+      if (std::isnan(number)) return "nan";
+      if (std::isinf(number)) return number > 0 ? "inf" : "-inf";
+      std::string text = fmt::format("{}", number);
+      if (text.find_first_of(".en") == std::string::npos) text += ".0";
+      return text;
+    }
+    case json::value_t::string:
+      return value.get<std::string>() == "inf" ? "inf" : value.dump();
+    case json::value_t::array: {
+      std::vector<std::string> items;
+      for (const json& item : value) items.push_back(toml_value(item));
+      return fmt::format("[{}]", fmt::join(items, ", "));
+    }
+    case json::value_t::object: {
+      std::vector<std::string> items;
+      for (const auto& item : value.items()) {
+        items.push_back(fmt::format("{} = {}", item.key(), toml_value(item.value())));
+      }
+      return fmt::format("{{ {} }}", fmt::join(items, ", "));
+    }
+    default:
+      return value.dump();  // integers, booleans
+  }
+}
+
+void write_toml_table(std::ostringstream& text, std::string_view header, const json& table) {
+  text << header << '\n';
+  for (const auto& item : table.items()) {
+    if (!item.value().is_null()) text << item.key() << " = " << toml_value(item.value()) << '\n';
+  }
+  text << '\n';
+}
+
+}  // namespace
+
+std::string scenario_to_toml(const Scenario& scenario, std::string_view header) {
+  std::ostringstream text;
+  std::istringstream lines{std::string(header)};
+  for (std::string line; std::getline(lines, line);) {
+    text << (line.empty() ? "#" : "# " + line) << '\n';
+  }
+  if (!header.empty()) text << '\n';
+  // Sections in the order of docs/scenario-files.md's complete file.
+  const json tree = scenario_to_json(scenario);
+  for (const char* section : {"time", "target", "wind"}) {
+    write_toml_table(text, fmt::format("[{}]", section), tree[section]);
+  }
+  for (const json& aircraft : tree["aircraft"]) write_toml_table(text, "[[aircraft]]", aircraft);
+  for (const char* section : {"policy", "sensor", "estimation"}) {
+    write_toml_table(text, fmt::format("[{}]", section), tree[section]);
+  }
+  std::string written = text.str();
+  written.pop_back();  // one newline at the end
+  return written;
 }
 
 }  // namespace standoff

@@ -51,4 +51,10 @@ Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source
 // to the same radians whenever a double allows it). Does not validate.
 nlohmann::json scenario_to_json(const Scenario& scenario);
 
+// The resolved scenario (scenario_to_json's tree) as TOML text that parse_scenario_toml and
+// `standoff simulate` read back into the same scenario: shortest round-trip numbers, an infinite
+// sigma as the TOML float inf, one [[aircraft]] table per aircraft. `header` is written first as
+// comment lines (each prefixed with "# "; empty: none). Does not validate.
+std::string scenario_to_toml(const Scenario& scenario, std::string_view header = {});
+
 }  // namespace standoff
