@@ -464,9 +464,12 @@ function prepareMap(result, meta) {
   const scale = largest > 0 ? niceFactor(0.08 * extent / largest) : 1;
   // The canvas takes the tracks' aspect (within limits), so that a long track is not a strip.
   const canvas = document.getElementById("map");
-  canvas.width = Math.max(600, Math.min(1400, document.getElementById("views").clientWidth - 40));
+  // (Resized only when the size changes: resizing a canvas reallocates it.)
+  const width = Math.max(600, Math.min(1400, document.getElementById("views").clientWidth - 40));
   const aspect = (ymax - ymin + 2 * pad) / (xmax - xmin + 2 * pad);
-  canvas.height = Math.round(Math.max(260, Math.min(620, (canvas.width - 50) * aspect + 30)));
+  const height = Math.round(Math.max(260, Math.min(620, (width - 50) * aspect + 30)));
+  if (canvas.width !== width) canvas.width = width;
+  if (canvas.height !== height) canvas.height = height;
   mapView = { xmin: xmin - pad, xmax: xmax + pad, ymin: ymin - pad, ymax: ymax + pad, scale,
     standoff: numberOf(meta.scenario.policy.standoff_m) };
   document.getElementById("map-legend").textContent =

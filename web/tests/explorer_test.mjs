@@ -134,9 +134,10 @@ try {
     median: Number(document.getElementById("compute-median-ms").textContent),
     count: window.explorer.computeMs.length,
     detail: document.getElementById("compute-detail").textContent,
+    draw: document.getElementById("draw-ms").textContent,
   }));
   console.log(`info compute time per change (Module.run, 450 steps, 2 aircraft, σ̂ curve of 81 points): ` +
-    `median ${timing.median} ms over ${timing.count} runs; last: ${timing.detail}`);
+    `median ${timing.median} ms over ${timing.count} runs; last: ${timing.detail}; drawing the last: ${timing.draw} ms`);
 
   // 3. Download scenario: the file the button writes, through the CLI, gives the page's numbers.
   const downloads = path.join(scratch, "downloads");
