@@ -105,9 +105,13 @@ SensingPose Simulation::pose(int aircraft) const {
 
 void Simulation::compute_row() {
   context_.step = step_;
-  // The target moves at constant velocity: p_t(k) = p_t(0) + k T_s v_t.
+  // The target moves at constant velocity, p_t(k) = p_t(0) + k T_s v_t, unless the caller moves
+  // it (set_next_target()).
   context_.target_position_m =
-      scenario_.target.position_m + (step_ * scenario_.time.step_s) * scenario_.target.velocity_mps;
+      external_target_ ? external_target_position_m_
+                       : Eigen::Vector2d(scenario_.target.position_m +
+                                         (step_ * scenario_.time.step_s) *
+                                             scenario_.target.velocity_mps);
   const std::size_t count = states_.size();
   std::fill(placed_.get(), placed_.get() + count, false);
   policy_->place(context_, states_, std::span<bool>(placed_.get(), count));
@@ -132,6 +136,13 @@ bool Simulation::advance() {
   ++step_;
   compute_row();
   return true;
+}
+
+void Simulation::set_next_target(const Eigen::Vector2d& position_m,
+                                 const Eigen::Vector2d& velocity_mps) {
+  external_target_ = true;
+  external_target_position_m_ = position_m;
+  context_.target_velocity_mps = velocity_mps;
 }
 
 // ---- stored and streamed runs -------------------------------------------------------------------

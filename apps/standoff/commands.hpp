@@ -15,6 +15,10 @@ Runner add_policies_command(CLI::App& app);
 Runner add_montecarlo_command(CLI::App& app);
 Runner add_plot_command(CLI::App& app);
 
+// Draws the plot of a simulate or montecarlo folder with the Python package (standoff.render);
+// 0, or 4 when rendering failed (the message is printed).
+int render_folder_plot(const std::string& out);
+
 // One line on stderr, prefixed with "standoff: ".
 void print_error(const std::string& message);
 // Progress line on stderr (long runs), prefixed with "standoff: ".

@@ -27,6 +27,7 @@ struct MonteCarloArguments {
   std::string init = "prior";
   int threads = 1;
   bool progress = false;
+  bool plot = false;
 };
 
 nlohmann::json number(double value) {
@@ -75,9 +76,10 @@ class RunsFile {
 Runner add_montecarlo_command(CLI::App& app) {
   auto arguments = std::make_shared<MonteCarloArguments>();
   app.footer(
-      "Run an estimator N times on simulated measurements of the scenario (same aircraft paths,\n"
-      "fresh noise, drop-outs and initial estimate per run) and compare it with the Cramer-Rao\n"
-      "bound of the same trajectory. Writes:\n"
+      "Run an estimator N times on simulated measurements of the scenario (fresh noise,\n"
+      "drop-outs and initial estimate per run; the same aircraft paths, or with process noise\n"
+      "each run's own closed loop around its drawn target) and compare it with the Cramer-Rao\n"
+      "bound (with process noise: the posterior CRLB). Writes:\n"
       "  DIR/montecarlo.csv  one row per epoch k = 1..steps: k, t_s, rmse_position_m,\n"
       "                      crlb_position_m (sqrt trace of the bound's position block),\n"
       "                      rmse_velocity_mps, crlb_velocity_mps, anees (mean NEES / state\n"
@@ -88,11 +90,18 @@ Runner add_montecarlo_command(CLI::App& app) {
       "  DIR/runs.csv        one row per run: final errors, NEES, diverged, first diverged epoch\n"
       "  DIR/run.json        every parameter, the seed, the estimator's settings, the totals\n"
       "                      (written last: its presence means the study is complete)\n"
+      "  DIR/montecarlo.png, .svg  with --plot: RMSE against sqrt(CRLB) over time (position,\n"
+      "                      velocity), RMSE/sqrt(CRLB), ANEES with its chi^2 95 % band\n"
+      "                      (also later: standoff plot DIR)\n"
       "Run r draws from mt19937_64 seeded by splitmix64(splitmix64(seed) xor r): the outputs are\n"
       "bit-identical for any --threads. Progress (runs, runs/s, ETA) goes to stderr when it is a\n"
       "terminal, or with --progress. See docs/estimation.md.\n"
+      "Examples:\n"
+      "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc --plot\n"
+      "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --estimator mle \\\n"
+      "      --init measurements --threads 2 --out out/mc-mle\n"
       "Exit status: 0 done, 2 bad input (e.g. --runs 0, a negative --seed, --estimator mle with\n"
-      "process noise).");
+      "process noise), 4 plotting failed (tables complete).");
   app.add_option("scenario", arguments->scenario_path, "scenario file (TOML)")
       ->required()
       ->type_name("SCENARIO.toml");
@@ -110,6 +119,8 @@ Runner add_montecarlo_command(CLI::App& app) {
       ->type_name("T");
   app.add_flag("--progress", arguments->progress,
                "print progress on stderr even when it is not a terminal");
+  app.add_flag("--plot", arguments->plot,
+               "also draw DIR/montecarlo.png and .svg (needs the Python package and matplotlib)");
   app.add_option("--out", arguments->out, "output folder (created if missing)")
       ->required()
       ->type_name("DIR");
@@ -149,6 +160,9 @@ Runner add_montecarlo_command(CLI::App& app) {
     const std::filesystem::path out(a.out);
     std::error_code ignored;
     std::filesystem::remove(out / "run.json", ignored);  // would vouch for files not yet written
+    for (const char* stale : {"montecarlo.png", "montecarlo.svg"}) {  // would show the old study
+      std::filesystem::remove(out / stale, ignored);
+    }
 
     const bool show_progress = a.progress || ::isatty(::fileno(stderr)) != 0;
     const auto start = std::chrono::steady_clock::now();
@@ -214,7 +228,8 @@ Runner add_montecarlo_command(CLI::App& app) {
     run["bound"] =
         scenario.estimation.process_noise_acceleration_sigma_mps2.value_or(0.0) > 0.0 ||
                 scenario.estimation.process_noise_position_sigma_m.value_or(0.0) > 0.0
-            ? "posterior CRLB with E[H^T R^-1 H] averaged over the runs' true targets"
+            ? "posterior CRLB with E[H^T R^-1 H] averaged over the runs' true targets and "
+              "their closed loops (each run's aircraft steer on its drawn target)"
             : "CRLB along the scenario's (deterministic) target path, as standoff simulate";
     run["divergence"] = {
         {"factor", options.divergence_factor},
@@ -263,6 +278,11 @@ Runner add_montecarlo_command(CLI::App& app) {
         a.runs, a.estimator, init_used, result.epoch.size(), elapsed,
         result.rmse_position_m(last) / result.crlb_position_m(last),
         result.rmse_position_se_m(last) / result.crlb_position_m(last), out.string()));
+    if (a.plot) {
+      const int status = render_folder_plot(a.out);
+      if (status != 0) return status;
+      print_progress(fmt::format("plot: {}/montecarlo.png", a.out));
+    }
     return 0;
   };
 }

@@ -80,6 +80,12 @@ Runner add_reproduce_command(CLI::App& app) {
   app.add_option("--settling-grid-points", arguments->options.settling_grid_points,
                  "fig9 settling-time grid points per axis (r_hat x gamma_hat)")
       ->capture_default_str();
+  app.add_option("--estimator-runs", arguments->options.estimator_runs,
+                 "estimators: Monte Carlo runs of each EKF initialisation per (policy, sigma_hat)")
+      ->capture_default_str();
+  app.add_option("--mle-runs", arguments->options.mle_runs,
+                 "estimators: Monte Carlo runs of the batch MLE per (policy, sigma_hat)")
+      ->capture_default_str();
 
   return [arguments]() {
     const std::vector<std::string> names = parse_only(arguments->only);

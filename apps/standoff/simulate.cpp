@@ -65,25 +65,6 @@ void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& warning : warnings) print_progress("warning: " + warning);
 }
 
-// Draws DIR/run.png and DIR/run.svg with the Python package; 0, or 4 when rendering failed.
-int render_run_plot(const std::string& out) {
-  int status = 0;
-  try {
-    status = run_python_module("standoff.render", {out});
-  } catch (const Error& error) {
-    print_error(
-        fmt::format("plotting failed: {}; the run's tables in {} are complete", error.what(), out));
-    return 4;
-  }
-  if (status != 0) {
-    print_error(
-        fmt::format("plotting failed (python exit status {}); the run's tables in {} are complete",
-                    status, out));
-    return 4;
-  }
-  return 0;
-}
-
 nlohmann::json finite_or_text(double value) {
   if (std::isfinite(value)) return value;
   return format_value(value);
@@ -118,6 +99,24 @@ nlohmann::json streamed_summary(const RunSummary& summary) {
 }
 
 }  // namespace
+
+int render_folder_plot(const std::string& out) {
+  int status = 0;
+  try {
+    status = run_python_module("standoff.render", {out});
+  } catch (const Error& error) {
+    print_error(
+        fmt::format("plotting failed: {}; the run's tables in {} are complete", error.what(), out));
+    return 4;
+  }
+  if (status != 0) {
+    print_error(
+        fmt::format("plotting failed (python exit status {}); the run's tables in {} are complete",
+                    status, out));
+    return 4;
+  }
+  return 0;
+}
 
 Runner add_simulate_command(CLI::App& app) {
   auto arguments = std::make_shared<SimulateArguments>();
@@ -236,7 +235,7 @@ Runner add_simulate_command(CLI::App& app) {
     print_progress(fmt::format("simulated {} steps of {} aircraft; wrote {}", scenario.time.steps,
                                scenario.aircraft.size(), out.string()));
     if (arguments->plot) {
-      const int status = render_run_plot(arguments->out);
+      const int status = render_folder_plot(arguments->out);
       if (status != 0) return status;
       print_progress(fmt::format("plot: {}/run.png", arguments->out));
     }
@@ -247,25 +246,38 @@ Runner add_simulate_command(CLI::App& app) {
 Runner add_plot_command(CLI::App& app) {
   auto directory = std::make_shared<std::string>();
   app.footer(
-      "Draw RUN_DIR/run.png and RUN_DIR/run.svg from the tables of `standoff simulate` (the same\n"
-      "as simulate --plot): ground tracks with the target path and CRLB error ellipses, the\n"
-      "range of each aircraft against the standoff, gamma, eta_hat and rho_max against time.\n"
-      "Exit status: 0 done, 2 not a simulate folder, 4 plotting failed.");
-  app.add_option("run_dir", *directory, "folder written by standoff simulate")
+      "Draw the plot of a folder written by `standoff simulate` or `standoff montecarlo` (the\n"
+      "same as their --plot):\n"
+      "  simulate folder    RUN_DIR/run.png, .svg: ground tracks with the target path and CRLB\n"
+      "                     error ellipses, the range of each aircraft against the standoff,\n"
+      "                     gamma, eta_hat and rho_max against time\n"
+      "  montecarlo folder  RUN_DIR/montecarlo.png, .svg: RMSE against sqrt(CRLB) (position,\n"
+      "                     velocity), RMSE/sqrt(CRLB), ANEES with its chi^2 95 % band\n"
+      "Examples:\n"
+      "  standoff plot out/gvf\n"
+      "  standoff plot out/mc\n"
+      "Exit status: 0 done, 2 neither kind of folder, 4 plotting failed.");
+  app.add_option("run_dir", *directory, "folder written by standoff simulate or montecarlo")
       ->required()
       ->type_name("RUN_DIR");
   return [directory]() {
     const std::filesystem::path path(*directory);
     std::error_code error;
+    if (std::filesystem::exists(path / "run.json", error) &&
+        std::filesystem::exists(path / "montecarlo.csv", error)) {
+      const int status = render_folder_plot(*directory);
+      if (status == 0) print_progress(fmt::format("plot: {}/montecarlo.png", *directory));
+      return status;
+    }
     for (const char* file : {"run.json", "trajectory.csv", "information.csv"}) {
       if (!std::filesystem::exists(path / file, error)) {
         throw InputError("run_dir", *directory,
                          fmt::format("has no {}; give a folder written by standoff simulate "
-                                     "(without --summary-only)",
+                                     "(without --summary-only) or by standoff montecarlo",
                                      file));
       }
     }
-    const int status = render_run_plot(*directory);
+    const int status = render_folder_plot(*directory);
     if (status == 0) print_progress(fmt::format("plot: {}/run.png", *directory));
     return status;
   };

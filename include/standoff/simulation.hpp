@@ -75,6 +75,12 @@ class Simulation {
   // Applies the current commands, moves to row k+1 and computes its commands. Returns false (and
   // does nothing) once the last row has been reached.
   bool advance();
+  // Replaces the scenario's constant-velocity target for the next row and every later one: the
+  // next advance() places and commands the aircraft for a target at `position_m` moving at
+  // `velocity_mps` (perfect state information, as the policies assume), and the target stays
+  // there until the next call. For a target drawn at random: the Monte Carlo study with process
+  // noise flies each run's closed loop around that run's target (docs/estimation.md).
+  void set_next_target(const Eigen::Vector2d& position_m, const Eigen::Vector2d& velocity_mps);
 
  private:
   void compute_row();
@@ -87,6 +93,8 @@ class Simulation {
   std::unique_ptr<bool[]> placed_;
   PolicyContext context_;
   int step_ = 0;
+  bool external_target_ = false;  // set_next_target() was called
+  Eigen::Vector2d external_target_position_m_ = Eigen::Vector2d::Zero();
 };
 
 // Runs the scenario and stores every row. Throws InputError for an invalid scenario and

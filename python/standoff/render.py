@@ -10,7 +10,8 @@ line on stderr) for a missing DIR or an unknown artifact name.
 
 On a folder written by ``standoff simulate`` (run.json, trajectory.csv, information.csv) it
 draws the run plot instead, DIR/run.png and DIR/run.svg (:mod:`standoff.run_plot`), and writes
-no paper report.
+no paper report.  On a folder written by ``standoff montecarlo`` (run.json, montecarlo.csv) it
+draws the Monte Carlo plot, DIR/montecarlo.png and .svg (:mod:`standoff.montecarlo_plot`).
 """
 from __future__ import annotations
 
@@ -54,18 +55,23 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     from .tables import ARTIFACTS, load_all, present_artifacts  # numpy only
     from . import figures, report  # matplotlib
-    from . import run_plot
+    from . import montecarlo_plot, run_plot
 
-    if run_plot.is_run_directory(directory) and not present_artifacts(directory):
+    single = [(run_plot.is_run_directory, run_plot.save_run_plot, "run plot", "a simulate"),
+              (montecarlo_plot.is_montecarlo_directory, montecarlo_plot.save_montecarlo_plot,
+               "montecarlo plot", "a montecarlo")]
+    for recognise, save, what, folder in single:
+        if not recognise(directory) or present_artifacts(directory):
+            continue
         if args.only is not None:
-            return _fail("--only selects paper figures; a simulate folder has one run plot")
+            return _fail(f"--only selects paper figures; {folder} folder has one plot")
         start = time.perf_counter()
         try:
-            paths = run_plot.save_run_plot(directory)
+            paths = save(directory)
         except Exception as error:  # one line, like the figures
-            _progress(f"run plot: failed: {type(error).__name__}: {error}")
+            _progress(f"{what}: failed: {type(error).__name__}: {error}")
             return 1
-        _progress(f"run plot: wrote {', '.join(p.name for p in paths)} "
+        _progress(f"{what}: wrote {', '.join(p.name for p in paths)} "
                   f"({time.perf_counter() - start:.1f} s)")
         return 0
 

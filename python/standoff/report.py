@@ -34,6 +34,7 @@ from .checks import (  # noqa: F401
 from .facts import (CAPTIONS, PAPER_TABLE1, PAPER_TITLE, POLICY_TEXT,  # noqa: F401
                     TABLE1_DECIMALS, TABLE1_QUANTITIES)
 from .tables import ARTIFACTS, FIGURE_ARTIFACTS, Table, load_all, standoff_versions
+from . import attainment
 
 __all__ = [
     "APPROXIMATELY", "CHECKS", "Check", "NOT_COMPUTED", "NO_DATA", "NOT_REPRODUCED", "Outcome",
@@ -74,7 +75,8 @@ th{background:#f0f0f0;text-align:left}td.num{text-align:right;font-variant-numer
 .v{font-weight:600;white-space:nowrap;padding:.05em .4em;border-radius:3px}
 .v-reproduced{background:#cde8d6}.v-approximately{background:#f7e5b0}
 .v-not-reproduced{background:#f3c6b5}.v-not-computed{background:#e4e4e4}
-.v-calibrated{background:#cfe3f3}.why{color:#222;font-size:.92em;margin-top:.3em}
+.v-calibrated{background:#cfe3f3}.v-attained{background:#cde8d6}
+.v-nearly-attained{background:#f7e5b0}.v-not-attained,.v-below-the-bound{background:#f3c6b5}.why{color:#222;font-size:.92em;margin-top:.3em}
 figure{margin:1.5em 0}figure img{max-width:100%;border:1px solid #eee}
 figcaption{font-size:.92em;color:#333}.muted{color:#666;font-size:.9em}
 details{font-size:.85em;color:#444}code{font-size:.9em}
@@ -131,24 +133,106 @@ def write_report(directory: str | os.PathLike, tables: Mapping[str, Table] | Non
     if tables is None:
         tables = load_all(directory, errors=errors)
     outcomes = run_checks(tables)
+    bound_rows = attainment.run_attainment_checks(tables)
+    bound_text = attainment.findings(tables)
     counts = summary(outcomes)
     version = _version_text(tables)
     missing = [n for n in ARTIFACTS if n not in tables and n not in errors]
-    checklist = write_checklist(directory / "checklist.csv", outcomes)
+    checklist = write_checklist(directory / "checklist.csv", outcomes + bound_rows)
     html_path = directory / "report.html"
     md_path = directory / "report.md"
+    bound = (bound_rows, bound_text)
     _write_atomically(html_path, _html(directory, tables, errors, outcomes, counts, version,
-                                       missing))
+                                       missing, bound))
     _write_atomically(md_path, _markdown(directory, tables, errors, outcomes, counts, version,
-                                         missing))
+                                         missing, bound))
     return {"html": html_path, "markdown": md_path, "checklist": checklist,
-            "outcomes": outcomes, "summary": counts, "missing": missing, "errors": errors}
+            "outcomes": outcomes, "attainment": bound_rows, "summary": counts,
+            "missing": missing, "errors": errors}
 
 
 _TITLE = f"standoff — reproduction of “{PAPER_TITLE}”"
 
 
-_FIGURE_OF = {"table1": "table1", "sec4": "(report only)", "fig9_settling": "fig9"}
+_FIGURE_OF = {"table1": "table1", "sec4": "(report only)", "fig9_settling": "fig9",
+              "estimators": "(report only)"}
+
+_BOUND_TITLE = "Is the bound attained? (beyond the paper)"
+_BOUND_INTRO = ("The Cramér–Rao bound promises what the best unbiased estimator achieves. Here "
+                "real estimators run in Monte Carlo on the Table 1 set-up (Fig. 3's initial "
+                "states, 450 epochs, P₀ of Eq. 36, σ_θ = 1°, σ_R = r_min σ_θ/σ̂), each on the same "
+                "draws: the EKF initialised from the prior draw (the naïve start) and from the "
+                "first measurement fixes, and the batch MLE (estimators.csv, computed by the C++ "
+                "library; docs/estimation.md). r = RMSE/√CRLB of the position at k = 450; 1 "
+                "means the bound is attained.")
+
+
+def _ratio_se(row) -> str:
+    return (f"{attainment._ratio_text(row['position_ratio'])} ± "
+            f"{row['position_ratio_se']:.3f}")
+
+
+def _bound_html(tables, bound) -> str:
+    outcomes, text = bound
+    parts = [f"<h2>{_e(_BOUND_TITLE)}</h2>"]
+    if "estimators" not in tables:
+        return parts[0] + ("<p class='muted'>estimators.csv missing (standoff reproduce "
+                           "--only estimators computes it).</p>")
+    parts.append(f"<p>{_e(_BOUND_INTRO)}</p>")
+    parts.append("<table><tr><th>policy</th><th>σ̂</th><th>estimator</th><th>runs</th>"
+                 "<th>RMSE/√CRLB position ± s.e.</th><th>velocity</th><th>ANEES [95 % band]</th>"
+                 "<th>epochs outside band</th><th>diverged</th><th>r at k = 10 / 50</th>"
+                 "<th>verdict</th></tr>")
+    rows = attainment.attainment_rows(tables["estimators"])
+    for row, o in zip(rows, outcomes):
+        tint = "" if row["consistent"] else " v-not-attained"
+        parts.append(
+            f"<tr><td>{_e(attainment.policy_text(row['policy']))}</td>"
+            f"<td class='num'>{row['sigma_hat']:g}</td><td>{_e(row['label'])}</td>"
+            f"<td class='num'>{int(row['runs'])}</td>"
+            f"<td class='num'>{_e(_ratio_se(row))}</td>"
+            f"<td class='num'>{_e(attainment._ratio_text(row['velocity_ratio']))}</td>"
+            f"<td class='num{tint}'>{row['anees']:.3g} [{row['anees_lower_95']:.3f}, "
+            f"{row['anees_upper_95']:.3f}]</td>"
+            f"<td class='num'>{int(row['epochs_anees_outside_band'])} of {int(row['k'])}</td>"
+            f"<td class='num'>{int(row['runs_diverged_final'])}</td>"
+            f"<td class='num'>{_e(attainment._ratio_text(row['position_ratio_k10']))} / "
+            f"{_e(attainment._ratio_text(row['position_ratio_k50']))}</td>"
+            f"<td><span class='v {_verdict_class(o.verdict)}'>{_e(o.verdict)}</span></td></tr>")
+    parts.append("</table>")
+    parts.append("<p><b>Where and why the estimators fall short</b> (computed from the table):"
+                 "</p><ul>" + "".join(f"<li>{_e(t)}</li>" for t in text) + "</ul>")
+    parts.append(f"<p class='muted'>Verdicts: {_e(attainment.TOLERANCE)}. ANEES cells tinted "
+                 "red are outside their band at k = 450.</p>")
+    return "\n".join(parts)
+
+
+def _bound_markdown(tables, bound) -> list[str]:
+    outcomes, text = bound
+    lines = ["", f"## {_BOUND_TITLE}", ""]
+    if "estimators" not in tables:
+        return lines + ["estimators.csv missing (standoff reproduce --only estimators computes "
+                        "it)."]
+    lines += [_BOUND_INTRO, "",
+              "| policy | σ̂ | estimator | runs | RMSE/√CRLB position ± s.e. | velocity | ANEES "
+              "[95 % band] | epochs outside band | diverged | r at k = 10 / 50 | verdict |",
+              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    rows = attainment.attainment_rows(tables["estimators"])
+    for row, o in zip(rows, outcomes):
+        mark = "" if row["consistent"] else " (outside)"
+        lines.append(
+            f"| {attainment.policy_text(row['policy'])} | {row['sigma_hat']:g} | "
+            f"{row['label']} | {int(row['runs'])} | {_ratio_se(row)} | "
+            f"{attainment._ratio_text(row['velocity_ratio'])} | {row['anees']:.3g} "
+            f"[{row['anees_lower_95']:.3f}, {row['anees_upper_95']:.3f}]{mark} | "
+            f"{int(row['epochs_anees_outside_band'])} of {int(row['k'])} | "
+            f"{int(row['runs_diverged_final'])} | "
+            f"{attainment._ratio_text(row['position_ratio_k10'])} / "
+            f"{attainment._ratio_text(row['position_ratio_k50'])} | **{o.verdict}** |")
+    lines += ["", "Where and why the estimators fall short (computed from the table):", ""]
+    lines += [f"- {_md(t)}" for t in text]
+    lines += ["", f"Verdicts: {_md(attainment.TOLERANCE)}."]
+    return lines
 
 
 def _artifact_rows(directory, tables, errors):
@@ -197,7 +281,8 @@ def _sec4_rows(tables):
             for i in range(t.nrows)]
 
 
-def _html(directory, tables, errors, outcomes, counts, version, missing) -> str:
+def _html(directory, tables, errors, outcomes, counts, version, missing,
+          bound=((), ())) -> str:
     parts = ["<!DOCTYPE html>", "<html lang='en'><head><meta charset='utf-8'>",
              "<meta name='viewport' content='width=device-width, initial-scale=1'>",
              f"<title>{_e(_TITLE)}</title><style>{_CSS}</style></head><body>",
@@ -241,6 +326,7 @@ def _html(directory, tables, errors, outcomes, counts, version, missing) -> str:
                                for q, s, v, p in sec4) + "</table>")
     else:
         parts.append("<p class='muted'>sec4.csv missing.</p>")
+    parts.append(_bound_html(tables, bound))
     # figures
     parts.append("<h2>Figures</h2>")
     for name in FIGURE_ARTIFACTS:
@@ -279,7 +365,8 @@ def _html(directory, tables, errors, outcomes, counts, version, missing) -> str:
     return "\n".join(parts) + "\n"
 
 
-def _markdown(directory, tables, errors, outcomes, counts, version, missing) -> str:
+def _markdown(directory, tables, errors, outcomes, counts, version, missing,
+              bound=((), ())) -> str:
     lines = [f"# {_TITLE}", "",
              f"standoff version: **{version}** · {len(tables)} of {len(ARTIFACTS)} artifacts "
              "present", "", "## Summary", "", summary_text(counts) + ".", ""]
@@ -316,6 +403,7 @@ def _markdown(directory, tables, errors, outcomes, counts, version, missing) -> 
         lines += [f"| {q} | {_g(s)} | {v:.4f} | {_g(p)} |" for q, s, v, p in sec4]
     else:
         lines.append("sec4.csv missing.")
+    lines += _bound_markdown(tables, bound)
     lines += ["", "## Figures", ""]
     for name in FIGURE_ARTIFACTS:
         title, caption, look = CAPTIONS[name]

@@ -44,7 +44,7 @@ __all__ = [
 ]
 
 #: Columns that hold text; every other column is numeric.
-TEXT_COLUMNS = frozenset({"policy", "sweep", "quantity"})
+TEXT_COLUMNS = frozenset({"policy", "sweep", "quantity", "estimator", "init"})
 
 
 @dataclass(frozen=True)
@@ -94,6 +94,13 @@ ARTIFACTS: dict[str, ArtifactSpec] = dict(
               "Fig. 10: moving target, cost vs time per policy"),
         _spec("fig11", "sigma_hat policy separation_deg eta_hat",
               "Fig. 11: moving target, final cost vs sigma_hat"),
+        _spec("estimators", "policy sigma_hat estimator init runs k rmse_position_m "
+              "rmse_position_se_m crlb_position_m position_ratio position_ratio_se "
+              "rmse_velocity_mps crlb_velocity_mps velocity_ratio anees anees_lower_95 "
+              "anees_upper_95 epochs_anees_outside_band runs_diverged_final runs_ever_diverged "
+              "position_ratio_k10 position_ratio_k50 settled_k",
+              "Beyond the paper: is the bound attained? EKF and batch MLE in Monte Carlo "
+              "(Table 1 set-up)"),
     ]
 )
 

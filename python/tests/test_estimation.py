@@ -76,3 +76,59 @@ def test_bad_input_raises_value_error_with_the_message():
     noisy.steps = 5
     with pytest.raises(ValueError, match=r"estimator = mle: needs a deterministic target"):
         standoff.monte_carlo(noisy, runs=1, seed=1, estimator="mle")
+
+
+# -- the Monte Carlo plot ---------------------------------------------------------------------
+def _cli_env():
+    import os
+    env = dict(os.environ)
+    env["PYTHONPATH"] = str(pathlib.Path(standoff.__file__).resolve().parents[1])
+    env["MPLBACKEND"] = "Agg"
+    return env
+
+
+def test_plot_draws_errors_against_the_bound_and_the_anees_band():
+    from standoff import montecarlo_plot
+    result = standoff.monte_carlo(short_fig3(60), runs=60, seed=2, estimator="ekf",
+                                  init="measurements")
+    fig = montecarlo_plot.plot_montecarlo(result, title="test", runs=60)
+    position, velocity, ratio, anees = fig.axes[:4]
+    # Errors span decades: log axes, and the curves drawn are the columns themselves.
+    assert position.get_yscale() == "log" and velocity.get_yscale() == "log"
+    drawn = {line.get_label(): line.get_ydata() for line in position.get_lines()}
+    np.testing.assert_array_equal(drawn["RMSE over the runs"], result["rmse_position_m"])
+    np.testing.assert_array_equal(drawn[r"$\sqrt{\mathrm{CRLB}}$"], result["crlb_position_m"])
+    assert "[m]" in position.get_ylabel() and "[m/s]" in velocity.get_ylabel()
+    inside = int(np.sum((result["anees"] >= result["anees_lower_95"]) &
+                        (result["anees"] <= result["anees_upper_95"])))
+    assert anees.get_legend().get_title().get_text() == f"inside the band at {inside} of 60 epochs"
+    ratio_line = next(line for line in ratio.get_lines() if line.get_label() == "position")
+    np.testing.assert_allclose(ratio_line.get_ydata(),
+                               result["rmse_position_m"] / result["crlb_position_m"])
+    broken = dict(result)
+    del broken["anees_upper_95"]
+    with pytest.raises(ValueError, match="missing anees_upper_95"):
+        montecarlo_plot.plot_montecarlo(broken)
+
+
+@pytest.mark.skipif(not (pathlib.Path(standoff.__file__).resolve().parents[2] / "standoff")
+                    .exists(), reason="standoff CLI not built beside the module")
+def test_montecarlo_plot_flag_and_standoff_plot_on_a_montecarlo_folder(tmp_path):
+    cli = pathlib.Path(standoff.__file__).resolve().parents[2] / "standoff"
+    out = tmp_path / "mc"
+    completed = subprocess.run([str(cli), "montecarlo", str(FIG3), "--runs", "20", "--seed", "4",
+                                "--out", str(out), "--plot"], capture_output=True, text=True,
+                               env=_cli_env(), timeout=300)
+    assert completed.returncode == 0, completed.stderr
+    assert (out / "montecarlo.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert (out / "montecarlo.svg").stat().st_size > 10_000
+    # A new study without --plot removes the old figure (it would show the old study).
+    again = subprocess.run([str(cli), "montecarlo", str(FIG3), "--runs", "10", "--seed", "5",
+                            "--out", str(out)], capture_output=True, text=True, env=_cli_env(),
+                           timeout=300)
+    assert again.returncode == 0, again.stderr
+    assert not (out / "montecarlo.png").exists()
+    plotted = subprocess.run([str(cli), "plot", str(out)], capture_output=True, text=True,
+                             env=_cli_env(), timeout=300)
+    assert plotted.returncode == 0, plotted.stderr
+    assert (out / "montecarlo.png").exists() and not (out / "report.html").exists()

@@ -35,6 +35,7 @@ from typing import Any, Mapping, Sequence
 import pytest
 
 import standoff
+from standoff import attainment
 from standoff.checks import CHECKS, REPRODUCED, Outcome, run_checks
 from standoff.tables import Table, load_all
 
@@ -76,6 +77,12 @@ def real_outcomes(real_tables) -> list[Outcome]:
     return run_checks(real_tables)
 
 
+@pytest.fixture(scope="module")
+def bound_outcomes(real_tables) -> list[Outcome]:
+    """The rows of the report's "Is the bound attained?" section (estimators.csv)."""
+    return attainment.run_attainment_checks(real_tables)
+
+
 # -- the expectation file ---------------------------------------------------------------------
 def _encode(value: float) -> float | str:
     """JSON has no nan/inf: they are stored as the strings "nan", "inf", "-inf"."""
@@ -86,7 +93,18 @@ def _decode(value: float | str) -> float:
     return float(value)
 
 
-def expectation_record(outcomes: Sequence[Outcome]) -> dict[str, Any]:
+_BOUND_HEADLINE = ("RMSE/sqrt(CRLB) position at k = 450, its standard error, velocity ratio, "
+                   "ANEES at k = 450, epochs outside the ANEES band, runs diverged at k = 450")
+
+
+def _rows_record(outcomes: Sequence[Outcome], headline_is: Mapping[str, str]) -> list[dict]:
+    return [{"id": o.id, "verdict": o.verdict, "headline": [_encode(v) for v in o.headline],
+             "headline_is": headline_is.get(o.id, _BOUND_HEADLINE), "standoff": o.standoff}
+            for o in outcomes]
+
+
+def expectation_record(outcomes: Sequence[Outcome],
+                       bound: Sequence[Outcome] = ()) -> dict[str, Any]:
     headline_is = {c.id: c.headline for c in CHECKS}
     return {
         "_readme": [
@@ -100,10 +118,10 @@ def expectation_record(outcomes: Sequence[Outcome]) -> dict[str, Any]:
         "regenerate": REGENERATE,
         "tolerance": {"rtol": RTOL, "atol": ATOL,
                       "rule": "|a - b| <= rtol * max(|a|, |b|) + atol (see test_verdicts.py)"},
-        "rows": [{"id": o.id, "verdict": o.verdict,
-                  "headline": [_encode(v) for v in o.headline],
-                  "headline_is": headline_is.get(o.id, ""), "standoff": o.standoff}
-                 for o in outcomes],
+        "rows": _rows_record(outcomes, headline_is),
+        # "Is the bound attained?" (standoff.attainment on estimators.csv): not paper
+        # statements, so kept apart from the checklist rows.
+        "estimator_rows": _rows_record(bound, headline_is),
     }
 
 
@@ -114,9 +132,10 @@ def load_expectations(path: Path = EXPECTED) -> dict[str, Any]:
     return json.loads(path.read_text(encoding="utf-8"))
 
 
-def write_expectations(outcomes: Sequence[Outcome], path: Path = EXPECTED) -> None:
+def write_expectations(outcomes: Sequence[Outcome], bound: Sequence[Outcome] = (),
+                       path: Path = EXPECTED) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
-    text = json.dumps(expectation_record(outcomes), indent=1, ensure_ascii=False,
+    text = json.dumps(expectation_record(outcomes, bound), indent=1, ensure_ascii=False,
                       allow_nan=False)
     temporary = path.with_name(f".{path.name}.tmp-{os.getpid()}")
     temporary.write_text(text + "\n", encoding="utf-8")
@@ -132,9 +151,10 @@ def _close(a: float, b: float, rtol: float, atol: float) -> bool:
 
 
 def differences(expected: Mapping[str, Any], outcomes: Sequence[Outcome],
-                rtol: float = RTOL, atol: float = ATOL) -> list[str]:
-    """Readable lines, one block per checklist row that differs (empty if none)."""
-    wanted = {row["id"]: row for row in expected["rows"]}
+                rtol: float = RTOL, atol: float = ATOL, key: str = "rows") -> list[str]:
+    """Readable lines, one block per checklist row that differs (empty if none). ``key``: the
+    list of the expectation file compared ("rows" or "estimator_rows")."""
+    wanted = {row["id"]: row for row in expected.get(key, [])}
     got = {o.id: o for o in outcomes}
     blocks: list[str] = []
     for check_id in list(wanted) + [i for i in got if i not in wanted]:
@@ -168,14 +188,15 @@ def differences(expected: Mapping[str, Any], outcomes: Sequence[Outcome],
                 lines.append(f"    standoff: expected {row.get('standoff')!r}, got "
                              f"{outcome.standoff!r}")
             blocks.append(f"  {check_id}\n" + "\n".join(lines))
-    if rows_out_of_order(expected, outcomes) and not blocks:
+    if rows_out_of_order(expected, outcomes, key) and not blocks:
         blocks.append("  the checklist rows are in another order: "
                       + ", ".join(o.id for o in outcomes))
     return blocks
 
 
-def rows_out_of_order(expected: Mapping[str, Any], outcomes: Sequence[Outcome]) -> bool:
-    return [row["id"] for row in expected["rows"]] != [o.id for o in outcomes]
+def rows_out_of_order(expected: Mapping[str, Any], outcomes: Sequence[Outcome],
+                      key: str = "rows") -> bool:
+    return [row["id"] for row in expected.get(key, [])] != [o.id for o in outcomes]
 
 
 def report_text(blocks: Sequence[str], total: int) -> str:
@@ -186,11 +207,15 @@ def report_text(blocks: Sequence[str], total: int) -> str:
 
 
 # -- the pinning --------------------------------------------------------------------------------
-def test_verdicts_on_the_real_outputs_match_the_expectations(real_outcomes):
+def test_verdicts_on_the_real_outputs_match_the_expectations(real_outcomes, bound_outcomes):
     assert len(real_outcomes) == len(CHECKS)
     if os.environ.get(UPDATE_VARIABLE) == "1":
-        old = differences(load_expectations(), real_outcomes) if EXPECTED.is_file() else None
-        write_expectations(real_outcomes)
+        old = None
+        if EXPECTED.is_file():
+            expected = load_expectations()
+            old = differences(expected, real_outcomes) + differences(
+                expected, bound_outcomes, key="estimator_rows")
+        write_expectations(real_outcomes, bound_outcomes)
         changed = ("no row changed" if old == [] else "new file" if old is None else
                    report_text(old, len(real_outcomes)))
         pytest.skip(f"{UPDATE_VARIABLE}=1: rewrote {SHOWN} ({changed}); review "
@@ -200,6 +225,34 @@ def test_verdicts_on_the_real_outputs_match_the_expectations(real_outcomes):
                                      "rule": expectation_record([])["tolerance"]["rule"]}
     blocks = differences(expected, real_outcomes)
     assert not blocks, report_text(blocks, len(real_outcomes))
+
+
+def test_bound_verdicts_on_the_real_outputs_match_the_expectations(bound_outcomes):
+    """The "Is the bound attained?" rows: 4 policies x 3 σ̂ x (EKF prior, EKF measurements,
+    MLE), each verdict and headline pinned like the checklist's."""
+    if os.environ.get(UPDATE_VARIABLE) == "1":
+        pytest.skip(f"{UPDATE_VARIABLE}=1: written by the test above")
+    assert len(bound_outcomes) == 4 * 3 * 3
+    blocks = differences(load_expectations(), bound_outcomes, key="estimator_rows")
+    assert not blocks, report_text(blocks, len(bound_outcomes))
+
+
+def test_a_changed_bound_row_is_a_difference_and_its_verdict_can_flip(real_tables,
+                                                                      bound_outcomes):
+    expected = load_expectations()
+    table = Table(real_tables["estimators"], name="estimators")
+    ratio = table["position_ratio"].copy()
+    first = next(i for i, o in enumerate(bound_outcomes) if o.verdict == attainment.ATTAINED)
+    # 4 standard errors above 1: no longer "attained"; 0.8 of the bound: "below the bound".
+    ratio[first] = 1.0 + 4.0 * table["position_ratio_se"][first]
+    table["position_ratio"] = ratio
+    changed = attainment.run_attainment_checks({"estimators": table})
+    [block] = differences(expected, changed, key="estimator_rows")
+    assert block.startswith(f"  {bound_outcomes[first].id}\n    verdict:  expected 'attained', "
+                            "got 'nearly attained'"), block
+    ratio[first] = 0.8
+    assert attainment.run_attainment_checks({"estimators": table})[first].verdict == \
+        attainment.BELOW
 
 
 def test_the_real_outputs_are_graded_by_every_check(real_outcomes):
@@ -250,7 +303,7 @@ def test_a_perturbed_table_fails_the_pinning(real_tables):
     assert all("headline[0]" in b and "verdict" not in b.split("(headline")[0] for b in blocks)
 
 
-def test_the_cli_tables_grade_the_same(tmp_path, real_outcomes):
+def test_the_cli_tables_grade_the_same(tmp_path, real_outcomes, bound_outcomes):
     """What the test pins (tables in memory) is what users grade: `standoff reproduce
     --no-render` writes tables whose checklist is identical, text and numbers."""
     cli = Path(os.environ.get("STANDOFF_CLI") or
@@ -265,6 +318,9 @@ def test_the_cli_tables_grade_the_same(tmp_path, real_outcomes):
     assert not errors
     assert [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in from_files] == \
         [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in real_outcomes]
+    bound_from_files = attainment.run_attainment_checks(load_all(tmp_path))
+    assert [(o.id, o.verdict, o.detail, o.headline) for o in bound_from_files] == \
+        [(o.id, o.verdict, o.detail, o.headline) for o in bound_outcomes]
 
 
 # -- the report explains its deviations ---------------------------------------------------------

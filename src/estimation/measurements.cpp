@@ -3,6 +3,7 @@
 #include <Eigen/Cholesky>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include "standoff/error.hpp"
 #include "standoff/estimation/random.hpp"
@@ -46,6 +47,7 @@ EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
   problem.initial_state << scenario.target.position_m, scenario.target.velocity_mps;
   if (problem.model == TargetModel::static_position) problem.initial_state.tail<2>().setZero();
   problem.sensor = scenario.sensor;
+  problem.scenario = scenario;
   const int d = problem.dimension;
   const Eigen::MatrixXd prior_information = problem.information.prior_information();
   problem.has_prior = prior_information.cwiseAbs().maxCoeff() > 0.0;
@@ -59,6 +61,38 @@ EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
     problem.process_noise_sigma = estimation.process_noise_acceleration_sigma_mps2.value_or(0.0);
   } else {
     problem.process_noise_sigma = estimation.process_noise_position_sigma_m.value_or(0.0);
+  }
+  if (!problem.has_process_noise()) {
+    // The deterministic truth, propagated exactly as MeasurementSimulator::advance() does.
+    const SensorLimits& limits = problem.sensor.limits;
+    Eigen::Vector4d truth = problem.initial_state;
+    problem.nominal_view.resize(static_cast<std::size_t>(epochs) * problem.aircraft);
+    for (int k = 1; k <= epochs; ++k) {
+      if (problem.model == TargetModel::constant_velocity) {
+        truth.head<2>() += problem.step_s * truth.tail<2>();
+      }
+      for (int i = 0; i < problem.aircraft; ++i) {
+        const Eigen::Vector2d aircraft(problem.aircraft_x_m(k - 1, i),
+                                       problem.aircraft_y_m(k - 1, i));
+        const Eigen::Vector2d offset = aircraft - truth.head<2>();
+        SensingPose pose;
+        pose.range_m = offset.norm();
+        pose.bearing_rad = std::atan2(offset.y(), offset.x());
+        pose.height_m = problem.aircraft_altitude_m(i) - problem.target_altitude_m;
+        pose.heading_rad = problem.aircraft_heading_rad(k - 1, i);
+        EstimationProblem::NominalView& view =
+            problem.nominal_view[static_cast<std::size_t>(k - 1) * problem.aircraft + i];
+        view.slant_range_m = slant_range_m(pose);
+        view.bearing_rad = pose.bearing_rad;
+        view.elevation_rad = std::atan2(pose.height_m, pose.range_m);
+        view.range_sigma_m = problem.sensor.range_sigma_m;
+        if (limits.range_sigma_exponent != 0.0) {
+          view.range_sigma_m *= std::pow(view.slant_range_m / limits.range_sigma_reference_m,
+                                         limits.range_sigma_exponent);
+        }
+        view.visible = pose.range_m > 0.0 && in_view(limits, pose);
+      }
+    }
   }
   return problem;
 }
@@ -74,10 +108,24 @@ MeasurementSimulator::MeasurementSimulator(const EstimationProblem& problem) : p
   }
 }
 
+MeasurementSimulator::~MeasurementSimulator() = default;
+
 void MeasurementSimulator::reset(std::uint64_t seed, std::uint64_t run) {
   engine_.seed(run_stream_seed(seed, run));
   normal_.reset();
   truth_ = problem_.initial_state;
+  run_ = run;
+  if (problem_.closed_loop()) loop_ = std::make_unique<Simulation>(problem_.scenario);
+}
+
+Eigen::Vector2d MeasurementSimulator::aircraft_position_m(int k, int i) const {
+  if (loop_) return loop_->states()[static_cast<std::size_t>(i)].position_m;
+  return {problem_.aircraft_x_m(k - 1, i), problem_.aircraft_y_m(k - 1, i)};
+}
+
+double MeasurementSimulator::aircraft_heading_rad(int k, int i) const {
+  if (loop_) return loop_->states()[static_cast<std::size_t>(i)].heading_rad;
+  return problem_.aircraft_heading_rad(k - 1, i);
 }
 
 Eigen::Vector4d MeasurementSimulator::draw_initial_estimate() {
@@ -102,18 +150,52 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     truth_.x() += problem_.process_noise_sigma * normal();
     truth_.y() += problem_.process_noise_sigma * normal();
   }
+  if (!problem_.nominal_view.empty()) {
+    // The shared truth: only the draws are per run (same stream order as below).
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const double detection_probability = problem_.sensor.limits.detection_probability;
+    const EstimationProblem::NominalView* view =
+        &problem_.nominal_view[static_cast<std::size_t>(k - 1) * problem_.aircraft];
+    for (int i = 0; i < problem_.aircraft; ++i, ++view) {
+      const double detection = uniform();
+      std::array<double, channel_count> noise{};
+      for (int c = 0; c < channel_count; ++c) noise[c] = measured_[c] ? normal() : 0.0;
+      if (!view->visible || !(detection < detection_probability)) continue;
+      Observation& observation = out.emplace_back();
+      observation.aircraft_position_m << problem_.aircraft_x_m(k - 1, i),
+          problem_.aircraft_y_m(k - 1, i);
+      observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
+      observation.value << (measured_[0] ? view->slant_range_m + view->range_sigma_m * noise[0]
+                                         : nan),
+          (measured_[1] ? wrap_angle_rad(view->bearing_rad + sigma_[1] * noise[1]) : nan),
+          (measured_[2] ? view->elevation_rad + sigma_[2] * noise[2] : nan);
+    }
+    return;
+  }
+  if (loop_) {
+    // The run's closed loop: row k's placement and commands from the drawn target at k.
+    loop_->set_next_target(truth_.head<2>(), truth_.tail<2>());
+    try {
+      loop_->advance();
+    } catch (const InfeasibleError& error) {
+      throw InfeasibleError("Monte Carlo run " + std::to_string(run_) +
+                            ": the drawn target (process noise) outran the aircraft's closed "
+                            "loop: " + error.what() +
+                            "; lower estimation.process_noise_acceleration_sigma_mps2 or "
+                            "time.steps");
+    }
+  }
   const SensorLimits& limits = problem_.sensor.limits;
-  const int row = k - 1;
   for (int i = 0; i < problem_.aircraft; ++i) {
     Observation observation;
-    observation.aircraft_position_m << problem_.aircraft_x_m(row, i), problem_.aircraft_y_m(row, i);
+    observation.aircraft_position_m = aircraft_position_m(k, i);
     observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
     const Eigen::Vector2d d = observation.aircraft_position_m - truth_.head<2>();
     SensingPose pose;
     pose.range_m = d.norm();
     pose.bearing_rad = std::atan2(d.y(), d.x());
     pose.height_m = observation.height_m;
-    pose.heading_rad = problem_.aircraft_heading_rad(row, i);
+    pose.heading_rad = aircraft_heading_rad(k, i);
     const double slant = slant_range_m(pose);
     const double detection = uniform();
     std::array<double, channel_count> noise{};
@@ -136,15 +218,13 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
 
 Eigen::Matrix2d MeasurementSimulator::truth_information(int k) const {
   Eigen::Matrix2d information = Eigen::Matrix2d::Zero();
-  const int row = k - 1;
   for (int i = 0; i < problem_.aircraft; ++i) {
-    const Eigen::Vector2d d(problem_.aircraft_x_m(row, i) - truth_.x(),
-                            problem_.aircraft_y_m(row, i) - truth_.y());
+    const Eigen::Vector2d d = aircraft_position_m(k, i) - truth_.head<2>();
     SensingPose pose;
     pose.range_m = d.norm();
     pose.bearing_rad = std::atan2(d.y(), d.x());
     pose.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
-    pose.heading_rad = problem_.aircraft_heading_rad(row, i);
+    pose.heading_rad = aircraft_heading_rad(k, i);
     if (pose.range_m > 0.0) information += measurement_information(problem_.sensor, pose);
   }
   return information;

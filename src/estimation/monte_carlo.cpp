@@ -242,9 +242,9 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
   if (problem.has_process_noise()) {
     // The posterior CRLB of the simulated problem (Tichavský et al. 1998): with linear-Gaussian
     // dynamics J_k = (Φ J_{k−1}⁻¹ Φᵀ + Q)⁻¹ + E[Σ_i H_iᵀR⁻¹H_i], the expectation over the true
-    // (drawn) target. The aircraft fly the nominal path while the target drifts from it, so
-    // the nominal-path bound would be optimistic; the expectation is the mean over the same N
-    // truths the estimators see (pass 1, summed in the same fixed order).
+    // (drawn) target and the geometry of the run's closed loop around it; it is the mean over
+    // the same N runs the estimators see (pass 1, summed in the same fixed order). The
+    // aircraft positions are known to the estimators and treated as given (docs/estimation.md).
     Sums truth(epochs);
     for_each_run(
         problem, options, Eigen::VectorXd::Zero(epochs), truth,

@@ -1,12 +1,15 @@
 // Sec. II and V.B (moving target): Fig. 3 and Table 1 (the policies' trajectories), Fig. 10
-// (η̂_k against t̂) and Fig. 11 (η̂_450 against σ̂).
+// (η̂_k against t̂) and Fig. 11 (η̂_450 against σ̂); beyond the paper, the estimators against
+// the bound on the Table 1 set-up.
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "standoff/error.hpp"
+#include "standoff/estimation/monte_carlo.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/basis.hpp"
 #include "standoff/information/history.hpp"
@@ -247,6 +250,141 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
   Artifact artifact{"fig11", std::move(table), record};
   artifact.parameters["description"] = "Fig. 11: eta_hat_450 against sigma_hat";
   return {std::move(artifact)};
+}
+
+}  // namespace standoff::paper
+
+namespace standoff::paper {
+namespace {
+
+// "Settled": from an epoch on, RMSE_pos/√CRLB_pos stays below this plus 3 of its Monte Carlo
+// standard errors (so that sampling noise of a small study does not count as a shortfall).
+constexpr double kSettledRatio = 1.1;
+constexpr std::uint64_t kEstimatorSeed = 1;
+
+struct EstimatorCase {
+  EstimatorKind kind;
+  Initialisation init;
+  bool mle;  // uses ReproduceOptions::mle_runs
+};
+
+}  // namespace
+
+Artifact estimator_efficiency(const ReproduceOptions& options) {
+  const std::vector<std::string> policies = {"gvf", "gvf_rad", "rad", "ideal"};
+  const std::vector<double> sigma_hats = {0.1, 1.0, 10.0};
+  const std::vector<EstimatorCase> cases = {
+      {EstimatorKind::ekf, Initialisation::prior, false},
+      {EstimatorKind::ekf, Initialisation::measurements, false},
+      {EstimatorKind::mle, Initialisation::measurements, true},
+  };
+  std::vector<std::string> policy_column, estimator_column, init_column;
+  std::vector<double> sigma_column, runs, k_final, rmse_position, rmse_position_se, crlb_position,
+      position_ratio, position_ratio_se, rmse_velocity, crlb_velocity, velocity_ratio, anees,
+      anees_lower, anees_upper, outside_band, diverged_final, ever_diverged, ratio_k10, ratio_k50,
+      settled_k;
+  for (const std::string& policy : policies) {
+    for (double sigma_hat : sigma_hats) {
+      Scenario scenario = fig3_scenario(policy);
+      scenario.sensor = SensorModel::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
+      for (const EstimatorCase& c : cases) {
+        report(options, fmt::format("estimators: {} at sigma_hat {} ({}, {} init)", policy,
+                                    sigma_hat, estimator_name(c.kind),
+                                    initialisation_name(c.init)));
+        MonteCarloOptions mc;
+        mc.runs = c.mle ? options.mle_runs : options.estimator_runs;
+        mc.seed = kEstimatorSeed;  // the same draws for every estimator: common random numbers
+        mc.estimator.kind = c.kind;
+        mc.estimator.init = c.init;
+        const MonteCarloResult r = run_monte_carlo(scenario, mc);
+        const Eigen::Index last = r.epoch.size() - 1;
+        const Eigen::VectorXd ratio = r.rmse_position_m.cwiseQuotient(r.crlb_position_m);
+        Eigen::Index settled = last + 1;
+        while (settled > 0 &&
+               ratio(settled - 1) <= kSettledRatio + 3.0 * r.rmse_position_se_m(settled - 1) /
+                                                         r.crlb_position_m(settled - 1)) {
+          --settled;
+        }
+        int outside = 0;
+        for (Eigen::Index j = 0; j <= last; ++j) {
+          outside += !(r.anees(j) >= r.anees_lower_95(j) && r.anees(j) <= r.anees_upper_95(j));
+        }
+        policy_column.push_back(policy);
+        sigma_column.push_back(sigma_hat);
+        estimator_column.emplace_back(estimator_name(c.kind));
+        init_column.emplace_back(initialisation_name(c.init));
+        runs.push_back(static_cast<double>(mc.runs));
+        k_final.push_back(r.epoch(last));
+        rmse_position.push_back(r.rmse_position_m(last));
+        rmse_position_se.push_back(r.rmse_position_se_m(last));
+        crlb_position.push_back(r.crlb_position_m(last));
+        position_ratio.push_back(ratio(last));
+        position_ratio_se.push_back(r.rmse_position_se_m(last) / r.crlb_position_m(last));
+        rmse_velocity.push_back(r.rmse_velocity_mps(last));
+        crlb_velocity.push_back(r.crlb_velocity_mps(last));
+        velocity_ratio.push_back(r.rmse_velocity_mps(last) / r.crlb_velocity_mps(last));
+        anees.push_back(r.anees(last));
+        anees_lower.push_back(r.anees_lower_95(last));
+        anees_upper.push_back(r.anees_upper_95(last));
+        outside_band.push_back(outside);
+        diverged_final.push_back(static_cast<double>(r.runs_diverged_final));
+        ever_diverged.push_back(static_cast<double>(r.runs_ever_diverged));
+        ratio_k10.push_back(ratio(std::min<Eigen::Index>(9, last)));
+        ratio_k50.push_back(ratio(std::min<Eigen::Index>(49, last)));
+        settled_k.push_back(settled <= last ? static_cast<double>(r.epoch(settled))
+                                            : std::numeric_limits<double>::quiet_NaN());
+      }
+    }
+  }
+  Table table;
+  table.add("policy", policy_column)
+      .add("sigma_hat", sigma_column)
+      .add("estimator", estimator_column)
+      .add("init", init_column)
+      .add("runs", runs)
+      .add("k", k_final)
+      .add("rmse_position_m", rmse_position)
+      .add("rmse_position_se_m", rmse_position_se)
+      .add("crlb_position_m", crlb_position)
+      .add("position_ratio", position_ratio)
+      .add("position_ratio_se", position_ratio_se)
+      .add("rmse_velocity_mps", rmse_velocity)
+      .add("crlb_velocity_mps", crlb_velocity)
+      .add("velocity_ratio", velocity_ratio)
+      .add("anees", anees)
+      .add("anees_lower_95", anees_lower)
+      .add("anees_upper_95", anees_upper)
+      .add("epochs_anees_outside_band", outside_band)
+      .add("runs_diverged_final", diverged_final)
+      .add("runs_ever_diverged", ever_diverged)
+      .add("position_ratio_k10", ratio_k10)
+      .add("position_ratio_k50", ratio_k50)
+      .add("settled_k", settled_k);
+  nlohmann::json record = moving_setup_record();
+  record["initial_states"] = {{{"position_m", {300.0, 0.0}}, {"heading_rad", 1.05}},
+                              {{"position_m", {0.0, 300.0}}, {"heading_rad", 3.14}}};
+  record["separation_deg"] = 90.0;
+  record["policies"] = policies;
+  record["sigma_hat"] = sigma_hats;
+  record["seed"] = kEstimatorSeed;
+  record["runs"] = {{"ekf", options.estimator_runs}, {"mle", options.mle_runs}};
+  record["estimators"] = {
+      {"ekf", "covariance form, Joseph update, sequential scalar channels linearised at the "
+              "predicted state; init prior (x0 drawn from P0) or measurements (first fixes)"},
+      {"mle", "Gauss-Newton with step halving over epochs 1..k, warm-started; measurement "
+              "init"}};
+  record["divergence"] = "position error > 5 sqrt(trace CRLB_pos,k), or not finite";
+  record["settled_k"] = fmt::format(
+      "first epoch from which RMSE_pos / sqrt(CRLB_pos) stays <= {} + 3 standard errors (nan: "
+      "never)",
+      kSettledRatio);
+  record["position_ratio_se"] =
+      "Monte Carlo standard error of RMSE/sqrt(CRLB) (delta method, docs/estimation.md)";
+  Artifact artifact{"estimators", std::move(table), record};
+  artifact.parameters["description"] =
+      "Is the bound attained? EKF (prior and measurement init) and batch MLE against the CRLB "
+      "on the Table 1 set-up";
+  return artifact;
 }
 
 }  // namespace standoff::paper

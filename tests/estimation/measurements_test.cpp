@@ -162,6 +162,39 @@ TEST(Measurements, ProcessNoiseDrawsTheModelsAcceleration) {
   EXPECT_NEAR(sum2 / runs / expected, 1.0, 4.0 * std::sqrt(2.0 / runs));
 }
 
+TEST(Measurements, WithProcessNoiseEachRunFliesItsClosedLoopAroundItsTarget) {
+  // μ_gvf holds r_des about the target it steers on. Reference: the drawn target drifts far from
+  // the nominal path (σ_a = 0.2 m/s² over 300 s: ~σ_a t^{3/2}/√3 ≈ 600 m per axis), so
+  // aircraft flying the nominal path would end hundreds of metres from it, while the run's own
+  // closed loop keeps both within the loop's tracking ripple (tens of metres: the target's
+  // random acceleration is a disturbance the turn-limited field absorbs only after a lag).
+  Scenario scenario = load_scenario(STANDOFF_SOURCE_DIR "/examples/process_noise_gvf.toml");
+  scenario.time.steps = 300;
+  const Trajectory trajectory = simulate(scenario);
+  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
+  ASSERT_TRUE(problem.closed_loop());
+  MeasurementSimulator simulator(problem);
+  std::vector<Observation> observations;
+  double largest_drift_m = 0.0, largest_range_error_m = 0.0;
+  for (int run = 0; run < 20; ++run) {
+    simulator.reset(4, static_cast<std::uint64_t>(run));
+    simulator.draw_initial_estimate();
+    for (int k = 1; k <= problem.epochs; ++k) {
+      simulator.advance(k, observations);
+      if (k < 150) continue;  // after the first orbits
+      for (const Observation& o : observations) {
+        const double range_m = (o.aircraft_position_m - simulator.truth().head<2>()).norm();
+        largest_range_error_m = std::max(largest_range_error_m, std::abs(range_m - 300.0));
+      }
+    }
+    const Eigen::Vector2d nominal(trajectory.target_x_m(problem.epochs),
+                                  trajectory.target_y_m(problem.epochs));
+    largest_drift_m = std::max(largest_drift_m, (simulator.truth().head<2>() - nominal).norm());
+  }
+  EXPECT_GT(largest_drift_m, 300.0);       // the nominal path would be useless ...
+  EXPECT_LT(largest_range_error_m, 60.0);  // ... the run's loop follows its target
+}
+
 TEST(Measurements, PositionFixInvertsRangeAndBearing) {
   // One aircraft with range and bearing, noise-free: the fix is the target, and its
   // covariance is the inverse of the measurement information of sensing/.

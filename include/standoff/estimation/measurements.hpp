@@ -2,15 +2,17 @@
 // What the Monte Carlo study simulates: the true target and the measurements the team receives
 // (docs/estimation.md, "Truth and measurements").
 //
-// The aircraft fly the scenario's nominal closed loop once (simulate(); the paper's policies use
-// the true target state, Fact 1). Per run:
+// Without process noise the aircraft fly the scenario's closed loop once (simulate(); the paper's
+// policies use the true target state, Fact 1), and every run shares that path. With process
+// noise each run flies its own closed loop around its own drawn target (Simulation with
+// set_next_target()), as the policies' perfect state information implies. Per run:
 //  - Truth. Without process noise the target is the scenario's (static, or constant velocity
 //    from target.position_m/velocity_mps). With process noise the target is propagated as
 //    x_{k+1} = Φ x_k + w_k, w_k ~ N(0, Q): for constant velocity the DWNA model w = Γ a with
 //    a ~ N(0, σ_a² I₂), Γ = [T²/2 I₂; T I₂] (so Cov w = Q of the bound exactly); for the static
-//    model a random walk w ~ N(0, σ_p² I₂). The aircraft keep their nominal path (they do not
-//    react to the drawn target), and the posterior CRLB is the library's, evaluated along the
-//    nominal path as information/ does.
+//    model a random walk w ~ N(0, σ_p² I₂). The aircraft steer on the drawn target (the run's
+//    closed loop), and the posterior CRLB averages the measurement information over the runs'
+//    truths and geometries (monte_carlo.hpp).
 //  - Measurements at epochs k = 1..K (trajectory row k). Aircraft i measures only when the
 //    target is in view (in_view(): slant range <= max_range_m and inside the field of regard,
 //    from the drawn target's pose), and then with probability detection_probability (one
@@ -25,6 +27,7 @@
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <random>
 #include <span>
@@ -63,7 +66,8 @@ struct EstimationProblem {
   double step_s = 1.0;
   int epochs = 0;  // K: measurement epochs 1..K
   int aircraft = 0;
-  // Rows: epochs 1..K (row j is epoch j + 1); columns: aircraft.
+  // Rows: epochs 1..K (row j is epoch j + 1); columns: aircraft. The nominal path: every run's
+  // without process noise; with it, each run flies its own (closed_loop).
   Eigen::MatrixXd aircraft_x_m, aircraft_y_m, aircraft_heading_rad;
   Eigen::VectorXd aircraft_altitude_m;
   double target_altitude_m = 0.0;
@@ -75,6 +79,20 @@ struct EstimationProblem {
   Eigen::Matrix4d prior_information = Eigen::Matrix4d::Zero();  // P₀⁻¹ (top-left d×d)
   double process_noise_sigma = 0.0;  // σ_a (m/s², constant velocity) or σ_p (m, static); 0: none
   bool has_process_noise() const { return process_noise_sigma > 0.0; }
+  // Without process noise the truth is the same in every run: what each aircraft would measure
+  // without noise at epoch k (row (k − 1) · aircraft + i), computed once and shared by all runs
+  // (the same operations as per run, so the same bits).
+  struct NominalView {
+    double slant_range_m = 0.0;
+    double bearing_rad = 0.0;
+    double elevation_rad = 0.0;
+    double range_sigma_m = 0.0;  // σ_R at the true slant range
+    bool visible = false;        // range > 0 and in_view()
+  };
+  std::vector<NominalView> nominal_view;  // empty with process noise
+  // With process noise: each run re-simulates the scenario's closed loop around its drawn target.
+  bool closed_loop() const { return has_process_noise(); }
+  Scenario scenario;  // the validated scenario (for the per-run closed loop)
 
   // From a validated scenario and its simulated trajectory.
   static EstimationProblem from_scenario(const Scenario& scenario, const Trajectory& trajectory);
@@ -85,15 +103,20 @@ struct EstimationProblem {
 class MeasurementSimulator {
  public:
   explicit MeasurementSimulator(const EstimationProblem& problem);
+  ~MeasurementSimulator();
+  MeasurementSimulator(const MeasurementSimulator&) = delete;
+  MeasurementSimulator& operator=(const MeasurementSimulator&) = delete;
   // Starts run `run` of a study seeded with `seed` (random.hpp): truth at k = 0, a fresh
-  // engine and a fresh normal distribution (its cached spare value must not cross runs).
+  // engine and a fresh normal distribution (its cached spare value must not cross runs), and
+  // for a closed-loop problem a fresh Simulation at row 0.
   void reset(std::uint64_t seed, std::uint64_t run);
   // The initial estimate x̂₀ = x₀ + L w, P₀ = L Lᵀ (Cholesky), w ~ N(0, I_d); zero velocity
   // for the static model. Without a prior it still draws d normals (keeping the stream order)
   // and returns x₀. Call once, right after reset().
   Eigen::Vector4d draw_initial_estimate();
-  // Advances the truth to epoch k (called for k = 1, 2, ... in order) and writes the arrived
-  // measurements into `out` (cleared first).
+  // Advances the truth to epoch k (called for k = 1, 2, ... in order), then (closed loop) the
+  // run's aircraft to row k steering on it, and writes the arrived measurements into `out`
+  // (cleared first). May throw InfeasibleError from the closed loop.
   void advance(int k, std::vector<Observation>& out);
   // Σ_i of sensing/'s measurement_information() at the current truth, epoch k (visibility and
   // P_d included): what the posterior CRLB averages when the truth is random.
@@ -103,6 +126,9 @@ class MeasurementSimulator {
 
  private:
   double normal() { return normal_(engine_); }
+  // Position and heading of aircraft i at epoch k (the run's loop, else the nominal path).
+  Eigen::Vector2d aircraft_position_m(int k, int i) const;
+  double aircraft_heading_rad(int k, int i) const;
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   const EstimationProblem& problem_;
   std::mt19937_64 engine_;
@@ -111,6 +137,8 @@ class MeasurementSimulator {
   Eigen::Matrix4d prior_factor_ = Eigen::Matrix4d::Zero();
   std::array<bool, channel_count> measured_{};
   std::array<double, channel_count> sigma_{};
+  std::unique_ptr<Simulation> loop_;  // closed loop only
+  std::uint64_t run_ = 0;
 };
 
 }  // namespace standoff

@@ -1,9 +1,10 @@
 #pragma once
 // Monte Carlo study of an estimator against the Cramér–Rao bound (docs/estimation.md).
 //
-// The scenario is simulated once (the aircraft's nominal closed loop) and its bound J_k
-// computed once (scenario_information(); with process noise, the posterior CRLB with
-// E[Σ HᵀR⁻¹H] averaged over the N runs' drawn targets, in a first pass). Then N runs each draw
+// Without process noise the scenario is simulated once (the aircraft's closed loop) and its
+// bound J_k computed once (scenario_information()). With process noise each run flies its own
+// closed loop around its drawn target, and the bound is the posterior CRLB with E[Σ HᵀR⁻¹H]
+// averaged over the N runs' targets and geometries, in a first pass. Then N runs each draw
 // their truth and measurements from their own stream (random.hpp) and run the estimator; per epoch
 // k the driver accumulates Σ‖e_pos‖², Σ‖e_pos‖⁴, Σ‖e_vel‖², Σ‖e_vel‖⁴, Σ NEES, and counts. Memory
 // is O(epochs) (64 chunk slots of per-epoch sums), whatever N: runs are processed in chunks of 64,

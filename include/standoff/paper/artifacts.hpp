@@ -16,6 +16,10 @@ struct ReproduceOptions {
   int curve_points = 201;         // fig6 x samples and fig7 σ̂ samples (≥ 2 … 100001)
   int sigma_points = 101;         // fig11 σ̂ samples (≥ 2 … 100001)
   int settling_grid_points = 21;  // fig9 settling grid per axis (2 … 401)
+  // estimators: Monte Carlo runs per (policy, σ̂) of each EKF initialisation, and of the batch
+  // MLE (O(k) per epoch, so ~50× the EKF's cost per run). Standard errors: docs/estimation.md.
+  int estimator_runs = 1000;  // 10 … 1000000
+  int mle_runs = 100;         // 10 … 1000000
   // Called with a short progress message for long computations (may be empty).
   std::function<void(const std::string&)> progress;
 
@@ -52,5 +56,10 @@ std::vector<Artifact> fig8_static_offsets(const ReproduceOptions& options);
 std::vector<Artifact> fig9_uncertainty(const ReproduceOptions& options);
 std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options);
 std::vector<Artifact> fig11_final_information(const ReproduceOptions& options);
+// Beyond the paper: "Is the bound attained?" On the Table 1 set-up (Fig. 3's initial states) for
+// each policy (gvf, gvf_rad, rad, ideal) and σ̂ ∈ {0.1, 1, 10}: the EKF (prior and measurement
+// initialisation) and the batch MLE in Monte Carlo against the CRLB (estimation/), one row each:
+// RMSE/√CRLB at k = 450 with its standard error, ANEES and its band, divergence, early epochs.
+Artifact estimator_efficiency(const ReproduceOptions& options);
 
 }  // namespace standoff::paper
