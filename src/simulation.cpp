@@ -108,10 +108,10 @@ void Simulation::compute_row() {
   // The target moves at constant velocity, p_t(k) = p_t(0) + k T_s v_t, unless the caller moves
   // it (set_next_target()).
   context_.target_position_m =
-      external_target_ ? external_target_position_m_
-                       : Eigen::Vector2d(scenario_.target.position_m +
-                                         (step_ * scenario_.time.step_s) *
-                                             scenario_.target.velocity_mps);
+      external_target_
+          ? external_target_position_m_
+          : Eigen::Vector2d(scenario_.target.position_m +
+                            (step_ * scenario_.time.step_s) * scenario_.target.velocity_mps);
   const std::size_t count = states_.size();
   std::fill(placed_.get(), placed_.get() + count, false);
   policy_->place(context_, states_, std::span<bool>(placed_.get(), count));

@@ -21,7 +21,6 @@ renders without the compiled library::
 """
 from __future__ import annotations
 
-import json
 import math
 import os
 from pathlib import Path
@@ -32,7 +31,7 @@ from matplotlib.figure import Figure
 from matplotlib.ticker import FuncFormatter, LogLocator
 
 from .figures import OKABE_ITO, _new_figure, _styled, save_figure
-from .tables import read_csv
+from .tables import read_csv, read_run_json
 
 __all__ = ["MONTECARLO_PLOT_NAME", "is_montecarlo_directory", "plot_montecarlo",
            "plot_montecarlo_directory", "save_montecarlo_plot"]
@@ -189,11 +188,7 @@ def _title(run: Mapping[str, Any], directory: Path) -> str:
 def plot_montecarlo_directory(directory: str | os.PathLike) -> Figure:
     """The Monte Carlo plot of a folder written by ``standoff montecarlo``."""
     directory = Path(directory)
-    if not is_montecarlo_directory(directory):
-        missing = [n for n in _FILES if not (directory / n).is_file()]
-        raise FileNotFoundError(f"{directory}: not a montecarlo folder (missing "
-                                f"{', '.join(missing)})")
-    run = json.loads((directory / "run.json").read_text(encoding="utf-8"))
+    run = read_run_json(directory, _FILES, "montecarlo")
     columns = read_csv(directory / "montecarlo.csv", required=_REQUIRED)
     runs = run.get("runs")
     return plot_montecarlo(columns, title=_title(run, directory),

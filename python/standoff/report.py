@@ -167,9 +167,24 @@ _BOUND_INTRO = ("The Cramér–Rao bound promises what the best unbiased estimat
                 "means the bound is attained.")
 
 
-def _ratio_se(row) -> str:
-    return (f"{attainment._ratio_text(row['position_ratio'])} ± "
-            f"{row['position_ratio_se']:.3f}")
+_BOUND_HEADER = ("policy", "σ̂", "estimator", "runs", "RMSE/√CRLB position ± s.e.", "velocity",
+                 "ANEES [95 % band]", "epochs outside band", "diverged", "r at k = 10 / 50",
+                 "verdict")
+
+
+def _bound_cells(row, outcome) -> list[str]:
+    """The cells of one row of the "Is the bound attained?" table, as plain text."""
+    ratio = attainment._ratio_text
+    return [attainment.policy_text(row["policy"]), f"{row['sigma_hat']:g}", row["label"],
+            f"{int(row['runs'])}",
+            f"{ratio(row['position_ratio'])} ± {row['position_ratio_se']:.3f}",
+            ratio(row["velocity_ratio"]),
+            f"{row['anees']:.3g} [{row['anees_lower_95']:.3f}, {row['anees_upper_95']:.3f}]"
+            + ("" if row["consistent"] else " (outside)"),
+            f"{int(row['epochs_anees_outside_band'])} of {int(row['k'])}",
+            f"{int(row['runs_diverged_final'])}",
+            f"{ratio(row['position_ratio_k10'])} / {ratio(row['position_ratio_k50'])}",
+            outcome.verdict]
 
 
 def _bound_html(tables, bound) -> str:
@@ -179,26 +194,17 @@ def _bound_html(tables, bound) -> str:
         return parts[0] + ("<p class='muted'>estimators.csv missing (standoff reproduce "
                            "--only estimators computes it).</p>")
     parts.append(f"<p>{_e(_BOUND_INTRO)}</p>")
-    parts.append("<table><tr><th>policy</th><th>σ̂</th><th>estimator</th><th>runs</th>"
-                 "<th>RMSE/√CRLB position ± s.e.</th><th>velocity</th><th>ANEES [95 % band]</th>"
-                 "<th>epochs outside band</th><th>diverged</th><th>r at k = 10 / 50</th>"
-                 "<th>verdict</th></tr>")
+    parts.append("<table><tr>" + "".join(f"<th>{_e(h)}</th>" for h in _BOUND_HEADER)
+                 + "</tr>")
     rows = attainment.attainment_rows(tables["estimators"])
     for row, o in zip(rows, outcomes):
+        cells = _bound_cells(row, o)
         tint = "" if row["consistent"] else " v-not-attained"
-        parts.append(
-            f"<tr><td>{_e(attainment.policy_text(row['policy']))}</td>"
-            f"<td class='num'>{row['sigma_hat']:g}</td><td>{_e(row['label'])}</td>"
-            f"<td class='num'>{int(row['runs'])}</td>"
-            f"<td class='num'>{_e(_ratio_se(row))}</td>"
-            f"<td class='num'>{_e(attainment._ratio_text(row['velocity_ratio']))}</td>"
-            f"<td class='num{tint}'>{row['anees']:.3g} [{row['anees_lower_95']:.3f}, "
-            f"{row['anees_upper_95']:.3f}]</td>"
-            f"<td class='num'>{int(row['epochs_anees_outside_band'])} of {int(row['k'])}</td>"
-            f"<td class='num'>{int(row['runs_diverged_final'])}</td>"
-            f"<td class='num'>{_e(attainment._ratio_text(row['position_ratio_k10']))} / "
-            f"{_e(attainment._ratio_text(row['position_ratio_k50']))}</td>"
-            f"<td><span class='v {_verdict_class(o.verdict)}'>{_e(o.verdict)}</span></td></tr>")
+        parts.append("<tr>" + "".join(
+            f"<td>{_e(c)}</td>" if i in (0, 2) else f"<td class='num{tint if i == 6 else ''}'>"
+            f"{_e(c)}</td>" for i, c in enumerate(cells[:-1]))
+            + f"<td><span class='v {_verdict_class(o.verdict)}'>{_e(o.verdict)}</span></td>"
+            "</tr>")
     parts.append("</table>")
     parts.append("<p><b>Where and why the estimators fall short</b> (computed from the table):"
                  "</p><ul>" + "".join(f"<li>{_e(t)}</li>" for t in text) + "</ul>")
@@ -213,22 +219,13 @@ def _bound_markdown(tables, bound) -> list[str]:
     if "estimators" not in tables:
         return lines + ["estimators.csv missing (standoff reproduce --only estimators computes "
                         "it)."]
-    lines += [_BOUND_INTRO, "",
-              "| policy | σ̂ | estimator | runs | RMSE/√CRLB position ± s.e. | velocity | ANEES "
-              "[95 % band] | epochs outside band | diverged | r at k = 10 / 50 | verdict |",
-              "|---|---|---|---|---|---|---|---|---|---|---|"]
+    lines += [_BOUND_INTRO, "", "| " + " | ".join(_BOUND_HEADER) + " |",
+              "|" + "---|" * len(_BOUND_HEADER)]
     rows = attainment.attainment_rows(tables["estimators"])
     for row, o in zip(rows, outcomes):
-        mark = "" if row["consistent"] else " (outside)"
-        lines.append(
-            f"| {attainment.policy_text(row['policy'])} | {row['sigma_hat']:g} | "
-            f"{row['label']} | {int(row['runs'])} | {_ratio_se(row)} | "
-            f"{attainment._ratio_text(row['velocity_ratio'])} | {row['anees']:.3g} "
-            f"[{row['anees_lower_95']:.3f}, {row['anees_upper_95']:.3f}]{mark} | "
-            f"{int(row['epochs_anees_outside_band'])} of {int(row['k'])} | "
-            f"{int(row['runs_diverged_final'])} | "
-            f"{attainment._ratio_text(row['position_ratio_k10'])} / "
-            f"{attainment._ratio_text(row['position_ratio_k50'])} | **{o.verdict}** |")
+        cells = _bound_cells(row, o)
+        cells[-1] = f"**{cells[-1]}**"
+        lines.append("| " + " | ".join(_md(c) for c in cells) + " |")
     lines += ["", "Where and why the estimators fall short (computed from the table):", ""]
     lines += [f"- {_md(t)}" for t in text]
     lines += ["", f"Verdicts: {_md(attainment.TOLERANCE)}."]

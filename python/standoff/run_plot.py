@@ -21,7 +21,6 @@ library::
 """
 from __future__ import annotations
 
-import json
 import math
 import os
 from pathlib import Path
@@ -33,7 +32,7 @@ from matplotlib.patches import Circle, Ellipse
 from matplotlib.ticker import FuncFormatter, LogLocator
 
 from .figures import OKABE_ITO, SERIES_COLOURS, _new_figure, _styled, save_figure
-from .tables import read_csv
+from .tables import read_csv, read_run_json
 
 __all__ = ["RUN_PLOT_NAME", "ellipse_epochs", "ellipse_scale", "is_run_directory",
            "plot_run", "plot_run_columns", "plot_run_directory", "save_run_plot"]
@@ -232,11 +231,7 @@ def plot_run(trajectory: Any, history: Any, scenario: Any, *, title: str | None 
 def plot_run_directory(directory: str | os.PathLike, *, epochs: int = 4) -> Figure:
     """The run plot of a folder written by ``standoff simulate``."""
     directory = Path(directory)
-    if not is_run_directory(directory):
-        missing = [n for n in _RUN_FILES if not (directory / n).is_file()]
-        raise FileNotFoundError(f"{directory}: not a simulate folder (missing "
-                                f"{', '.join(missing)})")
-    run = json.loads((directory / "run.json").read_text(encoding="utf-8"))
+    run = read_run_json(directory, _RUN_FILES, "simulate")
     policy = run["scenario"]["policy"]
     trajectory = read_csv(directory / "trajectory.csv")
     information = read_csv(directory / "information.csv")

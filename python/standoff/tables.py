@@ -38,6 +38,7 @@ __all__ = [
     "missing_artifacts",
     "present_artifacts",
     "read_csv",
+    "read_run_json",
     "read_sidecar",
     "settling_parts",
     "standoff_versions",
@@ -247,6 +248,17 @@ def _parse_number(text: str) -> float:
     if text == "":
         return math.nan
     return float(text)  # accepts nan, inf, -inf, Infinity, NaN
+
+
+def read_run_json(directory: str | os.PathLike, files: Iterable[str], kind: str) -> dict:
+    """``DIR/run.json`` of an output folder of ``standoff <kind>`` that must hold ``files``;
+    :class:`FileNotFoundError` naming what is missing otherwise."""
+    directory = Path(directory)
+    missing = [n for n in files if not (directory / n).is_file()]
+    if missing:
+        raise FileNotFoundError(f"{directory}: not a {kind} folder (missing "
+                                f"{', '.join(missing)})")
+    return json.loads((directory / "run.json").read_text(encoding="utf-8"))
 
 
 def read_csv(path: str | os.PathLike, *, name: str | None = None,

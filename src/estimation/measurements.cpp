@@ -180,7 +180,8 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     } catch (const InfeasibleError& error) {
       throw InfeasibleError("Monte Carlo run " + std::to_string(run_) +
                             ": the drawn target (process noise) outran the aircraft's closed "
-                            "loop: " + error.what() +
+                            "loop: " +
+                            error.what() +
                             "; lower estimation.process_noise_acceleration_sigma_mps2 or "
                             "time.steps");
     }

@@ -34,8 +34,9 @@ const std::vector<ArtifactInfo>& artifact_catalog() {
       {"fig9", "static target: rho_max (m) against time and settling time to 2 m"},
       {"fig10", "moving target: eta_hat_k of gvf, gvf_rad, rad for 3 sigma_hat x 4 separations"},
       {"fig11", "moving target: eta_hat_450 and 1 - eta_hat_450 against sigma_hat"},
-      {"estimators", "beyond the paper: EKF and batch MLE in Monte Carlo against the CRLB "
-                     "(Table 1 set-up, 4 policies x sigma_hat 0.1, 1, 10)"},
+      {"estimators",
+       "beyond the paper: EKF and batch MLE in Monte Carlo against the CRLB "
+       "(Table 1 set-up, 4 policies x sigma_hat 0.1, 1, 10)"},
   };
   return catalog;
 }

@@ -288,9 +288,9 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
       Scenario scenario = fig3_scenario(policy);
       scenario.sensor = SensorModel::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
       for (const EstimatorCase& c : cases) {
-        report(options, fmt::format("estimators: {} at sigma_hat {} ({}, {} init)", policy,
-                                    sigma_hat, estimator_name(c.kind),
-                                    initialisation_name(c.init)));
+        report(options,
+               fmt::format("estimators: {} at sigma_hat {} ({}, {} init)", policy, sigma_hat,
+                           estimator_name(c.kind), initialisation_name(c.init)));
         MonteCarloOptions mc;
         mc.runs = c.mle ? options.mle_runs : options.estimator_runs;
         mc.seed = kEstimatorSeed;  // the same draws for every estimator: common random numbers
@@ -369,10 +369,12 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
   record["seed"] = kEstimatorSeed;
   record["runs"] = {{"ekf", options.estimator_runs}, {"mle", options.mle_runs}};
   record["estimators"] = {
-      {"ekf", "covariance form, Joseph update, sequential scalar channels linearised at the "
-              "predicted state; init prior (x0 drawn from P0) or measurements (first fixes)"},
-      {"mle", "Gauss-Newton with step halving over epochs 1..k, warm-started; measurement "
-              "init"}};
+      {"ekf",
+       "covariance form, Joseph update, sequential scalar channels linearised at the "
+       "predicted state; init prior (x0 drawn from P0) or measurements (first fixes)"},
+      {"mle",
+       "Gauss-Newton with step halving over epochs 1..k, warm-started; measurement "
+       "init"}};
   record["divergence"] = "position error > 5 sqrt(trace CRLB_pos,k), or not finite";
   record["settled_k"] = fmt::format(
       "first epoch from which RMSE_pos / sqrt(CRLB_pos) stays <= {} + 3 standard errors (nan: "

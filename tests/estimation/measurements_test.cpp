@@ -164,10 +164,11 @@ TEST(Measurements, ProcessNoiseDrawsTheModelsAcceleration) {
 
 TEST(Measurements, WithProcessNoiseEachRunFliesItsClosedLoopAroundItsTarget) {
   // μ_gvf holds r_des about the target it steers on. Reference: the drawn target drifts far from
-  // the nominal path (σ_a = 0.2 m/s² over 300 s: ~σ_a t^{3/2}/√3 ≈ 600 m per axis), so
-  // aircraft flying the nominal path would end hundreds of metres from it, while the run's own
-  // closed loop keeps both within the loop's tracking ripple (tens of metres: the target's
-  // random acceleration is a disturbance the turn-limited field absorbs only after a lag).
+  // the nominal path (σ_a = 0.05 m/s² over 300 s: ~σ_a t^{3/2}/√3 ≈ 150 m per axis, so the largest
+  // of 20 runs is typically ~350 m), so aircraft flying the nominal path would end a hundred or
+  // more metres from it, while the run's own closed loop keeps both within the loop's tracking
+  // ripple (tens of metres: the target's random acceleration is a disturbance the turn-limited
+  // field absorbs only after a lag).
   Scenario scenario = load_scenario(STANDOFF_SOURCE_DIR "/examples/process_noise_gvf.toml");
   scenario.time.steps = 300;
   const Trajectory trajectory = simulate(scenario);
@@ -191,7 +192,7 @@ TEST(Measurements, WithProcessNoiseEachRunFliesItsClosedLoopAroundItsTarget) {
                                   trajectory.target_y_m(problem.epochs));
     largest_drift_m = std::max(largest_drift_m, (simulator.truth().head<2>() - nominal).norm());
   }
-  EXPECT_GT(largest_drift_m, 300.0);       // the nominal path would be useless ...
+  EXPECT_GT(largest_drift_m, 150.0);       // the nominal path would be useless ...
   EXPECT_LT(largest_range_error_m, 60.0);  // ... the run's loop follows its target
 }
 

@@ -229,6 +229,27 @@ TEST(Determinism, BitIdenticalForAnyThreadCount) {
       same_bits(run_monte_carlo(scenario, other).rmse_position_m, results[0].rmse_position_m));
 }
 
+TEST(Determinism, ClosedLoopWithProcessNoiseIsBitIdenticalForAnyThreadCount) {
+  // With process noise every run flies its own closed loop and the bound averages over the runs
+  // (pass 1): both must be independent of the thread count. 150 runs: three chunks, the last
+  // one partial.
+  Scenario scenario = load_scenario(STANDOFF_SOURCE_DIR "/examples/process_noise_gvf.toml");
+  scenario.time.steps = 40;
+  std::vector<MonteCarloResult> results;
+  for (int threads : {1, 2}) {
+    MonteCarloOptions options;
+    options.runs = 150;
+    options.seed = 7;
+    options.threads = threads;
+    options.estimator.kind = EstimatorKind::ukf;
+    options.estimator.init = Initialisation::measurements;
+    results.push_back(run_monte_carlo(scenario, options));
+  }
+  EXPECT_TRUE(same_bits(results[0].rmse_position_m, results[1].rmse_position_m));
+  EXPECT_TRUE(same_bits(results[0].crlb_position_m, results[1].crlb_position_m));
+  EXPECT_TRUE(same_bits(results[0].anees, results[1].anees));
+}
+
 TEST(BadInput, OptionsAndMisfits) {
   Scenario scenario = fig3();
   scenario.time.steps = 5;
