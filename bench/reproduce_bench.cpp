@@ -1,5 +1,7 @@
-// The whole computation of `standoff reproduce` without rendering or file writing, and fig11
-// alone at 1001 σ̂ points (the speed target: the whole computation under 1 s on one core).
+// The whole computation of the paper's artifacts in `standoff reproduce`, without rendering or file
+// writing, and fig11 alone at 1001 σ̂ points (the speed target: the paper's artifacts under
+// 1 s on one core). The estimators artifact (beyond the paper: 36 Monte Carlo studies, ~20 s of
+// CPU by design, docs/estimation.md) is measured apart.
 #include <benchmark/benchmark.h>
 
 #include "standoff/paper/artifacts.hpp"
@@ -11,6 +13,7 @@ void BM_ReproduceAllArtifacts(benchmark::State& state) {
   for (auto _ : state) {
     std::size_t rows = 0;
     for (const auto& info : standoff::paper::artifact_catalog()) {
+      if (info.name == "estimators") continue;
       for (const auto& artifact : standoff::paper::compute_artifact(info.name, options)) {
         rows += artifact.table.rows();
       }
@@ -30,6 +33,9 @@ BENCHMARK_CAPTURE(BM_ReproduceOne, fig8, "fig8")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReproduceOne, fig9, "fig9")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReproduceOne, fig10, "fig10")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReproduceOne, fig11, "fig11")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReproduceOne, estimators, "estimators")
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 void BM_Fig11At1001Sigmas(benchmark::State& state) {
   standoff::paper::ReproduceOptions options;

@@ -192,7 +192,8 @@ def findings(tables: Mapping[str, Table]) -> list[str]:
                      f"{_ratio_text(worst['position_ratio'])}, "
                      f"{int(worst['runs_diverged_final'])} diverged): the first updates "
                      "linearise the measurements about a point ~1000 m from the truth, where "
-                     "the bearing seen from an aircraft 300 m away differs by tens of degrees "
+                     "the bearing seen from an aircraft 300 m away differs by tens of degrees or "
+                     "more "
                      "from the truth's, far outside the region where h is close to linear, and "
                      "the covariance contracts around a wrong solution (ANEES up to "
                      f"{max(r['anees'] for r in bad):.3g}).")
