@@ -135,19 +135,22 @@ class ExtendedKalmanFilter final : public KalmanFilterBase<D> {
         if (!std::isfinite(o.value(c))) continue;
         const double sigma = this->noise_.sigma_at(c, predicted.slant_range_m);
         const double r = sigma * sigma;
-        Eigen::Matrix<double, 1, D> h = Eigen::Matrix<double, 1, D>::Zero();
-        h.template head<2>() = predicted.jacobian.row(c);
-        const double y =
-            innovation(c, o.value(c), predicted.value(c)) - h.dot(this->x_ - predicted_state);
-        const Vector ph = this->p_ * h.transpose();
-        const double s = h.dot(ph) + r;
+        // h = [j, 0]: the measurement depends on the position only, so every product with h
+        // uses its two position entries (the zero terms it skips add exactly 0, so the result
+        // is bit-identical to the full 1×D products).
+        const Eigen::RowVector2d j = predicted.jacobian.row(c);
+        const double y = innovation(c, o.value(c), predicted.value(c)) -
+                         j.dot((this->x_ - predicted_state).template head<2>());
+        const Vector ph = this->p_.template leftCols<2>() * j.transpose();
+        const double s = j.dot(ph.template head<2>()) + r;
         const Vector gain = ph / s;
         this->x_ += gain * y;
         // Joseph: (I − K h) P (I − K h)ᵀ + r K Kᵀ, with the congruence evaluated as two
         // rank-one corrections, B = P − K (P hᵀ)ᵀ = (I − K h) P and B (I − K h)ᵀ =
         // B − (B hᵀ) Kᵀ (the same products as forming I − K h, without the 4×4×4 multiplies).
         const Matrix b = this->p_ - gain * ph.transpose();
-        this->p_ = b - (b * h.transpose()) * gain.transpose() + r * gain * gain.transpose();
+        this->p_ = b - (b.template leftCols<2>() * j.transpose()) * gain.transpose() +
+                   r * gain * gain.transpose();
       }
       this->p_ = (0.5 * (this->p_ + this->p_.transpose())).eval();
     }
