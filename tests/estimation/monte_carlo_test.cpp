@@ -250,6 +250,25 @@ TEST(Determinism, ClosedLoopWithProcessNoiseIsBitIdenticalForAnyThreadCount) {
   EXPECT_TRUE(same_bits(results[0].anees, results[1].anees));
 }
 
+TEST(BadInput, ADrawnTargetThatOutrunsTheAircraftNamesTheRun) {
+  // σ_a = 1 m/s²: within 150 s the target's speed wanders by ~12 m/s (1σ), beyond the 15 m/s
+  // minimum airspeed in many runs; no orbit can follow, and the study says which run and why.
+  Scenario scenario = load_scenario(STANDOFF_SOURCE_DIR "/examples/process_noise_gvf.toml");
+  scenario.estimation.process_noise_acceleration_sigma_mps2 = 1.0;
+  scenario.time.steps = 150;
+  MonteCarloOptions options;
+  options.runs = 64;
+  try {
+    run_monte_carlo(scenario, options);
+    FAIL() << "expected InfeasibleError";
+  } catch (const InfeasibleError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("Monte Carlo run "), std::string::npos) << message;
+    EXPECT_NE(message.find("outran the aircraft"), std::string::npos) << message;
+    EXPECT_NE(message.find("process_noise_acceleration_sigma_mps2"), std::string::npos) << message;
+  }
+}
+
 TEST(BadInput, OptionsAndMisfits) {
   Scenario scenario = fig3();
   scenario.time.steps = 5;
