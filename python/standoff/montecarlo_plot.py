@@ -181,7 +181,7 @@ def _title(run: Mapping[str, Any], directory: Path) -> str:
     sigma_hat = run.get("sigma_hat")
     sigma_text = (f", σ̂ = {sigma_hat:.3g}" if isinstance(sigma_hat, (int, float)) and
                   math.isfinite(sigma_hat) else "")
-    return (f"{source}: {name.upper()} ({init} init) against the bound — policy {policy}"
+    return (f"{source}: {name.upper()} ({init} init) against the bound\npolicy {policy}"
             f"{sigma_text}, {run.get('runs', '?')} runs, seed {run.get('seed', '?')}")
 
 
