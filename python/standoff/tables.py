@@ -38,13 +38,14 @@ __all__ = [
     "missing_artifacts",
     "present_artifacts",
     "read_csv",
+    "read_run_json",
     "read_sidecar",
     "settling_parts",
     "standoff_versions",
 ]
 
 #: Columns that hold text; every other column is numeric.
-TEXT_COLUMNS = frozenset({"policy", "sweep", "quantity"})
+TEXT_COLUMNS = frozenset({"policy", "sweep", "quantity", "estimator", "init"})
 
 
 @dataclass(frozen=True)
@@ -94,6 +95,13 @@ ARTIFACTS: dict[str, ArtifactSpec] = dict(
               "Fig. 10: moving target, cost vs time per policy"),
         _spec("fig11", "sigma_hat policy separation_deg eta_hat",
               "Fig. 11: moving target, final cost vs sigma_hat"),
+        _spec("estimators", "policy sigma_hat estimator init runs k rmse_position_m "
+              "rmse_position_se_m crlb_position_m position_ratio position_ratio_se "
+              "rmse_velocity_mps crlb_velocity_mps velocity_ratio anees anees_lower_95 "
+              "anees_upper_95 epochs_anees_outside_band runs_diverged_final runs_ever_diverged "
+              "position_ratio_k10 position_ratio_k50 settled_k",
+              "Beyond the paper: is the bound attained? EKF and batch MLE in Monte Carlo "
+              "(Table 1 set-up)"),
     ]
 )
 
@@ -240,6 +248,17 @@ def _parse_number(text: str) -> float:
     if text == "":
         return math.nan
     return float(text)  # accepts nan, inf, -inf, Infinity, NaN
+
+
+def read_run_json(directory: str | os.PathLike, files: Iterable[str], kind: str) -> dict:
+    """``DIR/run.json`` of an output folder of ``standoff <kind>`` that must hold ``files``;
+    :class:`FileNotFoundError` naming what is missing otherwise."""
+    directory = Path(directory)
+    missing = [n for n in files if not (directory / n).is_file()]
+    if missing:
+        raise FileNotFoundError(f"{directory}: not a {kind} folder (missing "
+                                f"{', '.join(missing)})")
+    return json.loads((directory / "run.json").read_text(encoding="utf-8"))
 
 
 def read_csv(path: str | os.PathLike, *, name: str | None = None,

@@ -229,6 +229,46 @@ TEST(Determinism, BitIdenticalForAnyThreadCount) {
       same_bits(run_monte_carlo(scenario, other).rmse_position_m, results[0].rmse_position_m));
 }
 
+TEST(Determinism, ClosedLoopWithProcessNoiseIsBitIdenticalForAnyThreadCount) {
+  // With process noise every run flies its own closed loop and the bound averages over the runs
+  // (pass 1): both must be independent of the thread count. 150 runs: three chunks, the last
+  // one partial.
+  Scenario scenario = load_scenario(STANDOFF_SOURCE_DIR "/examples/process_noise_gvf.toml");
+  scenario.time.steps = 40;
+  std::vector<MonteCarloResult> results;
+  for (int threads : {1, 2}) {
+    MonteCarloOptions options;
+    options.runs = 150;
+    options.seed = 7;
+    options.threads = threads;
+    options.estimator.kind = EstimatorKind::ukf;
+    options.estimator.init = Initialisation::measurements;
+    results.push_back(run_monte_carlo(scenario, options));
+  }
+  EXPECT_TRUE(same_bits(results[0].rmse_position_m, results[1].rmse_position_m));
+  EXPECT_TRUE(same_bits(results[0].crlb_position_m, results[1].crlb_position_m));
+  EXPECT_TRUE(same_bits(results[0].anees, results[1].anees));
+}
+
+TEST(BadInput, ADrawnTargetThatOutrunsTheAircraftNamesTheRun) {
+  // σ_a = 1 m/s²: within 150 s the target's speed wanders by ~12 m/s (1σ), beyond the 15 m/s
+  // minimum airspeed in many runs; no orbit can follow, and the study says which run and why.
+  Scenario scenario = load_scenario(STANDOFF_SOURCE_DIR "/examples/process_noise_gvf.toml");
+  scenario.estimation.process_noise_acceleration_sigma_mps2 = 1.0;
+  scenario.time.steps = 150;
+  MonteCarloOptions options;
+  options.runs = 64;
+  try {
+    run_monte_carlo(scenario, options);
+    FAIL() << "expected InfeasibleError";
+  } catch (const InfeasibleError& error) {
+    const std::string message = error.what();
+    EXPECT_NE(message.find("Monte Carlo run "), std::string::npos) << message;
+    EXPECT_NE(message.find("outran the aircraft"), std::string::npos) << message;
+    EXPECT_NE(message.find("process_noise_acceleration_sigma_mps2"), std::string::npos) << message;
+  }
+}
+
 TEST(BadInput, OptionsAndMisfits) {
   Scenario scenario = fig3();
   scenario.time.steps = 5;
