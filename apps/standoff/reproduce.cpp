@@ -77,6 +77,9 @@ Runner add_reproduce_command(CLI::App& app) {
   app.add_option("--sigma-points", arguments->options.sigma_points,
                  "fig11 samples of sigma_hat in [1e-2, 1e2] (log-spaced)")
       ->capture_default_str();
+  app.add_option("--info-sigma-points", arguments->options.info_sigma_points,
+                 "info comparison: samples of sigma_hat in [1e-2, 1e2] (one info run each)")
+      ->capture_default_str();
   app.add_option("--settling-grid-points", arguments->options.settling_grid_points,
                  "fig9 settling-time grid points per axis (r_hat x gamma_hat)")
       ->capture_default_str();

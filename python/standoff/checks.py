@@ -1144,3 +1144,156 @@ def summary(outcomes: Sequence[Outcome]) -> dict[str, int]:
 def summary_text(counts: Mapping[str, int]) -> str:
     total = sum(counts.values())
     return f"{total} statements: " + ", ".join(f"{n} {v}" for v, n in counts.items() if n)
+
+
+# -- beyond the paper: the info policy ----------------------------------------------------------
+#: Verdicts of the info policy's bar (issue: "info ≥ the best paper policy"): it holds, or it
+#: falls short (by how much is in the detail).  Not paper statements: they are graded apart from
+#: :data:`CHECKS` and shown in their own report section.
+HOLDS = "holds"
+FALLS_SHORT = "falls short"
+INFO_VERDICTS = (HOLDS, FALLS_SHORT, NO_DATA, NOT_COMPUTED)
+#: The hard constraint: every aircraft's horizontal range ≥ standoff − 1 m.
+INFO_STANDOFF_TOLERANCE_M = 1.0
+INFO_SCENARIOS = ("table1", "fast_target", "crosswind")
+
+#: Why info falls short where it does: one sentence per check, shown in the report.
+INFO_WHY: dict[str, str] = {}
+
+
+def info_dominance_rows(tables: Mapping[str, Table]) -> list[dict[str, Any]]:
+    """One row per (scenario, σ̂) of ``info_dominance``: η̂_450 of info, of the best paper policy
+    (and which, at which γ_des), the margin info − best and the verdict (holds: margin ≥ 0)."""
+    if "info_dominance" not in tables:
+        return []
+    t = tables["info_dominance"]
+    rows = []
+    for i in range(t.nrows):
+        policy = str(t["best_paper_policy"][i])
+        margin = float(t["info_margin"][i])
+        rows.append(dict(
+            scenario=str(t["scenario"][i]), sigma_hat=float(t["sigma_hat"][i]),
+            eta_info=float(t["eta_hat_info"][i]), eta_best=float(t["eta_hat_best_paper"][i]),
+            best_policy=policy,
+            best_separation_deg=float(t[f"best_{policy}_separation_deg"][i]),
+            margin=margin, min_range_m=float(t["info_min_range_m"][i]),
+            verdict=HOLDS if margin >= 0 else FALLS_SHORT))
+    return rows
+
+
+def _check_info_dominance(scenario: str):
+    def check(tables):
+        rows = [r for r in info_dominance_rows(tables) if r["scenario"] == scenario]
+        if not rows:
+            raise MissingDataError(f"info_dominance.csv has no rows for scenario {scenario}")
+        margins = np.array([r["margin"] for r in rows])
+        sigmas = np.array([r["sigma_hat"] for r in rows])
+        worst_index = int(np.argmin(margins))
+        short = int(np.count_nonzero(margins < 0))
+        verdict = HOLDS if short == 0 else FALLS_SHORT
+        value = (f"min margin {margins[worst_index]:+.4f} at σ̂ = {_sigma_text(sigmas[worst_index])}"
+                 f"; short at {short} of {len(rows)} σ̂")
+        detail = (f"η̂_450 of info − best of μ_gvf / μ_gvf_rad over γ_des ∈ {{0°, 5°, …, 180°}}: "
+                  f"from {margins.min():+.4f} to {margins.max():+.4f} (median "
+                  f"{np.median(margins):+.4f})")
+        if short:
+            worst = rows[worst_index]
+            detail += (f"; worst at σ̂ = {_sigma_text(worst['sigma_hat'])}: info "
+                       f"{worst['eta_info']:.4f} against {POLICY_TEXT.get(worst['best_policy'], worst['best_policy'])} "
+                       f"at {worst['best_separation_deg']:g}° {worst['eta_best']:.4f}")
+        return value, verdict, detail, (float(margins[worst_index]), float(sigmas[worst_index]),
+                                         float(short), float(np.median(margins)))
+    return check
+
+
+def _sensor_rows(tables, scenario: str) -> Table:
+    rows = _rows(tables["info_sensors"], scenario=scenario)
+    if not rows.nrows:
+        raise MissingDataError(f"info_sensors.csv has no rows for scenario {scenario}")
+    return rows
+
+
+def _check_info_pure(scenario: str):
+    def check(tables):
+        rows = _sensor_rows(tables, scenario)
+        info, gvf = float(rows["eta_hat_info"][0]), float(rows["eta_hat_gvf"][0])
+        separation = float(rows["info_settled_separation_deg"][0])
+        closed = float(rows["closed_form_separation_deg"][0])
+        settled_range = float(rows["info_settled_range_m"][0])
+        verdict = HOLDS if info >= gvf else FALLS_SHORT
+        value = (f"η̂_450 {info:.4f} vs μ_gvf {gvf:.4f}; settles at {separation:.1f}° "
+                 f"(closed form {closed:g}°), r ≈ {settled_range:.1f} m")
+        detail = (f"info − μ_gvf at 90° = {info - gvf:+.4f}; mean |γ| over the second half "
+                  f"{separation:.2f}°, {separation - closed:+.2f}° from the closed form")
+        return value, verdict, detail, (info, gvf, separation, settled_range)
+    return check
+
+
+def _check_info_team(scenario: str):
+    def check(tables):
+        rows = _sensor_rows(tables, scenario)
+        info, gvf = rows["eta_hat_info"], rows["eta_hat_gvf"]
+        margins = info - gvf
+        short = int(np.count_nonzero(margins < 0))
+        value = ", ".join(f"σ̂ = {_sigma_text(s)}: {a:.4f} vs {b:.4f}"
+                          for s, a, b in zip(rows["sigma_hat"], info, gvf))
+        detail = (f"info − μ_gvf at 360°/N: from {margins.min():+.4f} to {margins.max():+.4f}; "
+                  f"short at {short} of {rows.nrows}")
+        return value, HOLDS if short == 0 else FALLS_SHORT, detail, tuple(float(m) for m in margins)
+    return check
+
+
+def _check_info_standoff(tables):
+    t = tables["info_ranges"]
+    if not t.nrows:
+        raise MissingDataError("info_ranges.csv has no rows")
+    margin = t["min_range_minus_standoff_m"]
+    worst = int(np.argmin(margin))
+    inside = int(np.count_nonzero(margin < -INFO_STANDOFF_TOLERANCE_M))
+    value = (f"min r − r_des = {margin[worst]:+.3f} m ({t['scenario'][worst]}, aircraft "
+             f"{int(t['aircraft'][worst])})")
+    detail = (f"{t.nrows} aircraft-runs; {inside} inside r_des − {INFO_STANDOFF_TOLERANCE_M:g} m; "
+              f"median min r − r_des {np.median(margin):+.3f} m")
+    return value, HOLDS if inside == 0 else FALLS_SHORT, detail, (float(margin[worst]),
+                                                                  float(inside))
+
+
+INFO_CHECKS: tuple[Check, ...] = tuple(
+    Check(f"info.dominance.{scenario}",
+          f"info: η̂_450 ≥ the best of μ_gvf and μ_gvf_rad over γ_des ∈ {{0°, 5°, …, 180°}} at "
+          f"every σ̂ ({scenario.replace('_', ' ')} scenario)",
+          "info ≥ best paper policy", "holds if info − best ≥ 0 at every σ̂ (no tolerance)",
+          (("info_dominance",),), _check_info_dominance(scenario),
+          "worst margin, its σ̂, σ̂ points short, median margin")
+    for scenario in INFO_SCENARIOS) + (
+    Check("info.bearings_only",
+          "info, bearings only: finds its own separation (closed form 90° at r_min) and beats "
+          "μ_gvf at 90°", "90°; η̂ ≥ μ_gvf", "holds if η̂_info ≥ η̂_gvf",
+          (("info_sensors",),), _check_info_pure("bearings_only"),
+          "η̂_info, η̂_gvf, settled |γ| [deg], settled range [m]"),
+    Check("info.range_only",
+          "info, range only: finds its own separation (closed form 90°) and beats μ_gvf at 90°",
+          "90°; η̂ ≥ μ_gvf", "holds if η̂_info ≥ η̂_gvf",
+          (("info_sensors",),), _check_info_pure("range_only"),
+          "η̂_info, η̂_gvf, settled |γ| [deg], settled range [m]"),
+    Check("info.team3", "info, three aircraft: η̂_450 ≥ μ_gvf at 120° (σ̂ = 0.1, 1, 10)",
+          "η̂ ≥ μ_gvf", "holds if info ≥ μ_gvf at every σ̂", (("info_sensors",),),
+          _check_info_team("team3"), "info − μ_gvf per σ̂"),
+    Check("info.team4", "info, four aircraft: η̂_450 ≥ μ_gvf at 90° (σ̂ = 0.1, 1, 10)",
+          "η̂ ≥ μ_gvf", "holds if info ≥ μ_gvf at every σ̂", (("info_sensors",),),
+          _check_info_team("team4"), "info − μ_gvf per σ̂"),
+    Check("info.standoff",
+          f"info: never inside the standoff by more than {INFO_STANDOFF_TOLERANCE_M:g} m",
+          f"r ≥ r_des − {INFO_STANDOFF_TOLERANCE_M:g} m",
+          "holds if every aircraft of every info run stays outside r_des − 1 m",
+          (("info_ranges",),), _check_info_standoff, "min r − r_des [m], runs inside"),
+)
+
+
+def run_info_checks(tables: Mapping[str, Table]) -> list[Outcome]:
+    """The info policy's bar (:data:`INFO_CHECKS`), graded like :func:`run_checks`; a row that
+    falls short carries :data:`INFO_WHY`'s sentence."""
+    outcomes = run_checks(tables, INFO_CHECKS)
+    for o in outcomes:
+        o.why = INFO_WHY.get(o.id, "") if o.verdict == FALLS_SHORT else ""
+    return outcomes

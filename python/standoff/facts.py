@@ -134,6 +134,14 @@ FIG11_GVF_FLOOR = _number("fig11", "gvf_floor")
 CAPTIONS: dict[str, tuple[str, str, str]] = {
     name: (entry["title"], entry["caption"], entry["look_for"])
     for name, entry in _get("figures").items()}
+#: Beyond the paper (not one of its figures, so not in paper_facts.json): μ_info's comparison.
+CAPTIONS["info"] = (
+    "μ_info against the paper's policies",
+    "Beyond the paper: η̂_450 against σ̂ of the information-seeking policy μ_info and of the best "
+    "μ_gvf and μ_gvf_rad over γ_des ∈ {0°, 5°, …, 180°} (picked per σ̂), on a) the Table 1 "
+    "scenario, b) a fast target (15 m/s) and c) a 10 m/s crosswind; d) the margin info − best.",
+    "The info curve on or above both others in a)–c), and its margin above 0 in d); where it "
+    "dips below 0, info falls short (the report's μ_info section says by how much).")
 
 
 def paper_text(values: tuple[float, ...] | list[float], decimals: int,

@@ -40,7 +40,7 @@ __all__ = [
     "OKABE_ITO",
     "POLICY_LABELS",
     "STYLE",
-    "fig3", "table1", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11",
+    "fig3", "table1", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11", "info",
     "render",
     "save_figure",
 ]
@@ -62,8 +62,10 @@ POLICY_LABELS = {
     "rad": r"$\mu_{\mathrm{rad}}$",
     "ideal": r"$\mu_{\mathrm{ideal}}$",
 }
+POLICY_LABELS["info"] = r"$\mu_{\mathrm{info}}$"
 POLICY_COLOURS = {"gvf": OKABE_ITO["blue"], "gvf_rad": OKABE_ITO["orange"],
-                  "rad": OKABE_ITO["green"], "ideal": OKABE_ITO["black"]}
+                  "rad": OKABE_ITO["green"], "ideal": OKABE_ITO["black"],
+                  "info": OKABE_ITO["vermillion"]}
 
 STYLE: dict[str, Any] = {
     "font.size": 9,
@@ -873,10 +875,58 @@ def fig11(source: Any) -> Figure:
     return fig
 
 
+def info(source: Any) -> Figure:
+    """μ_info against the best μ_gvf / μ_gvf_rad separation: η̂_450 vs σ̂ per scenario (a–c) and
+    the margin info − best (d)."""
+    if isinstance(source, dict) and "info_dominance" in source:
+        source = source["info_dominance"]
+    table = as_table(source, "info_dominance")
+    scenarios = [s for s in ("table1", "fast_target", "crosswind") if s in table.unique("scenario")]
+    titles = {"table1": "Table 1 scenario", "fast_target": "fast target (15 m/s)",
+              "crosswind": "10 m/s crosswind"}
+    fig = _new_figure(PAPER_WIDTH_IN, 5.4)
+    grid = fig.add_gridspec(2, 2)
+    axes = [fig.add_subplot(grid[i // 2, i % 2]) for i in range(4)]
+    letters = "abc"
+    for index, scenario in enumerate(scenarios[:3]):
+        ax = axes[index]
+        rows = table.where(scenario=scenario).sorted_by("sigma_hat")
+        s = rows["sigma_hat"]
+        for j, (column, policy) in enumerate((("eta_hat_best_gvf", "gvf"),
+                                              ("eta_hat_best_gvf_rad", "gvf_rad"),
+                                              ("eta_hat_info", "info"))):
+            label = (POLICY_LABELS[policy] + (" (best $\\gamma_{\\mathrm{des}}$)"
+                                               if policy != "info" else ""))
+            ax.plot(s, rows[column], color=POLICY_COLOURS[policy],
+                    linestyle=("--", "-.", "-")[j], marker=("s", "^", "o")[j], markersize=3,
+                    markevery=max(rows.nrows // 10, 1), label=label)
+        ax.set_xscale("log")
+        ax.set_xlabel(r"$\hat\sigma$")
+        ax.set_ylabel(r"$\hat\eta_{450}$")
+        ax.set_title(f"{letters[index]})  {titles.get(scenario, scenario)}", loc="left")
+        if index == 0:
+            ax.legend(loc="lower right")
+    ax = axes[3]
+    for j, scenario in enumerate(scenarios):
+        rows = table.where(scenario=scenario).sorted_by("sigma_hat")
+        ax.plot(rows["sigma_hat"], rows["info_margin"], color=SERIES_COLOURS[j + 1],
+                linestyle=SERIES_DASHES[j], label=titles.get(scenario, scenario))
+    ax.axhline(0.0, color="#555555", linewidth=0.9)
+    ax.set_xscale("log")
+    ax.set_xlabel(r"$\hat\sigma$")
+    ax.set_ylabel(r"$\hat\eta^{\mathrm{info}}_{450} - \hat\eta^{\mathrm{best}}_{450}$")
+    ax.set_title("d)  margin: info − best", loc="left")
+    if scenarios:
+        ax.legend(loc="best")
+    else:
+        _note(axes[0], "info_dominance.csv has no rows")
+    return fig
+
+
 # -- registry, saving ---------------------------------------------------------------------------
 _FUNCTIONS: dict[str, Callable[..., Figure]] = {
     "fig3": fig3, "table1": table1, "fig5": fig5, "fig6": fig6, "fig7": fig7, "fig8": fig8,
-    "fig9": fig9, "fig10": fig10, "fig11": fig11,
+    "fig9": fig9, "fig10": fig10, "fig11": fig11, "info": info,
 }
 #: figure name -> (function, the artifacts it draws; any one present is enough), in the order
 #: of :data:`standoff.tables.FIGURE_ARTIFACTS`.

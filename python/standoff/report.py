@@ -18,6 +18,7 @@ import csv
 import html
 import io
 import json
+import math
 import os
 from pathlib import Path
 from typing import Any, Mapping, Sequence
@@ -31,6 +32,8 @@ from .checks import (  # noqa: F401
     TABLE1_DEG, TABLE1_DEG_APPROX, TABLE1_M, TABLE1_REL_APPROX, THRESHOLD_FACTOR_APPROX,
     THRESHOLD_REL, TIE, VERDICTS, Check, MissingDataError, NoData, Outcome, Result, _TABLE1_TOL,
     _g, grade, grade_inequality, run_checks, summary, summary_text, table1_comparison, worst)
+from .checks import (FALLS_SHORT, HOLDS, INFO_SCENARIOS, info_dominance_rows,  # noqa: F401
+                     run_info_checks)
 from .facts import (CAPTIONS, PAPER_TABLE1, PAPER_TITLE, POLICY_TEXT,  # noqa: F401
                     TABLE1_DECIMALS, TABLE1_QUANTITIES)
 from .tables import ARTIFACTS, FIGURE_ARTIFACTS, Table, load_all, standoff_versions
@@ -74,7 +77,8 @@ th{background:#f0f0f0;text-align:left}td.num{text-align:right;font-variant-numer
 .v{font-weight:600;white-space:nowrap;padding:.05em .4em;border-radius:3px}
 .v-reproduced{background:#cde8d6}.v-approximately{background:#f7e5b0}
 .v-not-reproduced{background:#f3c6b5}.v-not-computed{background:#e4e4e4}
-.v-calibrated{background:#cfe3f3}.why{color:#222;font-size:.92em;margin-top:.3em}
+.v-calibrated{background:#cfe3f3}.v-holds{background:#cde8d6}
+.v-falls-short{background:#f3c6b5}.why{color:#222;font-size:.92em;margin-top:.3em}
 figure{margin:1.5em 0}figure img{max-width:100%;border:1px solid #eee}
 figcaption{font-size:.92em;color:#333}.muted{color:#666;font-size:.9em}
 details{font-size:.85em;color:#444}code{font-size:.9em}
@@ -265,6 +269,7 @@ def _html(directory, tables, errors, outcomes, counts, version, missing) -> str:
                 f"<p><code>{_e(a)}.json</code>: <code>{_e(p)}</code></p>" for a, p in params)
                 + "</details>")
         parts.append("</figure>")
+    parts.append(_info_html(tables))
     # artifacts and tolerances
     parts.append("<h2>Artifacts</h2><table><tr><th>artifact</th><th>content</th><th>status</th>"
                  "<th>figure</th></tr>")
@@ -326,9 +331,130 @@ def _markdown(directory, tables, errors, outcomes, counts, version, missing) -> 
             lines.append(f"*[{title}: {'artifact missing' if status == 'missing' else 'not rendered'}]*")
         stale = " *(image older than its table — re-render)*" if status == "stale" else ""
         lines += ["", f"**{title}.** {caption} *What to look for:* {look}{stale}", ""]
+    lines += _info_markdown(tables)
     lines += ["## Artifacts", "", "| artifact | content | status | figure |", "|---|---|---|---|"]
     for name, title, status, figure in _artifact_rows(directory, tables, errors):
         lines.append(f"| `{name}` | {_md(title)} | {_md(status)} | {figure} |")
     lines += ["", "## Tolerances", "", "| check | rule |", "|---|---|"]
     lines += [f"| `{o.id}` | {_md(o.tolerance)} |" for o in outcomes]
     return "\n".join(lines) + "\n"
+
+
+# -- beyond the paper: the info policy ------------------------------------------------------------
+_INFO_INTRO = (
+    "μ_info (policy.name = \"info\") plans each aircraft's speed and commanded orbit radius over "
+    "a receding horizon to maximise the predicted Fisher information, with r ≥ r_des − 1 m as a "
+    "hard constraint. Its bar: η̂_450 at least that of the best paper policy a designer could "
+    "pick (μ_gvf or μ_gvf_rad at the best γ_des ∈ {0°, 5°, …, 180°}, chosen per σ̂ after the "
+    "fact). Margins are info − best; a negative margin is a shortfall, shown with its size.")
+
+
+def _info_sections(tables):
+    outcomes = run_info_checks(tables) if any(
+        n in tables for n in ("info_dominance", "info_sensors", "info_ranges")) else []
+    rows = info_dominance_rows(tables)
+    sensors = tables.get("info_sensors")
+    return outcomes, rows, sensors
+
+
+def _sigma_cell(value: float) -> str:
+    return "0" if value == 0 else "inf" if math.isinf(value) else f"{value:.4g}"
+
+
+def _info_html(tables) -> str:
+    outcomes, rows, sensors = _info_sections(tables)
+    out = ["<h2>Beyond the paper: the information-seeking policy μ_info</h2>"]
+    if not outcomes:
+        out.append("<p class='muted'>info_dominance.csv, info_sensors.csv and info_ranges.csv "
+                   "missing (standoff reproduce --only info).</p>")
+        return "\n".join(out)
+    out.append(f"<p>{_e(_INFO_INTRO)}</p>")
+    out.append("<table><tr><th>claim</th><th>standoff</th><th>verdict</th><th>detail</th></tr>")
+    for o in outcomes:
+        out.append(f"<tr><td>{_e(o.statement)}</td><td>{_e(o.standoff)}</td>"
+                   f"<td><span class='v {_verdict_class(o.verdict)}'>{_e(o.verdict)}</span></td>"
+                   f"<td class='muted'>{_e(o.detail)}"
+                   + (f"<div class='why'><b>Why:</b> {_e(o.why)}</div>" if o.why else "")
+                   + "</td></tr>")
+    out.append("</table>")
+    for scenario in INFO_SCENARIOS:
+        part = [r for r in rows if r["scenario"] == scenario]
+        if not part:
+            continue
+        out.append(f"<h3>Dominance, {_e(scenario.replace('_', ' '))} scenario</h3>")
+        out.append("<table><tr><th>σ̂</th><th>η̂_450 info</th><th>best paper policy</th>"
+                   "<th>η̂_450 best</th><th>margin</th><th>info min r [m]</th><th>verdict</th>"
+                   "</tr>")
+        for r in part:
+            policy = POLICY_TEXT.get(r["best_policy"], r["best_policy"])
+            out.append(f"<tr><td class='num'>{_sigma_cell(r['sigma_hat'])}</td>"
+                       f"<td class='num'>{r['eta_info']:.4f}</td>"
+                       f"<td>{_e(policy)} at {r['best_separation_deg']:g}°</td>"
+                       f"<td class='num'>{r['eta_best']:.4f}</td>"
+                       f"<td class='num'>{r['margin']:+.4f}</td>"
+                       f"<td class='num'>{r['min_range_m']:.2f}</td>"
+                       f"<td><span class='v {_verdict_class(r['verdict'])}'>{_e(r['verdict'])}"
+                       "</span></td></tr>")
+        out.append("</table>")
+    if sensors is not None and sensors.nrows:
+        out.append("<h3>Pure sensors and larger teams</h3><table><tr><th>case</th><th>N</th>"
+                   "<th>σ̂</th><th>η̂_450 info</th><th>η̂_450 μ_gvf</th><th>μ_gvf γ_des</th>"
+                   "<th>info settled |γ|</th><th>closed form</th><th>info settled r [m]</th>"
+                   "<th>info min r [m]</th></tr>")
+        for i in range(sensors.nrows):
+            closed = sensors["closed_form_separation_deg"][i]
+            settled = sensors["info_settled_separation_deg"][i]
+            out.append(
+                f"<tr><td>{_e(sensors['scenario'][i])}</td>"
+                f"<td class='num'>{int(sensors['aircraft'][i])}</td>"
+                f"<td class='num'>{_sigma_cell(sensors['sigma_hat'][i])}</td>"
+                f"<td class='num'>{sensors['eta_hat_info'][i]:.4f}</td>"
+                f"<td class='num'>{sensors['eta_hat_gvf'][i]:.4f}</td>"
+                f"<td class='num'>{sensors['gvf_separation_deg'][i]:g}°</td>"
+                f"<td class='num'>{'—' if math.isnan(settled) else f'{settled:.1f}°'}</td>"
+                f"<td class='num'>{'—' if math.isnan(closed) else f'{closed:g}°'}</td>"
+                f"<td class='num'>{sensors['info_settled_range_m'][i]:.1f}</td>"
+                f"<td class='num'>{sensors['info_min_range_m'][i]:.2f}</td></tr>")
+        out.append("</table>")
+    return "\n".join(out)
+
+
+def _info_markdown(tables) -> list[str]:
+    outcomes, rows, sensors = _info_sections(tables)
+    lines = ["## Beyond the paper: the information-seeking policy μ_info", ""]
+    if not outcomes:
+        return lines + ["info_dominance.csv, info_sensors.csv and info_ranges.csv missing "
+                        "(standoff reproduce --only info).", ""]
+    lines += [_INFO_INTRO, "", "| claim | standoff | verdict | detail |", "|---|---|---|---|"]
+    for o in outcomes:
+        lines.append(f"| {_md(o.statement)} | {_md(o.standoff)} | **{_md(o.verdict)}** | "
+                     f"{_md(o.detail)}" + (f" **Why:** {_md(o.why)}" if o.why else "") + " |")
+    for scenario in INFO_SCENARIOS:
+        part = [r for r in rows if r["scenario"] == scenario]
+        if not part:
+            continue
+        lines += ["", f"### Dominance, {scenario.replace('_', ' ')} scenario", "",
+                  "| σ̂ | η̂_450 info | best paper policy | η̂_450 best | margin | info min r [m] "
+                  "| verdict |", "|---|---|---|---|---|---|---|"]
+        for r in part:
+            policy = POLICY_TEXT.get(r["best_policy"], r["best_policy"])
+            lines.append(f"| {_sigma_cell(r['sigma_hat'])} | {r['eta_info']:.4f} | {policy} at "
+                         f"{r['best_separation_deg']:g}° | {r['eta_best']:.4f} | "
+                         f"{r['margin']:+.4f} | {r['min_range_m']:.2f} | {r['verdict']} |")
+    if sensors is not None and sensors.nrows:
+        lines += ["", "### Pure sensors and larger teams", "",
+                  "| case | N | σ̂ | η̂_450 info | η̂_450 μ_gvf | μ_gvf γ_des | info settled |γ| | "
+                  "closed form | info settled r [m] | info min r [m] |",
+                  "|---|---|---|---|---|---|---|---|---|---|"]
+        for i in range(sensors.nrows):
+            closed = sensors["closed_form_separation_deg"][i]
+            settled = sensors["info_settled_separation_deg"][i]
+            lines.append(
+                f"| {sensors['scenario'][i]} | {int(sensors['aircraft'][i])} | "
+                f"{_sigma_cell(sensors['sigma_hat'][i])} | {sensors['eta_hat_info'][i]:.4f} | "
+                f"{sensors['eta_hat_gvf'][i]:.4f} | {sensors['gvf_separation_deg'][i]:g}° | "
+                f"{'—' if math.isnan(settled) else f'{settled:.1f}°'} | "
+                f"{'—' if math.isnan(closed) else f'{closed:g}°'} | "
+                f"{sensors['info_settled_range_m'][i]:.1f} | "
+                f"{sensors['info_min_range_m'][i]:.2f} |")
+    return lines + [""]

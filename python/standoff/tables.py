@@ -44,7 +44,8 @@ __all__ = [
 ]
 
 #: Columns that hold text; every other column is numeric.
-TEXT_COLUMNS = frozenset({"policy", "sweep", "quantity"})
+TEXT_COLUMNS = frozenset({"policy", "sweep", "quantity", "scenario", "sensor",
+                          "best_paper_policy"})
 
 
 @dataclass(frozen=True)
@@ -94,6 +95,18 @@ ARTIFACTS: dict[str, ArtifactSpec] = dict(
               "Fig. 10: moving target, cost vs time per policy"),
         _spec("fig11", "sigma_hat policy separation_deg eta_hat",
               "Fig. 11: moving target, final cost vs sigma_hat"),
+        _spec("info_dominance", "scenario sigma_hat eta_hat_info eta_hat_best_gvf "
+              "best_gvf_separation_deg eta_hat_best_gvf_rad best_gvf_rad_separation_deg "
+              "gvf_feasible_separations gvf_rad_feasible_separations best_paper_policy "
+              "eta_hat_best_paper info_margin info_settled_separation_deg info_min_range_m",
+              "Beyond the paper: info against the best gvf / gvf_rad separation, per sigma_hat"),
+        _spec("info_sensors", "scenario sensor aircraft sigma_hat eta_hat_info eta_hat_gvf "
+              "gvf_separation_deg info_settled_separation_deg closed_form_separation_deg "
+              "info_settled_range_m info_min_range_m",
+              "Beyond the paper: info with pure sensors and teams of 3 and 4"),
+        _spec("info_ranges", "scenario sensor sigma_hat aircraft min_range_m "
+              "min_range_minus_standoff_m",
+              "Beyond the paper: minimum range of every aircraft in every info run"),
     ]
 )
 
@@ -110,6 +123,7 @@ FIGURE_ARTIFACTS: dict[str, tuple[str, ...]] = {
     "fig9": ("fig9", "fig9_settling"),
     "fig10": ("fig10",),
     "fig11": ("fig11",),
+    "info": ("info_dominance", "info_sensors"),
 }
 
 

@@ -24,6 +24,7 @@ except ImportError:  # pragma: no cover - depends on how pytest is started
     sys.path.insert(0, str(Path(__file__).resolve().parents[1]))
 
 from standoff.facts import PAPER_TABLE1, PHASE_RANGE_THRESHOLD, SEC4_CROSSINGS  # noqa: E402
+from standoff.tables import TEXT_COLUMNS  # noqa: E402
 
 TEST_VERSION = "0.0.0-synthetic"
 SIGMAS = (0.01, 1.0, 100.0)
@@ -268,10 +269,60 @@ def _fig11(n=41):
     return cols
 
 
+def _info_dominance(n=41):
+    sigma = np.logspace(-2, 2, n)
+    cols = {c: [] for c in (
+        "scenario", "sigma_hat", "eta_hat_info", "eta_hat_best_gvf", "best_gvf_separation_deg",
+        "eta_hat_best_gvf_rad", "best_gvf_rad_separation_deg", "gvf_feasible_separations",
+        "gvf_rad_feasible_separations", "best_paper_policy", "eta_hat_best_paper", "info_margin",
+        "info_settled_separation_deg", "info_min_range_m")}
+    for scenario in ("table1", "fast_target", "crosswind"):
+        gvf = 0.99 - 0.01 * np.log10(sigma) ** 2 / 4
+        gvf_rad = 0.5 + 0.49 * _smoothstep((np.log10(sigma) + 0.5) / 2)
+        info = np.maximum(gvf, gvf_rad) + 0.002
+        best = np.maximum(gvf, gvf_rad)
+        cols["scenario"] += [scenario] * n
+        cols["sigma_hat"] += list(sigma)
+        cols["eta_hat_info"] += list(info)
+        cols["eta_hat_best_gvf"] += list(gvf)
+        cols["best_gvf_separation_deg"] += [90.0] * n
+        cols["eta_hat_best_gvf_rad"] += list(gvf_rad)
+        cols["best_gvf_rad_separation_deg"] += [85.0] * n
+        cols["gvf_feasible_separations"] += [37.0] * n
+        cols["gvf_rad_feasible_separations"] += [37.0] * n
+        cols["best_paper_policy"] += ["gvf" if g >= r else "gvf_rad" for g, r in zip(gvf, gvf_rad)]
+        cols["eta_hat_best_paper"] += list(best)
+        cols["info_margin"] += list(info - best)
+        cols["info_settled_separation_deg"] += [90.0] * n
+        cols["info_min_range_m"] += [299.4] * n
+    return cols
+
+
+def _info_sensors():
+    rows = [("bearings_only", "bearings_only", 2, 0.0), ("range_only", "range_only", 2, math.inf),
+            ("team3", "sigma_hat", 3, 0.1), ("team3", "sigma_hat", 3, 1.0),
+            ("team3", "sigma_hat", 3, 10.0), ("team4", "sigma_hat", 4, 0.1),
+            ("team4", "sigma_hat", 4, 1.0), ("team4", "sigma_hat", 4, 10.0)]
+    return {"scenario": [r[0] for r in rows], "sensor": [r[1] for r in rows],
+            "aircraft": [r[2] for r in rows], "sigma_hat": [r[3] for r in rows],
+            "eta_hat_info": [0.99] * len(rows), "eta_hat_gvf": [0.98] * len(rows),
+            "gvf_separation_deg": [90.0, 90.0, 120.0, 120.0, 120.0, 90.0, 90.0, 90.0],
+            "info_settled_separation_deg": [90.0, 90.0] + [math.nan] * 6,
+            "closed_form_separation_deg": [90.0, 90.0] + [math.nan] * 6,
+            "info_settled_range_m": [300.0] * len(rows), "info_min_range_m": [299.4] * len(rows)}
+
+
+def _info_ranges():
+    return {"scenario": ["table1", "table1"], "sensor": ["sigma_hat", "sigma_hat"],
+            "sigma_hat": [1.0, 1.0], "aircraft": [1.0, 2.0], "min_range_m": [299.4, 299.5],
+            "min_range_minus_standoff_m": [-0.6, -0.5]}
+
+
 _BUILDERS = {
     "fig3": _fig3, "table1": _table1, "sec4": _sec4, "fig5": _fig5, "fig6": _fig6,
     "fig7": _fig7, "fig8": _fig8, "fig9": _fig9, "fig9_settling": _fig9_settling,
-    "fig10": _fig10, "fig11": _fig11,
+    "fig10": _fig10, "fig11": _fig11, "info_dominance": _info_dominance,
+    "info_sensors": _info_sensors, "info_ranges": _info_ranges,
 }
 _CACHE: dict[str, dict] = {}
 
@@ -281,7 +332,7 @@ def synthetic_data() -> dict[str, dict[str, np.ndarray]]:
     if not _CACHE:
         for name, build in _BUILDERS.items():
             cols = build()
-            _CACHE[name] = {c: np.asarray(v, dtype=str if c in ("policy", "sweep", "quantity")
+            _CACHE[name] = {c: np.asarray(v, dtype=str if c in TEXT_COLUMNS
                                           else float) for c, v in cols.items()}
     return copy.deepcopy(_CACHE)
 

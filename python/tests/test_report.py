@@ -501,7 +501,7 @@ def test_html_report_is_self_contained_and_complete(rendered_dir):
     assert not re.search(r"""(src|href)\s*=\s*["']?(https?:|//|[\w./-]+\.(png|svg|css|js))""",
                          text)
     assert "<script" not in text and "<link" not in text
-    assert text.count("data:image/png;base64,") == 9
+    assert text.count("data:image/png;base64,") == 10  # the paper's nine and info
     for name in ARTIFACTS:
         assert f"<code>{name}</code>" in text
     assert "0.0.0-synthetic" in text
@@ -513,7 +513,8 @@ def test_html_report_is_self_contained_and_complete(rendered_dir):
 
 def test_markdown_report_references_the_pngs(rendered_dir):
     text = (rendered_dir / "report.md").read_text()
-    for name in ("fig3", "table1", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11"):
+    for name in ("fig3", "table1", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11",
+                 "info"):
         assert f"]({name}.png)" in text
     for name in ARTIFACTS:
         assert f"`{name}`" in text

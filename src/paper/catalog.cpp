@@ -18,6 +18,7 @@ void ReproduceOptions::validate() const {
   check("--curve-points", curve_points, 2, 100001);
   check("--sigma-points", sigma_points, 2, 100001);
   check("--settling-grid-points", settling_grid_points, 2, 401);
+  check("--info-sigma-points", info_sigma_points, 2, 401);  // one info run per sample
 }
 
 const std::vector<ArtifactInfo>& artifact_catalog() {
@@ -32,6 +33,7 @@ const std::vector<ArtifactInfo>& artifact_catalog() {
       {"fig9", "static target: rho_max (m) against time and settling time to 2 m"},
       {"fig10", "moving target: eta_hat_k of gvf, gvf_rad, rad for 3 sigma_hat x 4 separations"},
       {"fig11", "moving target: eta_hat_450 and 1 - eta_hat_450 against sigma_hat"},
+      {"info", "beyond the paper: the info policy against the best gvf/gvf_rad separations"},
   };
   return catalog;
 }
@@ -59,6 +61,7 @@ std::vector<Artifact> compute_artifact(const std::string& name, const ReproduceO
   if (name == "fig9") return fig9_uncertainty(options);
   if (name == "fig10") return fig10_moving_target(options);
   if (name == "fig11") return fig11_final_information(options);
+  if (name == "info") return info_policy_comparison(options);
   std::string allowed;
   for (const auto& info : artifact_catalog()) allowed += (allowed.empty() ? "" : ", ") + info.name;
   throw InputError("artifact", name, "one of " + allowed);

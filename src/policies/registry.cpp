@@ -17,6 +17,7 @@ PolicyDefinition gvf_policy_definition();
 PolicyDefinition rad_policy_definition();
 PolicyDefinition gvf_rad_policy_definition();
 PolicyDefinition ideal_policy_definition();
+PolicyDefinition info_policy_definition();
 
 namespace {
 
@@ -28,7 +29,8 @@ struct Registry {
   std::vector<std::unique_ptr<PolicyDefinition>> definitions;
   Registry() {
     for (PolicyDefinition (*make)() : {gvf_policy_definition, rad_policy_definition,
-                                       gvf_rad_policy_definition, ideal_policy_definition}) {
+                                       gvf_rad_policy_definition, ideal_policy_definition,
+                                       info_policy_definition}) {
       definitions.push_back(std::make_unique<PolicyDefinition>(make()));
     }
   }

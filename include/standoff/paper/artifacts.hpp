@@ -16,6 +16,7 @@ struct ReproduceOptions {
   int curve_points = 201;         // fig6 x samples and fig7 σ̂ samples (≥ 2 … 100001)
   int sigma_points = 101;         // fig11 σ̂ samples (≥ 2 … 100001)
   int settling_grid_points = 21;  // fig9 settling grid per axis (2 … 401)
+  int info_sigma_points = 41;     // info_*: σ̂ samples of the info comparison (2 … 401)
   // Called with a short progress message for long computations (may be empty).
   std::function<void(const std::string&)> progress;
 
@@ -52,5 +53,8 @@ std::vector<Artifact> fig8_static_offsets(const ReproduceOptions& options);
 std::vector<Artifact> fig9_uncertainty(const ReproduceOptions& options);
 std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options);
 std::vector<Artifact> fig11_final_information(const ReproduceOptions& options);
+// Beyond the paper: the info policy against the best gvf / gvf_rad (docs/info-policy.md); three
+// tables, info_dominance, info_sensors and info_ranges.
+std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options);
 
 }  // namespace standoff::paper
