@@ -1,6 +1,6 @@
 // μ_info (docs/info-policy.md): one closed-loop run of the Table 1 scenario (two aircraft, 450
-// steps, constant-velocity target with the Eq. 36 prior) per iteration, for horizons H = 5, 10,
-// 20 and teams of 3 and 4 at H = 10. The budget: H = 10, two aircraft, <= 0.5 s.
+// steps, constant-velocity target with the Eq. 36 prior) per iteration, for horizons H = 10, 20,
+// 30 (the default) and teams of 3 and 4 at H = 10. The budget: H = 10, two aircraft, <= 0.5 s.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -49,9 +49,9 @@ void BM_InfoPolicyRun(benchmark::State& state) {
 
 BENCHMARK(BM_InfoPolicyRun)
     ->ArgNames({"horizon", "aircraft"})
-    ->Args({5, 2})
     ->Args({10, 2})
     ->Args({20, 2})
+    ->Args({30, 2})
     ->Args({10, 3})
     ->Args({10, 4})
     ->Unit(benchmark::kMillisecond);

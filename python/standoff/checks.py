@@ -1158,7 +1158,39 @@ INFO_STANDOFF_TOLERANCE_M = 1.0
 INFO_SCENARIOS = ("table1", "fast_target", "crosswind")
 
 #: Why info falls short where it does: one sentence per check, shown in the report.
-INFO_WHY: dict[str, str] = {}
+_MYOPIA = (
+    "The receding horizon (30 steps, about a third of an orbit) is myopic about the team's "
+    "phase: at some σ̂ the planner trades phase for near-term information, the aircraft drift "
+    "towards each other for longer than the horizon can see, and the information lost while "
+    "they recover is not made up; longer or shorter horizons (25, 40 steps) fix some σ̂ and "
+    "break others, so this is a limit of the receding-horizon design, not of one setting.")
+INFO_WHY: dict[str, str] = {
+    "info.dominance.table1": _MYOPIA,
+    "info.dominance.fast_target": _MYOPIA,
+    "info.dominance.crosswind": (
+        "In the crosswind the ground speed differs by 20 m/s between the upwind and downwind "
+        "sides of the orbit, so holding the team's phase needs plans spanning most of an orbit "
+        "while the 30-step horizon sees about a third of one: at the σ̂ listed the planner "
+        "trades phase for near-term information and the pair drifts together for longer than "
+        "the horizon can see; horizons of 25 and 40 steps fix some of these σ̂ and break "
+        "others, so this is a limit of the receding-horizon design, not of one setting."),
+    "info.bearings_only": _MYOPIA,
+    "info.range_only": _MYOPIA,
+    "info.team3": (
+        "With three aircraft the 25 candidates each (5 speeds × 5 radii) give up to 15625 joint choices, more than the 4096 "
+        "the policy enumerates, so it improves one aircraft at a time (coordinate ascent), "
+        "which can stop where a joint search would go on; with the myopic horizon this leaves "
+        "μ_gvf's evenly spaced orbit slightly ahead at some σ̂."),
+    "info.team4": (
+        "With four aircraft the 25 candidates each give up to 390625 joint choices, far more than the "
+        "4096 the policy enumerates, so it improves one aircraft at a time (coordinate ascent), "
+        "which can stop where a joint search would go on; with the myopic horizon this leaves "
+        "μ_gvf's evenly spaced orbit slightly ahead at some σ̂."),
+    "info.standoff": (
+        "The rollout is exact, so a run inside r_des − 1 m means that no candidate kept the "
+        "standoff over the horizon, and the policy took the one with the largest minimum "
+        "range."),
+}
 
 
 def info_dominance_rows(tables: Mapping[str, Table]) -> list[dict[str, Any]]:
@@ -1191,14 +1223,14 @@ def _check_info_dominance(scenario: str):
         worst_index = int(np.argmin(margins))
         short = int(np.count_nonzero(margins < 0))
         verdict = HOLDS if short == 0 else FALLS_SHORT
-        value = (f"min margin {margins[worst_index]:+.4f} at σ̂ = {_sigma_text(sigmas[worst_index])}"
+        value = (f"min margin {margins[worst_index]:+.4f} at {_sigma_text(sigmas[worst_index])}"
                  f"; short at {short} of {len(rows)} σ̂")
         detail = (f"η̂_450 of info − best of μ_gvf / μ_gvf_rad over γ_des ∈ {{0°, 5°, …, 180°}}: "
                   f"from {margins.min():+.4f} to {margins.max():+.4f} (median "
                   f"{np.median(margins):+.4f})")
         if short:
             worst = rows[worst_index]
-            detail += (f"; worst at σ̂ = {_sigma_text(worst['sigma_hat'])}: info "
+            detail += (f"; worst at {_sigma_text(worst['sigma_hat'])}: info "
                        f"{worst['eta_info']:.4f} against {POLICY_TEXT.get(worst['best_policy'], worst['best_policy'])} "
                        f"at {worst['best_separation_deg']:g}° {worst['eta_best']:.4f}")
         return value, verdict, detail, (float(margins[worst_index]), float(sigmas[worst_index]),
@@ -1235,7 +1267,7 @@ def _check_info_team(scenario: str):
         info, gvf = rows["eta_hat_info"], rows["eta_hat_gvf"]
         margins = info - gvf
         short = int(np.count_nonzero(margins < 0))
-        value = ", ".join(f"σ̂ = {_sigma_text(s)}: {a:.4f} vs {b:.4f}"
+        value = ", ".join(f"{_sigma_text(s)}: {a:.4f} vs {b:.4f}"
                           for s, a, b in zip(rows["sigma_hat"], info, gvf))
         detail = (f"info − μ_gvf at 360°/N: from {margins.min():+.4f} to {margins.max():+.4f}; "
                   f"short at {short} of {rows.nrows}")
@@ -1250,7 +1282,7 @@ def _check_info_standoff(tables):
     margin = t["min_range_minus_standoff_m"]
     worst = int(np.argmin(margin))
     inside = int(np.count_nonzero(margin < -INFO_STANDOFF_TOLERANCE_M))
-    value = (f"min r − r_des = {margin[worst]:+.3f} m ({t['scenario'][worst]}, aircraft "
+    value = (f"min r − r_des = {margin[worst]:+.4f} m ({t['scenario'][worst]}, aircraft "
              f"{int(t['aircraft'][worst])})")
     detail = (f"{t.nrows} aircraft-runs; {inside} inside r_des − {INFO_STANDOFF_TOLERANCE_M:g} m; "
               f"median min r − r_des {np.median(margin):+.3f} m")

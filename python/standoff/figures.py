@@ -917,7 +917,7 @@ def info(source: Any) -> Figure:
     ax.set_ylabel(r"$\hat\eta^{\mathrm{info}}_{450} - \hat\eta^{\mathrm{best}}_{450}$")
     ax.set_title("d)  margin: info − best", loc="left")
     if scenarios:
-        ax.legend(loc="best")
+        ax.legend(loc="upper right", fontsize=7)
     else:
         _note(axes[0], "info_dominance.csv has no rows")
     return fig

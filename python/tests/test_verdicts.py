@@ -35,7 +35,8 @@ from typing import Any, Mapping, Sequence
 import pytest
 
 import standoff
-from standoff.checks import CHECKS, REPRODUCED, Outcome, run_checks
+from standoff.checks import (CHECKS, FALLS_SHORT, INFO_CHECKS, REPRODUCED, Outcome,
+                             run_checks, run_info_checks)
 from standoff.tables import Table, load_all
 
 EXPECTED = Path(__file__).resolve().parent / "data" / "expected_verdicts.json"
@@ -71,9 +72,14 @@ def real_tables() -> dict[str, Table]:
     return compute_tables()
 
 
+def grade_all(tables) -> list[Outcome]:
+    """The paper's checklist, then the info policy's bar (beyond the paper), both pinned."""
+    return run_checks(tables) + run_info_checks(tables)
+
+
 @pytest.fixture(scope="module")
 def real_outcomes(real_tables) -> list[Outcome]:
-    return run_checks(real_tables)
+    return grade_all(real_tables)
 
 
 # -- the expectation file ---------------------------------------------------------------------
@@ -87,7 +93,7 @@ def _decode(value: float | str) -> float:
 
 
 def expectation_record(outcomes: Sequence[Outcome]) -> dict[str, Any]:
-    headline_is = {c.id: c.headline for c in CHECKS}
+    headline_is = {c.id: c.headline for c in CHECKS + INFO_CHECKS}
     return {
         "_readme": [
             "Expected verdict and headline numbers of every checklist row on the real outputs",
@@ -187,7 +193,7 @@ def report_text(blocks: Sequence[str], total: int) -> str:
 
 # -- the pinning --------------------------------------------------------------------------------
 def test_verdicts_on_the_real_outputs_match_the_expectations(real_outcomes):
-    assert len(real_outcomes) == len(CHECKS)
+    assert len(real_outcomes) == len(CHECKS) + len(INFO_CHECKS)
     if os.environ.get(UPDATE_VARIABLE) == "1":
         old = differences(load_expectations(), real_outcomes) if EXPECTED.is_file() else None
         write_expectations(real_outcomes)
@@ -205,7 +211,7 @@ def test_verdicts_on_the_real_outputs_match_the_expectations(real_outcomes):
 def test_the_real_outputs_are_graded_by_every_check(real_outcomes):
     """Every row is computed on the real tables (none says "not computed"), so the pinning
     covers every check."""
-    assert [o.id for o in real_outcomes] == [c.id for c in CHECKS]
+    assert [o.id for o in real_outcomes] == [c.id for c in CHECKS + INFO_CHECKS]
     assert all(not o.verdict.startswith("not computed") and o.headline for o in real_outcomes), \
         [(o.id, o.verdict, o.detail) for o in real_outcomes if not o.headline]
 
@@ -244,7 +250,7 @@ def test_a_perturbed_table_fails_the_pinning(real_tables):
     table1 = Table(real_tables["table1"], name="table1")
     table1["min_gamma_deg"] = table1["min_gamma_deg"] * (1 + 1e-7)
     tables["table1"] = table1
-    blocks = differences(load_expectations(), run_checks(tables))
+    blocks = differences(load_expectations(), grade_all(tables))
     assert [b.split("\n")[0].strip() for b in blocks] == ["table1.gvf", "table1.gvf_rad",
                                                           "table1.rad"], blocks
     assert all("headline[0]" in b and "verdict" not in b.split("(headline")[0] for b in blocks)
@@ -261,7 +267,7 @@ def test_the_cli_tables_grade_the_same(tmp_path, real_outcomes):
                             capture_output=True, text=True, timeout=600)
     assert result.returncode == 0, result.stderr
     errors: dict[str, str] = {}
-    from_files = run_checks(load_all(tmp_path, errors=errors))
+    from_files = grade_all(load_all(tmp_path, errors=errors))
     assert not errors
     assert [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in from_files] == \
         [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in real_outcomes]
@@ -273,14 +279,15 @@ def test_every_row_not_reproduced_says_why_in_the_report(real_tables, real_outco
     is in report.html and report.md themselves (not a path into the repository)."""
     from standoff.checks import CALIBRATED, WHY
     from standoff.report import write_report
-    deviating = [o for o in real_outcomes if o.verdict != REPRODUCED]
+    paper = [o for o in real_outcomes if not o.id.startswith("info.")]
+    deviating = [o for o in paper if o.verdict != REPRODUCED]
     assert deviating, "expected some rows that are not reproduced"
     for outcome in deviating:
         assert outcome.why, f"{outcome.id} ({outcome.verdict}) has no why"
         assert outcome.why == WHY[outcome.id]
         assert outcome.why.endswith("."), outcome.id
         assert "docs/" not in outcome.why and ".md" not in outcome.why, outcome.id
-    assert all(not o.why for o in real_outcomes if o.verdict == REPRODUCED)
+    assert all(not o.why for o in paper if o.verdict == REPRODUCED)
     # Table 1's μ_gvf row fitted k_p: calibrated, never "reproduced".
     gvf = next(o for o in real_outcomes if o.id == "table1.gvf")
     assert gvf.verdict == CALIBRATED
@@ -292,3 +299,29 @@ def test_every_row_not_reproduced_says_why_in_the_report(real_tables, real_outco
     for outcome in deviating:
         assert escape(outcome.why) in html, outcome.id
         assert outcome.why.replace("|", "\\|") in markdown, outcome.id
+
+
+def test_every_info_shortfall_says_why_in_the_report(real_tables, real_outcomes, tmp_path):
+    """Where info falls short of its bar, the row says by how much (its detail) and why (one
+    sentence of INFO_WHY), and both are in report.html and report.md; the dominance table has a
+    verdict for every scenario and sigma_hat."""
+    from html import escape
+    from standoff.checks import INFO_WHY, info_dominance_rows
+    from standoff.report import write_report
+    info = [o for o in real_outcomes if o.id.startswith("info.")]
+    assert info and all(o.verdict in ("holds", FALLS_SHORT) for o in info)
+    for outcome in info:
+        assert bool(outcome.why) == (outcome.verdict == FALLS_SHORT), outcome.id
+        if outcome.why:
+            assert outcome.why == INFO_WHY[outcome.id]
+    rows = info_dominance_rows(real_tables)
+    assert len(rows) == 3 * 41 and all(r["verdict"] in ("holds", FALLS_SHORT) for r in rows)
+    result = write_report(tmp_path, real_tables)
+    html = result["html"].read_text(encoding="utf-8")
+    markdown = result["markdown"].read_text(encoding="utf-8")
+    for outcome in info:
+        assert escape(outcome.detail) in html and escape(outcome.statement) in html, outcome.id
+        if outcome.why:
+            assert escape(outcome.why) in html, outcome.id
+            assert outcome.why.replace("|", "\\|") in markdown, outcome.id
+    assert html.count("<h3>Dominance, ") == 3

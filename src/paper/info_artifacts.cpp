@@ -44,12 +44,21 @@ struct InfoCase {
 
 const std::vector<InfoCase>& dominance_cases() {
   static const std::vector<InfoCase> cases = {
-      {"table1", "Table 1: target [10, 0] m/s, no wind, the printed initial states", {10.0, 0.0},
-       {0.0, 0.0}, true},
-      {"fast_target", "fast target: [15, 0] m/s, no wind, aircraft 15-25 m/s", {15.0, 0.0},
-       {0.0, 0.0}, false},
-      {"crosswind", "crosswind: target [10, 0] m/s, wind [0, -10] m/s (from the north)",
-       {10.0, 0.0}, {0.0, -10.0}, false},
+      {"table1",
+       "Table 1: target [10, 0] m/s, no wind, the printed initial states",
+       {10.0, 0.0},
+       {0.0, 0.0},
+       true},
+      {"fast_target",
+       "fast target: [15, 0] m/s, no wind, aircraft 15-25 m/s",
+       {15.0, 0.0},
+       {0.0, 0.0},
+       false},
+      {"crosswind",
+       "crosswind: target [10, 0] m/s, wind [0, -10] m/s (from the north)",
+       {10.0, 0.0},
+       {0.0, -10.0},
+       false},
   };
   return cases;
 }
@@ -115,8 +124,7 @@ InfoRun run_info(const Scenario& scenario) {
   const int half = rows / 2;
   run.settled_range_m = trajectory.range_m.bottomRows(rows - half).mean();
   if (trajectory.aircraft() == 2) {
-    run.settled_separation_deg =
-        trajectory.gamma_rad.tail(rows - half).cwiseAbs().mean() / kDegree;
+    run.settled_separation_deg = trajectory.gamma_rad.tail(rows - half).cwiseAbs().mean() / kDegree;
   }
   return run;
 }
@@ -135,8 +143,8 @@ BestOf best_over_separations(const InfoCase& info_case, const std::string& polic
   best.separation_deg.setConstant(sigma_hat.size(), std::numeric_limits<double>::quiet_NaN());
   best.feasible_separations.setZero(sigma_hat.size());
   for (int separation_deg = 0; separation_deg <= 180; separation_deg += kSeparationStepDeg) {
-    const Scenario scenario = team_scenario(info_case, policy, separation_deg * kDegree, 2,
-                                            std::numbers::pi / 2.0);
+    const Scenario scenario =
+        team_scenario(info_case, policy, separation_deg * kDegree, 2, std::numbers::pi / 2.0);
     Trajectory trajectory;
     try {
       trajectory = simulate(scenario);
@@ -262,8 +270,8 @@ std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
   };
   const double inf = std::numeric_limits<double>::infinity();
   const std::vector<SensorCase> sensor_cases = {
-      {"bearings_only", 2, 0.0}, {"range_only", 2, inf},   {"team3", 3, 0.1}, {"team3", 3, 1.0},
-      {"team3", 3, 10.0},        {"team4", 4, 0.1},        {"team4", 4, 1.0}, {"team4", 4, 10.0},
+      {"bearings_only", 2, 0.0}, {"range_only", 2, inf}, {"team3", 3, 0.1}, {"team3", 3, 1.0},
+      {"team3", 3, 10.0},        {"team4", 4, 0.1},      {"team4", 4, 1.0}, {"team4", 4, 10.0},
   };
   const InfoCase& table1 = dominance_cases().front();
   std::vector<std::string> names, sensor_names;
@@ -276,9 +284,8 @@ std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
     const double separation = sensor_case.aircraft == 2 ? std::numbers::pi / 2.0 : spacing;
     const SensorModel sensor =
         std::isinf(sensor_case.sigma_hat)
-            ? SensorModel(SensorModel::from_sigma_hat(1.0, kStandoffM, kBearingSigmaRad)
-                              .range_sigma_m,
-                          inf)
+            ? SensorModel(
+                  SensorModel::from_sigma_hat(1.0, kStandoffM, kBearingSigmaRad).range_sigma_m, inf)
             : SensorModel::from_sigma_hat(sensor_case.sigma_hat, kStandoffM, kBearingSigmaRad);
     Scenario info = team_scenario(table1, "info", separation, sensor_case.aircraft, spacing);
     info.sensor = sensor;
@@ -286,10 +293,9 @@ std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
     Scenario gvf = team_scenario(table1, "gvf", separation, sensor_case.aircraft, spacing);
     gvf.sensor = sensor;
     const InfoRun baseline = run_info(gvf);
-    const std::string sensor_name = sensor_case.sigma_hat == 0.0 ? "bearings_only"
-                                    : std::isinf(sensor_case.sigma_hat)
-                                        ? "range_only"
-                                        : "sigma_hat";
+    const std::string sensor_name = sensor_case.sigma_hat == 0.0        ? "bearings_only"
+                                    : std::isinf(sensor_case.sigma_hat) ? "range_only"
+                                                                        : "sigma_hat";
     names.emplace_back(sensor_case.name);
     sensor_names.push_back(sensor_name);
     aircraft_counts.push_back(sensor_case.aircraft);
@@ -298,8 +304,8 @@ std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
     gvf_eta.push_back(baseline.eta_hat);
     gvf_separation.push_back(separation / kDegree);
     info_separation.push_back(run.settled_separation_deg);
-    closed_separation.push_back(sensor_case.aircraft == 2 ? 90.0
-                                                          : std::numeric_limits<double>::quiet_NaN());
+    closed_separation.push_back(
+        sensor_case.aircraft == 2 ? 90.0 : std::numeric_limits<double>::quiet_NaN());
     settled_range.push_back(run.settled_range_m);
     min_range.push_back(run.min_range_m.minCoeff());
     add_range_rows(ranges, sensor_case.name, sensor_name, sensor_case.sigma_hat, run);
@@ -319,16 +325,16 @@ std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
   nlohmann::json record = info_setup_record(options);
   nlohmann::json cases = nlohmann::json::array();
   for (const InfoCase& info_case : dominance_cases()) {
-    cases.push_back({{"name", info_case.name},
-                     {"description", info_case.description},
-                     {"target_velocity_mps", {info_case.target_velocity_mps.x(),
-                                              info_case.target_velocity_mps.y()}},
-                     {"wind_velocity_mps", {info_case.wind_velocity_mps.x(),
-                                            info_case.wind_velocity_mps.y()}},
-                     {"initial_states", info_case.table1_states
-                                            ? "Table 1's printed states"
-                                            : "on the standoff circle at 0 and 90 deg, field "
-                                              "headings at the nominal speed"}});
+    cases.push_back(
+        {{"name", info_case.name},
+         {"description", info_case.description},
+         {"target_velocity_mps",
+          {info_case.target_velocity_mps.x(), info_case.target_velocity_mps.y()}},
+         {"wind_velocity_mps", {info_case.wind_velocity_mps.x(), info_case.wind_velocity_mps.y()}},
+         {"initial_states", info_case.table1_states
+                                ? "Table 1's printed states"
+                                : "on the standoff circle at 0 and 90 deg, field "
+                                  "headings at the nominal speed"}});
   }
   record["scenarios"] = cases;
   record["sigma_hat"] = {{"first", 1e-2}, {"last", 1e2}, {"points", n}, {"spacing", "log"}};

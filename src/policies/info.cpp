@@ -118,7 +118,8 @@ class InfoPolicy final : public Policy {
     prepare_transition(*context.information);
     const std::size_t count = states.size();
     candidates_.resize(count);
-    for (std::size_t i = 0; i < count; ++i) build_candidates(context, static_cast<int>(i), states[i]);
+    for (std::size_t i = 0; i < count; ++i)
+      build_candidates(context, static_cast<int>(i), states[i]);
     feasible_.resize(count);
     for (std::size_t i = 0; i < count; ++i) feasible_[i] = feasible_indices(candidates_[i]);
     const std::vector<int> choice = choose(*context.information);
@@ -173,11 +174,10 @@ class InfoPolicy final : public Policy {
     bool any_solution = false;
     for (int s = 0; s < speed_choices_; ++s) {
       const double fraction = speed_choices_ == 1 ? 0.5 : double(s) / (speed_choices_ - 1);
-      const double speed_mps = speed_choices_ == 1
-                                   ? std::clamp(spec.nominal_speed_mps, limits.min_speed_mps,
-                                                limits.max_speed_mps)
-                                   : limits.min_speed_mps +
-                                         fraction * (limits.max_speed_mps - limits.min_speed_mps);
+      const double speed_mps =
+          speed_choices_ == 1
+              ? std::clamp(spec.nominal_speed_mps, limits.min_speed_mps, limits.max_speed_mps)
+              : limits.min_speed_mps + fraction * (limits.max_speed_mps - limits.min_speed_mps);
       for (double radius_m : radius_values) {
         Candidate candidate;
         candidate.contribution = SmallMatrix::Zero(dimension_, dimension_);
@@ -284,8 +284,8 @@ class InfoPolicy final : public Policy {
       rollout.predict();
       Eigen::Matrix2d measurement = Eigen::Matrix2d::Zero();
       for (std::size_t i = 0; i < choice.size(); ++i)
-        measurement +=
-            candidates_[i][static_cast<std::size_t>(choice[i])].measurements[static_cast<std::size_t>(j)];
+        measurement += candidates_[i][static_cast<std::size_t>(choice[i])]
+                           .measurements[static_cast<std::size_t>(j)];
       rollout.add_position_information(measurement);
     }
     return score(rollout.information());

@@ -28,9 +28,9 @@ struct Registry {
   std::mutex mutex;
   std::vector<std::unique_ptr<PolicyDefinition>> definitions;
   Registry() {
-    for (PolicyDefinition (*make)() : {gvf_policy_definition, rad_policy_definition,
-                                       gvf_rad_policy_definition, ideal_policy_definition,
-                                       info_policy_definition}) {
+    for (PolicyDefinition (*make)() :
+         {gvf_policy_definition, rad_policy_definition, gvf_rad_policy_definition,
+          ideal_policy_definition, info_policy_definition}) {
       definitions.push_back(std::make_unique<PolicyDefinition>(make()));
     }
   }

@@ -41,7 +41,8 @@ Scenario random_scenario(std::mt19937& generator, int index) {
   const double min_speed = 12.0 + 4.0 * unit(generator);
   const double max_speed = min_speed + 5.0 + 7.0 * unit(generator);
   const double turn_rate = 0.15 + 0.15 * unit(generator);
-  const double target_speed = 0.5 * min_speed * unit(generator);
+  // The static model assumes a stationary target (the scenario refuses a moving one).
+  const double target_speed = (index % 2 == 0 ? 0.5 : 0.0) * min_speed * unit(generator);
   const double target_direction = 2.0 * pi * unit(generator);
   scenario.target.velocity_mps =
       target_speed * Eigen::Vector2d(std::cos(target_direction), std::sin(target_direction));
@@ -69,8 +70,8 @@ Scenario random_scenario(std::mt19937& generator, int index) {
       SensorModel::from_sigma_hat(sigma_hat, scenario.policy.standoff_m, 1.0 * degree);
   if (index % 4 == 3) {
     scenario.sensor.limits.max_range_m = 2.5 * scenario.policy.standoff_m;
-    scenario.sensor.limits.field_of_regard_rad = std::array<double, 2>{20.0 * degree,
-                                                                       160.0 * degree};
+    scenario.sensor.limits.field_of_regard_rad =
+        std::array<double, 2>{20.0 * degree, 160.0 * degree};
   }
   return scenario;
 }
@@ -127,20 +128,19 @@ TEST(InfoPolicy, LinearPredictionAgreesWithTheRecursion) {
 
 TEST(InfoPolicy, OptionsAreChecked) {
   Scenario scenario = testing::fig3_scenario("info");
-  for (const auto& [key, value] : std::vector<std::pair<std::string, nlohmann::json>>{
-           {"horizon_steps", 0},
-           {"criterion", "e"},
-           {"discount", 1.5},
-           {"max_radius_factor", 0.5},
-           {"inner_radius_offset_m", 1.0},
-           {"knowledge", "guess"}}) {
+  for (const auto& [key, value] :
+       std::vector<std::pair<std::string, nlohmann::json>>{{"horizon_steps", 0},
+                                                           {"criterion", "e"},
+                                                           {"discount", 1.5},
+                                                           {"max_radius_factor", 0.5},
+                                                           {"inner_radius_offset_m", 1.0},
+                                                           {"knowledge", "guess"}}) {
     scenario.policy.options = {{key, value}};
     try {
       simulate(scenario);
       ADD_FAILURE() << key << " accepted";
     } catch (const InputError& error) {
-      EXPECT_NE(std::string(error.what()).find("policy." + key), std::string::npos)
-          << error.what();
+      EXPECT_NE(std::string(error.what()).find("policy." + key), std::string::npos) << error.what();
     }
   }
   scenario.policy.options = {{"knowledge", "estimate"}};
@@ -172,8 +172,7 @@ TEST(InfoPolicy, DominatesTheBestPaperSeparationOnTable1) {
       Scenario scenario = testing::fig3_scenario(policy);
       scenario.policy.separation_rad = separation_deg * degree;
       const Trajectory trajectory = simulate(scenario);
-      const InformationBasis basis(trajectory.sensing_geometry(),
-                                   scenario.information_options());
+      const InformationBasis basis(trajectory.sensing_geometry(), scenario.information_options());
       best = best.cwiseMax(
           Eigen::Vector3d(basis.eta_hat(basis.epochs(), sigma_hats, 300.0, 1.0 * degree)));
     }

@@ -1,0 +1,42 @@
+"""The info policy from Python: a scenario file and a dict run it, the standoff holds, and the
+planned "estimate" mode says it is not built (NotImplementedError, the bindings' NotYetError)."""
+import pathlib
+
+import pytest
+
+import standoff
+
+REPO = pathlib.Path(__file__).resolve().parents[2]
+
+
+def _dict(**policy):
+    return {"time": {"steps": 60, "step_s": 1.0},
+            "target": {"position_m": [0, 0], "velocity_mps": [10, 0]},
+            "aircraft": [{"position_m": [300, 0], "heading_rad": 1.05},
+                         {"position_m": [0, 300], "heading_rad": 3.14}],
+            "policy": {"name": "info", "standoff_m": 300, "separation_deg": 90,
+                       "horizon_steps": 10, **policy},
+            "sensor": {"range_sigma_m": 52.35, "bearing_sigma_deg": 1.0}}
+
+
+def test_info_runs_from_the_example_file():
+    scenario = standoff.load_scenario(str(REPO / "examples" / "fig3_info.toml"))
+    trajectory = standoff.simulate(scenario)
+    history = standoff.scenario_information(scenario, trajectory)
+    # The hard constraint (exact rollout, no slack) and the example's documented eta_hat_450.
+    assert trajectory.range_m.min() >= 299.0
+    assert history.eta_hat[-1] == pytest.approx(1.013, abs=5e-4)
+
+
+def test_info_runs_from_a_dict_and_is_deterministic():
+    first = standoff.simulate(standoff.Scenario.from_dict(_dict()))
+    second = standoff.simulate(standoff.Scenario.from_dict(_dict()))
+    assert (first.x_m == second.x_m).all() and (first.y_m == second.y_m).all()
+    assert first.range_m.min() >= 299.0
+
+
+def test_bad_info_options_are_refused():
+    with pytest.raises(ValueError, match="policy.horizon_steps"):
+        standoff.simulate(standoff.Scenario.from_dict(_dict(horizon_steps=0)))
+    with pytest.raises(NotImplementedError, match="policy.knowledge"):
+        standoff.simulate(standoff.Scenario.from_dict(_dict(knowledge="estimate")))
