@@ -357,6 +357,11 @@ def _info_sections(tables):
     return outcomes, rows, sensors
 
 
+_INFO_TITLES = {"table1": "Table 1 scenario (target 10 m/s)",
+                "fast_target": "fast target (15 m/s, aircraft 15–25 m/s)",
+                "crosswind": "10 m/s crosswind (target 10 m/s)"}
+
+
 def _sigma_cell(value: float) -> str:
     return "0" if value == 0 else "inf" if math.isinf(value) else f"{value:.4g}"
 
@@ -381,7 +386,7 @@ def _info_html(tables) -> str:
         part = [r for r in rows if r["scenario"] == scenario]
         if not part:
             continue
-        out.append(f"<h3>Dominance, {_e(scenario.replace('_', ' '))} scenario</h3>")
+        out.append(f"<h3>Dominance, {_e(_INFO_TITLES.get(scenario, scenario))}</h3>")
         out.append("<table><tr><th>σ̂</th><th>η̂_450 info</th><th>best paper policy</th>"
                    "<th>η̂_450 best</th><th>margin</th><th>info min r [m]</th><th>verdict</th>"
                    "</tr>")
@@ -433,7 +438,7 @@ def _info_markdown(tables) -> list[str]:
         part = [r for r in rows if r["scenario"] == scenario]
         if not part:
             continue
-        lines += ["", f"### Dominance, {scenario.replace('_', ' ')} scenario", "",
+        lines += ["", f"### Dominance, {_INFO_TITLES.get(scenario, scenario)}", "",
                   "| σ̂ | η̂_450 info | best paper policy | η̂_450 best | margin | info min r [m] "
                   "| verdict |", "|---|---|---|---|---|---|---|"]
         for r in part:

@@ -190,7 +190,8 @@ def test_facts_come_from_the_data_file():
     for policy, row in record["table1"]["rows"].items():
         assert facts.PAPER_TABLE1[policy] == tuple(row[q[0]] for q in facts.TABLE1_QUANTITIES)
     assert facts.SEC4_CROSSINGS == tuple(record["sec4"]["crossings"]["x"])
-    assert set(facts.CAPTIONS) == set(record["figures"])
+    # every paper figure's caption from the file; "info" (beyond the paper) is facts.py's own
+    assert set(facts.CAPTIONS) == set(record["figures"]) | {"info"}
     # installed with the package: the package under test has its own copy beside facts.py
     assert (Path(standoff.__file__).parent / "paper_facts.json").is_file()
 
