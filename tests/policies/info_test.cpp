@@ -1,14 +1,17 @@
 // μ_info (docs/info-policy.md): the hard constraints on random scenarios, determinism, the two
 // prediction paths agreeing, option checks, and dominance over the best μ_gvf / μ_gvf_rad
 // separation on the Table 1 scenario at σ̂ = 0.1, 1 and 10.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
 #include <random>
 
 #include "../simulation/fig3_scenario.hpp"
 #include "policy_checks.hpp"
+#include "run_cli.hpp"
 #include "standoff/error.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/basis.hpp"
@@ -147,6 +150,29 @@ TEST(InfoPolicy, OptionsAreChecked) {
   EXPECT_THROW(simulate(scenario), NotYetError);
   EXPECT_TRUE(find_policy("info").depends_on_sensor);
   EXPECT_FALSE(find_policy("info").places_aircraft);
+}
+
+TEST(InfoPolicy, TheExampleRunsFromTheCliAndTheEstimateModeSaysNotYet) {
+  // The example file (knowledge = "truth") runs; the planned mode is refused with one line naming
+  // the key and exit status 3 (not built yet, docs/design.md).
+  const std::filesystem::path directory = testing::scratch_directory("info_cli");
+  const std::filesystem::path example =
+      std::filesystem::path(STANDOFF_SOURCE_DIR) / "examples" / "fig3_info.toml";
+  const testing::CliResult good =
+      testing::run_cli("simulate " + example.string() + " --out " + (directory / "ok").string());
+  EXPECT_EQ(good.status, 0) << good.output;
+  std::string text = testing::read_text_file(example);
+  const std::string truth = "knowledge = \"truth\"";
+  ASSERT_NE(text.find(truth), std::string::npos);
+  text.replace(text.rfind(truth), truth.size(),
+               "knowledge = \"estimate\"");  // the key, not the comment
+  const std::filesystem::path estimate = directory / "estimate.toml";
+  std::ofstream(estimate) << text;
+  const testing::CliResult refused =
+      testing::run_cli("simulate " + estimate.string() + " --out " + (directory / "no").string());
+  EXPECT_EQ(refused.status, 3) << refused.output;
+  EXPECT_EQ(testing::count_lines(refused.output), 1) << refused.output;
+  EXPECT_THAT(refused.output, ::testing::HasSubstr("policy.knowledge"));
 }
 
 TEST(InfoPolicy, CriterionAFliesWithinTheConstraints) {
