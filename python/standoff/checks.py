@@ -1177,12 +1177,12 @@ INFO_WHY: dict[str, str] = {
     "info.bearings_only": _MYOPIA,
     "info.range_only": _MYOPIA,
     "info.team3": (
-        "With three aircraft the 25 candidates each (5 speeds × 5 radii) give up to 15625 joint choices, more than the 4096 "
+        "With three aircraft the 35 candidates each (7 speeds × 5 radii) give up to 42875 joint choices, more than the 4096 "
         "the policy enumerates, so it improves one aircraft at a time (coordinate ascent), "
         "which can stop where a joint search would go on; with the myopic horizon this leaves "
         "μ_gvf's evenly spaced orbit slightly ahead at some σ̂."),
     "info.team4": (
-        "With four aircraft the 25 candidates each give up to 390625 joint choices, far more than the "
+        "With four aircraft the 35 candidates each give up to 1500625 joint choices, far more than the "
         "4096 the policy enumerates, so it improves one aircraft at a time (coordinate ascent), "
         "which can stop where a joint search would go on; with the myopic horizon this leaves "
         "μ_gvf's evenly spaced orbit slightly ahead at some σ̂."),

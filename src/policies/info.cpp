@@ -397,7 +397,7 @@ PolicyDefinition info_policy_definition() {
        "what the policy predicts from: \"truth\" (the true target state, as the paper's "
        "policies); \"estimate\" (an EKF's estimate, closed loop) is not built yet"},
       policies_detail::heading_gain_key(),
-      {"speed_choices", 5, "",
+      {"speed_choices", 7, "",
        "airspeeds per aircraft, evenly spaced over its speed limits (integer 1 to 21; 1: the "
        "nominal speed)"},
       {"radius_choices", 4, "",
