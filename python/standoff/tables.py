@@ -45,7 +45,8 @@ __all__ = [
 ]
 
 #: Columns that hold text; every other column is numeric.
-TEXT_COLUMNS = frozenset({"policy", "sweep", "quantity", "estimator", "init"})
+TEXT_COLUMNS = frozenset({"policy", "sweep", "quantity", "estimator", "init", "scenario",
+                          "sensor", "best_paper_policy"})
 
 
 @dataclass(frozen=True)
@@ -102,6 +103,18 @@ ARTIFACTS: dict[str, ArtifactSpec] = dict(
               "position_ratio_k10 position_ratio_k50 settled_k",
               "Beyond the paper: is the bound attained? EKF and batch MLE in Monte Carlo "
               "(Table 1 set-up)"),
+        _spec("info_dominance", "scenario sigma_hat eta_hat_info eta_hat_best_gvf "
+              "best_gvf_separation_deg eta_hat_best_gvf_rad best_gvf_rad_separation_deg "
+              "gvf_feasible_separations gvf_rad_feasible_separations best_paper_policy "
+              "eta_hat_best_paper info_margin info_settled_separation_deg info_min_range_m",
+              "Beyond the paper: info against the best gvf / gvf_rad separation, per sigma_hat"),
+        _spec("info_sensors", "scenario sensor aircraft sigma_hat eta_hat_info eta_hat_gvf "
+              "gvf_separation_deg info_settled_separation_deg closed_form_separation_deg "
+              "info_settled_range_m info_min_range_m",
+              "Beyond the paper: info with pure sensors and teams of 3 and 4"),
+        _spec("info_ranges", "scenario sensor sigma_hat aircraft min_range_m "
+              "min_range_minus_standoff_m",
+              "Beyond the paper: minimum range of every aircraft in every info run"),
     ]
 )
 
@@ -118,6 +131,7 @@ FIGURE_ARTIFACTS: dict[str, tuple[str, ...]] = {
     "fig9": ("fig9", "fig9_settling"),
     "fig10": ("fig10",),
     "fig11": ("fig11",),
+    "info": ("info_dominance", "info_sensors"),
 }
 
 

@@ -20,6 +20,7 @@ void ReproduceOptions::validate() const {
   check("--settling-grid-points", settling_grid_points, 2, 401);
   check("--estimator-runs", estimator_runs, 10, 1000000);
   check("--mle-runs", mle_runs, 10, 1000000);
+  check("--info-sigma-points", info_sigma_points, 2, 401);  // one info run per sample
 }
 
 const std::vector<ArtifactInfo>& artifact_catalog() {
@@ -37,6 +38,7 @@ const std::vector<ArtifactInfo>& artifact_catalog() {
       {"estimators",
        "beyond the paper: EKF and batch MLE in Monte Carlo against the CRLB "
        "(Table 1 set-up, 4 policies x sigma_hat 0.1, 1, 10)"},
+      {"info", "beyond the paper: the info policy against the best gvf/gvf_rad separations"},
   };
   return catalog;
 }
@@ -65,6 +67,7 @@ std::vector<Artifact> compute_artifact(const std::string& name, const ReproduceO
   if (name == "fig10") return fig10_moving_target(options);
   if (name == "fig11") return fig11_final_information(options);
   if (name == "estimators") return {estimator_efficiency(options)};
+  if (name == "info") return info_policy_comparison(options);
   std::string allowed;
   for (const auto& info : artifact_catalog()) allowed += (allowed.empty() ? "" : ", ") + info.name;
   throw InputError("artifact", name, "one of " + allowed);

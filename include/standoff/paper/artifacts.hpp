@@ -20,6 +20,7 @@ struct ReproduceOptions {
   // MLE (O(k) per epoch, so ~50× the EKF's cost per run). Standard errors: docs/estimation.md.
   int estimator_runs = 1000;  // 10 … 1000000
   int mle_runs = 100;         // 10 … 1000000
+  int info_sigma_points = 41;     // info_*: σ̂ samples of the info comparison (2 … 401)
   // Called with a short progress message for long computations (may be empty).
   std::function<void(const std::string&)> progress;
 
@@ -61,5 +62,8 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options);
 // initialisation) and the batch MLE in Monte Carlo against the CRLB (estimation/), one row each:
 // RMSE/√CRLB at k = 450 with its standard error, ANEES and its band, divergence, early epochs.
 Artifact estimator_efficiency(const ReproduceOptions& options);
+// Beyond the paper: the info policy against the best gvf / gvf_rad (docs/info-policy.md); three
+// tables, info_dominance, info_sensors and info_ranges.
+std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options);
 
 }  // namespace standoff::paper
