@@ -21,6 +21,11 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tomlplusplus 3 REQUIRED)
 find_package(CLI11 REQUIRED)
+find_package(SQLite3 REQUIRED)
+find_package(Threads REQUIRED)  # results.sqlite of `standoff sweep` (Debian: libsqlite3-dev)
+# MPI is optional: with it the CLI's sweep distributes cases over the processes of mpirun/srun.
+find_package(MPI COMPONENTS CXX QUIET)
+option(STANDOFF_MPI "Build standoff sweep with MPI (needs an MPI implementation, e.g. OpenMPI)" ${MPI_CXX_FOUND})
 
 add_library(standoff_warnings INTERFACE)
 target_compile_options(standoff_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
@@ -42,11 +47,20 @@ target_include_directories(standoff PUBLIC
 # nlohmann_json is public (artifact parameters are JSON); fmt is compiled, so an installed
 # static standoff needs it at link time; toml++ is header-only and private.
 target_link_libraries(standoff PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt
+                      SQLite::SQLite3 Threads::Threads
                       $<BUILD_INTERFACE:tomlplusplus::tomlplusplus> $<BUILD_INTERFACE:standoff_warnings>)
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/standoff/version.hpp @ONLY)
 
 # ---- command-line tool -----------------------------------------------------
 file(GLOB STANDOFF_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/standoff/*.cpp)
+# The MPI driver of `standoff sweep` is the only file that includes mpi.h (none of the library's).
+list(FILTER STANDOFF_APP_SOURCES EXCLUDE REGEX "sweep_mpi\\.cpp$")
+if(STANDOFF_MPI)
+  if(NOT MPI_CXX_FOUND)
+    message(FATAL_ERROR "STANDOFF_MPI=ON but no MPI was found (install libopenmpi-dev)")
+  endif()
+  list(APPEND STANDOFF_APP_SOURCES ${PROJECT_SOURCE_DIR}/apps/standoff/sweep_mpi.cpp)
+endif()
 add_executable(standoff_cli ${STANDOFF_APP_SOURCES})
 set_target_properties(standoff_cli PROPERTIES OUTPUT_NAME standoff)
 target_link_libraries(standoff_cli PRIVATE standoff fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11
@@ -64,6 +78,10 @@ set(STANDOFF_INSTALL_PYTHONDIR "lib/python3/dist-packages" CACHE STRING
 file(RELATIVE_PATH STANDOFF_PYTHON_FROM_BIN /${CMAKE_INSTALL_BINDIR} /${STANDOFF_INSTALL_PYTHONDIR})
 target_compile_definitions(standoff_cli PRIVATE
   STANDOFF_PYTHON_FROM_BIN="${STANDOFF_PYTHON_FROM_BIN}")
+if(STANDOFF_MPI)
+  target_link_libraries(standoff_cli PRIVATE MPI::MPI_CXX)
+  target_compile_definitions(standoff_cli PRIVATE STANDOFF_WITH_MPI=1)
+endif()
 
 # ---- Python ------------------------------------------------------------------
 if(STANDOFF_BUILD_PYTHON)

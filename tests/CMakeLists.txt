@@ -5,7 +5,7 @@ include(GoogleTest)
 add_library(standoff_test_support INTERFACE)
 target_include_directories(standoff_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(standoff_test_support INTERFACE standoff GTest::gtest GTest::gmock GTest::gtest_main
-                      fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
+                      fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus SQLite::SQLite3)
 
 # One executable per test file: tests/<module>/<name>_test.cpp -> test_<module>_<name>.
 file(GLOB_RECURSE STANDOFF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
@@ -23,6 +23,10 @@ foreach(source IN LISTS STANDOFF_TEST_SOURCES)
   add_dependencies(${target} standoff_cli)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
+# The sweep's MPI equality test runs `mpirun -np 2` when the CLI is built with MPI.
+if(STANDOFF_MPI AND TARGET test_cli_sweep)
+  target_compile_definitions(test_cli_sweep PRIVATE STANDOFF_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+endif()
 
 # find_package(standoff) from an install tree: install into a scratch prefix, build and run
 # the consumer project in tests/consumer against it.

@@ -14,6 +14,8 @@ Runner add_simulate_command(CLI::App& app);
 Runner add_policies_command(CLI::App& app);
 Runner add_montecarlo_command(CLI::App& app);
 Runner add_plot_command(CLI::App& app);
+Runner add_sweep_command(CLI::App& app);
+Runner add_recommend_command(CLI::App& app);
 
 // One line on stderr, prefixed with "standoff: ".
 void print_error(const std::string& message);

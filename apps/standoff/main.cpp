@@ -35,7 +35,9 @@ int main(int argc, char** argv) {
       "  standoff simulate examples/fig3_gvf.toml --out out/gvf --plot\n"
       "  standoff plot out/gvf                         run.png/run.svg of a simulate folder\n"
       "  standoff policies                             the policies and their [policy] keys\n"
-      "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc\n\n"
+      "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc\n"
+      "  standoff sweep examples/sweep_fig11.toml --out out/fig11 --threads 2\n"
+      "  standoff recommend examples/recommend_survey_pair.toml --out out/rec --horizon-s 300\n\n"
       "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
       "stderr names the field, the value and what is allowed); 3 capability not built yet;\n"
       "4 rendering failed (the CSV and JSON tables are complete); 1 internal error.\n"
@@ -61,6 +63,12 @@ int main(int argc, char** argv) {
     auto* plot = app.add_subcommand(
         "plot", "draw run.png/run.svg of a simulate folder (tracks, ellipses, criteria)");
     runners[plot] = cli::add_plot_command(*plot);
+    auto* sweep = app.add_subcommand(
+        "sweep", "a design study: scenario keys varied on axes, metrics per case, SQLite + CSV");
+    runners[sweep] = cli::add_sweep_command(*sweep);
+    auto* recommend = app.add_subcommand(
+        "recommend", "which policy, gamma_des and standoff to fly for your scenario (a sweep)");
+    runners[recommend] = cli::add_recommend_command(*recommend);
   }
   try {
     app.parse(argc, argv);

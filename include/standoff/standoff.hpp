@@ -19,4 +19,6 @@
 #include "standoff/scenario.hpp"
 #include "standoff/sensing/sensor_model.hpp"
 #include "standoff/simulation.hpp"
+#include "standoff/studies/sweep.hpp"
+#include "standoff/studies/sweep_spec.hpp"
 #include "standoff/version.hpp"

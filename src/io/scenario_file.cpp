@@ -860,18 +860,13 @@ Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source
 
 Scenario parse_scenario_toml(std::string_view text, std::string_view source_name,
                              std::vector<std::string>& warnings) {
-  toml::table document;
-  try {
-    document = toml::parse(text, source_name);
-  } catch (const toml::parse_error& error) {
-    const toml::source_position& where = error.source().begin;
-    throw InputError(location_prefix(source_name, where.line, where.column) +
-                     std::string(error.description()));
-  }
+  const TomlTree document = parse_toml_tree(text, source_name);
   LocationMap locations;
-  const json tree = toml_to_json(document, "", locations);
+  for (const auto& [path, where] : document.locations) {
+    locations.emplace(path, SourceLocation{where.first, where.second});
+  }
   Reader reader(source_name, &locations);
-  Scenario scenario = reader.read(tree);
+  Scenario scenario = reader.read(document.tree);
   warnings = reader.warnings();
   return scenario;
 }
@@ -886,25 +881,58 @@ Scenario load_scenario(const std::filesystem::path& path) {
   return load_scenario(path, ignored);
 }
 
-Scenario load_scenario(const std::filesystem::path& path, std::vector<std::string>& warnings) {
+std::string read_text_file(const std::filesystem::path& path, std::string_view what) {
   std::error_code status_error;
   if (std::filesystem::is_directory(path, status_error)) {
-    throw InputError("scenario file", path.string(), "is a folder, not a .toml scenario file");
+    throw InputError(what, path.string(), fmt::format("is a folder, not a .toml {}", what));
   }
   std::ifstream file(path, std::ios::binary);
   if (!file) {
     std::error_code error;
     const bool exists = std::filesystem::exists(path, error);
-    throw InputError("scenario file", path.string(),
+    throw InputError(what, path.string(),
                      exists ? "cannot be read (check its permissions)"
-                            : "does not exist (give the path of a .toml scenario file)");
+                            : fmt::format("does not exist (give the path of a .toml {})", what));
   }
   std::ostringstream contents;
   contents << file.rdbuf();
-  if (file.bad()) {
-    throw InputError("scenario file", path.string(), "could not be read to the end");
+  if (file.bad()) throw InputError(what, path.string(), "could not be read to the end");
+  return contents.str();
+}
+
+Scenario load_scenario(const std::filesystem::path& path, std::vector<std::string>& warnings) {
+  return parse_scenario_toml(read_text_file(path, "scenario file"), path.string(), warnings);
+}
+
+std::string TomlTree::prefix(std::string_view key_path) const {
+  std::string path(key_path);
+  while (!path.empty()) {
+    if (const auto found = locations.find(path); found != locations.end()) {
+      return location_prefix(source_name, found->second.first, found->second.second);
+    }
+    const auto cut = path.find_last_of(".[");
+    path.resize(cut == std::string::npos ? 0 : cut);
   }
-  return parse_scenario_toml(contents.str(), path.string(), warnings);
+  return source_name.empty() ? std::string() : fmt::format("{}: ", source_name);
+}
+
+TomlTree parse_toml_tree(std::string_view text, std::string_view source_name) {
+  toml::table document;
+  try {
+    document = toml::parse(text, source_name);
+  } catch (const toml::parse_error& error) {
+    const toml::source_position& where = error.source().begin;
+    throw InputError(location_prefix(source_name, where.line, where.column) +
+                     std::string(error.description()));
+  }
+  LocationMap locations;
+  TomlTree result;
+  result.tree = toml_to_json(document, "", locations);
+  result.source_name = std::string(source_name);
+  for (const auto& [path, where] : locations) {
+    result.locations.emplace(path, std::pair{where.line, where.column});
+  }
+  return result;
 }
 
 nlohmann::json scenario_to_json(const Scenario& scenario) {

@@ -25,7 +25,8 @@ LAYERS = {
     "estimation": 8,  # measurement simulation, EKF/UKF/MLE, Monte Carlo (on simulation, tables)
     "paper": 9,  # builds on analysis (Figs. 5-7) and on the tables
     "io/scenario_file": 10,
-    "standoff": 11,  # the umbrella header
+    "studies": 11,  # sweep specs, the sweep executor and its SQLite store, recommend
+    "standoff": 12,  # the umbrella header
 }
 PEERS: set = set()  # modules on one layer that must not include each other (none today)
 

@@ -9,11 +9,14 @@
 // speed_limits_mps", 1-based aircraft index), the value and what is allowed; unknown keys get
 // a "did you mean" suggestion. Range checks are Scenario::validate()'s, so a C++ struct, a
 // Python dict and a TOML file with the same mistake get the same message.
+#include <cstdint>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 #include "standoff/scenario.hpp"
@@ -50,5 +53,26 @@ Scenario parse_scenario_json(const nlohmann::json& tree, std::string_view source
 // accepts it back and gives the same scenario (degrees are written so that they convert back
 // to the same radians whenever a double allows it). Does not validate.
 nlohmann::json scenario_to_json(const Scenario& scenario);
+
+// A TOML document as the JSON tree the readers take (inf and nan kept), with where each node
+// starts, keyed by its key path ("aircraft[2].position_m", 1-based array indices). Other files
+// built on scenarios (sweep specs, studies/) read TOML through it so that their messages are
+// located the same way.
+struct TomlTree {
+  nlohmann::json tree;
+  std::string source_name;
+  std::unordered_map<std::string, std::pair<std::uint32_t, std::uint32_t>> locations;
+
+  // "<source>:<line>:<column>: " of key_path or of its nearest located parent; "<source>: "
+  // when none is located ("" when source_name is empty too).
+  std::string prefix(std::string_view key_path) const;
+};
+
+// Parses TOML text; broken TOML throws InputError "<source>:<line>:<column>: <description>".
+TomlTree parse_toml_tree(std::string_view text, std::string_view source_name);
+
+// The whole content of a text file; InputError naming `what` (e.g. "scenario file") and the path
+// when it is a folder, missing or unreadable.
+std::string read_text_file(const std::filesystem::path& path, std::string_view what);
 
 }  // namespace standoff

@@ -1,0 +1,220 @@
+// `standoff recommend SCENARIO.toml --out DIR`: which policy, γ_des and standoff to fly
+// (docs/recommend.md).
+#include "standoff/studies/recommend.hpp"
+
+#include <fmt/format.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+
+#include "commands.hpp"
+#include "python_runner.hpp"
+#include "standoff/error.hpp"
+#include "standoff/io/scenario_file.hpp"
+#include "standoff/io/table.hpp"
+#include "standoff/version.hpp"
+#include "sweep.hpp"
+
+namespace standoff::cli {
+namespace {
+
+struct RecommendArguments {
+  std::string scenario_path;
+  std::string out;
+  double horizon_s = 0.0;
+  std::string criterion = "rho_max";
+  double target_m = 0.0;
+  std::vector<std::string> vary;
+  int vary_points = 3;
+  std::string aggregate = "worst";
+  std::vector<std::string> policies;
+  std::vector<double> separations_deg;
+  std::vector<double> standoff_factors;
+  int threads = 1;
+  bool plot = true;
+  bool resume = false;
+};
+
+studies::UncertainRange parse_vary(const std::string& text) {
+  const auto equals = text.find('=');
+  const auto colon = text.find(':', equals == std::string::npos ? 0 : equals);
+  const auto fail = [&]() {
+    throw InputError("--vary", text,
+                     "must be KEY=LOW:HIGH, e.g. target.speed_mps=0:12 or wind.from_deg=0:360");
+  };
+  if (equals == std::string::npos || colon == std::string::npos || equals == 0) fail();
+  studies::UncertainRange range;
+  range.key = text.substr(0, equals);
+  try {
+    std::size_t used = 0;
+    const std::string low = text.substr(equals + 1, colon - equals - 1);
+    const std::string high = text.substr(colon + 1);
+    range.low = std::stod(low, &used);
+    if (used != low.size()) fail();
+    range.high = std::stod(high, &used);
+    if (used != high.size()) fail();
+  } catch (const std::logic_error&) {
+    fail();
+  }
+  return range;
+}
+
+}  // namespace
+
+Runner add_recommend_command(CLI::App& app) {
+  auto arguments = std::make_shared<RecommendArguments>();
+  app.footer(
+      "Which policy, phase separation gamma_des and standoff should your pair of aircraft fly?\n"
+      "Takes your scenario (aircraft, sensor, target, wind; its policy.standoff_m is the\n"
+      "MINIMUM standoff) and sweeps policy x gamma_des x standoff (the minimum x 1, 1.0125,\n"
+      "1.025, 1.05, 1.1, 1.2) x the uncertain parameters (--vary), both aircraft starting on the\n"
+      "orbit gamma_des apart. Ranks the candidates by the criterion at the horizon, worst case\n"
+      "(or mean) over the uncertainty; a candidate is admissible when its policy is flyable and\n"
+      "no aircraft comes inside the minimum in any case. rad and ideal place aircraft (break\n"
+      "the limits): they are shown as references, never recommended.\n"
+      "Criteria: rho_max (smallest final rho_max, m; default), eta_hat (largest final\n"
+      "det J / det J_ideal with the ideal pair at the minimum standoff), time_to_m (shortest\n"
+      "time until rho_max <= --target-m).\n"
+      "Writes DIR/recommendation.csv (every candidate, ranked), DIR/recommendation.json (the\n"
+      "answer, the binding constraint, the best per policy), DIR/recommendation.png/.svg (the\n"
+      "criterion against gamma_des per policy at the recommended standoff) and DIR/sweep/ (the\n"
+      "sweep database results.sqlite and results.csv it used; see standoff sweep --help).\n"
+      "Examples:\n"
+      "  standoff recommend examples/recommend_survey_pair.toml --out out/rec --horizon-s 300\n"
+      "  standoff recommend my.toml --out out/rec --vary target.speed_mps=0:12 \\\n"
+      "      --vary wind.from_deg=0:360 --criterion time_to_m --target-m 5\n"
+      "Exit status: 0 done, 2 bad scenario or arguments, 4 plotting failed (tables complete).");
+  app.add_option("scenario", arguments->scenario_path, "your scenario (TOML), two aircraft")
+      ->required()
+      ->type_name("SCENARIO.toml");
+  app.add_option("--out", arguments->out, "output folder (created if missing)")
+      ->required()
+      ->type_name("DIR");
+  app.add_option("--horizon-s", arguments->horizon_s,
+                 "time at which the criterion is taken (default: the scenario's duration)")
+      ->type_name("S");
+  app.add_option("--criterion", arguments->criterion, "rho_max (default), eta_hat or time_to_m")
+      ->type_name("NAME");
+  app.add_option("--target-m", arguments->target_m, "rho_max to reach for time_to_m (m)")
+      ->type_name("X");
+  app.add_option("--vary", arguments->vary,
+                 "an uncertain parameter KEY=LOW:HIGH (a sweep key; target.speed_mps keeps the "
+                 "target's direction, wind.from_deg the wind's speed); repeatable")
+      ->type_name("KEY=LO:HI");
+  app.add_option("--vary-points", arguments->vary_points,
+                 "samples per uncertain range, ends included (default 3)")
+      ->type_name("N");
+  app.add_option("--aggregate", arguments->aggregate,
+                 "worst (default) or mean over the uncertainty")
+      ->type_name("HOW");
+  app.add_option("--policies", arguments->policies,
+                 "policies to try (default gvf gvf_rad rad ideal)")
+      ->type_name("NAME");
+  app.add_option("--separations-deg", arguments->separations_deg,
+                 "gamma_des values to try (default 0, 15, ..., 180)")
+      ->type_name("DEG");
+  app.add_option("--standoff-factors", arguments->standoff_factors,
+                 "standoffs to try as multiples (>= 1) of the scenario's standoff_m")
+      ->type_name("F");
+  app.add_option("--threads", arguments->threads, "worker threads (results do not depend on it)")
+      ->type_name("T");
+  app.add_flag("--resume", arguments->resume, "finish an interrupted recommend in --out");
+  app.add_flag("!--no-plot", arguments->plot, "do not draw recommendation.png/.svg");
+
+  return [arguments]() -> int {
+    using namespace studies;
+    const RecommendArguments& a = *arguments;
+    const Scenario scenario = load_scenario(a.scenario_path);  // located errors first
+    const TomlTree tree =
+        parse_toml_tree(read_text_file(a.scenario_path, "scenario file"), a.scenario_path);
+    RecommendRequest request;
+    if (a.horizon_s != 0.0) request.horizon_s = a.horizon_s;
+    if (a.criterion == "rho_max") {
+      request.criterion = RecommendCriterion::rho_max;
+    } else if (a.criterion == "eta_hat") {
+      request.criterion = RecommendCriterion::eta_hat;
+    } else if (a.criterion == "time_to_m") {
+      request.criterion = RecommendCriterion::time_to_m;
+    } else {
+      throw InputError("--criterion", a.criterion, "must be rho_max, eta_hat or time_to_m");
+    }
+    if (a.target_m != 0.0) request.target_m = a.target_m;
+    for (const std::string& text : a.vary) request.vary.push_back(parse_vary(text));
+    request.vary_points = a.vary_points;
+    if (a.aggregate != "worst" && a.aggregate != "mean") {
+      throw InputError("--aggregate", a.aggregate, "must be worst or mean");
+    }
+    request.use_mean = a.aggregate == "mean";
+    if (!a.policies.empty()) request.policies = a.policies;
+    if (!a.separations_deg.empty()) request.separations_deg = a.separations_deg;
+    if (!a.standoff_factors.empty()) request.standoff_factors = a.standoff_factors;
+    const SweepPlan plan = plan_sweep(recommend_spec(tree.tree, a.scenario_path, request));
+    const std::filesystem::path out(a.out);
+    prepare_output_directory(out);
+    std::error_code ignored;
+    std::filesystem::remove(out / "recommendation.json", ignored);
+    const std::string sweep_dir = (out / "sweep").string();
+    const bool show_progress = ::isatty(::fileno(stderr)) != 0;
+    run_sweep_serial(plan, sweep_dir, a.threads, a.resume, show_progress);
+
+    const ResultStore store(out / "sweep" / "results.sqlite", plan, true);
+    const std::vector<CaseResult> results = store.read();
+    const Recommendation recommendation =
+        recommend(plan, results, scenario.policy.standoff_m, request);
+    write_file_atomically(out / "recommendation.csv", recommendation.table.to_csv());
+
+    // The ranked table, top ten admissible candidates and the references.
+    const Table& table = recommendation.table;
+    const std::string value_column = table.names()[6];
+    std::cout << fmt::format("{:>4}  {:<8} {:>9} {:>10}  {:<22} {:>14} {:>12}\n", "rank", "policy",
+                             "gamma_deg", "standoff_m", "flyable", value_column.substr(0, 14),
+                             "closest_m");
+    int shown = 0;
+    for (std::size_t r = 0; r < table.rows() && shown < 12; ++r) {
+      const bool reference = table.text("flyable")[r] != "yes";
+      const bool admissible = !reference && table.numbers("respects_minimum")[r] == 1.0 &&
+                              table.text("status")[r] == "ok";
+      if (!admissible && !(reference && shown < 12)) continue;
+      if (reference && r > 40) continue;
+      ++shown;
+      std::cout << fmt::format(
+          "{:>4}  {:<8} {:>9} {:>10}  {:<22} {:>14.4g} {:>12.1f}\n", table.numbers("rank")[r],
+          table.text("policy")[r], format_value(table.numbers("separation_deg")[r]),
+          format_value(table.numbers("standoff_m")[r]), table.text("flyable")[r],
+          table.numbers(value_column)[r], table.numbers("closest_range_m")[r]);
+    }
+    std::cout << "\n" << recommendation.answer << "\n" << recommendation.binding << "\n";
+
+    nlohmann::json record = recommendation.record;
+    record["standoff_version"] = kVersion;
+    record["scenario_file"] = a.scenario_path;
+    record["scenario"] = scenario_to_json(scenario);
+    record["grid"] = {{"policies", request.policies},
+                      {"separations_deg", request.separations_deg},
+                      {"standoff_factors", request.standoff_factors}};
+    record["sweep_database"] = "sweep/results.sqlite";
+    record["files"] = {"recommendation.csv", "sweep/results.sqlite", "sweep/results.csv"};
+    int status = 0;
+    if (a.plot) {
+      try {
+        status = run_python_module("standoff.recommend_plot", {a.out});
+      } catch (const Error& error) {
+        print_error(
+            fmt::format("plotting failed: {}; the tables in {} are complete", error.what(), a.out));
+        status = 4;
+      }
+      if (status != 0 && status != 4) {
+        print_error(
+            fmt::format("plotting failed (python exit status {}); tables complete", status));
+        status = 4;
+      }
+      if (status == 0) record["files"].push_back("recommendation.png");
+    }
+    write_file_atomically(out / "recommendation.json", record.dump(2) + "\n");  // last
+    print_progress(fmt::format("recommend: wrote {}", (out / "recommendation.json").string()));
+    return status;
+  };
+}
+
+}  // namespace standoff::cli

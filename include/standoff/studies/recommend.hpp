@@ -1,0 +1,75 @@
+#pragma once
+// `standoff recommend` (docs/recommend.md): which policy, phase separation γ_des and standoff
+// should a pair of aircraft fly for the user's scenario? A sweep over policy × γ_des × standoff
+// (≥ the scenario's standoff_m, which is the user's minimum) × the uncertain parameters, ranked
+// by a criterion at a horizon, worst case (or mean) over the uncertainty.
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "standoff/io/table.hpp"
+#include "standoff/studies/sweep.hpp"
+
+namespace standoff::studies {
+
+enum class RecommendCriterion {
+  eta_hat,   // largest final η̂ against the ideal pair at the user's minimum standoff
+  rho_max,   // smallest final ρ_max (m)
+  time_to_m  // shortest time until ρ_max ≤ target_m (s)
+};
+
+// An uncertain parameter: a sweep key (target.speed_mps, wind.from_deg, ...) over [low, high].
+struct UncertainRange {
+  std::string key;
+  double low = 0.0, high = 0.0;
+};
+
+struct RecommendRequest {
+  std::optional<double> horizon_s;  // default: the scenario's duration
+  RecommendCriterion criterion = RecommendCriterion::rho_max;
+  std::optional<double> target_m;  // time_to_m: the ρ_max to reach (m)
+  std::vector<UncertainRange> vary;
+  int vary_points = 3;    // samples per uncertain range, ends included
+  bool use_mean = false;  // rank by the mean over the uncertainty instead of the worst case
+  std::vector<std::string> policies{"gvf", "gvf_rad", "rad", "ideal"};
+  std::vector<double> separations_deg{0, 15, 30, 45, 60, 75, 90, 105, 120, 135, 150, 165, 180};
+  // Standoffs tried: the minimum times these factors.
+  std::vector<double> standoff_factors{1.0, 1.0125, 1.025, 1.05, 1.1, 1.2};
+
+  void validate() const;  // InputError naming --horizon-s, --criterion, --vary, ...
+};
+
+// The sweep the request needs: the scenario tree (a scenario file's TOML as JSON) with both
+// aircraft started on the orbit (aircraft 1 at its own polar angle, aircraft 2 γ_des ahead), the
+// horizon applied, and the axes policy.name × (policy.separation_deg with aircraft 2's start) ×
+// policy.standoff_m × the uncertain ranges. Throws InputError for a team that is not a pair.
+SweepSpec recommend_spec(const nlohmann::json& scenario_tree, const std::string& source_name,
+                         const RecommendRequest& request);
+
+// One candidate (policy, γ_des, standoff) aggregated over the uncertainty.
+struct Candidate {
+  std::string policy;
+  double separation_deg = 0.0;
+  double standoff_m = 0.0;
+  bool flyable = true;           // false for a policy that places aircraft (rad, ideal)
+  bool ok = true;                // every uncertain case ran
+  double value = 0.0;            // the criterion, worst or mean over the uncertainty
+  double closest_range_m = 0.0;  // smallest range of any aircraft in any case
+  bool respects_minimum = true;  // closest_range_m ≥ the scenario's standoff_m
+  std::string error;             // of the first failed case
+};
+
+struct Recommendation {
+  std::vector<Candidate> ranked;  // flyable and respecting the minimum first, best first
+  std::optional<Candidate> best;  // the recommendation (flyable, respects the minimum)
+  std::string answer;             // the plain sentence
+  std::string binding;            // which constraint binds, one sentence
+  nlohmann::json record;          // recommendation.json
+  Table table;                    // recommendation.csv: every candidate
+};
+
+Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> results,
+                         double minimum_standoff_m, const RecommendRequest& request);
+
+}  // namespace standoff::studies

@@ -1,0 +1,257 @@
+// Sweep specs: axes, zip groups, metrics, [montecarlo], located errors; the expansion into cases
+// and their validation (studies/sweep_spec.hpp, studies/sweep.hpp).
+#include "standoff/studies/sweep_spec.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "run_cli.hpp"
+#include "standoff/error.hpp"
+#include "standoff/io/scenario_file.hpp"
+#include "standoff/studies/sweep.hpp"
+
+namespace standoff::studies {
+namespace {
+
+using ::testing::HasSubstr;
+
+const std::string kBase =
+    std::string("base = \"") + STANDOFF_SOURCE_DIR + "/examples/fig3_gvf.toml\"\n";
+
+SweepSpec parse(const std::string& text) {
+  return parse_sweep_spec(text, "sweep.toml", std::filesystem::path("."));
+}
+
+std::string error_of(const std::string& text) {
+  try {
+    plan_sweep(parse(text));
+  } catch (const InputError& error) {
+    return error.what();
+  }
+  return "no error";
+}
+
+TEST(SweepSpec, AxesCombineAsACartesianProductFirstSlowest) {
+  const SweepPlan plan = plan_sweep(parse(kBase + R"(
+[[axis]]
+key = "policy.name"
+values = ["gvf", "rad"]
+[[axis]]
+key = "policy.separation_deg"
+linspace = [0, 90, 3]
+)"));
+  ASSERT_EQ(plan.cases.size(), 6u);
+  // The base's gvf gains (phase_gain) are dropped for rad, which has no such key.
+  for (const SweepCase& c : plan.cases) EXPECT_TRUE(c.scenario) << c.error;
+  EXPECT_EQ(plan.axis_columns, (std::vector<std::string>{"policy.name", "policy.separation_deg"}));
+  EXPECT_EQ(plan.cases[0].values[0], "gvf");
+  EXPECT_EQ(plan.cases[2].values[1], 90.0);
+  EXPECT_EQ(plan.cases[3].values[0], "rad");
+  EXPECT_EQ(plan.cases[4].values[1], 45.0);
+  ASSERT_TRUE(plan.cases[5].scenario);
+  EXPECT_EQ(plan.cases[5].scenario->policy.name, "rad");
+  // Degrees as the scenario reader converts them (value · π/180).
+  EXPECT_EQ(plan.cases[5].scenario->policy.separation_rad, 90.0 * M_PI / 180.0);
+}
+
+TEST(SweepSpec, LinspaceAndLogspaceHaveExactEndsAndTheFig11Spacing) {
+  const SweepSpec spec = parse(kBase + R"(
+[[axis]]
+key = "sensor.sigma_hat"
+logspace = [0.01, 100, 101]
+[[axis]]
+key = "time.step_s"
+linspace = [0.5, 1.5, 4]
+)");
+  const auto& sigma = spec.dimensions[0].axes[0].values;
+  ASSERT_EQ(sigma.size(), 101u);
+  // Reference: paper::fig11's own formula, 10^(−2 + 4 i/(n − 1)) with the ends exact.
+  for (int i = 0; i < 101; ++i) {
+    const double expected = i == 0 ? 1e-2 : i == 100 ? 1e2 : std::pow(10.0, -2.0 + 4.0 * i / 100);
+    EXPECT_EQ(sigma[static_cast<std::size_t>(i)].get<double>(), expected) << i;
+  }
+  const auto& step = spec.dimensions[1].axes[0].values;
+  EXPECT_EQ(step.front().get<double>(), 0.5);
+  EXPECT_EQ(step.back().get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(step[1].get<double>(), 0.5 + 1.0 / 3.0);
+}
+
+TEST(SweepSpec, ZipGroupsVaryTogether) {
+  const SweepPlan plan = plan_sweep(parse(kBase + R"(
+[[axis]]
+key = "policy.name"
+values = ["gvf", "gvf_rad"]
+[[zip]]
+[[zip.axis]]
+key = "sensor.range_sigma_m"
+values = [10, 20, 40]
+[[zip.axis]]
+key = "sensor.bearing_sigma_deg"
+values = [0.5, 1, 2]
+)"));
+  ASSERT_EQ(plan.cases.size(), 6u);
+  for (const SweepCase& c : plan.cases) {
+    ASSERT_TRUE(c.scenario) << c.error;
+    // σ_R / σ_θ fixed: σ̂ is the same in every case.
+    EXPECT_NEAR(c.scenario->sensor.range_sigma_m / c.scenario->sensor.bearing_sigma_rad,
+                20.0 / (M_PI / 180.0), 1e-9);
+  }
+  EXPECT_THAT(error_of(kBase + R"(
+[[zip]]
+[[zip.axis]]
+key = "sensor.range_sigma_m"
+values = [10, 20, 40]
+[[zip.axis]]
+key = "sensor.bearing_sigma_deg"
+values = [0.5, 1]
+)"),
+              HasSubstr("zip[1].axis[2]"));
+}
+
+TEST(SweepSpec, SigmaHatSetsTheRangeNoiseFromTheCasesStandoff) {
+  const SweepPlan plan = plan_sweep(parse(kBase + R"(
+[[axis]]
+key = "policy.standoff_m"
+values = [300, 600]
+[[axis]]
+key = "sensor.sigma_hat"
+values = [0.1, 0]
+)"));
+  ASSERT_EQ(plan.cases.size(), 4u);
+  // σ_R = r_min σ_θ / σ̂ (docs/design.md), with the case's own r_min; σ̂ = 0 is bearings only.
+  EXPECT_DOUBLE_EQ(plan.cases[0].scenario->sensor.range_sigma_m, 300.0 * (M_PI / 180.0) / 0.1);
+  EXPECT_TRUE(std::isinf(plan.cases[1].scenario->sensor.range_sigma_m));
+  EXPECT_DOUBLE_EQ(plan.cases[2].scenario->sensor.range_sigma_m, 600.0 * (M_PI / 180.0) / 0.1);
+}
+
+TEST(SweepSpec, WildcardAndDegreeRadianTwins) {
+  const SweepPlan plan = plan_sweep(parse(kBase + R"(
+[[axis]]
+key = "aircraft[*].nominal_speed_mps"
+values = [18, 22]
+[[axis]]
+key = "policy.separation_rad"
+values = [1.0]
+)"));
+  ASSERT_TRUE(plan.cases[1].scenario) << plan.cases[1].error;
+  for (const AircraftSpec& aircraft : plan.cases[1].scenario->aircraft) {
+    EXPECT_EQ(aircraft.nominal_speed_mps, 22.0);
+  }
+  // The base's separation_deg is replaced, not contradicted.
+  EXPECT_EQ(plan.cases[1].scenario->policy.separation_rad, 1.0);
+}
+
+TEST(SweepSpec, InvalidCasesAreRecordedNotFatal) {
+  const SweepPlan plan = plan_sweep(parse(kBase + R"(
+[[axis]]
+key = "policy.standoff_m"
+values = [300, -5, 400]
+)"));
+  ASSERT_EQ(plan.cases.size(), 3u);
+  EXPECT_TRUE(plan.cases[0].scenario);
+  EXPECT_FALSE(plan.cases[1].scenario);
+  EXPECT_THAT(plan.cases[1].error, HasSubstr("case 1 (policy.standoff_m = -5)"));
+  EXPECT_THAT(plan.cases[1].error, HasSubstr("policy.standoff_m = -5"));
+  EXPECT_TRUE(plan.cases[2].scenario);
+  const CaseResult result = run_case(plan, 1);
+  EXPECT_EQ(result.status, CaseStatus::invalid);
+  EXPECT_TRUE(std::isnan(result.metrics[0]));
+}
+
+TEST(SweepSpec, SpecMistakesAreLocatedAndNamed) {
+  EXPECT_THAT(error_of(kBase + "[[axs]]\nkey = \"policy.name\"\nvalues = [\"gvf\"]\n"),
+              HasSubstr("sweep.toml:2:1: axs = "));
+  EXPECT_THAT(error_of(kBase + "[[axs]]\nkey = \"policy.name\"\nvalues = [\"gvf\"]\n"),
+              HasSubstr("did you mean \"axis\""));
+  EXPECT_THAT(error_of(kBase + "[[axis]]\nkey = \"policy.separation_deg\"\nlinspace = [0, 90]\n"),
+              HasSubstr("sweep.toml:4:12: axis[1].linspace = [0,90]: must be [from, to, n]"));
+  EXPECT_THAT(error_of(kBase + "[[axis]]\nkey = \"sensor.sigma_hat\"\nlogspace = [0, 1, 3]\n"),
+              HasSubstr("not exponents"));
+  EXPECT_THAT(
+      error_of(kBase + "metrics = [\"final_eta\"]\n"),
+      HasSubstr("metrics[1] = \"final_eta\": unknown metric; did you mean \"final_eta_hat\"?"));
+  EXPECT_THAT(error_of(kBase + "metrics = [\"time_to_rho_max_s\"]\n"),
+              HasSubstr("needs its threshold in metres"));
+  EXPECT_THAT(error_of(kBase + "metrics = [\"montecarlo_anees\"]\n"), HasSubstr("[montecarlo]"));
+  EXPECT_THAT(error_of("[[axis]]\nkey = \"policy.name\"\nvalues = [\"gvf\"]\n"),
+              HasSubstr("base: required key is missing"));
+  // A key the scenario does not have is the spec's mistake (it would make every case invalid).
+  EXPECT_THAT(error_of(kBase + "[[axis]]\nkey = \"policy.standof_m\"\nvalues = [300]\n"),
+              HasSubstr("axis policy.standof_m"));
+  EXPECT_THAT(error_of(kBase + "[[axis]]\nkey = \"aircraft[3].altitude_m\"\nvalues = [0]\n"),
+              HasSubstr("the base scenario has 2 aircraft"));
+  EXPECT_THAT(error_of(kBase + "[[axis]]\nkey = \"aircraft[0].altitude_m\"\nvalues = [0]\n"),
+              HasSubstr("1-based"));
+  EXPECT_THAT(error_of(kBase + "[[axis]]\nkey = \"policy.name\"\nvalues = [\"gvf\"]\n"
+                               "[[axis]]\nkey = \"policy.name\"\nvalues = [\"rad\"]\n"),
+              HasSubstr("each key may be varied by one axis only"));
+  // TOML syntax errors keep toml++'s location.
+  EXPECT_THAT(error_of(kBase + "[[axis]\n"), HasSubstr("sweep.toml:2:"));
+}
+
+TEST(SweepSpec, BaseFileIsRelativeToTheSpecAndRefusedWithoutAFolder) {
+  const auto dir = standoff::testing::scratch_directory("sweep-spec-base");
+  std::filesystem::create_directories(dir / "specs");
+  std::filesystem::copy_file(std::filesystem::path(STANDOFF_SOURCE_DIR) / "examples/fig3_rad.toml",
+                             dir / "specs/mine.toml");
+  { std::ofstream(dir / "specs/sweep.toml") << "base = \"mine.toml\"\n"; }
+  const SweepSpec spec = load_sweep_spec(dir / "specs/sweep.toml");
+  EXPECT_EQ(spec.base["policy"]["name"], "rad");
+  EXPECT_EQ(spec.case_count(), 1u);
+  try {
+    parse_sweep_spec("base = \"mine.toml\"\n", "fuzz", std::nullopt);
+    ADD_FAILURE() << "a file base without a folder was accepted";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(),
+                HasSubstr("fuzz:1:8: base = \"mine.toml\": a base file is not allowed"));
+  }
+  try {
+    parse_sweep_spec("base = \"missing.toml\"\n", "s", dir / "specs");
+    ADD_FAILURE() << "a missing base file was accepted";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("does not exist"));
+  }
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SweepSpec, InlineBaseAndCanonicalFormRoundTrip) {
+  const std::string text = R"(
+metrics = ["final_rho_max_m", "time_to_rho_max_s:2.5"]
+[base.time]
+step_s = 1
+steps = 20
+[base.target]
+position_m = [0, 0]
+velocity_mps = [0, 0]
+[[base.aircraft]]
+position_m = [300, 0]
+heading_rad = 1.5707963267948966
+[[base.aircraft]]
+position_m = [0, 300]
+heading_rad = 3.141592653589793
+[base.policy]
+name = "gvf"
+standoff_m = 300
+separation_deg = 90
+[base.sensor]
+range_sigma_m = "inf"
+bearing_sigma_deg = 1
+[[axis]]
+key = "policy.separation_deg"
+values = [60, 90]
+)";
+  const SweepSpec spec = parse_sweep_spec(text, "inline", std::nullopt);
+  const SweepSpec again = parse_sweep_spec_json(spec.canonical(), "canonical", std::nullopt);
+  EXPECT_EQ(again.canonical(), spec.canonical());
+  const SweepPlan plan = plan_sweep(again);
+  ASSERT_TRUE(plan.cases[0].scenario) << plan.cases[0].error;
+  EXPECT_TRUE(std::isinf(plan.cases[0].scenario->sensor.range_sigma_m));  // "inf" survives
+  EXPECT_EQ(plan.metric_columns,
+            (std::vector<std::string>{"final_rho_max_m", "time_to_rho_max_2p5m_s"}));
+}
+
+}  // namespace
+}  // namespace standoff::studies
