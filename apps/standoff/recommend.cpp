@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 
@@ -171,16 +172,25 @@ Runner add_recommend_command(CLI::App& app) {
                              "gamma_deg", "standoff_m", "flyable", value_column.substr(0, 14),
                              "closest_m");
     int shown = 0;
-    for (std::size_t r = 0; r < table.rows() && shown < 12; ++r) {
+    std::vector<std::string> references_shown;
+    for (std::size_t r = 0; r < table.rows(); ++r) {
       const bool reference = table.text("flyable")[r] != "yes";
       const bool admissible = !reference && table.numbers("respects_minimum")[r] == 1.0 &&
                               table.text("status")[r] == "ok";
-      if (!admissible && !(reference && shown < 12)) continue;
-      if (reference && r > 40) continue;
-      ++shown;
+      const std::string& policy = table.text("policy")[r];
+      // The ten best admissible candidates, and the best row of each reference policy.
+      bool show = admissible && shown < 10;
+      if (reference && table.text("status")[r] == "ok" &&
+          std::find(references_shown.begin(), references_shown.end(), policy) ==
+              references_shown.end()) {
+        references_shown.push_back(policy);
+        show = true;
+      }
+      if (!show) continue;
+      shown += admissible;
       std::cout << fmt::format(
           "{:>4}  {:<8} {:>9} {:>10}  {:<22} {:>14.4g} {:>12.1f}\n", table.numbers("rank")[r],
-          table.text("policy")[r], format_value(table.numbers("separation_deg")[r]),
+          policy, format_value(table.numbers("separation_deg")[r]),
           format_value(table.numbers("standoff_m")[r]), table.text("flyable")[r],
           table.numbers(value_column)[r], table.numbers("closest_range_m")[r]);
     }

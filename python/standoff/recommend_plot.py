@@ -38,7 +38,7 @@ def plot_recommendation(directory: str | Path):
     fig = figures._new_figure(6.0, 3.8)
     ax = fig.add_subplot(1, 1, 1)
     policies = list(dict.fromkeys(table["policy"].tolist()))
-    colours = list(figures.OKABE_ITO.values())[1:]
+    colours = list(figures.SERIES_COLOURS)
     for number, policy in enumerate(policies):
         rows = (table["policy"] == policy) & (table["standoff_m"] == standoff) & \
                (table["status"] == "ok")
@@ -47,15 +47,18 @@ def plot_recommendation(directory: str | Path):
         order = np.argsort(table["separation_deg"][rows])
         flyable = str(table["flyable"][rows][0]) == "yes"
         ax.plot(table["separation_deg"][rows][order], table[value_name][rows][order],
-                color=colours[number % len(colours)], linestyle="-" if flyable else "--",
+                color=figures.POLICY_COLOURS.get(policy, colours[number % len(colours)]),
+                linestyle="-" if flyable else "--",
                 marker="o", markersize=3,
-                label=policy if flyable else f"{policy} (reference, not flyable)")
+                label=figures.POLICY_LABELS.get(policy, policy)
+                + ("" if flyable else " (reference, not flyable)"))
     best = table["rank"] == 1
     ax.plot(table["separation_deg"][best], table[value_name][best], marker="*", markersize=14,
             color="black", linestyle="none", label="recommended")
     ax.set_xlabel(r"$\gamma_{des}$ [deg]")
-    ax.set_ylabel(label + ("" if aggregate == "worst" and "worst" not in label else ""))
-    ax.set_title(f"{aggregate} case over the uncertainty, standoff {standoff:g} m", fontsize=9)
+    ax.set_ylabel(label)
+    ax.set_title(f"{aggregate} over the uncertain cases, at the recommended standoff "
+                 f"{standoff:g} m", fontsize=9)
     ax.set_xticks(np.arange(0, 181, 30))
     ax.grid(True, alpha=0.3)
     ax.legend(fontsize=8)

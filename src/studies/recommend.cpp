@@ -132,7 +132,10 @@ SweepSpec recommend_spec(const nlohmann::json& scenario_tree, const std::string&
   }
   spec["metrics"] = metrics;
   json standoffs = json::array();
-  for (const double factor : request.standoff_factors) standoffs.push_back(minimum_m * factor);
+  for (const double factor : request.standoff_factors) {
+    // 410 m, not 409.99999999999994 m (400 × 1.025): rounded to the micrometre.
+    standoffs.push_back(std::round(minimum_m * factor * 1e6) / 1e6);
+  }
   json axes = json::array({{{"key", "policy.name"}, {"values", request.policies}},
                            {{"key", "policy.standoff_m"}, {"values", standoffs}}});
   for (const UncertainRange& range : request.vary) {
