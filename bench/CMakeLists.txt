@@ -7,4 +7,5 @@ foreach(source IN LISTS STANDOFF_BENCH_SOURCES)
   add_executable(bench_${stem} ${source})
   target_link_libraries(bench_${stem} PRIVATE standoff benchmark::benchmark benchmark::benchmark_main
                         standoff_warnings)
+  target_compile_definitions(bench_${stem} PRIVATE STANDOFF_BENCH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endforeach()

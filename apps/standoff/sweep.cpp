@@ -94,6 +94,11 @@ std::size_t export_results(const std::filesystem::path& out, double elapsed_s, i
 
 Runner add_sweep_command(CLI::App& app) {
   auto arguments = std::make_shared<SweepArguments>();
+  std::string metric_names;
+  for (const studies::MetricInfo& info : studies::metric_catalog()) {
+    metric_names += fmt::format("{}{}{}", metric_names.empty() ? "" : ", ", info.name,
+                                info.takes_threshold ? "[:X]" : "");
+  }
   app.footer(
       "Run a design study: a base scenario varied along axes (scenario keys), every case\n"
       "simulated and measured. The spec (TOML; docs/sweeps.md, examples/sweep_*.toml):\n"
@@ -109,6 +114,9 @@ Runner add_sweep_command(CLI::App& app) {
       "  logspace = [0.01, 100, 9]          # from, to (values, not exponents), n; or linspace\n"
       "  [[zip]]                            # keys that vary together\n"
       "  [[zip.axis]] ... [[zip.axis]] ...\n"
+      "Metrics (definitions and units: docs/sweeps.md): " +
+      metric_names +
+      ".\n"
       "Every case is validated before any runs; an invalid case is recorded with its error.\n"
       "Writes:\n"
       "  DIR/results.sqlite  the spec and one row per case (axis values, metrics, status, error,\n"

@@ -109,4 +109,5 @@ PYBIND11_MODULE(_core, module) {
   bind_simulation(module);
   bind_paper(module);
   bind_estimation(module);
+  bind_studies(module);
 }

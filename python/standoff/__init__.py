@@ -57,3 +57,33 @@ else:
                 if not name.startswith("_")]
     if hasattr(_core_module, "__version__"):
         __version__ = _core_module.__version__
+
+
+def sweep(spec, threads: int = 1):
+    """Run a sweep (``docs/sweeps.md``) in memory and return its results table.
+
+    ``spec`` is a spec file's path, the TOML text of a spec, or a dict with the same keys
+    (``{"base": {...scenario...} or "file.toml", "axis": [{"key": ..., "values": [...]}], ...}``;
+    relative base files are read from the current folder). Every case is validated first; an
+    invalid case is a row with ``status`` "invalid" and its ``error``. Returns a pandas
+    ``DataFrame`` when pandas is installed, else a dict of column name -> NumPy array (numbers,
+    nan where a metric does not apply) or NumPy array of str (text). The columns are ``case,
+    status, <axis keys>, <metrics>, error, seconds``, as ``standoff sweep`` writes to
+    results.csv; the results do not depend on ``threads``.
+    """
+    if not HAVE_CORE:
+        raise ImportError(f"standoff._core is not built: {CORE_IMPORT_ERROR}")
+    import numpy as np
+
+    columns = _core_module._sweep_table(spec if not hasattr(spec, "__fspath__") else str(spec),
+                                        threads)
+    columns = {name: (value if isinstance(value, np.ndarray) else np.asarray(value, dtype=str))
+               for name, value in columns.items()}
+    try:
+        import pandas
+    except ImportError:
+        return columns
+    return pandas.DataFrame(columns)
+
+
+__all__ += ["sweep"]

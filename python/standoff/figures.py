@@ -43,6 +43,7 @@ __all__ = [
     "fig3", "table1", "fig5", "fig6", "fig7", "fig8", "fig9", "fig10", "fig11",
     "render",
     "save_figure",
+    "sweep_line", "sweep_heatmap",
 ]
 
 # -- style --------------------------------------------------------------------------------------
@@ -914,4 +915,119 @@ def render(name: str, source: Any, directory: str | os.PathLike | None = None) -
     fig = FIGURES[name][0](source)
     if directory is not None:
         save_figure(fig, directory, name)
+    return fig
+
+
+# -- sweeps (standoff sweep / standoff.sweep) -----------------------------------------------------
+
+def _sweep_columns(results) -> dict[str, np.ndarray]:
+    """Columns of a sweep table: a results.csv path or folder, a dict of columns, a DataFrame."""
+    if isinstance(results, (str, os.PathLike)):
+        path = Path(results)
+        if path.is_dir():
+            path = path / "results.csv"
+        data = np.genfromtxt(path, delimiter=",", names=True, dtype=None, encoding="utf-8",
+                             deletechars="", autostrip=True)
+        return {name: np.atleast_1d(data[name]) for name in data.dtype.names}
+    if hasattr(results, "to_dict") and hasattr(results, "columns"):  # pandas
+        return {name: np.asarray(results[name]) for name in results.columns}
+    return {name: np.asarray(values) for name, values in results.items()}
+
+
+def _ok_rows(columns: dict[str, np.ndarray], metric: str, axes: Sequence[str]) -> np.ndarray:
+    for name in (metric, *axes):
+        if name not in columns:
+            raise KeyError(f"{name!r} is not a column of the sweep; columns: "
+                           f"{', '.join(columns)}")
+    return np.asarray(columns["status"]).astype(str) == "ok" if "status" in columns else \
+        np.ones(len(columns[metric]), dtype=bool)
+
+
+def _is_number(values: np.ndarray) -> bool:
+    return np.issubdtype(np.asarray(values).dtype, np.number)
+
+
+def sweep_line(results, metric: str, axis: str, by: str | None = None,
+               log_x: bool | None = None, log_y: bool = False) -> Figure:
+    """``metric`` against ``axis``, one line per value of ``by`` (e.g. "policy.name"). Any other
+    swept key must be fixed in ``results`` (select its rows first); otherwise a ValueError says
+    that ``axis`` repeats. ``results``: a sweep folder or its results.csv, or standoff.sweep()'s
+    output (dict of columns or DataFrame). Failed cases are left out."""
+    columns = _sweep_columns(results)
+    rows = _ok_rows(columns, metric, [axis] + ([by] if by else []))
+    groups = [None] if by is None else list(dict.fromkeys(np.asarray(columns[by])[rows].tolist()))
+    x_all = np.asarray(columns[axis])[rows]
+    if log_x is None:
+        log_x = _is_number(x_all) and np.all(x_all > 0) and x_all.max() / x_all.min() >= 100
+    with rc_context(STYLE):
+        fig = _new_figure(5.5, 3.6)
+        ax = fig.add_subplot(1, 1, 1)
+        for number, group in enumerate(groups):
+            mask = rows.copy()
+            if by is not None:
+                mask &= np.asarray(columns[by]) == group
+            x = np.asarray(columns[axis])[mask]
+            y = np.asarray(columns[metric], dtype=float)[mask]
+            if len(np.unique(x)) != len(x):
+                raise ValueError(f"{axis!r} repeats within {by or 'the table'} = {group!r}: "
+                                 "another axis still varies; select one value of it first")
+            order = np.argsort(x) if _is_number(x) else np.arange(len(x))
+            label = None if group is None else POLICY_LABELS.get(str(group), str(group))
+            ax.plot(x[order], y[order], color=SERIES_COLOURS[number % len(SERIES_COLOURS)],
+                    linestyle=SERIES_DASHES[number % len(SERIES_DASHES)], marker="o",
+                    markersize=2.5, label=label)
+        if log_x:
+            ax.set_xscale("log")
+        if log_y:
+            ax.set_yscale("log")
+        ax.set_xlabel(axis)
+        ax.set_ylabel(metric)
+        ax.grid(True, alpha=0.3)
+        if by is not None:
+            ax.legend(title=by, fontsize=8)
+    return fig
+
+
+def sweep_heatmap(results, metric: str, x: str, y: str, log_x: bool | None = None,
+                  log_y: bool | None = None) -> Figure:
+    """``metric`` over the (x, y) grid of two numeric axes as a heat map (other axes fixed)."""
+    columns = _sweep_columns(results)
+    rows = _ok_rows(columns, metric, [x, y])
+    xs = np.asarray(columns[x], dtype=float)
+    ys = np.asarray(columns[y], dtype=float)
+    values = np.asarray(columns[metric], dtype=float)
+    x_values = np.unique(xs)
+    y_values = np.unique(ys)
+    grid = np.full((len(y_values), len(x_values)), np.nan)
+    seen = np.zeros_like(grid, dtype=bool)
+    for xv, yv, value, ok in zip(xs, ys, values, rows):
+        i, j = np.searchsorted(y_values, yv), np.searchsorted(x_values, xv)
+        if seen[i, j]:
+            raise ValueError(f"({x}, {y}) = ({xv}, {yv}) repeats: another axis still varies; "
+                             "select one value of it first")
+        seen[i, j] = True
+        grid[i, j] = value if ok else np.nan
+    def edges(centres: np.ndarray, log: bool) -> np.ndarray:
+        c = np.log10(centres) if log else centres
+        if len(c) == 1:
+            e = np.array([c[0] - 0.5, c[0] + 0.5])
+        else:
+            mid = (c[1:] + c[:-1]) / 2
+            e = np.concatenate([[2 * c[0] - mid[0]], mid, [2 * c[-1] - mid[-1]]])
+        return 10 ** e if log else e
+    auto = lambda v: bool(np.all(v > 0) and v.max() / v.min() >= 100)  # noqa: E731
+    log_x = auto(x_values) if log_x is None else log_x
+    log_y = auto(y_values) if log_y is None else log_y
+    with rc_context(STYLE):
+        fig = _new_figure(5.5, 4.0)
+        ax = fig.add_subplot(1, 1, 1)
+        mesh = ax.pcolormesh(edges(x_values, log_x), edges(y_values, log_y),
+                             np.ma.masked_invalid(grid), cmap="viridis", shading="flat")
+        fig.colorbar(mesh, ax=ax, label=metric)
+        if log_x:
+            ax.set_xscale("log")
+        if log_y:
+            ax.set_yscale("log")
+        ax.set_xlabel(x)
+        ax.set_ylabel(y)
     return fig
