@@ -23,7 +23,7 @@ const std::string kSpec = std::string("base = \"") + STANDOFF_BENCH_SOURCE_DIR +
                           "[[axis]]\nkey = \"sensor.sigma_hat\"\nlogspace = [0.01, 100, 100]\n";
 
 const SweepPlan& plan() {
-  static const SweepPlan value = plan_sweep(parse_sweep_spec(kSpec, "bench", std::nullopt));
+  static const SweepPlan value = plan_sweep(parse_sweep_spec(kSpec, "bench", std::filesystem::path(".")));
   return value;
 }
 
@@ -54,7 +54,7 @@ BENCHMARK(BM_RunCase)->Unit(benchmark::kMicrosecond);
 
 // Expansion and validation of all 10 000 cases (parse of every case's scenario tree).
 void BM_Expansion(benchmark::State& state) {
-  const SweepSpec spec = parse_sweep_spec(kSpec, "bench", std::nullopt);
+  const SweepSpec spec = parse_sweep_spec(kSpec, "bench", std::filesystem::path("."));
   for (auto _ : state) benchmark::DoNotOptimize(plan_sweep(spec));
   per_case(state, double(state.iterations()) * 10'000);
 }

@@ -21,7 +21,9 @@ const std::filesystem::path examples = std::filesystem::path(STANDOFF_SOURCE_DIR
 std::vector<std::filesystem::path> example_files() {
   std::vector<std::filesystem::path> files;
   for (const auto& entry : std::filesystem::directory_iterator(examples)) {
-    if (entry.path().extension() == ".toml") files.push_back(entry.path());
+    // sweep_*.toml are sweep specs (tests/studies/sweep_spec_test.cpp checks them).
+    const bool sweep_spec = entry.path().filename().string().rfind("sweep_", 0) == 0;
+    if (entry.path().extension() == ".toml" && !sweep_spec) files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;

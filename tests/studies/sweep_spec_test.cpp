@@ -253,5 +253,19 @@ values = [60, 90]
             (std::vector<std::string>{"final_rho_max_m", "time_to_rho_max_2p5m_s"}));
 }
 
+TEST(SweepSpec, EveryExampleSpecPlansWithoutInvalidCases) {
+  int specs = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(
+           std::filesystem::path(STANDOFF_SOURCE_DIR) / "examples")) {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind("sweep_", 0) != 0 || entry.path().extension() != ".toml") continue;
+    SCOPED_TRACE(name);
+    ++specs;
+    const SweepPlan plan = plan_sweep(load_sweep_spec(entry.path()));
+    for (const SweepCase& c : plan.cases) EXPECT_TRUE(c.scenario) << c.error;
+  }
+  EXPECT_GE(specs, 1);
+}
+
 }  // namespace
 }  // namespace standoff::studies
