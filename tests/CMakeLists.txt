@@ -23,8 +23,9 @@ foreach(source IN LISTS STANDOFF_TEST_SOURCES)
   add_dependencies(${target} standoff_cli)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
-# The sweep's MPI equality test runs `mpirun -np 2` when the CLI is built with MPI.
-if(STANDOFF_MPI AND TARGET test_cli_sweep)
+# The sweep's MPI equality test runs `mpirun -np 2` when the CLI is built with MPI (not in the
+# sanitizer build: OpenMPI's uninstrumented run-time start-up is not what that build checks).
+if(STANDOFF_MPI AND NOT STANDOFF_SANITIZE AND TARGET test_cli_sweep)
   target_compile_definitions(test_cli_sweep PRIVATE STANDOFF_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 
