@@ -11,6 +11,7 @@ packages=(
   # The browser explorer (web/, scripts/test-web.sh): emscripten compiles the library to
   # WebAssembly, its optimizer needs node's acorn parser; chromium runs the browser test.
   emscripten node-acorn chromium
+  libsqlite3-dev libopenmpi-dev openmpi-bin
 )
 missing=()
 for package in "${packages[@]}"; do

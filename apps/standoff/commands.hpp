@@ -19,6 +19,8 @@ Runner add_explore_command(CLI::App& app);
 // Draws the plot of a simulate or montecarlo folder with the Python package (standoff.render);
 // 0, or 4 when rendering failed (the message is printed).
 int render_folder_plot(const std::string& out);
+Runner add_sweep_command(CLI::App& app);
+Runner add_recommend_command(CLI::App& app);
 
 // One line on stderr, prefixed with "standoff: ".
 void print_error(const std::string& message);
