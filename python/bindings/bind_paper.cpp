@@ -16,10 +16,11 @@ void bind_paper(py::module_& module) {
   module.def(
       "compute_artifact",
       [](const std::string& name, int surface_points, int curve_points, int sigma_points,
-         int settling_grid_points, int estimator_runs, int mle_runs) {
+         int settling_grid_points, int estimator_runs, int mle_runs, int info_sigma_points) {
         paper::ReproduceOptions options;
         options.estimator_runs = estimator_runs;
         options.mle_runs = mle_runs;
+        options.info_sigma_points = info_sigma_points;
         options.surface_points = surface_points;
         options.curve_points = curve_points;
         options.sigma_points = sigma_points;
@@ -41,6 +42,7 @@ void bind_paper(py::module_& module) {
       py::arg("settling_grid_points") = paper::ReproduceOptions{}.settling_grid_points,
       py::arg("estimator_runs") = paper::ReproduceOptions{}.estimator_runs,
       py::arg("mle_runs") = paper::ReproduceOptions{}.mle_runs,
+      py::arg("info_sigma_points") = paper::ReproduceOptions{}.info_sigma_points,
       "Compute a paper artifact (see artifact_catalog()) as tables: dict table name -> dict "
       "column -> array, the same tables `standoff reproduce` writes (fig9 gives fig9 and "
       "fig9_settling).");

@@ -18,7 +18,8 @@ import standoff
 pytestmark = pytest.mark.skipif(not standoff.HAVE_CORE, reason="standoff._core not built")
 
 REPO = pathlib.Path(__file__).resolve().parents[2]
-EXAMPLES = sorted((REPO / "examples").glob("*.toml"))
+# Scenario files; sweep specs (sweep_*.toml, docs/sweeps.md) are another kind of file.
+EXAMPLES = sorted(p for p in (REPO / "examples").glob("*.toml") if not p.name.startswith("sweep_"))
 
 
 def fig3_dict(**policy):

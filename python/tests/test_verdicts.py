@@ -2,7 +2,9 @@
 
 Every paper artifact is computed through the library (``standoff._core.compute_artifact`` for
 each name of ``artifact_catalog()``, default options -- the tables ``standoff reproduce``
-writes), graded by :mod:`standoff.checks`, and each checklist row's verdict and headline numbers
+writes; the two costly studies beyond the paper, ``estimators`` and ``info``, are computed once,
+by ``standoff reproduce`` itself, and checked against the library at reduced sizes), graded by
+:mod:`standoff.checks`, and each checklist row's verdict and headline numbers
 (``Outcome.headline``: the unrounded numbers behind the verdict) are compared with
 ``python/tests/data/expected_verdicts.json``.  A change in the science that moves a number or
 flips a verdict fails here, with a row-by-row diff.
@@ -32,6 +34,7 @@ import subprocess
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+import numpy as np
 import pytest
 
 import standoff
@@ -58,19 +61,56 @@ def _core():
     return _core
 
 
-def compute_tables() -> dict[str, Table]:
-    """Every artifact's tables, computed in memory with the CLI's default options."""
+#: Artifacts that take tens of seconds (Monte Carlo, one info run per sigma_hat): computed once,
+#: through the CLI (cli_tables); the library's in-memory path is compared with the CLI's at
+#: reduced sizes in test_the_costly_artifacts_are_what_the_library_computes.
+COSTLY = {"estimators": ("estimators",), "info": ("info_dominance", "info_sensors", "info_ranges")}
+
+
+def cli_path() -> Path:
+    cli = Path(os.environ.get("STANDOFF_CLI") or
+               Path(standoff.__file__).resolve().parents[2] / "standoff")
+    if not cli.is_file():
+        pytest.fail(f"the standoff CLI is not at {cli} (set STANDOFF_CLI)", pytrace=False)
+    return cli
+
+
+def reproduce(out: Path, *options: str) -> None:
+    result = subprocess.run([str(cli_path()), "reproduce", "--out", str(out), "--no-render",
+                             *options], capture_output=True, text=True, timeout=900)
+    assert result.returncode == 0, result.stderr
+
+
+def compute_tables(skip: Sequence[str] = ()) -> dict[str, Table]:
+    """Every artifact's tables (but those in ``skip``), computed in memory with the CLI's
+    default options."""
     core = _core()
     tables: dict[str, Table] = {}
     for name in core.artifact_catalog():
+        if name in skip:
+            continue
         for table_name, columns in core.compute_artifact(name).items():
             tables[table_name] = Table(columns, name=table_name)
     return tables
 
 
 @pytest.fixture(scope="module")
-def real_tables() -> dict[str, Table]:
-    return compute_tables()
+def cli_tables(tmp_path_factory) -> dict[str, Table]:
+    """Every table as `standoff reproduce --no-render` writes it (default options)."""
+    out = tmp_path_factory.mktemp("reproduce")
+    reproduce(out)
+    errors: dict[str, str] = {}
+    tables = load_all(out, errors=errors)
+    assert not errors
+    return tables
+
+
+@pytest.fixture(scope="module")
+def real_tables(cli_tables) -> dict[str, Table]:
+    tables = compute_tables(skip=COSTLY)
+    for names in COSTLY.values():
+        tables.update({name: cli_tables[name] for name in names})
+    return tables
 
 
 def grade_all(tables) -> list[Outcome]:
@@ -309,24 +349,37 @@ def test_a_perturbed_table_fails_the_pinning(real_tables):
     assert all("headline[0]" in b and "verdict" not in b.split("(headline")[0] for b in blocks)
 
 
-def test_the_cli_tables_grade_the_same(tmp_path, real_outcomes, bound_outcomes):
-    """What the test pins (tables in memory) is what users grade: `standoff reproduce
-    --no-render` writes tables whose checklist is identical, text and numbers."""
-    cli = Path(os.environ.get("STANDOFF_CLI") or
-               Path(standoff.__file__).resolve().parents[2] / "standoff")
-    if not cli.is_file():
-        pytest.fail(f"the standoff CLI is not at {cli} (set STANDOFF_CLI)", pytrace=False)
-    result = subprocess.run([str(cli), "reproduce", "--out", str(tmp_path), "--no-render"],
-                            capture_output=True, text=True, timeout=600)
-    assert result.returncode == 0, result.stderr
-    errors: dict[str, str] = {}
-    from_files = grade_all(load_all(tmp_path, errors=errors))
-    assert not errors
+def test_the_cli_tables_grade_the_same(cli_tables, real_outcomes, bound_outcomes):
+    """What the test pins (the paper's tables in memory) is what users grade: `standoff
+    reproduce --no-render` writes tables whose checklist is identical, text and numbers."""
+    from_files = grade_all(cli_tables)
     assert [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in from_files] == \
         [(o.id, o.verdict, o.standoff, o.detail, o.headline) for o in real_outcomes]
-    bound_from_files = attainment.run_attainment_checks(load_all(tmp_path))
+    bound_from_files = attainment.run_attainment_checks(cli_tables)
     assert [(o.id, o.verdict, o.detail, o.headline) for o in bound_from_files] == \
         [(o.id, o.verdict, o.detail, o.headline) for o in bound_outcomes]
+
+
+def test_the_costly_artifacts_are_what_the_library_computes(tmp_path):
+    """The estimators and info tables that the pinning takes from the CLI equal the library's
+    in-memory ones, bit for bit, at reduced sizes (10 Monte Carlo runs, 3 sigma_hat samples):
+    the CLI adds only the writing."""
+    core = _core()
+    reproduce(tmp_path, "--only", "estimators,info", "--estimator-runs", "10", "--mle-runs", "10",
+              "--info-sigma-points", "3")
+    from_files = load_all(tmp_path)
+    in_memory = {**core.compute_artifact("estimators", estimator_runs=10, mle_runs=10),
+                 **core.compute_artifact("info", info_sigma_points=3)}
+    for names in COSTLY.values():
+        for name in names:
+            memory = Table(in_memory[name], name=name)
+            assert list(from_files[name]) == list(memory), name
+            for column in memory:
+                a, b = np.asarray(from_files[name][column]), np.asarray(memory[column])
+                if a.dtype.kind in "fc":
+                    np.testing.assert_array_equal(a, b, err_msg=f"{name}.{column}")
+                else:
+                    assert list(a) == list(b), f"{name}.{column}"
 
 
 # -- the report explains its deviations ---------------------------------------------------------
