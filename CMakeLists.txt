@@ -15,6 +15,7 @@ option(STANDOFF_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(STANDOFF_BUILD_PYTHON "Build the pybind11 module" ON)
 option(STANDOFF_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(STANDOFF_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(STANDOFF_FUZZ "Build the libFuzzer harnesses of fuzz/ (Clang only; implies STANDOFF_SANITIZE)" OFF)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(fmt REQUIRED)
@@ -25,6 +26,13 @@ find_package(CLI11 REQUIRED)
 add_library(standoff_warnings INTERFACE)
 target_compile_options(standoff_warnings INTERFACE -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor
                        $<$<BOOL:${STANDOFF_WARNINGS_AS_ERRORS}>:-Werror>)
+if(STANDOFF_FUZZ AND NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  message(FATAL_ERROR "STANDOFF_FUZZ=ON needs Clang's libFuzzer: configure with CC=clang CXX=clang++ "
+                      "(Debian: apt-get install clang libfuzzer-14-dev)")
+endif()
+if(STANDOFF_FUZZ)
+  set(STANDOFF_SANITIZE ON)
+endif()
 if(STANDOFF_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
   add_link_options(-fsanitize=address,undefined)
@@ -41,9 +49,18 @@ target_include_directories(standoff PUBLIC
   $<INSTALL_INTERFACE:include>)
 # nlohmann_json is public (artifact parameters are JSON); fmt is compiled, so an installed
 # static standoff needs it at link time; toml++ is header-only and private.
+if(STANDOFF_FUZZ)
+  target_compile_options(standoff PRIVATE -fsanitize=fuzzer-no-link)  # coverage for libFuzzer
+endif()
 target_link_libraries(standoff PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt
                       $<BUILD_INTERFACE:tomlplusplus::tomlplusplus> $<BUILD_INTERFACE:standoff_warnings>)
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/standoff/version.hpp @ONLY)
+# The paper's printed facts (Table 1, the Sec. IV numbers, the captions) have one copy in the
+# project, python/standoff/paper_facts.json; the paper module compiles it in (paper::paper_facts()).
+file(READ ${PROJECT_SOURCE_DIR}/python/standoff/paper_facts.json STANDOFF_PAPER_FACTS_JSON)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS python/standoff/paper_facts.json)
+configure_file(cmake/paper_facts_json.inc.in ${PROJECT_BINARY_DIR}/generated/paper_facts_json.inc @ONLY)
+target_include_directories(standoff PRIVATE ${PROJECT_BINARY_DIR}/generated)
 
 # ---- command-line tool -----------------------------------------------------
 file(GLOB STANDOFF_APP_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/apps/standoff/*.cpp)
@@ -87,6 +104,9 @@ install(FILES ${PROJECT_BINARY_DIR}/standoffConfig.cmake ${PROJECT_BINARY_DIR}/s
         DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/standoff)
 
 # ---- tests and benchmarks ----------------------------------------------------
+if(STANDOFF_BUILD_TESTS OR STANDOFF_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 if(STANDOFF_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

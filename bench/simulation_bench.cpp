@@ -2,29 +2,19 @@
 // Fig. 3 / Table 1 scenario (two aircraft, 450 steps), and for μ_gvf with larger teams.
 #include <benchmark/benchmark.h>
 
-#include <numbers>
 #include <string>
 
+#include "standoff/paper/artifacts.hpp"
 #include "standoff/simulation.hpp"
 
 namespace {
 
+// The paper module's Fig. 3 scenario; larger teams repeat its two aircraft.
 standoff::Scenario fig3_scenario(const std::string& policy_name, int aircraft_count) {
-  standoff::Scenario scenario;
-  scenario.time.step_s = 1.0;
-  scenario.time.steps = 450;
-  scenario.target.velocity_mps = {10.0, 0.0};
-  standoff::AircraftSpec first;
-  first.position_m = {300.0, 0.0};
-  first.heading_rad = 1.05;
-  standoff::AircraftSpec second = first;
-  second.position_m = {0.0, 300.0};
-  second.heading_rad = 3.14;
-  scenario.aircraft = {first, second};
+  standoff::Scenario scenario = standoff::paper::fig3_scenario(policy_name);
+  const standoff::AircraftSpec first = scenario.aircraft[0], second = scenario.aircraft[1];
   for (int i = 2; i < aircraft_count; ++i) scenario.aircraft.push_back(i % 2 ? second : first);
   scenario.aircraft.resize(static_cast<std::size_t>(aircraft_count));
-  scenario.policy.name = policy_name;
-  scenario.policy.separation_rad = std::numbers::pi / 2.0;
   return scenario;
 }
 

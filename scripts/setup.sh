@@ -8,6 +8,7 @@ packages=(
   googletest libgtest-dev libgmock-dev libbenchmark-dev
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
   python3-pip python3-venv python3-setuptools
+  ninja-build clang libfuzzer-14-dev   # scripts/test.sh: Ninja builds; Clang's sanitizers and libFuzzer
 )
 missing=()
 for package in "${packages[@]}"; do

@@ -1,25 +1,146 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian machine and runs every test standoff has:
-#   1. the release build (warnings are errors): GoogleTest suite, the find_package consumer,
-#      and the pytest suite of the Python package;
-#   2. the same GoogleTest suite built with AddressSanitizer and UndefinedBehaviorSanitizer.
-set -euo pipefail
+# Sets up a fresh Debian machine and runs every test standoff has, each once:
+#   release   (GCC, Ninja, -O3, warnings are errors): the library, the CLI, the Python module and
+#             the benchmarks (compiled, not run); then the integration tests (the find_package
+#             consumer, pip install) and the pytest suite — in the background, beside:
+#   sanitize  (Clang, Ninja, ASan + UBSan, warnings are errors; also the libFuzzer build): the
+#             library, the CLI, every GoogleTest executable and the fuzzers; then the unit,
+#             property and fuzz-regression tests (CTest) and each fuzzer for
+#             STANDOFF_FUZZ_SECONDS (default 60 s, scripts/fuzz.sh).
+# Prints each phase's wall time and ends with one line, "N passed, M failed", counting CTest
+# tests (both builds), pytest tests and fuzzers (a build that fails counts as one failure); the
+# exit status is non-zero when M > 0. Logs and JUnit files are in build-results/.
+#
+# A new phase is one line: `phase NAME COMMAND...` runs in the foreground, `phase_background
+# NAME COMMAND...` beside what follows (wait_phases collects them), e.g. a browser test beside
+# the sanitizer build. A phase's tests are counted from the JUnit files "$results/NAME*.xml" and
+# from "$results/NAME.counts" ("<passed> <failed>"); a phase with neither counts as one test; a
+# build (setup, NAME_configure, NAME_build) counts only when it fails.
+set -uo pipefail
 cd "$(dirname "$0")/.."
-bash scripts/setup.sh
 jobs=$(nproc)
+export STANDOFF_FUZZ_SECONDS=${STANDOFF_FUZZ_SECONDS:-60}
+results=$PWD/build-results
+rm -rf "$results"
+mkdir -p "$results"
+start_all=$SECONDS
 
-echo "== release build (warnings as errors)" >&2
-bash scripts/build.sh build -DSTANDOFF_WARNINGS_AS_ERRORS=ON
-ctest --test-dir build --output-on-failure --parallel "$jobs"
-if compgen -G "python/tests/test_*.py" >/dev/null; then
-  echo "== pytest" >&2
-  PYTHONPATH="$PWD/build/python" /usr/bin/python3 -m pytest -q python/tests
-fi
+# ---- the phase runner ------------------------------------------------------------------------
+# Each phase leaves $results/NAME.status ("<exit status> <seconds>") and $results/NAME.log.
+run_phase() {
+  local name=$1
+  shift
+  local start=$SECONDS status=0
+  "$@" >"$results/$name.log" 2>&1 || status=$?
+  echo "$status $((SECONDS - start))" >"$results/$name.status"
+  if ((status == 0)); then
+    echo "== $name: ok ($((SECONDS - start)) s)" >&2
+  else
+    echo "== $name: FAILED (exit $status, $((SECONDS - start)) s; log $results/$name.log)" >&2
+    tail -25 "$results/$name.log" | sed "s/^/   $name| /" >&2
+  fi
+  return "$status"
+}
+phase() { echo "== $1 ..." >&2; run_phase "$@"; }
+background=()
+phase_background() {
+  echo "== $1 (in the background) ..." >&2
+  run_phase "$@" &
+  background+=($!)
+}
+wait_phases() {
+  local pid
+  for pid in "${background[@]}"; do wait "$pid"; done
+  background=()
+}
+phase_ok() { [[ -f "$results/$1.status" ]] && [[ $(cut -d' ' -f1 "$results/$1.status") == 0 ]]; }
 
-echo "== sanitizer build (ASan + UBSan)" >&2
+# "<passed> <failed>" of a JUnit file (CTest or pytest).
+junit_counts() {
+  /usr/bin/python3 - "$1" <<'PY'
+import sys, xml.etree.ElementTree as ET
+try:
+    root = ET.parse(sys.argv[1]).getroot()
+except (OSError, ET.ParseError):
+    print("0 0"); sys.exit()
+suites = [root] if root.tag == "testsuite" else root.findall("testsuite")
+total = sum(int(s.get("tests", 0)) for s in suites)
+bad = sum(int(s.get("failures", 0)) + int(s.get("errors", 0)) for s in suites)
+skipped = sum(int(s.get("skipped", 0) or 0) for s in suites)
+print(total - bad - skipped, bad)
+PY
+}
+
+# ---- the phases ------------------------------------------------------------------------------
+release_configure() {
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
+    -DSTANDOFF_WARNINGS_AS_ERRORS=ON -DSTANDOFF_BUILD_UNIT_TESTS=OFF
+}
 # -O1 -g1: sanitizer builds compile much faster than -O2 -g and still catch what they catch.
-bash scripts/build.sh build-sanitize -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DSTANDOFF_SANITIZE=ON \
-  -DSTANDOFF_WARNINGS_AS_ERRORS=ON -DSTANDOFF_BUILD_BENCHMARKS=OFF -DSTANDOFF_BUILD_PYTHON=OFF
-ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" -L unit
-echo "== all tests passed" >&2
+sanitize_configure() {
+  CC=clang CXX=clang++ cmake -S . -B build-sanitize -G Ninja -DSTANDOFF_FUZZ=ON \
+    -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DSTANDOFF_WARNINGS_AS_ERRORS=ON \
+    -DSTANDOFF_BUILD_BENCHMARKS=OFF -DSTANDOFF_BUILD_PYTHON=OFF -DPython3_EXECUTABLE=/usr/bin/python3
+}
+release_tests() {  # the integration tests, then pytest against the release module
+  local status=0
+  ctest --test-dir build --output-on-failure -L integration \
+    --output-junit "$results/release_tests-ctest.xml" || status=1
+  PYTHONPATH="$PWD/build/python" /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests \
+    --junitxml="$results/release_tests-pytest.xml" || status=1
+  return "$status"
+}
+sanitize_ctest() {
+  ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" -L unit \
+    --output-junit "$results/sanitize_ctest.xml"
+}
+
+phase setup bash scripts/setup.sh || { echo "0 passed, 1 failed"; exit 1; }
+phase release_configure release_configure &&
+  phase release_build cmake --build build --parallel "$jobs"
+phase sanitize_configure sanitize_configure
+# The release tests (one core at most: pip and the consumer build little) beside the sanitizer
+# build, then the sanitizer tests.
+if phase_ok release_build; then phase_background release_tests release_tests; fi
+if phase_ok sanitize_configure; then
+  phase sanitize_build cmake --build build-sanitize --parallel "$jobs" &&
+    phase sanitize_ctest sanitize_ctest
+  if phase_ok sanitize_build; then
+    STANDOFF_FUZZ_COUNTS="$results/fuzz.counts" \
+      phase fuzz bash scripts/fuzz.sh "$STANDOFF_FUZZ_SECONDS" build-sanitize
+  fi
+fi
+wait_phases
+
+# ---- the summary -----------------------------------------------------------------------------
+passed=0
+failed=0
+table=""
+for status_file in "$results"/*.status; do
+  name=$(basename "$status_file" .status)
+  read -r status seconds <"$status_file"
+  table+=$(printf '\n  %-20s %5d s  %s' "$name" "$seconds" "$( ((status == 0)) && echo ok || echo FAILED)")
+  case $name in
+    setup | *_configure | *_build) ((status == 0)) || failed=$((failed + 1)); continue ;;
+  esac
+  phase_passed=0 phase_failed=0
+  for counts in "$results/$name"*.xml "$results/$name.counts"; do
+    [[ -f $counts ]] || continue
+    if [[ $counts == *.xml ]]; then
+      read -r p f <<<"$(junit_counts "$counts")"
+    else
+      read -r p f <"$counts"
+    fi
+    phase_passed=$((phase_passed + p)) phase_failed=$((phase_failed + f))
+  done
+  # A failed phase whose counted tests all passed (a crash, a build step inside it): one failure.
+  ((status != 0 && phase_failed == 0)) && phase_failed=1
+  ((status == 0 && phase_passed + phase_failed == 0)) && phase_passed=1
+  passed=$((passed + phase_passed)) failed=$((failed + phase_failed))
+done
+if [[ -f "$results/fuzz.log" ]]; then grep -E '^fuzz_' "$results/fuzz.log" | sed 's/^/== /' >&2; fi
+echo "== phase times:$table" >&2
+echo "== total: $((SECONDS - start_all)) s" >&2
+echo "$passed passed, $failed failed"
+((failed == 0))

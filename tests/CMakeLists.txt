@@ -1,25 +1,63 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# Shared test helpers (matrix comparator, temporary directories).
+# Shared test helpers (matrix comparator, temporary directories); the fuzzers' contracts
+# (fuzz/contract.hpp) are linked into every test executable, replayed by tests/fuzz.
 add_library(standoff_test_support INTERFACE)
 target_include_directories(standoff_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/support)
 target_link_libraries(standoff_test_support INTERFACE standoff GTest::gtest GTest::gmock GTest::gtest_main
                       fmt::fmt nlohmann_json::nlohmann_json tomlplusplus::tomlplusplus)
 
-# One executable per test file: tests/<module>/<name>_test.cpp -> test_<module>_<name>.
+option(STANDOFF_BUILD_UNIT_TESTS "Build the GoogleTest executables (OFF: only the integration tests)"
+       ON)
+
+# Every test target is compiled with the same flags, so one precompiled header of the heavy
+# third-party headers (GoogleTest, Eigen, nlohmann_json, toml++) serves them all. On by default
+# with Clang (the sanitizer pass of scripts/test.sh, where the tests are built). Off by default
+# with GCC: GCC 12 at -O3 then reports a false -Warray-bounds in std::string concatenation.
+if(CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+  set(STANDOFF_TEST_PCH_DEFAULT ON)
+else()
+  set(STANDOFF_TEST_PCH_DEFAULT OFF)
+endif()
+option(STANDOFF_TEST_PCH "Precompile GoogleTest, Eigen, nlohmann_json and toml++ for the tests"
+       ${STANDOFF_TEST_PCH_DEFAULT})
+set(STANDOFF_TEST_DEFINITIONS
+    STANDOFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STANDOFF_BINARY_DIR="${PROJECT_BINARY_DIR}"
+    STANDOFF_CLI="$<TARGET_FILE:standoff_cli>")
+if(STANDOFF_BUILD_UNIT_TESTS AND STANDOFF_TEST_PCH)
+  add_library(standoff_test_pch OBJECT ${CMAKE_CURRENT_SOURCE_DIR}/support/pch.cpp)
+  target_link_libraries(standoff_test_pch PRIVATE standoff_test_support standoff_warnings)
+  target_compile_definitions(standoff_test_pch PRIVATE ${STANDOFF_TEST_DEFINITIONS})
+  target_precompile_headers(standoff_test_pch PRIVATE
+    <gtest/gtest.h> <gmock/gmock.h> <Eigen/Core> <Eigen/Dense> <nlohmann/json.hpp>
+    <toml++/toml.h> <fmt/format.h> <algorithm> <cmath> <filesystem> <fstream> <functional>
+    <limits> <numbers> <random> <sstream> <string> <vector>)
+endif()
+
+# One executable per module: tests/<module>/*_test.cpp -> test_<module>. The glob picks up new
+# test files and new module folders by itself.
 file(GLOB_RECURSE STANDOFF_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT STANDOFF_BUILD_UNIT_TESTS)
+  set(STANDOFF_TEST_SOURCES)
+endif()
+set(STANDOFF_TEST_MODULES)
 foreach(source IN LISTS STANDOFF_TEST_SOURCES)
   file(RELATIVE_PATH relative ${CMAKE_CURRENT_SOURCE_DIR} ${source})
-  string(REGEX REPLACE "_test\\.cpp$" "" stem ${relative})
-  string(REPLACE "/" "_" stem ${stem})
-  set(target test_${stem})
-  add_executable(${target} ${source})
-  target_link_libraries(${target} PRIVATE standoff_test_support standoff_warnings)
-  target_compile_definitions(${target} PRIVATE
-    STANDOFF_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-    STANDOFF_BINARY_DIR="${PROJECT_BINARY_DIR}"
-    STANDOFF_CLI="$<TARGET_FILE:standoff_cli>")
+  string(REGEX REPLACE "/.*$" "" module ${relative})
+  list(APPEND STANDOFF_TEST_MODULES ${module})
+  list(APPEND STANDOFF_TEST_SOURCES_${module} ${source})
+endforeach()
+list(REMOVE_DUPLICATES STANDOFF_TEST_MODULES)
+foreach(module IN LISTS STANDOFF_TEST_MODULES)
+  set(target test_${module})
+  add_executable(${target} ${STANDOFF_TEST_SOURCES_${module}})
+  target_link_libraries(${target} PRIVATE standoff_test_support standoff_fuzz_contracts
+                        standoff_warnings)
+  target_compile_definitions(${target} PRIVATE ${STANDOFF_TEST_DEFINITIONS})
+  if(STANDOFF_TEST_PCH)
+    target_precompile_headers(${target} REUSE_FROM standoff_test_pch)
+  endif()
   add_dependencies(${target} standoff_cli)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()

@@ -4,6 +4,7 @@ import math
 import os
 import pathlib
 import subprocess
+import tomllib
 
 import numpy as np
 import pytest
@@ -30,16 +31,10 @@ def read_csv(path):
 
 
 def fig3_dict(policy="gvf"):
-    return {
-        "time": {"step_s": 1.0, "steps": 450},
-        "target": {"position_m": [0.0, 0.0], "velocity_mps": [10.0, 0.0]},
-        "aircraft": [
-            {"position_m": [300.0, 0.0], "heading_rad": 1.05},
-            {"position_m": [0.0, 300.0], "heading_rad": 3.14},
-        ],
-        "policy": {"name": policy, "standoff_m": 300.0, "separation_deg": 90.0},
-        "sensor": {"range_sigma_m": 52.35, "bearing_sigma_deg": 1.0},
-    }
+    """The Fig. 3 scenario as a dict: examples/fig3_<policy>.toml read by Python's TOML parser
+    (the example is a checked copy of the C++ paper module's scenario, tests/io)."""
+    with open(EXAMPLES / f"fig3_{policy}.toml", "rb") as handle:
+        return tomllib.load(handle)
 
 
 @pytest.mark.parametrize("example", ["fig3_gvf.toml", "fig3_rad.toml"])

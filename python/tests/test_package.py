@@ -203,16 +203,16 @@ def test_a_broken_facts_file_is_reported_clearly(tmp_path):
         facts.load_facts(tmp_path / "bad.json")
 
 
-#: Files outside this package's remit that still hold a copy of Table 1 (C++ sources another
-#: engineer is reshaping, and C++ tests this change may not edit). The C++ artifact's copy is
-#: compared with paper_facts.json by test_cpp_artifacts_print_the_same_paper_numbers.
-KNOWN_COPIES = {"tests/paper/moving_target_test.cpp", "tests/cli/simulate_test.cpp"}
+#: Files that may hold a copy of Table 1: none. The C++ library compiles paper_facts.json in
+#: (standoff::paper::paper_facts()); test_cpp_artifacts_print_the_same_paper_numbers checks it.
+KNOWN_COPIES: set[str] = set()
 
 
 def test_no_new_copy_of_the_table1_numbers():
-    """Python code and the tests read the paper's Table 1 from paper_facts.json; only the
-    known C++ copies (KNOWN_COPIES; src/ is checked against the file instead) remain."""
-    roots = [REPO / "python", REPO / "tests", REPO / "examples", REPO / "bench"]
+    """Python code, the C++ library, the tests, examples and benchmarks read the paper's Table 1
+    from paper_facts.json (the C++ side compiles it in); no file spells its numbers."""
+    roots = [REPO / "python", REPO / "src", REPO / "include", REPO / "apps", REPO / "tests",
+             REPO / "examples", REPO / "bench", REPO / "fuzz"]
     if not (REPO / "tests").is_dir():
         pytest.skip("the C++ tests are not beside this checkout")
     distinctive = sorted({f"{v:.{facts.TABLE1_DECIMALS}f}" for row in facts.PAPER_TABLE1.values()
@@ -221,7 +221,7 @@ def test_no_new_copy_of_the_table1_numbers():
     found = []
     for root in roots:
         for path in sorted(root.rglob("*")):
-            if path.suffix not in (".py", ".cpp", ".hpp") or "__pycache__" in path.parts:
+            if path.suffix not in (".py", ".cpp", ".hpp", ".toml") or "__pycache__" in path.parts:
                 continue
             relative = path.relative_to(REPO).as_posix()
             if relative in KNOWN_COPIES:

@@ -27,14 +27,22 @@ constexpr double kBearingSigmaRad = 1.0 * kDegree;
 const std::vector<std::string> kPolicies = {"gvf", "gvf_rad", "rad"};
 
 struct Table1Row {
-  const char* policy;
+  std::string policy;
   double min_gamma_deg, max_gamma_deg, max_r1_m, max_r2_m;
 };
-constexpr Table1Row kPaperTable1[] = {
-    {"gvf", 56.6, 147.1, 300.0, 300.0},
-    {"gvf_rad", 58.1, 100.5, 440.5, 556.8},
-    {"rad", 90.0, 90.0, 488.8, 634.8},
-};
+
+// Table 1 as printed, in the paper's row order (paper_facts.json: table1.rows).
+std::vector<Table1Row> paper_table1() {
+  const nlohmann::json& rows = paper_facts().at("table1").at("rows");
+  std::vector<Table1Row> table;
+  for (const std::string& policy : kPolicies) {
+    const nlohmann::json& row = rows.at(policy);
+    table.push_back({policy, row.at("min_gamma_deg").get<double>(),
+                     row.at("max_gamma_deg").get<double>(), row.at("max_r1_m").get<double>(),
+                     row.at("max_r2_m").get<double>()});
+  }
+  return table;
+}
 
 Scenario base_scenario(const std::string& policy, double separation_rad) {
   Scenario scenario;
@@ -46,18 +54,6 @@ Scenario base_scenario(const std::string& policy, double separation_rad) {
   scenario.policy.standoff_m = kStandoffM;
   scenario.policy.separation_rad = separation_rad;
   scenario.estimation.target_model = TargetModel::constant_velocity;
-  return scenario;
-}
-
-// Fig. 3 / Table 1 (Sec. II): the printed initial states.
-Scenario fig3_scenario(const std::string& policy) {
-  Scenario scenario = base_scenario(policy, std::numbers::pi / 2.0);
-  AircraftSpec first, second;
-  first.position_m = {300.0, 0.0};
-  first.heading_rad = 1.05;
-  second.position_m = {0.0, 300.0};
-  second.heading_rad = 3.14;
-  scenario.aircraft = {first, second};
   return scenario;
 }
 
@@ -105,12 +101,31 @@ void report(const ReproduceOptions& options, const std::string& message) {
 
 }  // namespace
 
+// Fig. 3 / Table 1 (Sec. II): the printed initial states.
+Scenario fig3_scenario(const std::string& policy) {
+  Scenario scenario = base_scenario(policy, std::numbers::pi / 2.0);
+  AircraftSpec first, second;
+  first.position_m = {300.0, 0.0};
+  first.heading_rad = 1.05;
+  second.position_m = {0.0, 300.0};
+  second.heading_rad = 3.14;
+  scenario.aircraft = {first, second};
+  return scenario;
+}
+
+const nlohmann::json& paper_facts() {
+  static const nlohmann::json facts = nlohmann::json::parse(
+#include "paper_facts_json.inc"
+  );
+  return facts;
+}
+
 std::vector<Artifact> fig3_and_table1(const ReproduceOptions&) {
   Table trajectories;
   std::vector<std::string> policy_column;
   std::vector<double> min_gamma, max_gamma, max_r1, max_r2;
   std::vector<double> paper_min_gamma, paper_max_gamma, paper_max_r1, paper_max_r2;
-  for (const Table1Row& paper : kPaperTable1) {
+  for (const Table1Row& paper : paper_table1()) {
     const Trajectory trajectory = simulate(fig3_scenario(paper.policy));
     const auto rows = static_cast<std::size_t>(trajectory.rows());
     std::vector<double> k(rows);
@@ -141,8 +156,12 @@ std::vector<Artifact> fig3_and_table1(const ReproduceOptions&) {
     paper_max_r2.push_back(paper.max_r2_m);
   }
   nlohmann::json record = moving_setup_record();
-  record["initial_states"] = {{{"position_m", {300.0, 0.0}}, {"heading_rad", 1.05}},
-                              {{"position_m", {0.0, 300.0}}, {"heading_rad", 3.14}}};
+  record["initial_states"] = nlohmann::json::array();
+  for (const AircraftSpec& aircraft : fig3_scenario("gvf").aircraft) {
+    record["initial_states"].push_back(
+        {{"position_m", {aircraft.position_m.x(), aircraft.position_m.y()}},
+         {"heading_rad", aircraft.heading_rad}});
+  }
   record["separation_deg"] = 90.0;
   Artifact fig3{"fig3", std::move(trajectories), record};
   fig3.parameters["description"] =

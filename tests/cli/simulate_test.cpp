@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "run_cli.hpp"
+#include "standoff/paper/artifacts.hpp"
 
 namespace standoff::testing {
 namespace {
@@ -37,7 +38,9 @@ TEST(SimulateCli, WritesTrajectoryInformationAndRunRecord) {
   const auto run = nlohmann::json::parse(read_text_file(dir / "run.json"));
   EXPECT_NEAR(run["sigma_hat"].get<double>(), 0.1, 1e-3);  // 300 m · 1° / 52.35 m
   EXPECT_EQ(run["summary"]["placed_steps"], 0);            // μ_gvf respects the limits
-  EXPECT_NEAR(run["summary"]["min_gamma_deg"].get<double>(), 56.6, 1.0);  // Table 1
+  EXPECT_NEAR(run["summary"]["min_gamma_deg"].get<double>(),  // Table 1, as printed
+              paper::paper_facts().at("table1").at("rows").at("gvf").at("min_gamma_deg").get<double>(),
+              1.0);
   EXPECT_TRUE(run["scenario"].contains("policy"));
   EXPECT_TRUE(run.contains("standoff_version"));
   std::filesystem::remove_all(dir);

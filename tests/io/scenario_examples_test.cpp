@@ -1,6 +1,5 @@
-// Every examples/*.toml parses and validates; the Fig. 3 / Table 1 files hold the setup the
-// paper states (Sec. II, text before Table 1; Sec. V.B for the sensor and prior) and differ
-// only in the policy.
+// Every examples/*.toml parses and validates; the Fig. 3 / Table 1 files are copies of the
+// paper module's scenario (Sec. II, text before Table 1; Sec. V.B for the sensor and prior).
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -12,6 +11,7 @@
 #include <vector>
 
 #include "standoff/io/scenario_file.hpp"
+#include "standoff/paper/artifacts.hpp"
 
 namespace standoff {
 namespace {
@@ -36,41 +36,18 @@ TEST(ScenarioExamples, EveryExampleParses) {
   }
 }
 
-TEST(ScenarioExamples, Fig3FilesHoldThePaperSetupAndDifferOnlyInThePolicy) {
-  nlohmann::json reference;
+// examples/fig3_<policy>.toml are user-facing copies of the one definition of the Fig. 3 /
+// Table 1 scenario, paper::fig3_scenario(): every resolved value (defaults filled in) agrees.
+TEST(ScenarioExamples, Fig3FilesAreThePaperModulesScenario) {
   for (const char* policy : {"gvf", "rad", "gvf_rad", "ideal"}) {
     SCOPED_TRACE(policy);
     const Scenario scenario = load_scenario(examples / (std::string("fig3_") + policy + ".toml"));
-    EXPECT_EQ(scenario.policy.name, policy);
-    EXPECT_EQ(scenario.time.step_s, 1.0);
-    EXPECT_EQ(scenario.time.steps, 450);
-    EXPECT_EQ(scenario.target.position_m, Eigen::Vector2d(0, 0));
-    EXPECT_EQ(scenario.target.velocity_mps, Eigen::Vector2d(10, 0));
-    ASSERT_EQ(scenario.aircraft.size(), 2u);
-    EXPECT_EQ(scenario.aircraft[0].position_m, Eigen::Vector2d(300, 0));
-    EXPECT_EQ(scenario.aircraft[0].heading_rad, 1.05);
-    EXPECT_EQ(scenario.aircraft[1].position_m, Eigen::Vector2d(0, 300));
-    EXPECT_EQ(scenario.aircraft[1].heading_rad, 3.14);
-    for (const AircraftSpec& spec : scenario.aircraft) {
-      EXPECT_EQ(spec.limits.min_speed_mps, 15.0);
-      EXPECT_EQ(spec.limits.max_speed_mps, 25.0);
-      EXPECT_EQ(spec.limits.turn_rate_limit_radps, 0.2);
-      EXPECT_EQ(spec.nominal_speed_mps, 20.0);
-    }
-    EXPECT_EQ(scenario.policy.standoff_m, 300.0);
-    EXPECT_EQ(scenario.policy.separation_rad, M_PI / 2);  // 90 · (π/180), exact in doubles
-    EXPECT_EQ(scenario.sensor.range_sigma_m, 52.35);
-    EXPECT_EQ(scenario.sensor.bearing_sigma_rad, M_PI / 180);
-    EXPECT_EQ(scenario.estimation.target_model, TargetModel::constant_velocity);
-
-    nlohmann::json resolved = scenario_to_json(scenario);
-    // The policy's own keys differ by policy (μ_ideal has none, μ_rad no phase gain); the
-    // defaults they take are the registry's, tested there.
-    resolved["policy"] = {{"standoff_m", resolved["policy"]["standoff_m"]},
-                          {"separation_deg", resolved["policy"]["separation_deg"]}};
-    if (reference.is_null()) reference = resolved;
-    EXPECT_EQ(resolved, reference);
+    EXPECT_EQ(scenario_to_json(scenario), scenario_to_json(paper::fig3_scenario(policy)));
   }
+  // The comparison sees a change of one value.
+  Scenario moved = paper::fig3_scenario("gvf");
+  moved.aircraft[1].heading_rad = 3.1416;
+  EXPECT_NE(scenario_to_json(load_scenario(examples / "fig3_gvf.toml")), scenario_to_json(moved));
 }
 
 TEST(ScenarioExamples, WindAndBearingsOnlyExamplesSayWhatTheyAreNamedFor) {

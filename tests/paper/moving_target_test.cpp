@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <numbers>
 
 #include "standoff/information/history.hpp"
@@ -35,8 +36,15 @@ TEST(Table1Artifact, EqualsTheExampleScenarioFiles) {
     EXPECT_EQ(table.numbers("max_r1_m")[row], trajectory.range_m.col(0).maxCoeff());
     EXPECT_EQ(table.numbers("max_r2_m")[row], trajectory.range_m.col(1).maxCoeff());
   }
-  // The paper's numbers beside ours, as printed in Table 1.
-  EXPECT_EQ(table.numbers("paper_max_r2_m")[1], 556.8);
+  // The paper's numbers beside ours, as printed in Table 1 (paper_facts(), the one copy).
+  const nlohmann::json& printed = paper_facts().at("table1").at("rows");
+  for (std::size_t row = 0; row < policies.size(); ++row) {
+    for (const char* column : {"min_gamma_deg", "max_gamma_deg", "max_r1_m", "max_r2_m"}) {
+      EXPECT_EQ(table.numbers(std::string("paper_") + column)[row],
+                printed.at(policies[row]).at(column).get<double>());
+    }
+  }
+  EXPECT_EQ(printed.at("gvf_rad").at("max_r2_m").get<double>() * 10, 5568.0);  // not vacuous
   // Fig. 3: three trajectories of 451 rows each.
   EXPECT_EQ(artifacts[0].table.rows(), 3u * 451u);
 }

@@ -2,11 +2,13 @@
 // One function per artifact of the paper (Figs. 3, 5–11, Table 1 and the Sec. IV statements),
 // each returning tables (CSV) with a JSON record of the parameters that made them.
 #include <functional>
+#include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
 
 #include "standoff/information/fisher.hpp"
 #include "standoff/io/table.hpp"
+#include "standoff/scenario.hpp"
 
 namespace standoff::paper {
 
@@ -33,6 +35,17 @@ struct ArtifactInfo {
 // speed ≤ 0, step ≤ 0, r̂ ≤ −1 or epochs < 1.
 SensingGeometry fixed_offset_geometry(int epochs, double standoff_m, double speed_mps,
                                       double step_s, double r_hat, double gamma_hat_rad);
+
+// The Fig. 3 / Table 1 scenario (Sec. II) under `policy`: aircraft at [300, 0] m heading
+// 1.05 rad and [0, 300] m heading 3.14 rad, Sec. II's limits (15–25 m/s, nominal 20 m/s,
+// |u₂| ≤ 0.2 rad/s), r_des = 300 m, γ_des = 90°, the target from the origin at [10, 0] m/s,
+// T_s = 1 s, 450 steps, the constant-velocity model with Eq. 36's prior. The one definition of
+// this scenario: examples/fig3_<policy>.toml are copies that tests/io check against it.
+Scenario fig3_scenario(const std::string& policy);
+
+// The paper's printed facts (Table 1's rows, the Sec. IV numbers, thresholds, captions): the
+// project's one copy, python/standoff/paper_facts.json, compiled in.
+const nlohmann::json& paper_facts();
 
 // Every artifact, in report order.
 const std::vector<ArtifactInfo>& artifact_catalog();
