@@ -54,7 +54,8 @@ std::string non_finite_path(const json& root, const std::string& root_path) {
     pending.pop_back();
     if (node->is_number_float() && !std::isfinite(node->get<double>())) return path;
     if (node->is_object()) {
-      for (const auto& item : node->items()) pending.emplace_back(&item.value(), path + "." + item.key());
+      for (const auto& item : node->items())
+        pending.emplace_back(&item.value(), path + "." + item.key());
     } else if (node->is_array()) {
       for (std::size_t index = 0; index < node->size(); ++index) {
         pending.emplace_back(&(*node)[index], path + "[" + std::to_string(index) + "]");

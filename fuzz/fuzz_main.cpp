@@ -11,8 +11,8 @@
 #include "contract.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  const std::string violation =
-      standoff::fuzz::STANDOFF_FUZZ_CHECK(std::string_view(reinterpret_cast<const char*>(data), size));
+  const std::string violation = standoff::fuzz::STANDOFF_FUZZ_CHECK(
+      std::string_view(reinterpret_cast<const char*>(data), size));
   if (!violation.empty()) {
     std::fprintf(stderr, "%s: contract violated: %s\n", STANDOFF_FUZZ_NAME, violation.c_str());
     __builtin_trap();

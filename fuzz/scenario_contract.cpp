@@ -4,10 +4,11 @@
 // Each input is read as TOML text; as a structured edit of a valid scenario when it starts with
 // structured_marker; otherwise as JSON text when it parses as JSON ("__nan__", "__inf__",
 // "__-inf__" stand for the doubles Python dicts can hold). When it parses: the warnings are one
-// line each; scenario_to_json() is finite and parses back; and, when the run is small enough
-// (rows × aircraft <= max_simulated_states), simulate() succeeds or throws InfeasibleError, and
+// line each; scenario_to_json() is finite and parses back; and, over its first steps (at most
+// max_simulated_steps), simulate() succeeds or throws InfeasibleError, and
 // every trajectory and information output is finite, except the documented values of a
 // singular J (log det −inf, η̂ 0, ρ_max = A = inf).
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -27,10 +28,13 @@ namespace {
 
 using json = nlohmann::json;
 
-// Bound on the simulated work per input (rows × aircraft). Simulation and information cost
-// ~60 µs per aircraft row under ASan + UBSan on a loaded machine, so 4000 stay near 0.25 s,
-// well inside the 1 s hang limit; the Table 1 scenario (451 rows, 2 aircraft) is 902.
-constexpr long long max_simulated_states = 4000;
+// Every parsed scenario is simulated, over its first max_simulated_steps steps at most (the
+// rest repeats what a step can do), when it has at most max_simulated_aircraft aircraft.
+// Simulation and information cost ~60 µs per aircraft row under ASan + UBSan on a loaded
+// machine, so a run stays near 10 ms, far inside the 1 s hang limit, and the fuzzer spends its
+// time on inputs rather than on long runs of one.
+constexpr int max_simulated_steps = 40;
+constexpr std::size_t max_simulated_aircraft = 8;
 
 std::string unexpected(std::string_view stage, std::string_view what) {
   return std::string(stage) + ": " + excerpt(what);
@@ -81,8 +85,10 @@ std::string check_history(const InformationHistory& history, int epochs) {
     if (!(std::isfinite(eta) && eta >= 0.0)) return where + "eta_hat = " + format_value(eta);
     // Documented values of a singular J (criteria.hpp, history.hpp); otherwise finite.
     if (singular) {
-      if (history.log_det[j] != -inf) return where + "log_det = " + format_value(history.log_det[j]);
-      if (history.rho_max_m[j] != inf) return where + "rho_max = " + format_value(history.rho_max_m[j]);
+      if (history.log_det[j] != -inf)
+        return where + "log_det = " + format_value(history.log_det[j]);
+      if (history.rho_max_m[j] != inf)
+        return where + "rho_max = " + format_value(history.rho_max_m[j]);
       if (eta != 0.0) return where + "eta_hat = " + format_value(eta);
       continue;
     }
@@ -101,7 +107,8 @@ std::string check_history(const InformationHistory& history, int epochs) {
 std::string check_parsed(const Scenario& scenario, const std::vector<std::string>& warnings,
                          const std::string& stage) {
   for (const std::string& warning : warnings) {
-    if (!is_one_line(warning)) return stage + ": a warning spans lines: \"" + excerpt(warning) + "\"";
+    if (!is_one_line(warning))
+      return stage + ": a warning spans lines: \"" + excerpt(warning) + "\"";
   }
   // The resolved scenario: finite, and accepted back by the JSON reader (scenario_file.hpp).
   json resolved;
@@ -116,30 +123,32 @@ std::string check_parsed(const Scenario& scenario, const std::vector<std::string
   try {
     (void)parse_scenario_json(resolved, "resolved");
   } catch (const std::exception& error) {
-    return unexpected(stage + ": parse_scenario_json(scenario_to_json(scenario)) refused the "
-                              "resolved scenario",
+    return unexpected(stage +
+                          ": parse_scenario_json(scenario_to_json(scenario)) refused the "
+                          "resolved scenario",
                       error.what());
   }
 
-  const long long states = (scenario.time.steps + 1LL) * static_cast<long long>(scenario.aircraft.size());
-  if (states > max_simulated_states) return "";
+  if (scenario.aircraft.size() > max_simulated_aircraft) return "";
+  Scenario run = scenario;
+  run.time.steps = std::min(run.time.steps, max_simulated_steps);
   Trajectory trajectory;
   try {
-    trajectory = simulate(scenario);
+    trajectory = simulate(run);
   } catch (const InfeasibleError& error) {
     return expected_error(error, stage + ": simulate");  // the policy has no solution
   } catch (const std::exception& error) {
     // An InputError here means validate() accepted a scenario that cannot run.
     return unexpected(stage + ": simulate threw " + typeid(error).name(), error.what());
   }
-  if (std::string bad = check_trajectory(trajectory, scenario); !bad.empty()) return stage + ": " + bad;
+  if (std::string bad = check_trajectory(trajectory, run); !bad.empty()) return stage + ": " + bad;
   InformationHistory history;
   try {
-    history = scenario_information(scenario, trajectory);
+    history = scenario_information(run, trajectory);
   } catch (const std::exception& error) {
     return unexpected(stage + ": scenario_information threw " + typeid(error).name(), error.what());
   }
-  if (std::string bad = check_history(history, scenario.time.steps); !bad.empty()) {
+  if (std::string bad = check_history(history, run.time.steps); !bad.empty()) {
     return stage + ": " + bad;
   }
   try {
@@ -252,14 +261,50 @@ json edit_value(int kind, const unsigned char* payload) {
       return static_cast<double>(mantissa) * std::pow(10.0, exponent);
     }
     default: {
-      static const json specials[] = {
-          nullptr, "inf", "-inf", "+inf", "Infinity", "", "gvf", "rad", "gvf_rad", "ideal",
-          "static", "constant_velocity", "g\nvf", true, false, json::array(), json::object(),
-          0, -1, 1, 2, 10000000, 10000001, 4294967296LL, -0.0, 5e-324, 2.2250738585072014e-308,
-          1e-300, 1e300, 1.7976931348623157e308, 3.141592653589793, 3.1415926535897967,
-          -3.1415926535897967, 180.0, 180.00000000000003, -180.0, 360.0, 6.283185307179586,
-          1e9, 1e20, 1e154, 1e155, std::numeric_limits<double>::infinity(),
-          std::numeric_limits<double>::quiet_NaN()};
+      static const json specials[] = {nullptr,
+                                      "inf",
+                                      "-inf",
+                                      "+inf",
+                                      "Infinity",
+                                      "",
+                                      "gvf",
+                                      "rad",
+                                      "gvf_rad",
+                                      "ideal",
+                                      "static",
+                                      "constant_velocity",
+                                      "g\nvf",
+                                      true,
+                                      false,
+                                      json::array(),
+                                      json::object(),
+                                      0,
+                                      -1,
+                                      1,
+                                      2,
+                                      10000000,
+                                      10000001,
+                                      4294967296LL,
+                                      -0.0,
+                                      5e-324,
+                                      2.2250738585072014e-308,
+                                      1e-300,
+                                      1e300,
+                                      1.7976931348623157e308,
+                                      3.141592653589793,
+                                      3.1415926535897967,
+                                      -3.1415926535897967,
+                                      180.0,
+                                      180.00000000000003,
+                                      -180.0,
+                                      360.0,
+                                      6.283185307179586,
+                                      1e9,
+                                      1e20,
+                                      1e154,
+                                      1e155,
+                                      std::numeric_limits<double>::infinity(),
+                                      std::numeric_limits<double>::quiet_NaN()};
       return specials[bits % std::size(specials)];
     }
   }
@@ -293,8 +338,8 @@ json structured_scenario(std::string_view bytes) {
   if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != structured_marker) {
     return json(nullptr);
   }
-  json tree = json::parse(
-      base_scenarios[static_cast<unsigned char>(bytes[1]) % std::size(base_scenarios)]);
+  json tree =
+      json::parse(base_scenarios[static_cast<unsigned char>(bytes[1]) % std::size(base_scenarios)]);
   std::vector<json*> leaves;
   collect_leaves(tree, leaves);
   const auto* data = reinterpret_cast<const unsigned char*>(bytes.data());

@@ -2,11 +2,11 @@
 # Sets up a fresh Debian machine and runs every test standoff has, each once:
 #   release   (GCC, Ninja, -O3, warnings are errors): the library, the CLI, the Python module and
 #             the benchmarks (compiled, not run); then the integration tests (the find_package
-#             consumer, pip install) and the pytest suite — in the background, beside:
-#   sanitize  (Clang, Ninja, ASan + UBSan, warnings are errors; also the libFuzzer build): the
-#             library, the CLI, every GoogleTest executable and the fuzzers; then the unit,
-#             property and fuzz-regression tests (CTest) and each fuzzer for
-#             STANDOFF_FUZZ_SECONDS (default 60 s, scripts/fuzz.sh).
+#             consumer, pip install) and the pytest suite, in the background beside:
+#   sanitize  (GCC, Ninja, ASan + UBSan, -O1, warnings are errors): the library, the CLI and one
+#             GoogleTest executable per module; the unit, property and fuzz-regression tests;
+#   fuzz      (Clang, libFuzzer, ASan + UBSan): the library and the harnesses; each fuzzer for
+#             STANDOFF_FUZZ_SECONDS (default 60 s, scripts/fuzz.sh), beside the sanitizer tests.
 # Prints each phase's wall time and ends with one line, "N passed, M failed", counting CTest
 # tests (both builds), pytest tests and fuzzers (a build that fails counts as one failure); the
 # exit status is non-zero when M > 0. Logs and JUnit files are in build-results/.
@@ -78,8 +78,14 @@ release_configure() {
 }
 # -O1 -g1: sanitizer builds compile much faster than -O2 -g and still catch what they catch.
 sanitize_configure() {
-  CC=clang CXX=clang++ cmake -S . -B build-sanitize -G Ninja -DSTANDOFF_FUZZ=ON \
-    -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DSTANDOFF_WARNINGS_AS_ERRORS=ON \
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+    -DSTANDOFF_SANITIZE=ON -DSTANDOFF_WARNINGS_AS_ERRORS=ON -DSTANDOFF_BUILD_BENCHMARKS=OFF \
+    -DSTANDOFF_BUILD_PYTHON=OFF -DPython3_EXECUTABLE=/usr/bin/python3
+}
+# The libFuzzer build (Clang, ASan + UBSan): the library and the harnesses only.
+fuzz_configure() {
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DSTANDOFF_FUZZ=ON \
+    -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DSTANDOFF_BUILD_TESTS=OFF \
     -DSTANDOFF_BUILD_BENCHMARKS=OFF -DSTANDOFF_BUILD_PYTHON=OFF -DPython3_EXECUTABLE=/usr/bin/python3
 }
 release_tests() {  # the integration tests, then pytest against the release module
@@ -99,18 +105,18 @@ sanitize_ctest() {
 phase setup bash scripts/setup.sh || { echo "0 passed, 1 failed"; exit 1; }
 phase release_configure release_configure &&
   phase release_build cmake --build build --parallel "$jobs"
-phase sanitize_configure sanitize_configure
-# The release tests (one core at most: pip and the consumer build little) beside the sanitizer
-# build, then the sanitizer tests.
+# The release tests (pip and the consumer build little) beside the sanitizer build.
 if phase_ok release_build; then phase_background release_tests release_tests; fi
-if phase_ok sanitize_configure; then
-  phase sanitize_build cmake --build build-sanitize --parallel "$jobs" &&
-    phase sanitize_ctest sanitize_ctest
-  if phase_ok sanitize_build; then
-    STANDOFF_FUZZ_COUNTS="$results/fuzz.counts" \
-      phase fuzz bash scripts/fuzz.sh "$STANDOFF_FUZZ_SECONDS" build-sanitize
-  fi
+phase sanitize_configure sanitize_configure &&
+  phase sanitize_build cmake --build build-sanitize --parallel "$jobs"
+phase fuzz_configure fuzz_configure &&
+  phase fuzz_build cmake --build build-fuzz --parallel "$jobs" --target standoff_fuzzers
+# The fuzzers (one core) beside the sanitizer tests.
+if phase_ok fuzz_build; then
+  STANDOFF_FUZZ_COUNTS="$results/fuzz.counts" \
+    phase_background fuzz bash scripts/fuzz.sh "$STANDOFF_FUZZ_SECONDS" build-fuzz
 fi
+if phase_ok sanitize_build; then phase sanitize_ctest sanitize_ctest; fi
 wait_phases
 
 # ---- the summary -----------------------------------------------------------------------------

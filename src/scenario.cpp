@@ -35,15 +35,38 @@ std::string format_limits(const AircraftLimits& limits) {
                      format_value(limits.max_speed_mps));
 }
 
+// Magnitudes (docs/scenario-files.md, "Plausible values"): positions, velocities, altitudes,
+// speeds, times and radii are at most 1e9 in the unit of their key, and the quantities that must
+// be > 0 at least 1e-9. Far beyond any physical scenario, these bounds keep every intermediate
+// of the guidance and the information (squared ranges and speeds, 1/σ²) within the range of a
+// double. Found by fuzz/ (fuzz/regression/scenario/toml-position-1e200.toml: a position of
+// 1e200 m squared to inf in the vector field, which then asserted).
+constexpr double max_magnitude = 1e9;
+constexpr double min_positive = 1e-9;
+
+void require_bounded(double value, std::string_view field, std::string_view what) {
+  if (!(std::abs(value) <= max_magnitude)) {
+    throw InputError(field, format_value(value),
+                     fmt::format("must be finite, within [-1e9, 1e9] ({})", what));
+  }
+}
+
 void require_finite(const Eigen::Vector2d& vector, std::string_view field, std::string_view what) {
   if (!vector.allFinite()) {
     throw InputError(field, format_vector(vector), fmt::format("must be finite ({})", what));
+  }
+  if (!(vector.cwiseAbs().maxCoeff() <= max_magnitude)) {
+    throw InputError(field, format_vector(vector),
+                     fmt::format("each component must be within [-1e9, 1e9] ({})", what));
   }
 }
 
 void require_positive(double value, std::string_view field, std::string_view what) {
   if (!(std::isfinite(value) && value > 0.0)) {
     throw InputError(field, format_value(value), fmt::format("must be finite and > 0 ({})", what));
+  }
+  if (!(value >= min_positive && value <= max_magnitude)) {
+    throw InputError(field, format_value(value), fmt::format("must be in [1e-9, 1e9] ({})", what));
   }
 }
 
@@ -122,6 +145,7 @@ void Scenario::validate() const {
                      "must be finite and >= 0 (target altitude in metres above the reference "
                      "plane)");
   }
+  require_bounded(target.altitude_m, "target.altitude_m", "target altitude in metres");
 
   // --- aircraft
   if (aircraft.empty()) {
@@ -148,6 +172,10 @@ void Scenario::validate() const {
       throw InputError(prefix + "speed_limits_mps", format_limits(limits),
                        "must be [min, max] airspeed in m/s with 0 < min <= max, both finite");
     }
+    if (!(limits.min_speed_mps >= min_positive && limits.max_speed_mps <= max_magnitude)) {
+      throw InputError(prefix + "speed_limits_mps", format_limits(limits),
+                       "must lie within [1e-9, 1e9] m/s");
+    }
     if (!(spec.nominal_speed_mps >= limits.min_speed_mps &&
           spec.nominal_speed_mps <= limits.max_speed_mps)) {
       throw InputError(
@@ -169,6 +197,7 @@ void Scenario::validate() const {
                        "must be finite and >= 0 (flight altitude in metres above the reference "
                        "plane; the target's is target.altitude_m)");
     }
+    require_bounded(spec.altitude_m, prefix + "altitude_m", "flight altitude in metres");
   }
 
   // --- policy: the shared keys, the policy's own keys and the team size are the registry's.

@@ -39,13 +39,13 @@ std::string read_bytes(const std::filesystem::path& path) {
 const std::filesystem::path source_dir{STANDOFF_SOURCE_DIR};
 
 // Every harness in fuzz/CMakeLists.txt: its regression inputs keep its contract.
-#define X(name)                                                                        \
-  TEST(FuzzRegression, name##_RegressionInputsKeepTheContract) {                       \
-    const auto files = files_in(source_dir / "fuzz" / "regression" / #name);           \
-    for (const auto& path : files) {                                                   \
-      SCOPED_TRACE(path.string());                                                     \
-      EXPECT_EQ(fuzz::check_##name##_input(read_bytes(path)), "");                     \
-    }                                                                                  \
+#define X(name)                                                              \
+  TEST(FuzzRegression, name##_RegressionInputsKeepTheContract) {             \
+    const auto files = files_in(source_dir / "fuzz" / "regression" / #name); \
+    for (const auto& path : files) {                                         \
+      SCOPED_TRACE(path.string());                                           \
+      EXPECT_EQ(fuzz::check_##name##_input(read_bytes(path)), "");           \
+    }                                                                        \
   }
 #include "harnesses.inc"
 #undef X

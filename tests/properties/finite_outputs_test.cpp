@@ -44,7 +44,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 ::testing::AssertionResult HistoryFinite(const InformationHistory& h) {
   for (int j = 0; j < h.epochs(); ++j) {
-    const double values[] = {h.log_det[j],     h.eta_hat[j],          h.rho_max_m[j],
+    const double values[] = {h.log_det[j],       h.eta_hat[j],          h.rho_max_m[j],
                              h.a_position_m2[j], h.a_velocity_m2ps2[j], h.e_velocity_mps[j]};
     for (const double value : values) {
       if (std::isnan(value)) return ::testing::AssertionFailure() << "NaN at epoch " << j + 1;
@@ -55,10 +55,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
     const bool documented_singular = h.singular[j] && h.log_det[j] == -kInf &&
                                      h.rho_max_m[j] == kInf && h.a_position_m2[j] == kInf &&
                                      h.eta_hat[j] == 0.0;
-    const bool finite = !h.singular[j] && std::isfinite(h.log_det[j]) &&
-                        std::isfinite(h.rho_max_m[j]) && std::isfinite(h.a_position_m2[j]) &&
-                        std::isfinite(h.a_velocity_m2ps2[j]) && std::isfinite(h.e_velocity_mps[j]) &&
-                        h.position_covariance_m2.row(j).allFinite();
+    const bool finite =
+        !h.singular[j] && std::isfinite(h.log_det[j]) && std::isfinite(h.rho_max_m[j]) &&
+        std::isfinite(h.a_position_m2[j]) && std::isfinite(h.a_velocity_m2ps2[j]) &&
+        std::isfinite(h.e_velocity_mps[j]) && h.position_covariance_m2.row(j).allFinite();
     if (!documented_singular && !finite) {
       return ::testing::AssertionFailure()
              << "epoch " << j + 1 << (h.singular[j] ? " (singular)" : "") << ": log det "

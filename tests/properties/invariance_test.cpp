@@ -77,8 +77,8 @@ Scenario scaled(Scenario scenario, double length, double time) {
   }
   scenario.target.altitude_m *= length;
   SensorLimits& limits = scenario.sensor.limits;
-  limits.max_range_m *= length;                // inf stays inf
-  limits.range_sigma_reference_m *= length;    // P_d, p and the field of regard are pure numbers
+  limits.max_range_m *= length;              // inf stays inf
+  limits.range_sigma_reference_m *= length;  // P_d, p and the field of regard are pure numbers
   scenario.policy.standoff_m *= length;
   scenario.policy.heading_gain_per_s *= rate;  // k_a of Eq. 8: 1/s
   scenario.policy.phase_gain *= rate;          // k_p of Eq. 9: k_p r_des is a speed, so 1/s
@@ -107,20 +107,13 @@ TEST(PropertyInvariance, RigidMotionOfTheSceneLeavesEtaHatAndRhoMaxUnchanged) {
     const RunInformation expected = run(scenario);
     const RunInformation moved = run(rigidly_moved(scenario, angle, shift));
     ASSERT_EQ(moved.history.singular, expected.history.singular);
-    const HistoryDifference difference =
-        testing::compare_histories(moved.history, expected.history, [&] {
-          return testing::condition_numbers(scenario, expected.trajectory);
-        });
-    ASSERT_LE(difference.worst_share, 1.0)
-        << "epoch " << difference.worst_epoch << ": eta_hat changed by " << difference.eta_hat
-        << ", rho_max by " << difference.rho_max << " (relative), kappa(S) "
-        << difference.condition_at_worst;
+    const HistoryDifference difference = testing::compare_histories(
+        moved.history, expected.history,
+        [&] { return testing::condition_numbers(scenario, expected.trajectory); });
+    ASSERT_TRUE(testing::WithinTolerance(difference));
     worst.merge(difference);
   }
-  std::printf("rigid motion: worst relative change eta_hat %.3g, rho_max %.3g; worst share of "
-              "the tolerance %.3g (kappa(S) %.3g there); %d scenarios needed the kappa term\n",
-              worst.eta_hat, worst.rho_max, worst.worst_share, worst.condition_at_worst,
-              worst.ill_conditioned);
+  testing::print_worst("rigid motion", worst);
 }
 
 TEST(PropertyInvariance, ScalingLengthsAndTimesLeavesEtaHatUnchanged) {
@@ -139,20 +132,13 @@ TEST(PropertyInvariance, ScalingLengthsAndTimesLeavesEtaHatUnchanged) {
     ASSERT_EQ(actual.history.singular, expected.history.singular);
     InformationHistory rescaled = actual.history;  // ρ_max is a length
     rescaled.rho_max_m /= length;
-    const HistoryDifference difference =
-        testing::compare_histories(rescaled, expected.history, [&] {
-          return testing::condition_numbers(scenario, expected.trajectory);
-        });
-    ASSERT_LE(difference.worst_share, 1.0)
-        << "epoch " << difference.worst_epoch << ": eta_hat changed by " << difference.eta_hat
-        << ", rho_max / length by " << difference.rho_max << " (relative), kappa(S) "
-        << difference.condition_at_worst;
+    const HistoryDifference difference = testing::compare_histories(
+        rescaled, expected.history,
+        [&] { return testing::condition_numbers(scenario, expected.trajectory); });
+    ASSERT_TRUE(testing::WithinTolerance(difference));
     worst.merge(difference);
   }
-  std::printf("scaling: worst relative change eta_hat %.3g, rho_max / length %.3g; worst share "
-              "of the tolerance %.3g (kappa(S) %.3g there); %d scenarios needed the kappa term\n",
-              worst.eta_hat, worst.rho_max, worst.worst_share, worst.condition_at_worst,
-              worst.ill_conditioned);
+  testing::print_worst("scaling", worst);
 }
 
 }  // namespace

@@ -111,17 +111,15 @@ TEST(PropertyPermutation, PermutingTheGeometryColumnsLeavesTheInformationUnchang
           return condition;
         },
         testing::Tolerance{1e-12, 1e-13});
-    ASSERT_LE(difference.worst_share, 1.0)
-        << "epoch " << difference.worst_epoch << ": eta_hat changed by " << difference.eta_hat
-        << ", rho_max by " << difference.rho_max << " (relative), kappa(S) "
-        << difference.condition_at_worst;
+    ASSERT_TRUE(testing::WithinTolerance(difference));
     worst.merge(difference);
   }
-  std::printf("geometry columns: worst scaled J change %.3g; eta_hat %.3g, rho_max %.3g; worst "
-              "share of the tolerance %.3g (kappa(S) %.3g there); %d scenarios needed the kappa "
-              "term\n",
-              worst_matrix, worst.eta_hat, worst.rho_max, worst.worst_share,
-              worst.condition_at_worst, worst.ill_conditioned);
+  std::printf(
+      "geometry columns: worst scaled J change %.3g; eta_hat %.3g, rho_max %.3g; worst "
+      "share of the tolerance %.3g (kappa(S) %.3g there); %d scenarios needed the kappa "
+      "term\n",
+      worst_matrix, worst.eta_hat, worst.rho_max, worst.worst_share, worst.condition_at_worst,
+      worst.ill_conditioned);
 }
 
 // The relabelling of each policy under which its closed loop is symmetric (see the top).
@@ -148,9 +146,8 @@ TEST(PropertyPermutation, RelabellingTheAircraftOfEachPolicyLeavesTheInformation
   for (int n = 0; n < kScenarios; ++n) {
     testing::ScenarioChoices choices;
     choices.policy = std::vector<std::string>{"gvf", "rad", "gvf_rad", "ideal"}[n % 4];
-    choices.aircraft = choices.policy == "rad" || choices.policy == "gvf_rad"
-                           ? 2
-                           : random.integer(2, 4);
+    choices.aircraft =
+        choices.policy == "rad" || choices.policy == "gvf_rad" ? 2 : random.integer(2, 4);
     Scenario scenario = testing::random_scenario(random, choices);
     if (choices.policy == "gvf" && n % 8 == 0) scenario.policy.phase_gain = 0.0;
     if (choices.policy == "ideal") {
@@ -169,17 +166,11 @@ TEST(PropertyPermutation, RelabellingTheAircraftOfEachPolicyLeavesTheInformation
     const InformationHistory actual = scenario_information(other, simulate(other));
     const HistoryDifference difference = testing::compare_histories(
         actual, expected, [&] { return testing::condition_numbers(scenario, trajectory); });
-    ASSERT_LE(difference.worst_share, 1.0)
-        << "epoch " << difference.worst_epoch << ": eta_hat changed by " << difference.eta_hat
-        << ", rho_max by " << difference.rho_max << " (relative), kappa(S) "
-        << difference.condition_at_worst;
+    ASSERT_TRUE(testing::WithinTolerance(difference));
     worst.merge(difference);
   }
   EXPECT_GE(uncoupled_gvf, 100);
-  std::printf("relabelled runs: worst relative change eta_hat %.3g, rho_max %.3g; worst share of "
-              "the tolerance %.3g (kappa(S) %.3g there); %d scenarios needed the kappa term\n",
-              worst.eta_hat, worst.rho_max, worst.worst_share, worst.condition_at_worst,
-              worst.ill_conditioned);
+  testing::print_worst("relabelled runs", worst);
 }
 
 }  // namespace

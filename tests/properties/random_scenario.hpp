@@ -9,11 +9,14 @@
 // step can do — the approach to the orbit from 0.5-2 r_des, turn-rate saturation, the
 // wrap of θ and ψ across ±π, μ_rad's placements and μ_ideal's rigid formation. Longer runs only
 // repeat those steps (and spend the test budget on fewer scenarios).
+#include <gtest/gtest.h>
+
 #include <Eigen/Core>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <numbers>
@@ -50,9 +53,9 @@ class Random {
 };
 
 struct ScenarioChoices {
-  std::string policy;           // "" = any of gvf, rad, gvf_rad, ideal
-  int aircraft = 0;             // 0 = any the policy allows (2 for rad / gvf_rad, else 1-4)
-  bool process_noise = true;    // may draw process noise
+  std::string policy;            // "" = any of gvf, rad, gvf_rad, ideal
+  int aircraft = 0;              // 0 = any the policy allows (2 for rad / gvf_rad, else 1-4)
+  bool process_noise = true;     // may draw process noise
   bool explicit_priors = false;  // always give the prior sigmas (no dimensional default)
   bool beyond_paper = true;      // may draw altitudes, elevation and sensor limits
 };
@@ -71,8 +74,8 @@ inline Eigen::Vector2d polar(double radius, double angle) {
 // range-dependent noise).
 inline nlohmann::json random_scenario_json(Random& random, const ScenarioChoices& choices = {}) {
   static const char* const policies[] = {"gvf", "rad", "gvf_rad", "ideal"};
-  const std::string policy = choices.policy.empty() ? policies[random.integer(0, 3)]
-                                                    : choices.policy;
+  const std::string policy =
+      choices.policy.empty() ? policies[random.integer(0, 3)] : choices.policy;
   const bool pair_only = policy == "rad" || policy == "gvf_rad";
   const int count = choices.aircraft > 0 ? choices.aircraft : pair_only ? 2 : random.integer(1, 4);
   const double standoff = random.log_uniform(300.0, 1500.0);
@@ -89,8 +92,7 @@ inline nlohmann::json random_scenario_json(Random& random, const ScenarioChoices
     min_speeds.push_back(min_speed);
     aircraft.push_back({
         {"position_m",
-         vector_json(target_position +
-                     polar(standoff * random.uniform(0.5, 2.0), random.angle()))},
+         vector_json(target_position + polar(standoff * random.uniform(0.5, 2.0), random.angle()))},
         {"heading_rad", random.angle()},
         {"speed_limits_mps", {min_speed, max_speed}},
         {"nominal_speed_mps", random.uniform(min_speed, max_speed)},
@@ -100,10 +102,9 @@ inline nlohmann::json random_scenario_json(Random& random, const ScenarioChoices
   }
   const double slowest = *std::min_element(min_speeds.begin(), min_speeds.end());
   // v_m = v_target - v_wind with |v_m| <= 0.7 v_min.
-  const Eigen::Vector2d wind = random.chance(0.5) ? Eigen::Vector2d(polar(
-                                                        random.uniform(0, 0.35 * slowest),
-                                                        random.angle()))
-                                                  : Eigen::Vector2d::Zero();
+  const Eigen::Vector2d wind =
+      random.chance(0.5) ? Eigen::Vector2d(polar(random.uniform(0, 0.35 * slowest), random.angle()))
+                         : Eigen::Vector2d::Zero();
   const Eigen::Vector2d target_velocity =
       static_model ? Eigen::Vector2d::Zero()
                    : Eigen::Vector2d(polar(random.uniform(0, 0.35 * slowest), random.angle()));
@@ -124,8 +125,10 @@ inline nlohmann::json random_scenario_json(Random& random, const ScenarioChoices
   nlohmann::json sensor = {{"range_sigma_m", random.log_uniform(1.0, 200.0)},
                            {"bearing_sigma_deg", random.log_uniform(0.05, 5.0)}};
   const double channel = random.uniform();
-  if (channel < 0.1) sensor["range_sigma_m"] = "inf";        // bearings only
-  else if (channel < 0.2) sensor["bearing_sigma_deg"] = "inf";  // range only
+  if (channel < 0.1)
+    sensor["range_sigma_m"] = "inf";  // bearings only
+  else if (channel < 0.2)
+    sensor["bearing_sigma_deg"] = "inf";  // range only
   if (elevated && random.chance(0.5)) sensor["elevation_sigma_deg"] = random.log_uniform(0.05, 5.0);
   if (choices.beyond_paper && random.chance(0.2)) {
     sensor["max_range_m"] = standoff * random.uniform(1.5, 4.0);
@@ -248,6 +251,26 @@ inline HistoryDifference history_difference(const InformationHistory& actual,
     }
   }
   return worst;
+}
+
+// Passes when the difference is within its tolerance; the message names the epoch, both
+// relative changes and κ(S) there.
+inline ::testing::AssertionResult WithinTolerance(const HistoryDifference& difference) {
+  if (difference.worst_share <= 1.0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure()
+         << "epoch " << difference.worst_epoch << ": eta_hat changed by " << difference.eta_hat
+         << ", rho_max by " << difference.rho_max << " (relative), kappa(S) "
+         << difference.condition_at_worst << ", " << difference.worst_share
+         << " times the tolerance";
+}
+
+// The worst case seen over all scenarios of one property, in the test output.
+inline void print_worst(const char* property, const HistoryDifference& worst) {
+  std::printf(
+      "%s: worst relative change eta_hat %.3g, rho_max %.3g; worst share of the "
+      "tolerance %.3g (kappa(S) %.3g there); %d scenarios needed the kappa term\n",
+      property, worst.eta_hat, worst.rho_max, worst.worst_share, worst.condition_at_worst,
+      worst.ill_conditioned);
 }
 
 // history_difference, computing κ(S_k) (as expensive as the run itself) only when the
