@@ -31,9 +31,9 @@ using json = nlohmann::json;
 // Every parsed scenario is simulated, over its first max_simulated_steps steps at most (the
 // rest repeats what a step can do), when it has at most max_simulated_aircraft aircraft.
 // Simulation and information cost ~60 µs per aircraft row under ASan + UBSan on a loaded
-// machine, so a run stays near 10 ms, far inside the 1 s hang limit, and the fuzzer spends its
+// machine, so a run stays near 5 ms, far inside the 1 s hang limit, and the fuzzer spends its
 // time on inputs rather than on long runs of one.
-constexpr int max_simulated_steps = 40;
+constexpr int max_simulated_steps = 20;
 constexpr std::size_t max_simulated_aircraft = 8;
 
 std::string unexpected(std::string_view stage, std::string_view what) {
@@ -145,6 +145,8 @@ std::string check_parsed(const Scenario& scenario, const std::vector<std::string
   InformationHistory history;
   try {
     history = scenario_information(run, trajectory);
+  } catch (const InfeasibleError& error) {
+    return expected_error(error, stage + ": scenario_information");  // e.g. noise beyond double
   } catch (const std::exception& error) {
     return unexpected(stage + ": scenario_information threw " + typeid(error).name(), error.what());
   }

@@ -75,6 +75,19 @@ TransverseRanking rank_transverse_speeds(const PolicyContext& step,
   // > 0 for r > 0; guard the ratio so that an aircraft over the target cannot make it infinite.
   const double slower_mps = std::max(ranking.transverse_speed_mps[ranking.slower], 1e-12);
   ranking.radius_m = standoff_m * ranking.transverse_speed_mps[ranking.faster] / slower_mps;
+  if (!(std::isfinite(ranking.radius_m) && ranking.radius_m > 0.0)) {
+    // Both transverse speeds negative (the target's drift beats the field's tangential speed
+    // for both aircraft): Eq. 11 has no positive radius. Found by fuzz/ (an assertion in the
+    // vector field before).
+    throw InfeasibleError(fmt::format(
+        "policy {} at step {}: the Eq. 11 radius r_des v_theta,max / v_theta,min = {} m is not a "
+        "positive length: the aircraft's transverse speeds are {} and {} m/s (the target moves "
+        "relative to the air at {} m/s); see target.velocity_mps, wind.velocity_mps and the "
+        "aircraft's nominal_speed_mps",
+        policy_name, step.step, format_value(ranking.radius_m),
+        format_value(ranking.transverse_speed_mps[0]), format_value(ranking.transverse_speed_mps[1]),
+        format_value(drift.norm())));
+  }
   return ranking;
 }
 

@@ -106,6 +106,12 @@ void SensorLimits::validate() const {
     throw InputError("sensor.range_sigma_reference_m", format_value(range_sigma_reference_m),
                      "must be finite and > 0 (r_ref of sigma_R(r) = sigma_R (r/r_ref)^p, m)");
   }
+  // The magnitude bounds of every length (docs/scenario-files.md; found by fuzz/: r_ref = 1e306
+  // made (s/r_ref)^(-2p) overflow to inf).
+  if (!(range_sigma_reference_m >= 1e-9 && range_sigma_reference_m <= 1e9)) {
+    throw InputError("sensor.range_sigma_reference_m", format_value(range_sigma_reference_m),
+                     "must be in [1e-9, 1e9] (r_ref of sigma_R(r) = sigma_R (r/r_ref)^p, m)");
+  }
 }
 
 void SensorModel::validate() const {
@@ -228,6 +234,13 @@ ChannelInformation channel_information(const SensorLimits& limits, const Sensing
     // σ_R(s)² = σ_R² (s/r_ref)^(2p): the unit range information scales by (s/r_ref)^(−2p).
     range_factor *= std::pow(slant_range_m(pose) / limits.range_sigma_reference_m,
                              -2.0 * limits.range_sigma_exponent);
+    if (!std::isfinite(range_factor)) {  // a range noise of 0 (or inf) in double precision
+      throw InfeasibleError(fmt::format(
+          "sensor.range_sigma_exponent = {}: the range noise sigma_R (s/r_ref)^p leaves the "
+          "range of a double at slant range s = {} m (range_sigma_reference_m = {})",
+          format_value(limits.range_sigma_exponent), format_value(slant_range_m(pose)),
+          format_value(limits.range_sigma_reference_m)));
+    }
   }
   channels.unit[0] = range_factor * radial;
   channels.unit[1] = (probability / (rho * rho)) * tangential;

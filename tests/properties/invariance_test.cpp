@@ -80,8 +80,12 @@ Scenario scaled(Scenario scenario, double length, double time) {
   limits.max_range_m *= length;              // inf stays inf
   limits.range_sigma_reference_m *= length;  // P_d, p and the field of regard are pure numbers
   scenario.policy.standoff_m *= length;
-  scenario.policy.heading_gain_per_s *= rate;  // k_a of Eq. 8: 1/s
-  scenario.policy.phase_gain *= rate;          // k_p of Eq. 9: k_p r_des is a speed, so 1/s
+  // k_a of Eq. 8 is in 1/s; so is k_p of Eq. 9 (k_p r_des is a speed).
+  for (const char* gain : {"heading_gain_per_s", "phase_gain"}) {
+    if (scenario.policy.options.contains(gain)) {
+      scenario.policy.options[gain] = testing::policy_option(scenario, gain) * rate;
+    }
+  }
   scenario.sensor.range_sigma_m *= length;     // inf stays inf; σ_θ is an angle
   EstimationOptions& estimation = scenario.estimation;
   if (estimation.prior_position_sigma_m) *estimation.prior_position_sigma_m *= length;
@@ -124,7 +128,9 @@ TEST(PropertyInvariance, ScalingLengthsAndTimesLeavesEtaHatUnchanged) {
   for (int n = 0; n < kScenarios; ++n) {
     const Scenario scenario = testing::random_scenario(random, choices);
     const double length = random.log_uniform(1e-2, 1e2);
-    const double time = random.log_uniform(0.1, 10.0);
+    // Turn rates scale by 1/time: up to 0.5 rad/s drawn, so time >= 0.2 keeps them under the
+    // plausibility bound of π rad/s (scenario.hpp).
+    const double time = random.log_uniform(0.2, 5.0);
     SCOPED_TRACE("scenario " + std::to_string(n) + ", length x" + std::to_string(length) +
                  ", time x" + std::to_string(time) + ": " + scenario_to_json(scenario).dump());
     const RunInformation expected = run(scenario);

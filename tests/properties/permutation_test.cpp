@@ -128,7 +128,7 @@ Scenario relabelled(const Scenario& scenario, Random& random) {
   const int count = static_cast<int>(scenario.aircraft.size());
   std::vector<int> order(static_cast<std::size_t>(count));
   const std::string& name = scenario.policy.name;
-  const bool coupled_chain = name == "gvf_rad" || (name == "gvf" && scenario.policy.phase_gain > 0);
+  const bool coupled_chain = name == "gvf_rad" || (name == "gvf" && testing::policy_option(scenario, "phase_gain") > 0);
   if (coupled_chain) {
     for (int i = 0; i < count; ++i) order[i] = count - 1 - i;  // reversed
     result.policy.separation_rad = -scenario.policy.separation_rad;
@@ -149,16 +149,19 @@ TEST(PropertyPermutation, RelabellingTheAircraftOfEachPolicyLeavesTheInformation
     choices.aircraft =
         choices.policy == "rad" || choices.policy == "gvf_rad" ? 2 : random.integer(2, 4);
     Scenario scenario = testing::random_scenario(random, choices);
-    if (choices.policy == "gvf" && n % 8 == 0) scenario.policy.phase_gain = 0.0;
+    if (choices.policy == "gvf" && n % 8 == 0) scenario.policy.options["phase_gain"] = 0.0;
     if (choices.policy == "ideal") {
       // μ_ideal's angular rate is the lead's u_nom / r_des: the symmetric setup gives every
       // aircraft the lead's speeds (positions and headings stay distinct).
+      // Its formation is placed by label (aircraft i at θ₁ + (i − 1) γ_des), so every aircraft
+      // also flies at the lead's altitude.
       for (AircraftSpec& aircraft : scenario.aircraft) {
         aircraft.limits = scenario.aircraft.front().limits;
         aircraft.nominal_speed_mps = scenario.aircraft.front().nominal_speed_mps;
+        aircraft.altitude_m = scenario.aircraft.front().altitude_m;
       }
     }
-    uncoupled_gvf += choices.policy == "gvf" && scenario.policy.phase_gain == 0.0;
+    uncoupled_gvf += choices.policy == "gvf" && testing::policy_option(scenario, "phase_gain") == 0.0;
     SCOPED_TRACE("scenario " + std::to_string(n) + ": " + scenario_to_json(scenario).dump());
     const Trajectory trajectory = simulate(scenario);
     const InformationHistory expected = scenario_information(scenario, trajectory);

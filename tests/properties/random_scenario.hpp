@@ -143,7 +143,7 @@ inline nlohmann::json random_scenario_json(Random& random, const ScenarioChoices
     }
   }
 
-  return {
+  nlohmann::json tree = {
       {"time", {{"step_s", step_s}, {"steps", random.integer(20, 40)}}},
       {"target",
        {{"position_m", vector_json(target_position)},
@@ -160,6 +160,17 @@ inline nlohmann::json random_scenario_json(Random& random, const ScenarioChoices
       {"sensor", sensor},
       {"estimation", estimation},
   };
+  // Each policy takes only its own keys (docs/scenario-files.md): μ_rad no phase gain, μ_ideal
+  // neither gain. (Both are drawn for every policy, so a seed means the same draws.)
+  if (policy == "rad" || policy == "ideal") tree["policy"].erase("phase_gain");
+  if (policy == "ideal") tree["policy"].erase("heading_gain_per_s");
+  return tree;
+}
+
+// A policy option of the scenario (0 when the policy has no such key).
+inline double policy_option(const Scenario& scenario, const char* key) {
+  return scenario.policy.options.contains(key) ? scenario.policy.options.at(key).get<double>()
+                                               : 0.0;
 }
 
 inline Scenario random_scenario(Random& random, const ScenarioChoices& choices = {}) {
