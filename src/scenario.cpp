@@ -101,6 +101,7 @@ void EstimationOptions::validate() const {
       throw InputError(field, format_value(value),
                        fmt::format("must be finite and >= 0 ({})", what));
     }
+    require_bounded(value, field, what);  // found by fuzz/: σ_a = 1e300 made Q infinite
   };
   if (estimation.process_noise_acceleration_sigma_mps2) {
     if (estimation.target_model != TargetModel::constant_velocity) {

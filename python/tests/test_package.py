@@ -223,6 +223,8 @@ def test_no_new_copy_of_the_table1_numbers():
         for path in sorted(root.rglob("*")):
             if path.suffix not in (".py", ".cpp", ".hpp", ".toml") or "__pycache__" in path.parts:
                 continue
+            if "regression" in path.parts:  # fuzz/regression/: raw fuzz inputs, not text
+                continue
             relative = path.relative_to(REPO).as_posix()
             if relative in KNOWN_COPIES:
                 continue
