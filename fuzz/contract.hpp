@@ -44,6 +44,11 @@ std::string excerpt(std::string_view message);
 // reaches the numeric corners (huge, tiny, subnormal, non-finite values, as a Python dict may
 // hold) that random text mutations of TOML rarely produce.
 inline constexpr unsigned char structured_marker = 0xff;
+// Whether check_scenario_input also simulates each parsed scenario (its first 20 steps) and
+// checks that every output is finite. Off by default: the reader's contract; on with
+// STANDOFF_FUZZ_SIMULATE=1 in the environment (the longer run, docs/testing.md) and in the
+// regression test.
+void set_scenario_simulation(bool enabled);
 std::size_t structured_base_count();
 // The scenario tree of a structured input (null when `bytes` is not one).
 nlohmann::json structured_scenario(std::string_view bytes);

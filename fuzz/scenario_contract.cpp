@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstdlib>
 #include <cstring>
 #include <exception>
 #include <iterator>
@@ -34,6 +35,16 @@ using json = nlohmann::json;
 // machine, so a run stays near 5 ms, far inside the 1 s hang limit, and the fuzzer spends its
 // time on inputs rather than on long runs of one.
 constexpr int max_simulated_steps = 20;
+
+// Whether parsed scenarios are also simulated (set_scenario_simulation; by default when the
+// environment has STANDOFF_FUZZ_SIMULATE=1).
+bool& simulation_enabled() {
+  static bool enabled = [] {
+    const char* value = std::getenv("STANDOFF_FUZZ_SIMULATE");
+    return value != nullptr && std::string_view(value) == "1";
+  }();
+  return enabled;
+}
 constexpr std::size_t max_simulated_aircraft = 8;
 
 std::string unexpected(std::string_view stage, std::string_view what) {
@@ -129,7 +140,7 @@ std::string check_parsed(const Scenario& scenario, const std::vector<std::string
                       error.what());
   }
 
-  if (scenario.aircraft.size() > max_simulated_aircraft) return "";
+  if (!simulation_enabled() || scenario.aircraft.size() > max_simulated_aircraft) return "";
   Scenario run = scenario;
   run.time.steps = std::min(run.time.steps, max_simulated_steps);
   Trajectory trajectory;
@@ -335,6 +346,8 @@ std::string check_json(std::string_view text) {
 }  // namespace
 
 std::size_t structured_base_count() { return std::size(base_scenarios); }
+
+void set_scenario_simulation(bool enabled) { simulation_enabled() = enabled; }
 
 json structured_scenario(std::string_view bytes) {
   if (bytes.size() < 2 || static_cast<unsigned char>(bytes[0]) != structured_marker) {

@@ -2,7 +2,8 @@
 # Builds the libFuzzer harnesses (Clang, ASan + UBSan; fuzz/CMakeLists.txt) and runs each for a
 # bounded time.
 # Usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR] [HARNESS...]   (defaults: 60 s, build-fuzz, all)
-#   The longer run, e.g. an hour of the scenario fuzzer:  scripts/fuzz.sh 3600 build-fuzz scenario
+#   The longer run, an hour of the scenario fuzzer that also simulates each parsed scenario:
+#     STANDOFF_FUZZ_SIMULATE=1 scripts/fuzz.sh 3600 build-fuzz scenario
 #   * seeds: fuzz/seeds.py (examples/, the test fixtures) and fuzz/regression/NAME/;
 #   * the growing corpus is kept in BUILD_DIR/fuzz-corpus/NAME (reused by the next run);
 #   * a crash, leak, timeout (> 1 s), out-of-memory or contract violation is written to

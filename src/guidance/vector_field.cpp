@@ -80,7 +80,10 @@ double field_heading_rate(const FieldGuidance& field, const Eigen::Vector2d& rel
       2.0 * standoff_m * range_rate_mps / (range_m * range_m + standoff_m * standoff_m);
   // α + d·v_m = √((d·v_m)² + u² − |v_m|²) > 0 whenever α exists.
   const double root = field.scale_mps + field.direction.dot(target_air_velocity_mps);
-  assert(root > 0.0);
+  // In exact arithmetic root > 0; when |v_m| is within rounding of u, or d·v_m ≪ 0 cancels α,
+  // it can round to 0 or below (found by fuzz/: an assertion here). Then ask for no
+  // feed-forward turn: the heading law of Eq. 8 still steers onto ψ_des.
+  if (!(root > 0.0)) return 0.0;
   return field.scale_mps * direction_rate_radps / root;
 }
 

@@ -38,6 +38,12 @@ std::string read_bytes(const std::filesystem::path& path) {
 
 const std::filesystem::path source_dir{STANDOFF_SOURCE_DIR};
 
+// The regression inputs include simulation findings: replay with the simulation on.
+[[maybe_unused]] const bool simulating = [] {
+  fuzz::set_scenario_simulation(true);
+  return true;
+}();
+
 // Every harness in fuzz/CMakeLists.txt: its regression inputs keep its contract.
 #define X(name)                                                              \
   TEST(FuzzRegression, name##_RegressionInputsKeepTheContract) {             \
