@@ -26,6 +26,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <vector>
 
@@ -149,6 +150,13 @@ TEST(PropertyPermutation, RelabellingTheAircraftOfEachPolicyLeavesTheInformation
     choices.aircraft =
         choices.policy == "rad" || choices.policy == "gvf_rad" ? 2 : random.integer(2, 4);
     Scenario scenario = testing::random_scenario(random, choices);
+    // Visibility (max range, field of regard) is a step function of the geometry: the
+    // relabelled closed loop differs from the original by rounding (another order of the same
+    // sums), which can flip an aircraft in or out of view at a boundary and change η̂ by
+    // O(1) (seen with Clang at one scenario in 1000). The relabelling is checked without them;
+    // the geometry-permutation test above keeps them.
+    scenario.sensor.limits.max_range_m = std::numeric_limits<double>::infinity();
+    scenario.sensor.limits.field_of_regard_rad.reset();
     if (choices.policy == "gvf" && n % 8 == 0) scenario.policy.options["phase_gain"] = 0.0;
     if (choices.policy == "ideal") {
       // μ_ideal's angular rate is the lead's u_nom / r_des: the symmetric setup gives every
