@@ -12,6 +12,7 @@ packages=(
   # WebAssembly, its optimizer needs node's acorn parser; chromium runs the browser test.
   emscripten node-acorn chromium
   libsqlite3-dev libopenmpi-dev openmpi-bin
+  ninja-build clang libfuzzer-14-dev   # scripts/test.sh: Ninja builds; Clang's sanitizers and libFuzzer
 )
 missing=()
 for package in "${packages[@]}"; do
