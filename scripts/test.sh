@@ -6,7 +6,9 @@
 #   sanitize  (GCC, Ninja, ASan + UBSan, -O1, warnings are errors): the library, the CLI and one
 #             GoogleTest executable per module; the unit, property and fuzz-regression tests;
 #   fuzz      (Clang, libFuzzer, ASan + UBSan): the library and the harnesses; each fuzzer for
-#             STANDOFF_FUZZ_SECONDS (default 60 s, scripts/fuzz.sh), beside the sanitizer tests.
+#             STANDOFF_FUZZ_SECONDS (default 60 s, scripts/fuzz.sh), beside the sanitizer tests;
+#   web       (emscripten): the explorer's WebAssembly build and its headless-Chromium test
+#             (scripts/test-web.sh), beside the sanitizer build.
 # Prints each phase's wall time and ends with one line, "N passed, M failed", counting CTest
 # tests (both builds), pytest tests and fuzzers (a build that fails counts as one failure); the
 # exit status is non-zero when M > 0. Logs and JUnit files are in build-results/.
@@ -96,6 +98,15 @@ release_tests() {  # the integration tests, then pytest against the release modu
     --junitxml="$results/release_tests-pytest.xml" || status=1
   return "$status"
 }
+web_test() {  # "web: N passed, M failed" -> web.counts
+  local status=0 summary
+  summary=$(STANDOFF_CLI="$PWD/build/standoff" bash scripts/test-web.sh) || status=$?
+  echo "$summary"
+  if [[ $summary =~ ^web:\ ([0-9]+)\ passed,\ ([0-9]+)\ failed ]]; then
+    echo "${BASH_REMATCH[1]} ${BASH_REMATCH[2]}" >"$results/web.counts"
+  fi
+  return "$status"
+}
 sanitize_ctest() {
   ASAN_OPTIONS=detect_leaks=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
     ctest --test-dir build-sanitize --output-on-failure --parallel "$jobs" -L unit \
@@ -106,7 +117,10 @@ phase setup bash scripts/setup.sh || { echo "0 passed, 1 failed"; exit 1; }
 phase release_configure release_configure &&
   phase release_build cmake --build build --parallel "$jobs"
 # The release tests (pip and the consumer build little) beside the sanitizer build.
-if phase_ok release_build; then phase_background release_tests release_tests; fi
+if phase_ok release_build; then
+  phase_background release_tests release_tests
+  phase_background web web_test
+fi
 phase sanitize_configure sanitize_configure &&
   phase sanitize_build cmake --build build-sanitize --parallel "$jobs"
 phase fuzz_configure fuzz_configure &&

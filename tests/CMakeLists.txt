@@ -61,9 +61,9 @@ foreach(module IN LISTS STANDOFF_TEST_MODULES)
   add_dependencies(${target} standoff_cli)
   gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 endforeach()
-# The sweep's MPI equality test runs `mpirun -np 2` when the CLI is built with MPI (not in the
-# sanitizer build: OpenMPI's uninstrumented run-time start-up is not what that build checks).
-if(STANDOFF_MPI AND NOT STANDOFF_SANITIZE AND TARGET test_cli)
+# The sweep's MPI equality test runs `mpirun -np 2` when the CLI is built with MPI (also in the
+# sanitizer build, where the unit tests run; leak reports of OpenMPI's start-up are off there).
+if(STANDOFF_MPI AND TARGET test_cli)
   target_compile_definitions(test_cli PRIVATE STANDOFF_MPIEXEC="${MPIEXEC_EXECUTABLE}")
 endif()
 
