@@ -44,7 +44,11 @@ std::map<std::string, std::vector<std::string>> read_csv(const std::string& text
 
 TEST(RecommendCli, RecommendsTheBestAdmissibleCaseOfItsSweep) {
   const auto dir = scratch_directory("recommend");
-  const CliResult run = run_cli("recommend " + kExample + " --out " + dir.string() + kSmallGrid);
+  // The figure needs the Python package, which the sanitizer build does not build.
+  const bool with_python = std::filesystem::is_directory(
+      std::filesystem::path(STANDOFF_BINARY_DIR) / "python" / "standoff");
+  const CliResult run = run_cli("recommend " + kExample + " --out " + dir.string() + kSmallGrid +
+                                (with_python ? "" : " --no-render"));
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("Fly gvf"));
   EXPECT_THAT(run.output, HasSubstr("never inside 400 m"));
@@ -54,7 +58,7 @@ TEST(RecommendCli, RecommendsTheBestAdmissibleCaseOfItsSweep) {
   const auto& best = record.at("recommended");
   EXPECT_TRUE(best.at("flyable").get<bool>());
   EXPECT_GE(best.at("closest_range_m").get<double>(), 400.0);
-  EXPECT_TRUE(std::filesystem::exists(dir / "recommendation.png"));
+  EXPECT_EQ(std::filesystem::exists(dir / "recommendation.png"), with_python);
 
   // Independent check: scan the sweep's own table for the smallest final ρ_max among the cases
   // of flyable policies that stay outside 400 m.
