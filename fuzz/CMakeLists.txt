@@ -34,6 +34,7 @@ if(STANDOFF_FUZZ)
 endif()
 
 standoff_add_fuzzer(scenario)
+standoff_add_fuzzer(sweep)
 
 # What tests/fuzz/regression_test.cpp replays and scripts/fuzz.sh runs: one X(NAME) per harness.
 list(TRANSFORM STANDOFF_FUZZ_HARNESSES PREPEND "X(" OUTPUT_VARIABLE harness_lines)

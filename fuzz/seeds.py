@@ -28,7 +28,25 @@ def scenario_seeds(source):
     yield from (bytes([0xFF, index]) for index in range(bases))
 
 
-SEEDS = {"scenario": scenario_seeds}
+def sweep_seeds(source):
+    """examples/sweep_*.toml, and the specs spelled out in tests/studies/ and tests/cli/sweep_test.cpp:
+    as written, and (most are fragments that the tests complete with a base) followed by the inline
+    base of examples/sweep_fig11.toml (the fuzzer reads no base file)."""
+    examples = sorted((source / "examples").glob("sweep_*.toml"))
+    yield from (path.read_bytes() for path in examples)
+    fig11 = (source / "examples" / "sweep_fig11.toml").read_text(encoding="utf-8")
+    start = fig11.index("[base.time]")
+    end = fig11.index("[[axis]]", start)
+    base = fig11[start:end].encode("utf-8")
+    tests = sorted((source / "tests" / "studies").glob("*.cpp"))
+    tests.append(source / "tests" / "cli" / "sweep_test.cpp")
+    for text in raw_strings(tests, ["[[axis]]", "[[zip]]", "[base", "metrics"]):
+        yield text
+        if b"[base" not in text and b"base =" not in text:
+            yield text + b"\n" + base
+
+
+SEEDS = {"scenario": scenario_seeds, "sweep": sweep_seeds}
 
 
 def main():

@@ -24,9 +24,12 @@ constexpr std::array<std::string_view, 6> kSpecKeys{"base",    "axis",       "zi
 constexpr std::array<std::string_view, 4> kAxisKeys{"key", "values", "linspace", "logspace"};
 constexpr std::array<std::string_view, 1> kZipKeys{"axis"};
 constexpr std::array<std::string_view, 4> kMonteCarloKeys{"runs", "seed", "estimator", "init"};
-// Upper bound on the number of cases, so that a typo (linspace = [0, 1, 1e9]) is refused before
-// memory is spent on the expansion.
+// Upper bounds on the number of cases and on the values of one linspace/logspace axis, so that a
+// typo (linspace = [0, 1, 1e9], or axes whose product is 1e12) is refused before memory is spent
+// on the expansion: each axis is checked against the product of the axes before it, so a spec
+// never expands more than about kMaxAxisValues values in all.
 constexpr std::size_t kMaxCases = 10'000'000;
+constexpr std::size_t kMaxAxisValues = 100'000;
 
 std::string describe(const json& value) {
   std::string text = value.dump();
@@ -56,7 +59,7 @@ class SpecReader {
     if (const json* axes = find(root, "axis")) {
       const json& list = array_of_tables(*axes, "axis", "[[axis]]");
       for (std::size_t i = 0; i < list.size(); ++i) {
-        spec.dimensions.push_back({{read_axis(list[i], element("axis", i))}});
+        spec.dimensions.push_back({{read_axis(list[i], element("axis", i), cases_before(spec))}});
       }
     }
     if (const json* zips = find(root, "zip")) {
@@ -75,8 +78,9 @@ class SpecReader {
                "a zip group needs two or more [[zip.axis]] tables; a single key is an [[axis]]");
         }
         SweepDimension dimension;
+        const double before = cases_before(spec);
         for (std::size_t j = 0; j < axes.size(); ++j) {
-          dimension.axes.push_back(read_axis(axes[j], element(path + ".axis", j)));
+          dimension.axes.push_back(read_axis(axes[j], element(path + ".axis", j), before));
           if (dimension.axes.back().values.size() != dimension.axes.front().values.size()) {
             fail(element(path + ".axis", j), describe(axes[j]),
                  fmt::format("a zip group's axes take their values together, so each needs as many "
@@ -97,13 +101,6 @@ class SpecReader {
         }
         keys.push_back(axis.key);
       }
-    }
-    double product = 1.0;
-    for (const SweepDimension& dimension : spec.dimensions) product *= double(dimension.size());
-    if (product > double(kMaxCases)) {
-      fail("axis", format_value(product),
-           fmt::format("the sweep would have {} cases; at most {} are allowed",
-                       format_value(product), kMaxCases));
     }
     read_metrics(root, spec);
     if (const json* montecarlo = find(root, "montecarlo")) read_montecarlo(*montecarlo, spec);
@@ -206,7 +203,25 @@ class SpecReader {
   }
 
   // ---- axes
-  SweepAxis read_axis(const json& table, const std::string& path) const {
+  // The number of cases of the dimensions read so far.
+  static double cases_before(const SweepSpec& spec) {
+    double product = 1.0;
+    for (const SweepDimension& dimension : spec.dimensions) product *= double(dimension.size());
+    return product;
+  }
+
+  // Refuses an axis of n values after dimensions of `before` cases when the product is too large.
+  void check_case_count(double before, double n, const std::string& field,
+                        const json& given) const {
+    if (before * n > double(kMaxCases)) {
+      fail(field, describe(given),
+           fmt::format("the sweep would have {} cases; at most {} are allowed",
+                       format_value(before * n), kMaxCases));
+    }
+  }
+
+  // One [[axis]] or [[zip.axis]] table, after dimensions of `before` cases.
+  SweepAxis read_axis(const json& table, const std::string& path, double before) const {
     check_keys(table, path, kAxisKeys);
     SweepAxis axis;
     const json* key = find(table, "key");
@@ -230,6 +245,7 @@ class SpecReader {
       if (!values->is_array() || values->empty()) {
         fail(path + ".values", describe(*values), "must be a non-empty array of values");
       }
+      check_case_count(before, double(values->size()), path + ".values", *values);
       for (const json& value : *values) axis.values.push_back(value);
       return axis;
     }
@@ -245,9 +261,10 @@ class SpecReader {
                           (range[2].is_number_float() && std::isfinite(range[2].get<double>()) &&
                            std::floor(range[2].get<double>()) == range[2].get<double>());
     const double count = range[2].is_number() ? range[2].get<double>() : 0.0;
-    if (!integral || count < 1.0 || count > double(kMaxCases)) {
-      fail(field, describe(range), fmt::format("n must be an integer in [1, {}]", kMaxCases));
+    if (!integral || count < 1.0 || count > double(kMaxAxisValues)) {
+      fail(field, describe(range), fmt::format("n must be an integer in [1, {}]", kMaxAxisValues));
     }
+    check_case_count(before, count, field, range);
     if (!std::isfinite(from) || !std::isfinite(to)) {
       fail(field, describe(range), "from and to must be finite");
     }
@@ -265,7 +282,11 @@ class SpecReader {
       } else if (i + 1 == n) {
         value = to;
       } else {
-        const double t = a + (b - a) * double(i) / double(n - 1);
+        // b − a overflows for ends of opposite sign near the largest double: then the weighted
+        // sum, which stays between the ends (otherwise the usual form, bit for bit as before).
+        const double f = double(i) / double(n - 1);
+        const double t =
+            std::isfinite(b - a) ? a + (b - a) * double(i) / double(n - 1) : a * (1.0 - f) + b * f;
         value = logarithmic ? std::pow(10.0, t) : t;
       }
       axis.values.emplace_back(value);

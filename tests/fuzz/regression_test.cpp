@@ -70,6 +70,28 @@ TEST(FuzzRegression, ExamplesKeepTheScenarioContract) {
   }
 }
 
+TEST(FuzzRegression, SweepHarnessHasRegressionInputs) {
+  EXPECT_FALSE(files_in(source_dir / "fuzz" / "regression" / "sweep").empty())
+      << "fuzz/regression/sweep/ holds the limit cases of the sweep spec reader";
+}
+
+// The sweep example (an inline base: the fuzzer reads no base file) keeps the contract; a small
+// spec is parsed and planned; a spec of 1e12 cases is refused in one line, which the contract
+// accepts; a base file is refused (no folder to read it from).
+TEST(FuzzRegression, SweepContractOnExamplesAndRefusals) {
+  EXPECT_EQ(fuzz::check_sweep_input(read_bytes(source_dir / "examples" / "sweep_fig11.toml")), "");
+  std::string small = read_bytes(source_dir / "examples" / "sweep_fig11.toml");
+  small = small.substr(0, small.find("[[axis]]")) +
+          "[[axis]]\nkey = \"policy.name\"\nvalues = [\"gvf\", \"rad\", \"nope\"]\n";
+  EXPECT_EQ(fuzz::check_sweep_input(small), "");
+  EXPECT_EQ(fuzz::check_sweep_input(read_bytes(source_dir / "fuzz" / "regression" / "sweep" /
+                                               "product-1e12-four-axes.toml")),
+            "");
+  EXPECT_EQ(fuzz::check_sweep_input("base = \"fig3_gvf.toml\"\n"), "");
+  EXPECT_EQ(fuzz::check_sweep_input(""), "");
+  EXPECT_EQ(fuzz::check_sweep_input("[[axis]"), "");
+}
+
 // Inputs that are neither TOML nor JSON scenarios are refused with one-line messages, which the
 // contract accepts; a multi-line message would not be (the check can fail).
 TEST(FuzzRegression, ContractAcceptsOneLineRefusalsOnly) {

@@ -192,6 +192,65 @@ TEST(SweepSpec, SpecMistakesAreLocatedAndNamed) {
   EXPECT_THAT(error_of(kBase + "[[axis]\n"), HasSubstr("sweep.toml:2:"));
 }
 
+// The limits (docs/sweeps.md): at most 100 000 values per linspace/logspace axis and 10 000 000
+// cases, each axis checked against the product of those before it, before its values are made
+// (the fuzz harness's contract: a spec of many long axes once expanded them all before counting
+// the cases).
+TEST(SweepSpec, HugeSweepsAreRefusedBeforeTheyAreExpanded) {
+  const auto axis = [](const std::string& key, const std::string& range) {
+    return "[[axis]]\nkey = \"" + key + "\"\n" + range + "\n";
+  };
+  EXPECT_THAT(
+      error_of(kBase + axis("time.step_s", "linspace = [0, 1, 1000000000]")),
+      HasSubstr("axis[1].linspace = [0,1,1000000000]: n must be an integer in [1, 100000]"));
+  EXPECT_THAT(error_of(kBase + axis("time.step_s", "logspace = [1, 10, 100001]")),
+              HasSubstr("n must be an integer in [1, 100000]"));
+  // 100 000² = 1e10 cases: refused at the second axis, naming it.
+  const std::string wide = "linspace = [0, 1, 100000]";
+  const std::string too_wide =
+      error_of(kBase + axis("time.step_s", wide) + axis("policy.standoff_m", wide));
+  EXPECT_THAT(too_wide, HasSubstr("axis[2].linspace = [0,1,100000]: the sweep would have"));
+  EXPECT_THAT(too_wide, HasSubstr("cases; at most 10000000 are allowed"));
+  // 1000⁴ = 1e12 cases from short axes: refused at the third (1e9 > 1e7).
+  const std::string thousand = "linspace = [0, 1, 1000]";
+  EXPECT_THAT(
+      error_of(kBase + axis("time.step_s", thousand) + axis("policy.standoff_m", thousand) +
+               axis("policy.separation_deg", thousand) + axis("sensor.range_sigma_m", thousand)),
+      HasSubstr("axis[3].linspace = [0,1,1000]: the sweep would have"));
+  // Explicit values count too: 10⁸ cases from eight arrays of ten, refused at the eighth.
+  const char* const keys[] = {"time.step_s",
+                              "time.steps",
+                              "policy.standoff_m",
+                              "policy.separation_deg",
+                              "sensor.range_sigma_m",
+                              "sensor.bearing_sigma_deg",
+                              "aircraft[1].altitude_m",
+                              "aircraft[2].altitude_m"};
+  std::string arrays = kBase;
+  for (const char* key : keys) arrays += axis(key, "values = [1, 2, 3, 4, 5, 6, 7, 8, 9, 10]");
+  EXPECT_THAT(error_of(arrays), HasSubstr("axis[8].values = [1,2,3,4,5,6,7,8,9,10]: the sweep"));
+  // The limits themselves are allowed: 100 000 × 100 = 10 000 000 cases (parsed, not planned).
+  const SweepSpec largest = parse(kBase + axis("time.step_s", wide) +
+                                  axis("policy.standoff_m", "linspace = [0, 1, 100]"));
+  EXPECT_EQ(largest.case_count(), 10'000'000u);
+}
+
+// A linspace between ends of opposite sign near the largest double: b − a overflows, the values
+// stay finite (a fuzz-contract check: no inf from finite ends). The midpoint of ±1.7e308 is 0
+// exactly (0.5·a + 0.5·b with b = −a), the quarter points ∓0.85e308 to rounding.
+TEST(SweepSpec, LinspaceOverTheWholeDoubleRangeIsFinite) {
+  const SweepSpec spec = parse(kBase +
+                               "[[axis]]\nkey = \"policy.standoff_m\"\n"
+                               "linspace = [-1.7e308, 1.7e308, 5]\n");
+  const std::vector<nlohmann::json>& values = spec.dimensions.at(0).axes.at(0).values;
+  ASSERT_EQ(values.size(), 5u);
+  EXPECT_EQ(values[0].get<double>(), -1.7e308);
+  EXPECT_DOUBLE_EQ(values[1].get<double>(), -0.85e308);
+  EXPECT_EQ(values[2].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(values[3].get<double>(), 0.85e308);
+  EXPECT_EQ(values[4].get<double>(), 1.7e308);
+}
+
 TEST(SweepSpec, BaseFileIsRelativeToTheSpecAndRefusedWithoutAFolder) {
   const auto dir = standoff::testing::scratch_directory("sweep-spec-base");
   std::filesystem::create_directories(dir / "specs");
