@@ -132,26 +132,6 @@ json toml_to_json(const toml::node& node, const std::string& path, LocationMap& 
 
 // ---- describing values in messages -----------------------------------------------------------
 
-// User text (string values, keys, toml++'s description of the character it stopped at) with
-// control characters escaped as in JSON ("\n", "\u0001"), so that every message is one line
-// (found by fuzz/: a policy name, a key and a TOML error holding a line break).
-std::string printable(std::string_view text) {
-  std::string result;
-  for (const char c : text) {
-    const auto byte = static_cast<unsigned char>(c);
-    if (c == '\n') {
-      result += "\\n";
-    } else if (c == '\r') {
-      result += "\\r";
-    } else if ((byte < 0x20 && c != '\t') || byte == 0x7f) {
-      result += fmt::format("\\u{:04x}", byte);
-    } else {
-      result += c;
-    }
-  }
-  return result;
-}
-
 // At most `depth` levels of nested arrays are shown ("[...]" below): a message stays short, and
 // a deeply nested tree (parse_scenario_json accepts any) cannot overflow the stack (found by
 // fuzz/: 100 000 nested arrays).
@@ -936,6 +916,25 @@ Scenario parse_scenario_toml(std::string_view text, std::string_view source_name
 Scenario load_scenario(const std::filesystem::path& path) {
   std::vector<std::string> ignored;
   return load_scenario(path, ignored);
+}
+
+// Found by fuzz/: a policy name, a key and a TOML error holding a line break (scenario files), a
+// metric name (sweep specs).
+std::string printable(std::string_view text) {
+  std::string result;
+  for (const char c : text) {
+    const auto byte = static_cast<unsigned char>(c);
+    if (c == '\n') {
+      result += "\\n";
+    } else if (c == '\r') {
+      result += "\\r";
+    } else if ((byte < 0x20 && c != '\t') || byte == 0x7f) {
+      result += fmt::format("\\u{:04x}", byte);
+    } else {
+      result += c;
+    }
+  }
+  return result;
 }
 
 std::string read_text_file(const std::filesystem::path& path, std::string_view what) {

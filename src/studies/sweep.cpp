@@ -66,7 +66,7 @@ std::vector<std::string> metric_column_names(const MetricRequest& request, int a
 }
 
 std::string describe_value(const json& value) {
-  return value.is_string() ? value.get<std::string>() : value.dump();
+  return value.is_string() ? printable(value.get<std::string>()) : value.dump();
 }
 
 // First epoch time with ρ_max ≤ X (inf: never).

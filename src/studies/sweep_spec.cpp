@@ -113,9 +113,12 @@ class SpecReader {
     return source_name_.empty() ? std::string() : fmt::format("{}: ", source_name_);
   }
 
+  // The field and the value may hold user text (a key path, a metric name): escaped, so that the
+  // message is one line (a fuzz finding).
   [[noreturn]] void fail(std::string_view field, std::string_view value,
                          std::string_view allowed) const {
-    throw InputError(prefix(field) + InputError(field, value, allowed).what());
+    throw InputError(prefix(field) +
+                     InputError(printable(field), printable(value), allowed).what());
   }
 
   static std::string element(std::string_view parent, std::size_t index) {

@@ -251,6 +251,24 @@ TEST(SweepSpec, LinspaceOverTheWholeDoubleRangeIsFinite) {
   EXPECT_EQ(values[4].get<double>(), 1.7e308);
 }
 
+// User text echoed in a message has its control characters escaped, so that the message is one
+// line (a fuzz finding: a metric name holding a line break, fuzz/regression/sweep/).
+TEST(SweepSpec, MessagesEchoingUserTextStayOneLine) {
+  const std::string metric = error_of(kBase + "metrics = [\"max_r\\nge_m\"]\n");
+  EXPECT_THAT(metric, HasSubstr("metrics[1] = \"max_r\\nge_m\": unknown metric"));
+  EXPECT_EQ(metric.find('\n'), std::string::npos);
+  const std::string key =
+      error_of(kBase + "[[axis]]\nkey = \"policy.\\u0001name\"\nvalues = [\"gvf\"]\n");
+  EXPECT_THAT(key, HasSubstr("axis[1].key = \"policy.\\u0001name\""));
+  EXPECT_EQ(key.find('\x01'), std::string::npos);
+  // A case's label echoes its value: an invalid policy name with a line break.
+  const SweepPlan plan =
+      plan_sweep(parse(kBase + "[[axis]]\nkey = \"policy.name\"\nvalues = [\"g\\nvf\"]\n"));
+  ASSERT_EQ(plan.cases.size(), 1u);
+  EXPECT_THAT(plan.cases[0].error, HasSubstr("case 0 (policy.name = g\\nvf)"));
+  EXPECT_EQ(plan.cases[0].error.find('\n'), std::string::npos);
+}
+
 TEST(SweepSpec, BaseFileIsRelativeToTheSpecAndRefusedWithoutAFolder) {
   const auto dir = standoff::testing::scratch_directory("sweep-spec-base");
   std::filesystem::create_directories(dir / "specs");

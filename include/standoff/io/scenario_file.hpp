@@ -80,4 +80,9 @@ TomlTree parse_toml_tree(std::string_view text, std::string_view source_name);
 // when it is a folder, missing or unreadable.
 std::string read_text_file(const std::filesystem::path& path, std::string_view what);
 
+// User text for a message (string values, keys, a parser's description of what it stopped at)
+// with control characters escaped as in JSON ("\n", "\u0001"), so that every message is one
+// line. Idempotent: its output has no control characters.
+std::string printable(std::string_view text);
+
 }  // namespace standoff
