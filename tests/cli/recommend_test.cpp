@@ -48,7 +48,7 @@ TEST(RecommendCli, RecommendsTheBestAdmissibleCaseOfItsSweep) {
   const bool with_python = std::filesystem::is_directory(
       std::filesystem::path(STANDOFF_BINARY_DIR) / "python" / "standoff");
   const CliResult run = run_cli("recommend " + kExample + " --out " + dir.string() + kSmallGrid +
-                                (with_python ? "" : " --no-render"));
+                                (with_python ? "" : " --no-plot"));
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("Fly gvf"));
   EXPECT_THAT(run.output, HasSubstr("never inside 400 m"));
