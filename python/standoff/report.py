@@ -447,6 +447,19 @@ _INFO_TITLES = {"table1": "Table 1 scenario (target 10 m/s)",
                 "crosswind": "10 m/s crosswind (target 10 m/s)"}
 
 
+def _sensor_cells(sensors, i: int) -> list[str]:
+    """One row of the pure-sensors-and-teams table as text cells (the case name unescaped),
+    shared by the HTML and the Markdown report."""
+    closed = sensors["closed_form_separation_deg"][i]
+    settled = sensors["info_settled_separation_deg"][i]
+    return [str(sensors["scenario"][i]), str(int(sensors["aircraft"][i])),
+            _sigma_cell(sensors["sigma_hat"][i]), f"{sensors['eta_hat_info'][i]:.4f}",
+            f"{sensors['eta_hat_gvf'][i]:.4f}", f"{sensors['gvf_separation_deg'][i]:g}°",
+            "—" if math.isnan(settled) else f"{settled:.1f}°",
+            "—" if math.isnan(closed) else f"{closed:g}°",
+            f"{sensors['info_settled_range_m'][i]:.1f}", f"{sensors['info_min_range_m'][i]:.2f}"]
+
+
 def _sigma_cell(value: float) -> str:
     return "0" if value == 0 else "inf" if math.isinf(value) else f"{value:.4g}"
 
@@ -492,19 +505,9 @@ def _info_html(tables) -> str:
                    "<th>info settled |γ|</th><th>closed form</th><th>info settled r [m]</th>"
                    "<th>info min r [m]</th></tr>")
         for i in range(sensors.nrows):
-            closed = sensors["closed_form_separation_deg"][i]
-            settled = sensors["info_settled_separation_deg"][i]
-            out.append(
-                f"<tr><td>{_e(sensors['scenario'][i])}</td>"
-                f"<td class='num'>{int(sensors['aircraft'][i])}</td>"
-                f"<td class='num'>{_sigma_cell(sensors['sigma_hat'][i])}</td>"
-                f"<td class='num'>{sensors['eta_hat_info'][i]:.4f}</td>"
-                f"<td class='num'>{sensors['eta_hat_gvf'][i]:.4f}</td>"
-                f"<td class='num'>{sensors['gvf_separation_deg'][i]:g}°</td>"
-                f"<td class='num'>{'—' if math.isnan(settled) else f'{settled:.1f}°'}</td>"
-                f"<td class='num'>{'—' if math.isnan(closed) else f'{closed:g}°'}</td>"
-                f"<td class='num'>{sensors['info_settled_range_m'][i]:.1f}</td>"
-                f"<td class='num'>{sensors['info_min_range_m'][i]:.2f}</td></tr>")
+            name, *numbers = _sensor_cells(sensors, i)
+            out.append(f"<tr><td>{_e(name)}</td>" +
+                       "".join(f"<td class='num'>{cell}</td>" for cell in numbers) + "</tr>")
         out.append("</table>")
     return "\n".join(out)
 
@@ -536,15 +539,6 @@ def _info_markdown(tables) -> list[str]:
                   "| case | N | σ̂ | η̂_450 info | η̂_450 μ_gvf | μ_gvf γ_des | info settled |γ| | "
                   "closed form | info settled r [m] | info min r [m] |",
                   "|---|---|---|---|---|---|---|---|---|---|"]
-        for i in range(sensors.nrows):
-            closed = sensors["closed_form_separation_deg"][i]
-            settled = sensors["info_settled_separation_deg"][i]
-            lines.append(
-                f"| {sensors['scenario'][i]} | {int(sensors['aircraft'][i])} | "
-                f"{_sigma_cell(sensors['sigma_hat'][i])} | {sensors['eta_hat_info'][i]:.4f} | "
-                f"{sensors['eta_hat_gvf'][i]:.4f} | {sensors['gvf_separation_deg'][i]:g}° | "
-                f"{'—' if math.isnan(settled) else f'{settled:.1f}°'} | "
-                f"{'—' if math.isnan(closed) else f'{closed:g}°'} | "
-                f"{sensors['info_settled_range_m'][i]:.1f} | "
-                f"{sensors['info_min_range_m'][i]:.2f} |")
+        lines += ["| " + " | ".join(_sensor_cells(sensors, i)) + " |"
+                  for i in range(sensors.nrows)]
     return lines + [""]
