@@ -23,7 +23,7 @@ export NODE_PATH=${NODE_PATH:-/usr/share/nodejs}
 
 if [[ ! -f "$build_dir/CMakeCache.txt" ]]; then
   launcher=()
-  command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+  [[ ${STANDOFF_CCACHE:-1} != 0 ]] && command -v ccache >/dev/null && launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
   mkdir -p "$build_dir"
   emcmake cmake -S web -B "$build_dir" -DCMAKE_BUILD_TYPE=Release "${launcher[@]}" >"$build_dir/configure.log" 2>&1 \
     || { cat "$build_dir/configure.log" >&2; exit 1; }

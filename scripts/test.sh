@@ -74,19 +74,25 @@ PY
 }
 
 # ---- the phases ------------------------------------------------------------------------------
+# A compiler cache when one is installed (STANDOFF_CCACHE=0 turns it off): a fresh CI machine has
+# none, so this changes nothing there; on a developer machine a second run rebuilds almost nothing.
+launcher=()
+if [[ ${STANDOFF_CCACHE:-1} != 0 ]] && command -v ccache >/dev/null; then
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
+fi
 release_configure() {
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
+  cmake -S . -B build -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
     -DSTANDOFF_WARNINGS_AS_ERRORS=ON -DSTANDOFF_BUILD_UNIT_TESTS=OFF
 }
 # -O1 -g1: sanitizer builds compile much faster than -O2 -g and still catch what they catch.
 sanitize_configure() {
-  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
+  cmake -S . -B build-sanitize -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" \
     -DSTANDOFF_SANITIZE=ON -DSTANDOFF_WARNINGS_AS_ERRORS=ON -DSTANDOFF_BUILD_BENCHMARKS=OFF \
     -DSTANDOFF_BUILD_PYTHON=OFF -DPython3_EXECUTABLE=/usr/bin/python3
 }
 # The libFuzzer build (Clang, ASan + UBSan): the library and the harnesses only.
 fuzz_configure() {
-  CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja -DSTANDOFF_FUZZ=ON \
+  CC=clang CXX=clang++ cmake -S . -B build-fuzz -G Ninja "${launcher[@]}" -DSTANDOFF_FUZZ=ON \
     -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g1" -DSTANDOFF_BUILD_TESTS=OFF \
     -DSTANDOFF_BUILD_BENCHMARKS=OFF -DSTANDOFF_BUILD_PYTHON=OFF -DPython3_EXECUTABLE=/usr/bin/python3
 }

@@ -57,6 +57,15 @@ std::string closest_name(std::string_view word, std::span<const std::string_view
 InputError::InputError(std::string_view field, std::string_view value, std::string_view allowed)
     : Error(fmt::format("{} = {}: {}", field, value, allowed)) {}
 
+void require_plausible_positive(double value, std::string_view field, std::string_view what) {
+  if (!(std::isfinite(value) && value > 0.0)) {
+    throw InputError(field, format_value(value), fmt::format("must be finite and > 0 ({})", what));
+  }
+  if (!(value >= min_plausible_positive && value <= max_plausible_magnitude)) {
+    throw InputError(field, format_value(value), fmt::format("must be in [1e-9, 1e9] ({})", what));
+  }
+}
+
 std::string format_value(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";

@@ -35,14 +35,11 @@ std::string format_limits(const AircraftLimits& limits) {
                      format_value(limits.max_speed_mps));
 }
 
-// Magnitudes (docs/scenario-files.md, "Plausible values"): positions, velocities, altitudes,
-// speeds, times and radii are at most 1e9 in the unit of their key, and the quantities that must
-// be > 0 at least 1e-9. Far beyond any physical scenario, these bounds keep every intermediate
-// of the guidance and the information (squared ranges and speeds, 1/σ²) within the range of a
-// double. Found by fuzz/ (fuzz/regression/scenario/toml-position-1e200.toml: a position of
-// 1e200 m squared to inf in the vector field, which then asserted).
-constexpr double max_magnitude = 1e9;
-constexpr double min_positive = 1e-9;
+// Magnitudes: max_plausible_magnitude and min_plausible_positive (error.hpp). Found by fuzz/
+// (fuzz/regression/scenario/toml-position-1e200.toml: a position of 1e200 m squared to inf in
+// the vector field, which then asserted).
+constexpr double max_magnitude = max_plausible_magnitude;
+constexpr double min_positive = min_plausible_positive;
 
 void require_bounded(double value, std::string_view field, std::string_view what) {
   if (!(std::abs(value) <= max_magnitude)) {
@@ -62,12 +59,7 @@ void require_finite(const Eigen::Vector2d& vector, std::string_view field, std::
 }
 
 void require_positive(double value, std::string_view field, std::string_view what) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw InputError(field, format_value(value), fmt::format("must be finite and > 0 ({})", what));
-  }
-  if (!(value >= min_positive && value <= max_magnitude)) {
-    throw InputError(field, format_value(value), fmt::format("must be in [1e-9, 1e9] ({})", what));
-  }
+  require_plausible_positive(value, field, what);
 }
 
 // A measurement sigma: > 0, +inf allowed (that channel then carries no information).

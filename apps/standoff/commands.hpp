@@ -17,8 +17,9 @@ Runner add_plot_command(CLI::App& app);
 Runner add_explore_command(CLI::App& app);
 
 // Draws the plot of a simulate or montecarlo folder with the Python package (standoff.render);
-// 0, or 4 when rendering failed (the message is printed).
-int render_folder_plot(const std::string& out);
+// 0, or 4 when rendering failed (the message is printed and, when Python cannot be found or
+// started, ends with `without`: how to do without it).
+int render_folder_plot(const std::string& out, const std::string& without);
 Runner add_sweep_command(CLI::App& app);
 Runner add_recommend_command(CLI::App& app);
 

@@ -279,7 +279,7 @@ Runner add_montecarlo_command(CLI::App& app) {
         result.rmse_position_m(last) / result.crlb_position_m(last),
         result.rmse_position_se_m(last) / result.crlb_position_m(last), out.string()));
     if (a.plot) {
-      const int status = render_folder_plot(a.out);
+      const int status = render_folder_plot(a.out, "leave out --plot");
       if (status != 0) return status;
       print_progress(fmt::format("plot: {}/montecarlo.png", a.out));
     }

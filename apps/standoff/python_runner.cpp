@@ -44,7 +44,8 @@ std::filesystem::path python_package_root() {
   return {};
 }
 
-int run_python_module(const std::string& module, const std::vector<std::string>& arguments) {
+int run_python_module(const std::string& module, const std::vector<std::string>& arguments,
+                      const std::string& without) {
   const char* interpreter_env = std::getenv("STANDOFF_PYTHON");
   const std::string interpreter = interpreter_env ? interpreter_env : "/usr/bin/python3";
   const std::filesystem::path root = python_package_root();
@@ -54,7 +55,7 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
       looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
     }
     throw Error("cannot find the standoff Python package (looked in " + looked +
-                "); rebuild or reinstall, or pass --no-render");
+                "); rebuild or reinstall, or " + without);
   }
   if (std::getenv("STANDOFF_VERBOSE_PYTHON") != nullptr) {
     std::fprintf(stderr, "standoff: rendering with the Python package in %s\n", root.c_str());
@@ -75,7 +76,7 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
       ::posix_spawn(&pid, interpreter.c_str(), nullptr, nullptr, argv.data(), environ);
   if (spawn_error != 0) {
     throw Error("cannot start " + interpreter + ": " + std::strerror(spawn_error) +
-                " (set STANDOFF_PYTHON, or pass --no-render)");
+                " (set STANDOFF_PYTHON, or " + without + ")");
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {

@@ -208,7 +208,7 @@ Runner add_recommend_command(CLI::App& app) {
     int status = 0;
     if (a.plot) {
       try {
-        status = run_python_module("standoff.recommend_plot", {a.out});
+        status = run_python_module("standoff.recommend_plot", {a.out}, "pass --no-plot");
       } catch (const Error& error) {
         print_error(
             fmt::format("plotting failed: {}; the tables in {} are complete", error.what(), a.out));

@@ -113,7 +113,8 @@ Runner add_reproduce_command(CLI::App& app) {
       for (const auto& name : names) list += (list.empty() ? "" : ",") + name;
       int status = 0;
       try {
-        status = run_python_module("standoff.render", {arguments->out, "--only", list});
+        status = run_python_module("standoff.render", {arguments->out, "--only", list},
+                                   "pass --no-render");
       } catch (const Error& error) {
         print_error(fmt::format("rendering failed: {}; the CSV and JSON tables in {} are complete",
                                 error.what(), arguments->out));

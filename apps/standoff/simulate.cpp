@@ -100,10 +100,10 @@ nlohmann::json streamed_summary(const RunSummary& summary) {
 
 }  // namespace
 
-int render_folder_plot(const std::string& out) {
+int render_folder_plot(const std::string& out, const std::string& without) {
   int status = 0;
   try {
-    status = run_python_module("standoff.render", {out});
+    status = run_python_module("standoff.render", {out}, without);
   } catch (const Error& error) {
     print_error(
         fmt::format("plotting failed: {}; the run's tables in {} are complete", error.what(), out));
@@ -235,7 +235,7 @@ Runner add_simulate_command(CLI::App& app) {
     print_progress(fmt::format("simulated {} steps of {} aircraft; wrote {}", scenario.time.steps,
                                scenario.aircraft.size(), out.string()));
     if (arguments->plot) {
-      const int status = render_folder_plot(arguments->out);
+      const int status = render_folder_plot(arguments->out, "leave out --plot");
       if (status != 0) return status;
       print_progress(fmt::format("plot: {}/run.png", arguments->out));
     }
@@ -265,7 +265,7 @@ Runner add_plot_command(CLI::App& app) {
     std::error_code error;
     if (std::filesystem::exists(path / "run.json", error) &&
         std::filesystem::exists(path / "montecarlo.csv", error)) {
-      const int status = render_folder_plot(*directory);
+      const int status = render_folder_plot(*directory, "plot the CSV tables yourself");
       if (status == 0) print_progress(fmt::format("plot: {}/montecarlo.png", *directory));
       return status;
     }
@@ -277,7 +277,7 @@ Runner add_plot_command(CLI::App& app) {
                                      file));
       }
     }
-    const int status = render_folder_plot(*directory);
+    const int status = render_folder_plot(*directory, "plot the CSV tables yourself");
     if (status == 0) print_progress(fmt::format("plot: {}/run.png", *directory));
     return status;
   };

@@ -14,6 +14,7 @@
 #include <limits>
 #include <numbers>
 
+#include "setup.hpp"
 #include "standoff/error.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/basis.hpp"
@@ -26,11 +27,11 @@
 namespace standoff::paper {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kStandoffM = 300.0;
-constexpr double kStepS = 1.0;
-constexpr int kSteps = 450;
-constexpr double kBearingSigmaRad = 1.0 * kDegree;
+using setup::kBearingSigmaRad;
+using setup::kDegree;
+using setup::kStandoffM;
+using setup::kSteps;
+using setup::kStepS;
 constexpr int kSeparationStepDeg = 5;
 
 // A scenario of the comparison: the target's and the wind's velocities, and how the team starts.
@@ -76,12 +77,7 @@ Scenario team_scenario(const InfoCase& info_case, const std::string& policy, dou
   scenario.policy.separation_rad = separation_rad;
   scenario.estimation.target_model = TargetModel::constant_velocity;
   if (info_case.table1_states && aircraft_count == 2) {
-    AircraftSpec first, second;
-    first.position_m = {300.0, 0.0};
-    first.heading_rad = 1.05;
-    second.position_m = {0.0, 300.0};
-    second.heading_rad = 3.14;
-    scenario.aircraft = {first, second};
+    scenario.aircraft = fig3_scenario(policy).aircraft;  // the printed initial states
     return scenario;
   }
   const Eigen::Vector2d drift = info_case.target_velocity_mps - info_case.wind_velocity_mps;

@@ -8,6 +8,7 @@
 #include <limits>
 #include <numbers>
 
+#include "setup.hpp"
 #include "standoff/error.hpp"
 #include "standoff/estimation/monte_carlo.hpp"
 #include "standoff/guidance/vector_field.hpp"
@@ -21,12 +22,12 @@
 namespace standoff::paper {
 namespace {
 
-constexpr double kDegree = std::numbers::pi / 180.0;
-constexpr double kStandoffM = 300.0;
-constexpr double kNominalSpeedMps = 20.0;
-constexpr double kStepS = 1.0;
-constexpr int kSteps = 450;
-constexpr double kBearingSigmaRad = 1.0 * kDegree;
+using setup::kBearingSigmaRad;
+using setup::kDegree;
+using setup::kNominalSpeedMps;
+using setup::kStandoffM;
+using setup::kSteps;
+using setup::kStepS;
 const std::vector<std::string> kPolicies = {"gvf", "gvf_rad", "rad"};
 
 struct Table1Row {

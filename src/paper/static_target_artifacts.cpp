@@ -5,6 +5,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "setup.hpp"
 #include "standoff/error.hpp"
 #include "standoff/information/history.hpp"
 #include "standoff/io/run_tables.hpp"
@@ -13,12 +14,12 @@
 namespace standoff::paper {
 namespace {
 
-// The paper's set-up of Sec. V.A.
-constexpr double kStandoffM = 300.0;
-constexpr double kSpeedMps = 20.0;
-constexpr double kStepS = 1.0;
-constexpr int kEpochs = 450;  // t̂ up to 30 > 6π
-constexpr double kBearingSigmaRad = std::numbers::pi / 180.0;
+// The paper's set-up of Sec. V.A (setup.hpp), and Fig. 9's range noise and settling threshold.
+using setup::kBearingSigmaRad;
+using setup::kStandoffM;
+using setup::kStepS;
+constexpr double kSpeedMps = setup::kNominalSpeedMps;
+constexpr int kEpochs = setup::kSteps;  // t̂ up to 30 > 6π
 constexpr double kFig9RangeSigmaM = 52.35;
 constexpr double kSettlingThresholdM = 2.0;
 

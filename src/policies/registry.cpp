@@ -169,10 +169,10 @@ nlohmann::json resolve_policy_options(const PolicyParameters& parameters) {
 namespace {
 
 void check_shared(const PolicyParameters& parameters) {
-  if (!(std::isfinite(parameters.standoff_m) && parameters.standoff_m > 0.0)) {
-    throw InputError("policy.standoff_m", format_value(parameters.standoff_m),
-                     "must be finite and > 0 (standoff radius r_des in metres, horizontal)");
-  }
+  // Bounded like every length of a scenario: a standoff of 1.8e279 m (found by fuzz/, now
+  // fuzz/regression/scenario/) made μ_gvf's commands non-finite.
+  require_plausible_positive(parameters.standoff_m, "policy.standoff_m",
+                             "standoff radius r_des in metres, horizontal");
   // γ_des lives where γ does, in [−π, π] (a few ulps of slack for a degree conversion of ±180°).
   if (!(std::abs(parameters.separation_rad) <= M_PI * (1.0 + 1e-15))) {
     throw InputError("policy.separation_rad", format_value(parameters.separation_rad),

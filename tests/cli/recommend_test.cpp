@@ -4,6 +4,8 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <stdlib.h>
+
 #include <cmath>
 #include <limits>
 #include <map>
@@ -16,6 +18,7 @@ namespace standoff::testing {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kExample =
     std::string(STANDOFF_SOURCE_DIR) + "/examples/recommend_survey_pair.toml";
@@ -125,6 +128,25 @@ TEST(RecommendCli, NeverRecommendsPlacingPoliciesAndTakesTheWorstCase) {
                                 " --vary target.speed_mps=8");
   EXPECT_EQ(bad.status, 2);
   EXPECT_THAT(bad.output, HasSubstr("--vary = target.speed_mps=8: must be KEY=LOW:HIGH"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(RecommendCli, APlotThatCannotBeDrawnSaysHowToDoWithoutIt) {
+  // No interpreter (or, in the sanitizer build, no Python package): exit 4, the tables complete,
+  // and the message names recommend's own flag (it once said --no-render, reproduce's).
+  const auto dir = scratch_directory("recommend-no-python");
+  const std::string command =
+      "recommend " + kExample + " --out " + dir.string() +
+      " --horizon-s 60 --separations-deg 90 --standoff-factors 1 --threads 1";
+  ::setenv("STANDOFF_PYTHON", "/nonexistent/python3", 1);  // inherited by the CLI
+  const CliResult run = run_cli(command);
+  ::unsetenv("STANDOFF_PYTHON");
+  EXPECT_EQ(run.status, 4) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("plotting failed"));
+  EXPECT_THAT(run.output, HasSubstr("pass --no-plot"));
+  EXPECT_THAT(run.output, Not(HasSubstr("--no-render")));
+  EXPECT_TRUE(std::filesystem::exists(dir / "recommendation.json"));
+  EXPECT_TRUE(std::filesystem::exists(dir / "recommendation.csv"));
   std::filesystem::remove_all(dir);
 }
 

@@ -90,6 +90,16 @@ TEST(PolicyRegistry, RejectsParametersOutsideTheirDomain) {
   PolicyParameters parameters;
   parameters.standoff_m = -1.0;
   EXPECT_THAT(message_of([&] { make(parameters); }), HasSubstr("policy.standoff_m = -1"));
+  // Bounded like every length of a scenario (fuzz/regression/scenario/
+  // structured-policy-standoff-1.8e279.bin made μ_gvf's commands non-finite); 1e9 m itself is
+  // accepted, the next double above it is not.
+  parameters.standoff_m = 1.8e279;
+  EXPECT_THAT(message_of([&] { make(parameters); }),
+              HasSubstr("policy.standoff_m = 1.8e+279: must be in [1e-9, 1e9]"));
+  parameters.standoff_m = std::nextafter(1e9, 2e9);
+  EXPECT_THAT(message_of([&] { make(parameters); }), HasSubstr("must be in [1e-9, 1e9]"));
+  parameters.standoff_m = 1e9;
+  EXPECT_NO_THROW(validate_policy(parameters, 1.0, 2));
   parameters = {};
   parameters.options = {{"phase_gain", -0.5}};
   EXPECT_THAT(message_of([&] { make(parameters); }), HasSubstr("policy.phase_gain = -0.5"));

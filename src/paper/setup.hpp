@@ -1,0 +1,17 @@
+// The paper's common set-up (Sec. II, V), the one copy the paper module's artifacts share:
+// two aircraft at 20 m/s on a 300 m standoff, sampled every second for 450 s, with a 1° bearing
+// noise. Internal to src/paper/ (the public scenario of Fig. 3 is paper::fig3_scenario()).
+#pragma once
+
+#include <numbers>
+
+namespace standoff::paper::setup {
+
+inline constexpr double kDegree = std::numbers::pi / 180.0;
+inline constexpr double kStandoffM = 300.0;       // r_min
+inline constexpr double kNominalSpeedMps = 20.0;  // the aircraft's nominal airspeed
+inline constexpr double kStepS = 1.0;             // Δt
+inline constexpr int kSteps = 450;                // t up to 450 s (t̂ = 30 > 6π for Sec. V.A)
+inline constexpr double kBearingSigmaRad = 1.0 * kDegree;  // σ_θ
+
+}  // namespace standoff::paper::setup
