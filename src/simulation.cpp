@@ -6,10 +6,13 @@
 #include <algorithm>
 #include <cassert>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <memory>
+#include <stdexcept>
 #include <vector>
 
+#include "standoff/error.hpp"
 #include "standoff/kinematics.hpp"
 #include "standoff/policies/registry.hpp"
 
@@ -85,6 +88,7 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   context_.sensor = &scenario_.sensor;
   context_.target_altitude_m = scenario_.target.altitude_m;
   context_.information = filter_.get();
+  needs_estimate_ = policy_->plans_on_estimate();
   step_ = 0;
   compute_row();
 }
@@ -120,15 +124,35 @@ void Simulation::compute_row() {
     for (std::size_t i = 0; i < count; ++i) poses_[i] = pose(static_cast<int>(i));
     filter_->step(scenario_.sensor, poses_);
   }
+  commands_ready_ = false;
+  if (needs_estimate_) return;  // set_target_estimate() computes the commands
   policy_->command(context_, states_, commands_);
+  commands_ready_ = true;
   for (std::size_t i = 0; i < count; ++i) {
     assert(states_[i].position_m.allFinite() && std::isfinite(states_[i].heading_rad));
     assert(std::isfinite(commands_[i].speed_mps) && std::isfinite(commands_[i].turn_rate_radps));
   }
 }
 
+void Simulation::set_target_estimate(const TargetEstimate& estimate) {
+  if (!needs_estimate_) {
+    throw std::logic_error(
+        "Simulation::set_target_estimate: the policy does not plan on an "
+        "estimate");
+  }
+  estimate_ = estimate;
+  context_.estimate = &estimate_;
+  policy_->command(context_, states_, commands_);
+  commands_ready_ = true;
+}
+
 bool Simulation::advance() {
   if (step_ >= scenario_.time.steps) return false;  // the last row's commands are not applied
+  if (!commands_ready_) {
+    throw std::logic_error(
+        "Simulation::advance: the row's commands wait for "
+        "set_target_estimate() (the policy plans on an estimate)");
+  }
   for (std::size_t i = 0; i < states_.size(); ++i) {
     states_[i] =
         propagate(states_[i], commands_[i], scenario_.wind_velocity_mps, scenario_.time.step_s);
@@ -147,8 +171,29 @@ void Simulation::set_next_target(const Eigen::Vector2d& position_m,
 
 // ---- stored and streamed runs -------------------------------------------------------------------
 
+namespace {
+
+// simulate() and simulate_summary() have no estimator to close the loop of a policy that plans
+// on an estimate.
+void refuse_estimate_loop(const Simulation& run) {
+  if (!run.needs_estimate()) return;
+  throw InputError(
+      "policy.knowledge", "\"estimate\"",
+      "plans on an estimator in the loop, which this run has not: fly it with "
+      "standoff simulate (one realisation, --seed), standoff montecarlo, "
+      "simulate_estimated() in C++ or standoff.simulate(scenario, seed=...) in Python");
+}
+
+}  // namespace
+
 Trajectory simulate(const Scenario& scenario) {
   Simulation run(scenario);
+  refuse_estimate_loop(run);
+  return record_trajectory(run, [&run] { return run.advance(); });
+}
+
+Trajectory record_trajectory(const Simulation& run, const std::function<bool()>& advance) {
+  const Scenario& scenario = run.scenario();
   const int count = static_cast<int>(scenario.aircraft.size());
   const int rows = scenario.time.steps + 1;
 
@@ -193,7 +238,7 @@ Trajectory simulate(const Scenario& scenario) {
       trajectory.gamma_rad(k) =
           wrap_angle_rad(trajectory.theta_rad(k, 1) - trajectory.theta_rad(k, 0));
     }
-  } while (run.advance());
+  } while (advance());
   return trajectory;
 }
 
@@ -204,6 +249,7 @@ InformationHistory scenario_information(const Scenario& scenario, const Trajecto
 
 RunSummary simulate_summary(const Scenario& scenario) {
   Simulation run(scenario);
+  refuse_estimate_loop(run);
   const int count = static_cast<int>(scenario.aircraft.size());
   const InformationOptions options = scenario.information_options();
   InformationFilter team(options);

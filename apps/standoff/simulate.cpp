@@ -10,6 +10,7 @@
 #include "commands.hpp"
 #include "python_runner.hpp"
 #include "standoff/error.hpp"
+#include "standoff/estimation/monte_carlo.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/simulation.hpp"
@@ -24,6 +25,10 @@ struct SimulateArguments {
   bool summary_only = false;
   bool force = false;
   bool plot = false;
+  long long seed = 1;  // knowledge = "estimate": the realisation's measurement noise
+  bool seed_given = false;
+  std::string estimator = "ekf";
+  std::string init = "measurements";
 };
 
 // What `standoff simulate` writes into --out; anything else there is someone else's.
@@ -147,10 +152,20 @@ Runner add_simulate_command(CLI::App& app) {
       "Legal but probably unintended settings (a radian value in a degree key, a run that came\n"
       "inside the standoff, ...) print one 'warning:' line each on stderr.\n"
       "An --out folder holding files simulate did not write is refused unless --force.\n"
+      "A policy that plans on an estimate (info with policy.knowledge = \"estimate\") flies one\n"
+      "closed-loop realisation: measurements with noise drawn from --seed, the --estimator in the\n"
+      "loop (--init measurements by default), the policy steering on its estimate; it is run 0 of\n"
+      "`standoff montecarlo --seed S --estimator E --init I` with the same settings.\n"
+      "The trajectory's target is the truth; information.csv is the CRLB of that trajectory;\n"
+      "run.json records the seed and the estimator. --seed, --estimator, --init change nothing "
+      "else.\n"
       "With --summary-only the run streams: nothing per step is stored (memory does not grow with\n"
       "time.steps) and only DIR/run.json is written, with the final criteria.\n"
       "The scenario is validated in full first; errors name the key, the value and what is "
       "allowed.\n"
+      "Examples:\n"
+      "  standoff simulate examples/fig3_gvf.toml --out out/gvf --plot\n"
+      "  standoff simulate examples/fig3_info_estimate.toml --seed 7 --out out/info_estimate\n"
       "Exit status: 0 done, 2 bad scenario or infeasible run, 4 plotting failed (tables "
       "complete).");
   app.add_option("scenario", arguments->scenario_path, "scenario file (TOML)")
@@ -164,6 +179,17 @@ Runner add_simulate_command(CLI::App& app) {
                "millions of steps)");
   app.add_flag("--force", arguments->force,
                "write into an --out folder even if it holds files simulate did not write");
+  app.add_option("--seed", arguments->seed,
+                 "policy.knowledge = \"estimate\": seed of the realisation's measurement noise, an "
+                 "integer >= 0 (default 1)")
+      ->each([arguments](const std::string&) { arguments->seed_given = true; });
+  app.add_option("--estimator", arguments->estimator,
+                 "policy.knowledge = \"estimate\": the estimator in the loop, ekf (default), ukf "
+                 "or mle");
+  app.add_option("--init", arguments->init,
+                 "policy.knowledge = \"estimate\": the estimator's initialisation, measurements "
+                 "(default: the first fixes; docs/estimation.md shows the prior-initialised EKF "
+                 "diverging on the Table 1 scenario) or prior");
   app.add_flag("--plot", arguments->plot,
                "also draw DIR/run.png and DIR/run.svg (needs the Python package and matplotlib)");
 
@@ -173,6 +199,24 @@ Runner add_simulate_command(CLI::App& app) {
     if (arguments->summary_only && arguments->plot) {
       throw InputError("--plot", "with --summary-only",
                        "a streamed run stores no trajectory to plot; drop one of the two");
+    }
+    if (arguments->seed < 0) {
+      throw InputError("--seed", std::to_string(arguments->seed), "must be an integer >= 0");
+    }
+    EstimatorSettings estimator;
+    estimator.kind = parse_estimator(arguments->estimator, "--estimator");
+    estimator.init = parse_initialisation(arguments->init, "--init");
+    const bool steered = plans_on_estimate(scenario);
+    if (steered && arguments->summary_only) {
+      throw InputError("--summary-only", "with policy.knowledge = \"estimate\"",
+                       "the closed loop on an estimator is stored, not streamed; drop "
+                       "--summary-only");
+    }
+    if (!steered && (arguments->seed_given || arguments->estimator != "ekf" ||
+                     arguments->init != "measurements")) {
+      warnings.push_back(
+          "--seed, --estimator and --init only matter for a policy that plans on an estimate "
+          "(policy.knowledge = \"estimate\"); this run has no random element and ignores them");
     }
     const std::filesystem::path out(arguments->out);
     claim_run_directory(out, arguments->force);
@@ -206,7 +250,10 @@ Runner add_simulate_command(CLI::App& app) {
                                  scenario.aircraft.size(), (out / "run.json").string()));
       return 0;
     }
-    const Trajectory trajectory = simulate(scenario);
+    const Trajectory trajectory =
+        steered
+            ? simulate_estimated(scenario, static_cast<std::uint64_t>(arguments->seed), estimator)
+            : simulate(scenario);
     const InformationHistory history = scenario_information(scenario, trajectory);
     const std::vector<std::string> run_warnings =
         range_warnings(trajectory, scenario.policy.standoff_m);
@@ -220,6 +267,13 @@ Runner add_simulate_command(CLI::App& app) {
     const double sigma_hat = scenario.sensor.sigma_hat(scenario.policy.standoff_m);
     run["sigma_hat"] = std::isfinite(sigma_hat) ? nlohmann::json(sigma_hat) : nlohmann::json("inf");
     run["summary"] = run_summary(trajectory, history);
+    if (steered) {
+      run["closed_loop"] = {{"seed", arguments->seed},
+                            {"estimator", std::string(estimator_name(estimator.kind))},
+                            {"init", std::string(initialisation_name(estimator.init))},
+                            {"monte_carlo_run", 0},
+                            {"run_seed", "splitmix64(splitmix64(seed) xor 0)"}};
+    }
     run["warnings"] = warnings;
     run["files"] = {"trajectory.csv", "information.csv"};
 

@@ -4,6 +4,7 @@
 // (docs/design.md, fact 1); a policy whose definition says depends_on_sensor gets the team's
 // information, advanced by an InformationFilter inside the loop.
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -72,6 +73,18 @@ class Simulation {
   // not depend on the sensor.
   const InformationFilter* information() const { return filter_.get(); }
 
+  // True when the policy plans on an estimate of the target (info with knowledge = "estimate",
+  // Policy::plans_on_estimate()): then no row's commands (row 0 included) are computed until the
+  // loop's owner calls set_target_estimate() with its estimator's estimate after that row's
+  // measurements, and advance() before that throws std::logic_error. simulate() and
+  // simulate_summary() have no estimator and refuse such a scenario (InputError naming
+  // policy.knowledge); simulate_estimated() (estimation/monte_carlo.hpp) and the Monte Carlo
+  // study fly it.
+  bool needs_estimate() const { return needs_estimate_; }
+  // Hands the policy the estimate at the current row and computes the row's commands (only for a
+  // policy that plans on an estimate; std::logic_error otherwise).
+  void set_target_estimate(const TargetEstimate& estimate);
+
   // Applies the current commands, moves to row k+1 and computes its commands. Returns false (and
   // does nothing) once the last row has been reached.
   bool advance();
@@ -93,6 +106,9 @@ class Simulation {
   std::unique_ptr<bool[]> placed_;
   PolicyContext context_;
   int step_ = 0;
+  bool needs_estimate_ = false;  // the policy plans on set_target_estimate()'s estimate
+  bool commands_ready_ = false;  // the current row's commands are computed
+  TargetEstimate estimate_;
   bool external_target_ = false;  // set_next_target() was called
   Eigen::Vector2d external_target_position_m_ = Eigen::Vector2d::Zero();
 };
@@ -101,6 +117,12 @@ class Simulation {
 // InfeasibleError (naming the step, the speeds and the scenario keys) when the policy has no
 // solution, e.g. a target with wind as fast as the aircraft's commanded speed.
 Trajectory simulate(const Scenario& scenario);
+
+// Stores the rows of a closed loop that its owner advances: records the current row, then
+// another after every call of `advance` that returns true (it must move `run` by one row, e.g.
+// run.advance(), or an owner's step that also hands the policy an estimate). simulate() is
+// record_trajectory(run, [&] { return run.advance(); }).
+Trajectory record_trajectory(const Simulation& run, const std::function<bool()>& advance);
 
 // The information history of a simulated scenario (its sensor and estimation options).
 InformationHistory scenario_information(const Scenario& scenario, const Trajectory& trajectory);

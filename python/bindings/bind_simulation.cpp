@@ -1,10 +1,13 @@
+#include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <utility>
 #include <vector>
 
 #include "bindings.hpp"
 #include "standoff/error.hpp"
+#include "standoff/estimation/monte_carlo.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/policies/registry.hpp"
@@ -273,10 +276,28 @@ void bind_simulation(py::module_& module) {
           },
           py::arg("limits") = SensorLimits{},
           "dict: column name of trajectory.csv -> 1-D array (k, t_s, x1_m, ..., gamma_rad).");
-  module.def("simulate", &simulate, py::arg("scenario"),
-             "Run the scenario (Sec. II). Raises ValueError for an invalid scenario or an "
-             "infeasible run (a target faster than the aircraft).",
-             py::call_guard<py::gil_scoped_release>());
+  module.def(
+      "simulate",
+      [](const Scenario& scenario, std::optional<std::int64_t> seed, const std::string& estimator,
+         const std::string& init) {
+        if (!plans_on_estimate(scenario)) return simulate(scenario);
+        if (seed && *seed < 0) {
+          throw InputError("seed", std::to_string(*seed), "must be an integer >= 0");
+        }
+        EstimatorSettings settings;
+        settings.kind = parse_estimator(estimator, "estimator");
+        settings.init = parse_initialisation(init, "init");
+        return simulate_estimated(scenario, static_cast<std::uint64_t>(seed.value_or(1)), settings);
+      },
+      py::arg("scenario"), py::arg("seed") = py::none(), py::arg("estimator") = "ekf",
+      py::arg("init") = "measurements",
+      "Run the scenario (Sec. II). A policy that plans on an estimate (info with "
+      "policy.knowledge = \"estimate\") flies one closed-loop realisation: measurement noise "
+      "from `seed` (default 1; Monte Carlo run 0 of that seed), `estimator` (\"ekf\", \"ukf\" "
+      "or \"mle\") initialised by `init` (\"measurements\" or \"prior\") in the loop; ignored "
+      "otherwise. Raises ValueError for "
+      "an invalid scenario or an infeasible run (a target faster than the aircraft).",
+      py::call_guard<py::gil_scoped_release>());
   py::class_<RunSummary>(module, "RunSummary",
                          "A streamed run: final_criteria, final_eta_hat, min/max_range_m and "
                          "measured_epochs per aircraft, min/max_gamma_rad, placed_steps.")

@@ -6,8 +6,10 @@
 #include <string>
 
 #include "standoff/error.hpp"
+#include "standoff/estimation/estimators.hpp"
 #include "standoff/estimation/random.hpp"
 #include "standoff/kinematics.hpp"
+#include "standoff/policies/registry.hpp"
 
 namespace standoff {
 
@@ -28,14 +30,40 @@ PredictedMeasurement predict_measurement(const Eigen::Vector2d& target_position_
   return out;
 }
 
+bool plans_on_estimate(const Scenario& scenario) {
+  return make_policy(scenario.policy, scenario.time.step_s,
+                     static_cast<int>(scenario.aircraft.size()))
+      ->plans_on_estimate();
+}
+
+namespace {
+
+// Everything of the problem but the nominal path (epochs, aircraft and altitudes set by the
+// caller first).
+void fill_problem(const Scenario& scenario, EstimationProblem& problem);
+
+}  // namespace
+
+EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario) {
+  EstimationProblem problem;
+  problem.epochs = scenario.time.steps;
+  problem.aircraft = static_cast<int>(scenario.aircraft.size());
+  problem.aircraft_altitude_m.resize(problem.aircraft);
+  for (int i = 0; i < problem.aircraft; ++i)
+    problem.aircraft_altitude_m(i) = scenario.aircraft[static_cast<std::size_t>(i)].altitude_m;
+  problem.target_altitude_m = scenario.target.altitude_m;
+  fill_problem(scenario, problem);
+  if (!problem.closed_loop()) {
+    throw InputError("scenario", "without process noise or an estimate-planning policy",
+                     "needs its nominal trajectory (EstimationProblem::from_scenario(scenario, "
+                     "simulate(scenario)))");
+  }
+  return problem;
+}
+
 EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
                                                    const Trajectory& trajectory) {
   EstimationProblem problem;
-  problem.information = scenario.information_options();
-  problem.information.validate();
-  problem.model = problem.information.model;
-  problem.dimension = state_dimension(problem.model);
-  problem.step_s = scenario.time.step_s;
   problem.epochs = trajectory.rows() - 1;
   problem.aircraft = trajectory.aircraft();
   const int epochs = problem.epochs;
@@ -44,6 +72,20 @@ EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
   problem.aircraft_heading_rad = trajectory.heading_rad.bottomRows(epochs);
   problem.aircraft_altitude_m = trajectory.aircraft_altitude_m;
   problem.target_altitude_m = trajectory.target_altitude_m;
+  fill_problem(scenario, problem);
+  return problem;
+}
+
+namespace {
+
+void fill_problem(const Scenario& scenario, EstimationProblem& problem) {
+  const int epochs = problem.epochs;
+  problem.information = scenario.information_options();
+  problem.information.validate();
+  problem.model = problem.information.model;
+  problem.dimension = state_dimension(problem.model);
+  problem.step_s = scenario.time.step_s;
+  problem.plans_on_estimate = plans_on_estimate(scenario);
   problem.initial_state << scenario.target.position_m, scenario.target.velocity_mps;
   if (problem.model == TargetModel::static_position) problem.initial_state.tail<2>().setZero();
   problem.sensor = scenario.sensor;
@@ -62,7 +104,7 @@ EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
   } else {
     problem.process_noise_sigma = estimation.process_noise_position_sigma_m.value_or(0.0);
   }
-  if (!problem.has_process_noise()) {
+  if (!problem.closed_loop()) {
     // The deterministic truth, propagated exactly as MeasurementSimulator::advance() does.
     const SensorLimits& limits = problem.sensor.limits;
     Eigen::Vector4d truth = problem.initial_state;
@@ -94,8 +136,9 @@ EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
       }
     }
   }
-  return problem;
 }
+
+}  // namespace
 
 MeasurementSimulator::MeasurementSimulator(const EstimationProblem& problem) : problem_(problem) {
   const SensorModel& sensor = problem.sensor;
@@ -131,8 +174,34 @@ double MeasurementSimulator::aircraft_heading_rad(int k, int i) const {
 Eigen::Vector4d MeasurementSimulator::draw_initial_estimate() {
   Eigen::Vector4d w = Eigen::Vector4d::Zero();
   for (int i = 0; i < problem_.dimension; ++i) w(i) = normal();
-  if (!problem_.has_prior) return truth_;
-  return truth_ + prior_factor_ * w;
+  initial_estimate_ = problem_.has_prior ? Eigen::Vector4d(truth_ + prior_factor_ * w) : truth_;
+  return initial_estimate_;
+}
+
+void MeasurementSimulator::steer(const Estimate& estimate, int k) {
+  if (!loop_ || !loop_->needs_estimate()) return;
+  const int d = problem_.dimension;
+  steering_.information.setZero(d, d);
+  if (estimate.available) {
+    steering_.position_m = estimate.state.head<2>();
+    steering_.velocity_mps =
+        d == 4 ? Eigen::Vector2d(estimate.state.tail<2>()) : Eigen::Vector2d::Zero();
+    if (estimate.covariance_valid) {
+      const Eigen::MatrixXd covariance = estimate.covariance.topLeftCorner(d, d);
+      const Eigen::LLT<Eigen::MatrixXd> factor(covariance);
+      if (factor.info() == Eigen::Success) {
+        const Eigen::MatrixXd information = factor.solve(Eigen::MatrixXd::Identity(d, d));
+        steering_.information = 0.5 * (information + information.transpose());
+      }
+    }
+  } else {
+    // No estimate yet: the initial one, moved at its own velocity (0 for the static model).
+    const Eigen::Vector2d velocity =
+        d == 4 ? Eigen::Vector2d(initial_estimate_.tail<2>()) : Eigen::Vector2d::Zero();
+    steering_.position_m = initial_estimate_.head<2>() + (k * problem_.step_s) * velocity;
+    steering_.velocity_mps = velocity;
+  }
+  loop_->set_target_estimate(steering_);
 }
 
 void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {

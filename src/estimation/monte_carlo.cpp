@@ -67,11 +67,22 @@ class Worker {
   // Pass 1 with process noise: the truth of run `index` only, adding the team's measurement
   // information at the true target, Σ_i P_d·vis·H_iᵀR⁻¹H_i (sensing/'s measurement_information),
   // to the sums.
+  // An estimate-planning policy's trajectory depends on the run's estimates, so this pass runs
+  // the estimator too (the same draws, hence the same trajectory as run()).
   void truth_information(long long index, Sums& sums) {
     simulator_.reset(options_.seed, static_cast<std::uint64_t>(index));
-    simulator_.draw_initial_estimate();
+    const Eigen::Vector4d initial = simulator_.draw_initial_estimate();
+    const bool steered = problem_.plans_on_estimate;
+    if (steered) {
+      estimator_->reset(initial);
+      simulator_.steer(estimator_->estimate(), 0);
+    }
     for (int k = 1; k <= problem_.epochs; ++k) {
       simulator_.advance(k, observations_);
+      if (steered) {
+        estimator_->process(k, observations_);
+        simulator_.steer(estimator_->estimate(), k);
+      }
       const Eigen::Matrix2d m = simulator_.truth_information(k);
       const std::size_t j = static_cast<std::size_t>(k - 1);
       sums.m00[j] += m(0, 0);
@@ -83,6 +94,7 @@ class Worker {
   RunRecord run(long long index, Sums& sums) {
     simulator_.reset(options_.seed, static_cast<std::uint64_t>(index));
     estimator_->reset(simulator_.draw_initial_estimate());
+    simulator_.steer(estimator_->estimate(), 0);
     RunRecord record;
     record.run = index;
     const int d = problem_.dimension;
@@ -91,6 +103,7 @@ class Worker {
       simulator_.advance(k, observations_);
       estimator_->process(k, observations_);
       const Estimate estimate = estimator_->estimate();
+      simulator_.steer(estimate, k);
       const std::size_t j = static_cast<std::size_t>(k - 1);
       double position_error = kNan, velocity_error = kNan, nees = kNan;
       bool diverged = false;
@@ -233,13 +246,27 @@ void for_each_run(
 MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options) {
   options.validate();
   scenario.validate();
-  const Trajectory trajectory = simulate(scenario);
-  const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
+  // An estimate-planning policy has no nominal path: every run flies its own closed loop.
+  const bool steered = plans_on_estimate(scenario);
+  const Trajectory trajectory = steered ? Trajectory{} : simulate(scenario);
+  const EstimationProblem problem = steered
+                                        ? EstimationProblem::from_scenario(scenario)
+                                        : EstimationProblem::from_scenario(scenario, trajectory);
   make_estimator(problem, options.estimator);  // refuses a misfit before any run
-  const InformationHistory nominal = scenario_information(scenario, trajectory);
   const int epochs = problem.epochs;
-  Eigen::VectorXd a_position = nominal.a_position_m2, a_velocity = nominal.a_velocity_m2ps2;
-  if (problem.has_process_noise()) {
+  Eigen::VectorXi epoch_numbers;
+  Eigen::VectorXd a_position, a_velocity;
+  if (steered) {
+    epoch_numbers = Eigen::VectorXi::LinSpaced(epochs, 1, epochs);
+    a_position.resize(epochs);
+    a_velocity.resize(epochs);
+  } else {
+    const InformationHistory nominal = scenario_information(scenario, trajectory);
+    epoch_numbers = nominal.epoch;
+    a_position = nominal.a_position_m2;
+    a_velocity = nominal.a_velocity_m2ps2;
+  }
+  if (problem.closed_loop()) {
     // The posterior CRLB of the simulated problem (Tichavský et al. 1998): with linear-Gaussian
     // dynamics J_k = (Φ J_{k−1}⁻¹ Φᵀ + Q)⁻¹ + E[Σ_i H_iᵀR⁻¹H_i], the expectation over the true
     // (drawn) target and the geometry of the run's closed loop around it; it is the mean over
@@ -288,8 +315,8 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
   result.has_velocity = problem.dimension == 4;
   result.runs_ever_diverged = ever_diverged;
   result.runs_diverged_final = diverged_final;
-  result.epoch = nominal.epoch;
-  result.time_s = nominal.epoch.cast<double>() * problem.step_s;
+  result.epoch = epoch_numbers;
+  result.time_s = epoch_numbers.cast<double>() * problem.step_s;
   result.crlb_position_m = crlb_position;
   result.crlb_velocity_mps = result.has_velocity ? Eigen::VectorXd(a_velocity.cwiseSqrt())
                                                  : Eigen::VectorXd::Constant(epochs, kNan);
@@ -333,6 +360,29 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
     }
   }
   return result;
+}
+
+Trajectory simulate_estimated(const Scenario& scenario, std::uint64_t seed,
+                              const EstimatorSettings& settings) {
+  scenario.validate();
+  const EstimationProblem problem = EstimationProblem::from_scenario(scenario);
+  MeasurementSimulator simulator(problem);
+  const std::unique_ptr<Estimator> estimator = make_estimator(problem, settings);
+  // Monte Carlo run 0 of a study seeded with `seed`, step for step as Worker::run.
+  simulator.reset(seed, 0);
+  estimator->reset(simulator.draw_initial_estimate());
+  simulator.steer(estimator->estimate(), 0);
+  std::vector<Observation> observations;
+  observations.reserve(static_cast<std::size_t>(problem.aircraft));
+  int k = 0;
+  return record_trajectory(*simulator.loop(), [&] {
+    if (k >= problem.epochs) return false;
+    ++k;
+    simulator.advance(k, observations);
+    estimator->process(k, observations);
+    simulator.steer(estimator->estimate(), k);
+    return true;
+  });
 }
 
 Table monte_carlo_table(const MonteCarloResult& result) {

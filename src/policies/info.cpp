@@ -14,15 +14,21 @@
 // The predicted motion is exact: with knowledge = "truth" the policy knows the target's state
 // (as the paper's policies do) and the rollout calls the same field law and the same exact
 // zero-order-hold step as the simulation, so a candidate found feasible over the horizon is
-// feasible for the step that is flown.
+// feasible for the step that is flown. With knowledge = "estimate" it plans on the loop owner's
+// estimate (PolicyContext::estimate): the target moves at the estimate's mean, J_k is the
+// estimate's information, and the range constraint holds against the mean moved toward the
+// aircraft by estimate_margin_sigmas standard deviations of the estimate along the line of
+// sight.
 #include <fmt/format.h>
 
 #include <Eigen/Cholesky>
+#include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <vector>
 
 #include "common.hpp"
@@ -42,6 +48,11 @@ constexpr double kStandoffToleranceM = 1.0;  // the hard constraint: r ≥ stand
 // combinations, otherwise coordinate ascent (one aircraft at a time, the others held).
 constexpr long kExhaustiveLimit = 4096;
 constexpr int kCoordinateSweeps = 8;
+// knowledge = "estimate": the field is solvable only for a target slower (relative to the air)
+// than the commanded speed; an early estimate's velocity (the prior draw) may be far faster. The
+// field's drift is then capped at this fraction of the candidate's speed (the predicted target
+// still moves at the estimate's mean, so the range constraint stays honest).
+constexpr double kEstimateDriftCap = 0.9;
 
 enum class Criterion { d_optimal, a_optimal };
 
@@ -105,8 +116,11 @@ class InfoPolicy final : public Policy {
         speed_choices_(static_cast<int>(setup.options.at("speed_choices").get<std::int64_t>())),
         radius_choices_(static_cast<int>(setup.options.at("radius_choices").get<std::int64_t>())),
         max_radius_factor_(setup.options.at("max_radius_factor").get<double>()),
-        inner_radius_m_(setup.options.at("inner_radius_offset_m").get<double>()) {}
+        inner_radius_m_(setup.options.at("inner_radius_offset_m").get<double>()),
+        plans_on_estimate_(setup.options.at("knowledge").get<std::string>() == "estimate"),
+        margin_sigmas_(setup.options.at("estimate_margin_sigmas").get<double>()) {}
   std::string_view name() const override { return "info"; }
+  bool plans_on_estimate() const override { return plans_on_estimate_; }
 
   void command(const PolicyContext& context, std::span<const AircraftState> states,
                std::span<AircraftCommand> commands) override {
@@ -116,13 +130,14 @@ class InfoPolicy final : public Policy {
                        "simulate(), which provides them for a sensor-dependent policy)");
     }
     prepare_transition(*context.information);
+    const InformationFilter& planning = prepare_belief(context);
     const std::size_t count = states.size();
     candidates_.resize(count);
     for (std::size_t i = 0; i < count; ++i)
       build_candidates(context, static_cast<int>(i), states[i]);
     feasible_.resize(count);
     for (std::size_t i = 0; i < count; ++i) feasible_[i] = feasible_indices(candidates_[i]);
-    const std::vector<int> choice = choose(*context.information);
+    const std::vector<int> choice = choose(planning);
     for (std::size_t i = 0; i < count; ++i) {
       commands[i] = candidates_[i][static_cast<std::size_t>(choice[i])].first_command;
     }
@@ -148,13 +163,66 @@ class InfoPolicy final : public Policy {
     cached_dimension_ = dimension_;
   }
 
-  // The candidate radii: r_des − inner offset, r_des, then geometrically up to factor · r_des.
+  // What the plan predicts from: the true target and the loop's J_k (knowledge = "truth"), or the
+  // estimate's mean and information, with the position covariance of the predicted estimate at
+  // every horizon step for the range margin (knowledge = "estimate"). Returns the filter whose J
+  // is J_k (for the exact recursion with process noise).
+  const InformationFilter& prepare_belief(const PolicyContext& context) {
+    margin_active_ = false;
+    radius_margin_m_ = 0.0;
+    if (!plans_on_estimate_) {
+      target_position_ = context.target_position_m;
+      target_velocity_ = context.target_velocity_mps;
+      return *context.information;
+    }
+    if (context.estimate == nullptr) {
+      throw InputError("policy.knowledge", "\"estimate\"",
+                       "needs the loop owner's target estimate at every step "
+                       "(Simulation::set_target_estimate())");
+    }
+    const TargetEstimate& estimate = *context.estimate;
+    if (estimate.information.rows() != dimension_ || estimate.information.cols() != dimension_ ||
+        !estimate.information.allFinite() || !estimate.position_m.allFinite() ||
+        !estimate.velocity_mps.allFinite()) {
+      throw InputError("target estimate", "a non-finite or mis-sized estimate",
+                       fmt::format("must be finite, with a {0}x{0} information", dimension_));
+    }
+    target_position_ = estimate.position_m;
+    target_velocity_ = dimension_ == 4 ? estimate.velocity_mps : Eigen::Vector2d::Zero();
+    const SmallMatrix information = 0.5 * (estimate.information + estimate.information.transpose());
+    planning_ = *context.information;
+    planning_->set_information(information);
+    // The margin's covariance: the estimate's position spread at the next row, P_1 = (Φ P Φᵀ)_pos
+    // (the row the first command flies to), at every horizon step. Not Φ^j P Φ^jᵀ: that ignores
+    // the measurements still to come, and a velocity uncertainty of 1 m/s would push every
+    // candidate 90 m out over 30 steps; the plan is made again at every step on the newer
+    // estimate. Without a positive definite information there is no finite covariance to take a
+    // margin from: the plan then keeps the standoff against the mean alone.
+    const Eigen::LLT<SmallMatrix> factor(information);
+    if (margin_sigmas_ > 0.0 && factor.info() == Eigen::Success) {
+      const SmallMatrix covariance = factor.solve(SmallMatrix::Identity(dimension_, dimension_));
+      const SmallMatrix transition = planning_->options().transition();
+      const SmallMatrix predicted = transition * covariance * transition.transpose();
+      next_position_covariance_ = predicted.topLeftCorner(2, 2);
+      margin_active_ = true;
+      // The largest margin over the directions, κ √λ_max(P_1), widens the candidate radii.
+      const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> spread(next_position_covariance_,
+                                                                  Eigen::EigenvaluesOnly);
+      radius_margin_m_ = margin_sigmas_ * std::sqrt(std::max(spread.eigenvalues()(1), 0.0));
+    }
+    return *planning_;
+  }
+
+  // The candidate radii: r_des − inner offset, r_des, then geometrically up to factor · r_des;
+  // with an estimate, r_des is widened by the margin (so that a candidate hugs the widened
+  // constraint rather than jumping to the next radius of the set).
   std::vector<double> radii() const {
+    const double base_m = parameters_.standoff_m + radius_margin_m_;
     std::vector<double> values;
-    if (inner_radius_m_ > 0.0) values.push_back(parameters_.standoff_m - inner_radius_m_);
+    if (inner_radius_m_ > 0.0) values.push_back(base_m - inner_radius_m_);
     for (int i = 0; i < radius_choices_; ++i) {
       const double fraction = radius_choices_ == 1 ? 0.0 : double(i) / (radius_choices_ - 1);
-      values.push_back(parameters_.standoff_m * std::pow(max_radius_factor_, fraction));
+      values.push_back(base_m * std::pow(max_radius_factor_, fraction));
     }
     return values;
   }
@@ -165,7 +233,7 @@ class InfoPolicy final : public Policy {
     const SensorModel& sensor = *context.sensor;
     const bool limited = !sensor.limits.unlimited();
     const std::array<double, channel_count> weights = sensor.weights();
-    const Eigen::Vector2d drift = context.target_air_velocity_mps();
+    const Eigen::Vector2d drift = target_velocity_ - context.wind_velocity_mps;
     const double height_m = spec.altitude_m - context.target_altitude_m;
     const double minimum_range_m = parameters_.standoff_m - kStandoffToleranceM;
     std::vector<Candidate>& list = candidates_[static_cast<std::size_t>(index)];
@@ -184,12 +252,16 @@ class InfoPolicy final : public Policy {
         candidate.min_range_m = std::numeric_limits<double>::infinity();
         AircraftState predicted = state;
         bool solvable = true;
+        Eigen::Vector2d field_drift = drift;
+        if (plans_on_estimate_ && drift.norm() > kEstimateDriftCap * speed_mps)
+          field_drift = drift * (kEstimateDriftCap * speed_mps / drift.norm());
         double weight = 1.0;
         for (int j = 1; j <= horizon_steps_; ++j) {
           const Eigen::Vector2d target_before =
-              context.target_position_m + ((j - 1) * context.step_s) * context.target_velocity_mps;
-          const std::optional<FieldCommand> field = field_command(
-              predicted, target_before, drift, speed_mps, radius_m, heading_gain_per_s_, limits);
+              target_position_ + ((j - 1) * context.step_s) * target_velocity_;
+          const std::optional<FieldCommand> field =
+              field_command(predicted, target_before, field_drift, speed_mps, radius_m,
+                            heading_gain_per_s_, limits);
           if (!field) {
             solvable = false;
             break;
@@ -197,15 +269,14 @@ class InfoPolicy final : public Policy {
           if (j == 1) candidate.first_command = field->command;
           predicted =
               propagate(predicted, field->command, context.wind_velocity_mps, context.step_s);
-          const Eigen::Vector2d target_after =
-              target_before + context.step_s * context.target_velocity_mps;
+          const Eigen::Vector2d target_after = target_before + context.step_s * target_velocity_;
           const Eigen::Vector2d relative = predicted.position_m - target_after;
           SensingPose pose;
           pose.range_m = relative.norm();
           pose.bearing_rad = std::atan2(relative.y(), relative.x());
           pose.height_m = height_m;
           pose.heading_rad = predicted.heading_rad;
-          candidate.min_range_m = std::min(candidate.min_range_m, pose.range_m);
+          candidate.min_range_m = std::min(candidate.min_range_m, clearance_m(relative));
           if (limited && !in_view(sensor.limits, pose)) ++candidate.hidden_epochs;
           // Σ_c w_c U_c (measurement_information() without re-validating the sensor each call).
           Eigen::Matrix2d measurement = Eigen::Matrix2d::Zero();
@@ -229,6 +300,17 @@ class InfoPolicy final : public Policy {
   }
 
   int total_steps() const { return horizon_steps_; }
+
+  // The range the constraint sees: the range itself, or with an estimate the range less
+  // estimate_margin_sigmas standard deviations of the estimate (at the next row) along the line
+  // of sight.
+  double clearance_m(const Eigen::Vector2d& relative) const {
+    const double range_m = relative.norm();
+    if (!margin_active_ || !(range_m > 0.0)) return range_m;
+    const Eigen::Vector2d direction = relative / range_m;
+    const double variance = direction.dot(next_position_covariance_ * direction);
+    return range_m - margin_sigmas_ * std::sqrt(std::max(variance, 0.0));
+  }
 
   // Adds the measurement of prediction step j (1-based, of total_steps()) to the candidate:
   // (Φ⁻ᵀ)^m E(M) Φ^{−m}, m = total − j, E embedding M in the position block; with process noise
@@ -358,8 +440,16 @@ class InfoPolicy final : public Policy {
   int radius_choices_;
   double max_radius_factor_;
   double inner_radius_m_;
+  bool plans_on_estimate_;
+  double margin_sigmas_;
   int dimension_ = 2;
   int cached_dimension_ = 0;
+  Eigen::Vector2d target_position_ = Eigen::Vector2d::Zero();  // of the current plan
+  Eigen::Vector2d target_velocity_ = Eigen::Vector2d::Zero();
+  std::optional<InformationFilter> planning_;  // J_k = the estimate's information
+  bool margin_active_ = false;                 // estimate with a finite covariance
+  double radius_margin_m_ = 0.0;               // added to the candidate radii (estimate only)
+  Eigen::Matrix2d next_position_covariance_ = Eigen::Matrix2d::Zero();  // P_1 of the margin
   bool noise_ = false;
   std::vector<SmallMatrix> inverse_powers_;
   std::vector<std::vector<Candidate>> candidates_;
@@ -394,8 +484,13 @@ PolicyDefinition info_policy_definition() {
       {"discount", 1.0, "",
        "weight lambda^(j-1) of the measurements j steps ahead, in (0, 1] (1: no discount)"},
       {"knowledge", "truth", "",
-       "what the policy predicts from: \"truth\" (the true target state, as the paper's "
-       "policies); \"estimate\" (an EKF's estimate, closed loop) is not built yet"},
+       "what the policy predicts from: \"truth\" (the true target state and the loop's J_k, as "
+       "the paper's policies); \"estimate\" (the loop's estimator: its mean and information, "
+       "closed loop; flown by standoff simulate --seed and standoff montecarlo)"},
+      {"estimate_margin_sigmas", 3.0, "",
+       "knowledge = \"estimate\": the range constraint holds against the estimated target moved "
+       "toward the aircraft by this many standard deviations of the estimate along the line of "
+       "sight, in [0, 10] (0: against the mean)"},
       policies_detail::heading_gain_key(),
       {"speed_choices", 7, "",
        "airspeeds per aircraft, evenly spaced over its speed limits (integer 1 to 21; 1: the "
@@ -435,14 +530,14 @@ PolicyDefinition info_policy_definition() {
                        "must be in [0, 1) m (the range constraint is standoff_m - 1 m)");
     }
     const std::string knowledge = setup.options.at("knowledge").get<std::string>();
-    if (knowledge == "estimate") {
-      throw NotYetError(
-          "policy.knowledge = \"estimate\": not yet built: the info policy closed on an EKF's "
-          "estimate; use \"truth\"");
-    }
-    if (knowledge != "truth") {
+    if (knowledge != "truth" && knowledge != "estimate") {
       throw InputError("policy.knowledge", fmt::format("\"{}\"", knowledge),
-                       "must be \"truth\" (\"estimate\" is planned, not built yet)");
+                       "must be \"truth\" or \"estimate\"");
+    }
+    const double margin = setup.options.at("estimate_margin_sigmas").get<double>();
+    if (!(margin >= 0.0 && margin <= 10.0)) {
+      throw InputError("policy.estimate_margin_sigmas", format_value(margin),
+                       "must be in [0, 10] (standard deviations of the estimate)");
     }
   };
   definition.make = [](const PolicySetup& setup) -> std::unique_ptr<Policy> {

@@ -11,6 +11,7 @@
 
 #include "../simulation/fig3_scenario.hpp"
 #include "policy_checks.hpp"
+#include "random_info_scenario.hpp"
 #include "run_cli.hpp"
 #include "standoff/error.hpp"
 #include "standoff/guidance/vector_field.hpp"
@@ -29,56 +30,6 @@ double final_eta_hat(const Scenario& scenario, const Trajectory& trajectory) {
   return history.eta_hat[history.eta_hat.size() - 1];
 }
 
-// A random team on its standoff circle, with the field's headings, a random target and wind
-// (slower than the slowest aircraft), random limits; every fourth one with a sensor that sees
-// only 2.5 r_des far and only to the left (the side a counter-clockwise orbit shows the target).
-Scenario random_scenario(std::mt19937& generator, int index) {
-  std::uniform_real_distribution<double> unit(0.0, 1.0);
-  Scenario scenario;
-  scenario.time.steps = 120;
-  scenario.policy.name = "info";
-  scenario.policy.standoff_m = 200.0 + 300.0 * unit(generator);
-  scenario.policy.options = {{"horizon_steps", 6}};
-  scenario.estimation.target_model =
-      index % 2 == 0 ? TargetModel::constant_velocity : TargetModel::static_position;
-  const double min_speed = 12.0 + 4.0 * unit(generator);
-  const double max_speed = min_speed + 5.0 + 7.0 * unit(generator);
-  const double turn_rate = 0.15 + 0.15 * unit(generator);
-  // The static model assumes a stationary target (the scenario refuses a moving one).
-  const double target_speed = (index % 2 == 0 ? 0.5 : 0.0) * min_speed * unit(generator);
-  const double target_direction = 2.0 * pi * unit(generator);
-  scenario.target.velocity_mps =
-      target_speed * Eigen::Vector2d(std::cos(target_direction), std::sin(target_direction));
-  const double wind_speed = 0.25 * min_speed * unit(generator);
-  const double wind_direction = 2.0 * pi * unit(generator);
-  scenario.wind_velocity_mps =
-      wind_speed * Eigen::Vector2d(std::cos(wind_direction), std::sin(wind_direction));
-  const int count = 1 + index % 3;
-  const Eigen::Vector2d drift = scenario.target.velocity_mps - scenario.wind_velocity_mps;
-  for (int i = 0; i < count; ++i) {
-    AircraftSpec spec;
-    spec.limits = {min_speed, max_speed, turn_rate};
-    spec.nominal_speed_mps = 0.5 * (min_speed + max_speed);
-    const double theta = 2.0 * pi * unit(generator);
-    const Eigen::Vector2d offset =
-        scenario.policy.standoff_m * Eigen::Vector2d(std::cos(theta), std::sin(theta));
-    spec.position_m = offset;
-    spec.heading_rad =
-        evaluate_field(offset, drift, spec.nominal_speed_mps, scenario.policy.standoff_m)
-            ->heading_rad;
-    scenario.aircraft.push_back(spec);
-  }
-  const double sigma_hat = std::pow(10.0, -2.0 + 4.0 * unit(generator));
-  scenario.sensor =
-      SensorModel::from_sigma_hat(sigma_hat, scenario.policy.standoff_m, 1.0 * degree);
-  if (index % 4 == 3) {
-    scenario.sensor.limits.max_range_m = 2.5 * scenario.policy.standoff_m;
-    scenario.sensor.limits.field_of_regard_rad =
-        std::array<double, 2>{20.0 * degree, 160.0 * degree};
-  }
-  return scenario;
-}
-
 TEST(InfoPolicy, RandomScenariosKeepTheConstraints) {
   // Reference: the constraints themselves. Range: ≥ standoff_m − 1 m at every row (the hard
   // constraint; the rollout is exact, so there is no slack to allow). Limits: exact (saturation
@@ -87,7 +38,8 @@ TEST(InfoPolicy, RandomScenariosKeepTheConstraints) {
   std::mt19937 generator(20261215);
   for (int index = 0; index < 12; ++index) {
     SCOPED_TRACE(::testing::Message() << "random scenario " << index);
-    const Scenario scenario = random_scenario(generator, index);
+    const Scenario scenario =
+        testing::random_info_scenario(generator, 1 + index % 3, index % 2 == 1, index % 4 == 3);
     const Trajectory trajectory = simulate(scenario);
     EXPECT_FALSE(trajectory.placed.any());
     testing::expect_rows_follow_commands(scenario, trajectory);
@@ -137,7 +89,8 @@ TEST(InfoPolicy, OptionsAreChecked) {
                                                            {"discount", 1.5},
                                                            {"max_radius_factor", 0.5},
                                                            {"inner_radius_offset_m", 1.0},
-                                                           {"knowledge", "guess"}}) {
+                                                           {"knowledge", "guess"},
+                                                           {"estimate_margin_sigmas", -1.0}}) {
     scenario.policy.options = {{key, value}};
     try {
       simulate(scenario);
@@ -146,33 +99,41 @@ TEST(InfoPolicy, OptionsAreChecked) {
       EXPECT_NE(std::string(error.what()).find("policy." + key), std::string::npos) << error.what();
     }
   }
+  // The estimate mode needs an estimator in the loop (simulate_estimated(), estimation/):
+  // simulate() refuses it with one message naming the key.
   scenario.policy.options = {{"knowledge", "estimate"}};
-  EXPECT_THROW(simulate(scenario), NotYetError);
+  EXPECT_THROW(simulate(scenario), InputError);
   EXPECT_TRUE(find_policy("info").depends_on_sensor);
   EXPECT_FALSE(find_policy("info").places_aircraft);
 }
 
-TEST(InfoPolicy, TheExampleRunsFromTheCliAndTheEstimateModeSaysNotYet) {
-  // The example file (knowledge = "truth") runs; the planned mode is refused with one line naming
-  // the key and exit status 3 (not built yet, docs/design.md).
+TEST(InfoPolicy, BothExamplesRunFromTheCli) {
+  // The truth example runs; the estimate example flies one realisation seeded by --seed (the
+  // same seed, the same trajectory.csv; the seed in run.json), and --summary-only, which would
+  // stream it, is refused with one line naming the flag and exit status 2.
   const std::filesystem::path directory = testing::scratch_directory("info_cli");
-  const std::filesystem::path example =
-      std::filesystem::path(STANDOFF_SOURCE_DIR) / "examples" / "fig3_info.toml";
+  const std::filesystem::path examples = std::filesystem::path(STANDOFF_SOURCE_DIR) / "examples";
   const testing::CliResult good =
-      testing::run_cli("simulate " + example.string() + " --out " + (directory / "ok").string());
+      testing::run_cli("simulate " + (examples / "fig3_info.toml").string() + " --out " +
+                       (directory / "ok").string());
   EXPECT_EQ(good.status, 0) << good.output;
-  std::string text = testing::read_text_file(example);
-  const std::string truth = "knowledge = \"truth\"";
-  ASSERT_NE(text.find(truth), std::string::npos);
-  text.replace(text.rfind(truth), truth.size(),
-               "knowledge = \"estimate\"");  // the key, not the comment
-  const std::filesystem::path estimate = directory / "estimate.toml";
-  std::ofstream(estimate) << text;
-  const testing::CliResult refused =
-      testing::run_cli("simulate " + estimate.string() + " --out " + (directory / "no").string());
-  EXPECT_EQ(refused.status, 3) << refused.output;
+  const std::string estimate = (examples / "fig3_info_estimate.toml").string();
+  for (const char* folder : {"a", "b"}) {
+    const testing::CliResult run = testing::run_cli("simulate " + estimate + " --seed 7 --out " +
+                                                    (directory / folder).string());
+    EXPECT_EQ(run.status, 0) << run.output;
+  }
+  EXPECT_EQ(testing::read_text_file(directory / "a" / "trajectory.csv"),
+            testing::read_text_file(directory / "b" / "trajectory.csv"));
+  const auto record = nlohmann::json::parse(testing::read_text_file(directory / "a" / "run.json"));
+  EXPECT_EQ(record["closed_loop"]["seed"], 7);
+  EXPECT_EQ(record["closed_loop"]["estimator"], "ekf");
+  EXPECT_GE(record["summary"]["min_range_m"][0].get<double>(), 299.0);
+  const testing::CliResult refused = testing::run_cli(
+      "simulate " + estimate + " --summary-only --out " + (directory / "no").string());
+  EXPECT_EQ(refused.status, 2) << refused.output;
   EXPECT_EQ(testing::count_lines(refused.output), 1) << refused.output;
-  EXPECT_THAT(refused.output, ::testing::HasSubstr("policy.knowledge"));
+  EXPECT_THAT(refused.output, ::testing::HasSubstr("--summary-only"));
 }
 
 TEST(InfoPolicy, CriterionAFliesWithinTheConstraints) {

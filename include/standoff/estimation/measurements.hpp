@@ -40,6 +40,8 @@
 
 namespace standoff {
 
+struct Estimate;  // estimators.hpp
+
 // One arrived measurement of one aircraft, with what the estimator knows about the aircraft.
 struct Observation {
   Eigen::Vector2d aircraft_position_m{0.0, 0.0};
@@ -90,13 +92,24 @@ struct EstimationProblem {
     bool visible = false;        // range > 0 and in_view()
   };
   std::vector<NominalView> nominal_view;  // empty with process noise
-  // With process noise: each run re-simulates the scenario's closed loop around its drawn target.
-  bool closed_loop() const { return has_process_noise(); }
+  // The policy plans on the estimator's estimate (info with knowledge = "estimate"): each run
+  // flies its own closed loop, steered by its own estimator (MeasurementSimulator::steer()).
+  bool plans_on_estimate = false;
+  // With process noise or an estimate-planning policy: each run re-simulates the scenario's
+  // closed loop (around its drawn target, on its own estimate).
+  bool closed_loop() const { return has_process_noise() || plans_on_estimate; }
   Scenario scenario;  // the validated scenario (for the per-run closed loop)
 
-  // From a validated scenario and its simulated trajectory.
+  // From a validated scenario and its simulated trajectory (the nominal path).
   static EstimationProblem from_scenario(const Scenario& scenario, const Trajectory& trajectory);
+  // For a closed-loop scenario (process noise or an estimate-planning policy) without a nominal
+  // path: every run flies its own. InputError when the scenario is not closed-loop.
+  static EstimationProblem from_scenario(const Scenario& scenario);
 };
+
+// Whether the scenario's policy plans on an estimate of the target (Policy::plans_on_estimate():
+// info with knowledge = "estimate"), so that its trajectory needs an estimator in the loop.
+bool plans_on_estimate(const Scenario& scenario);
 
 // The per-run simulation of truth and measurements (one per thread; reused across runs). It
 // owns the run's random stream, so nothing random outlives a run.
@@ -123,6 +136,15 @@ class MeasurementSimulator {
   Eigen::Matrix2d truth_information(int k) const;
   // The true state [x, y, ẋ, ẏ] at the current epoch.
   const Eigen::Vector4d& truth() const { return truth_; }
+  // For an estimate-planning policy: hands the run's loop the estimator's estimate at epoch k
+  // (k = 0: right after draw_initial_estimate() and the estimator's reset; then after each
+  // advance(k) and the estimator's process(k)), which computes the row's commands. Mean and
+  // information P⁻¹ of the estimate; while the estimator has none (measurement initialisation
+  // before its first fix) the initial estimate moved at its own velocity, with zero information.
+  // Does nothing for any other problem.
+  void steer(const Estimate& estimate, int k);
+  // The run's closed loop at its current row (nullptr without a closed loop).
+  const Simulation* loop() const { return loop_.get(); }
 
  private:
   double normal() { return normal_(engine_); }
@@ -134,6 +156,8 @@ class MeasurementSimulator {
   std::mt19937_64 engine_;
   std::normal_distribution<double> normal_;
   Eigen::Vector4d truth_ = Eigen::Vector4d::Zero();
+  Eigen::Vector4d initial_estimate_ = Eigen::Vector4d::Zero();
+  TargetEstimate steering_;  // scratch of steer()
   Eigen::Matrix4d prior_factor_ = Eigen::Matrix4d::Zero();
   std::array<bool, channel_count> measured_{};
   std::array<double, channel_count> sigma_{};

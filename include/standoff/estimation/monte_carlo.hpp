@@ -73,6 +73,15 @@ struct MonteCarloResult {
 // scenario (the batch MLE with process noise), InfeasibleError from the simulation.
 MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options);
 
+// One closed-loop realisation: Monte Carlo run 0 of a study seeded with `seed` (the same truth,
+// measurements and estimator), recorded row by row. For a policy that plans on an estimate
+// (info with knowledge = "estimate") the aircraft fly on the run's own estimates; with process
+// noise around its drawn target. The trajectory's target is the truth. InputError for a scenario
+// that is neither (simulate() flies it; there is nothing random in its trajectory) or an
+// estimator that does not fit; InfeasibleError from the closed loop.
+Trajectory simulate_estimated(const Scenario& scenario, std::uint64_t seed,
+                              const EstimatorSettings& settings = {});
+
 // montecarlo.csv: k, t_s, rmse_position_m, crlb_position_m, rmse_velocity_mps,
 // crlb_velocity_mps, anees, anees_lower_95, anees_upper_95, runs_diverged, runs_estimated,
 // rmse_position_se_m, rmse_velocity_se_mps.

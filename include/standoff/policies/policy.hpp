@@ -23,6 +23,19 @@ namespace standoff {
 
 class InformationFilter;
 
+// A belief of the target's state at step k: what an estimator in the loop knows after the
+// measurements of row k (knowledge = "estimate" of the info policy). The policies module sits
+// below estimation/ (docs/design.md), so the loop's owner (the Monte Carlo driver, or
+// simulate_estimated() of estimation/) runs the estimator and hands the policy this plain value
+// through PolicyContext::estimate (Simulation::set_target_estimate()).
+struct TargetEstimate {
+  Eigen::Vector2d position_m{0.0, 0.0};    // the estimate's mean
+  Eigen::Vector2d velocity_mps{0.0, 0.0};  // 0 for the static model
+  // The inverse of the estimate's covariance, d×d (d = 2 static, 4 constant velocity; the order
+  // of InformationFilter: x, y, ẋ, ẏ). Zero when the estimator has no estimate yet.
+  Eigen::MatrixXd information;
+};
+
 // The [policy] section: the keys every policy has, and the policy's own keys.
 struct PolicyParameters {
   std::string name = "gvf";            // a registered policy: gvf, rad, gvf_rad, ideal, ...
@@ -48,6 +61,9 @@ struct PolicyContext {
   // J_k of the measurements up to row k (the filter's state before row k+1 is sensed). Set by
   // simulate() only for a policy whose definition says depends_on_sensor; nullptr otherwise.
   const InformationFilter* information = nullptr;
+  // The estimate of the loop's estimator at row k, for a policy that plans_on_estimate(); set by
+  // Simulation::set_target_estimate(), nullptr otherwise. The true target above stays the truth.
+  const TargetEstimate* estimate = nullptr;
 
   // v_m = v_t − v_w (Eq. 3): the target's velocity relative to the air mass.
   Eigen::Vector2d target_air_velocity_mps() const {
@@ -65,6 +81,11 @@ class Policy {
 
   // The name make_policy() knows it by ("gvf", ...).
   virtual std::string_view name() const = 0;
+
+  // True when the policy plans on an estimate of the target rather than on its true state
+  // (info with knowledge = "estimate"): the loop then waits for Simulation::set_target_estimate()
+  // at every row before it asks for commands. Default: false (the paper's perfect information).
+  virtual bool plans_on_estimate() const { return false; }
 
   // Commands of every aircraft for step k, from the states at k (one per aircraft, in order).
   // Throws InfeasibleError when the policy has no solution (e.g. |v_m| ≥ commanded speed).
