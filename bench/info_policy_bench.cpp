@@ -1,11 +1,16 @@
 // μ_info (docs/info-policy.md): one closed-loop run of the Table 1 scenario (two aircraft, 450
 // steps, constant-velocity target with the Eq. 36 prior) per iteration, for horizons H = 10, 20,
 // 30 (the default) and teams of 3 and 4 at H = 10. The budget: H = 10, two aircraft, <= 0.5 s.
+// BM_InfoEstimateRun: the same run planning on an EKF (knowledge = "estimate",
+// simulate_estimated(): measurements drawn, the EKF from its first fixes, the policy on its
+// estimate) at H = 10 and 30, two aircraft: what one closed-loop realisation or one Monte Carlo
+// run costs (a Monte Carlo run flies it twice: the bound's pass and the estimator's).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
 #include <numbers>
 
+#include "standoff/estimation/monte_carlo.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/simulation.hpp"
 
@@ -55,5 +60,20 @@ BENCHMARK(BM_InfoPolicyRun)
     ->Args({10, 3})
     ->Args({10, 4})
     ->Unit(benchmark::kMillisecond);
+
+void BM_InfoEstimateRun(benchmark::State& state) {
+  standoff::Scenario scenario = table1_scenario(static_cast<int>(state.range(0)), 2);
+  scenario.policy.options["knowledge"] = "estimate";
+  standoff::EstimatorSettings settings;
+  settings.init = standoff::Initialisation::measurements;
+  std::uint64_t seed = 1;
+  for (auto _ : state) {
+    standoff::Trajectory trajectory = standoff::simulate_estimated(scenario, seed++, settings);
+    benchmark::DoNotOptimize(trajectory.x_m.data());
+  }
+  state.SetItemsProcessed(state.iterations() * scenario.time.steps);
+}
+
+BENCHMARK(BM_InfoEstimateRun)->ArgName("horizon")->Arg(10)->Arg(30)->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -79,7 +79,9 @@ Runner add_montecarlo_command(CLI::App& app) {
       "Run an estimator N times on simulated measurements of the scenario (fresh noise,\n"
       "drop-outs and initial estimate per run; the same aircraft paths, or with process noise\n"
       "each run's own closed loop around its drawn target) and compare it with the Cramer-Rao\n"
-      "bound (with process noise: the posterior CRLB). Writes:\n"
+      "bound (with process noise: the posterior CRLB). A policy that plans on an estimate (info\n"
+      "with policy.knowledge = \"estimate\") flies each run on its own estimator, and the bound\n"
+      "is the posterior CRLB over those runs' own paths. Writes:\n"
       "  DIR/montecarlo.csv  one row per epoch k = 1..steps: k, t_s, rmse_position_m,\n"
       "                      crlb_position_m (sqrt trace of the bound's position block),\n"
       "                      rmse_velocity_mps, crlb_velocity_mps, anees (mean NEES / state\n"
@@ -98,6 +100,8 @@ Runner add_montecarlo_command(CLI::App& app) {
       "terminal, or with --progress. See docs/estimation.md.\n"
       "Examples:\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc --plot\n"
+      "  standoff montecarlo examples/fig3_info_estimate.toml --runs 64 --seed 1 \\\n"
+      "      --init measurements --threads 2 --out out/mc_info\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --estimator mle \\\n"
       "      --init measurements --threads 2 --out out/mc-mle\n"
       "Exit status: 0 done, 2 bad input (e.g. --runs 0, a negative --seed, --estimator mle with\n"
@@ -226,7 +230,10 @@ Runner add_montecarlo_command(CLI::App& app) {
     }
     run["estimator"] = estimator;
     run["bound"] =
-        scenario.estimation.process_noise_acceleration_sigma_mps2.value_or(0.0) > 0.0 ||
+        plans_on_estimate(scenario)
+            ? "posterior CRLB with E[H^T R^-1 H] averaged over the runs' own closed loops (the "
+              "policy plans on each run's estimator, policy.knowledge = \"estimate\")"
+        : scenario.estimation.process_noise_acceleration_sigma_mps2.value_or(0.0) > 0.0 ||
                 scenario.estimation.process_noise_position_sigma_m.value_or(0.0) > 0.0
             ? "posterior CRLB with E[H^T R^-1 H] averaged over the runs' true targets and "
               "their closed loops (each run's aircraft steer on its drawn target)"
