@@ -1177,13 +1177,13 @@ INFO_WHY: dict[str, str] = {
     "info.bearings_only": _MYOPIA,
     "info.range_only": _MYOPIA,
     "info.team3": (
-        "With three aircraft the 35 candidates each (7 speeds × 5 radii) give up to 42875 joint choices, more than the 4096 "
-        "the policy enumerates, so it improves one aircraft at a time (coordinate ascent), "
-        "which can stop where a joint search would go on; with the myopic horizon this leaves "
-        "μ_gvf's evenly spaced orbit slightly ahead at some σ̂."),
+        "With three aircraft the policy searches all 42875 joint choices of the 35 candidates "
+        "each (7 speeds × 5 radii), so a shortfall comes from the myopic horizon: it sees a "
+        "third of an orbit, and μ_gvf's evenly spaced orbit can come out slightly ahead at "
+        "some σ̂."),
     "info.team4": (
         "With four aircraft the 35 candidates each give up to 1500625 joint choices, far more than the "
-        "4096 the policy enumerates, so it improves one aircraft at a time (coordinate ascent), "
+        "50000 the policy enumerates, so it improves one aircraft at a time (coordinate ascent), "
         "which can stop where a joint search would go on; with the myopic horizon this leaves "
         "μ_gvf's evenly spaced orbit slightly ahead at some σ̂."),
     "info.standoff": (

@@ -45,8 +45,12 @@ using SmallMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 4, 
 
 constexpr double kStandoffToleranceM = 1.0;  // the hard constraint: r ≥ standoff_m − 1 m
 // Joint search: exhaustive over the product of the aircraft's candidate sets up to this many
-// combinations, otherwise coordinate ascent (one aircraft at a time, the others held).
-constexpr long kExhaustiveLimit = 4096;
+// combinations, otherwise coordinate ascent (one aircraft at a time, the others held). 50 000
+// covers three aircraft at the default 35 candidates each (42 875): coordinate ascent there
+// stopped short of the joint optimum (team of three at σ̂ = 10: η̂_450 0.9920 against the joint
+// search's 0.9952, docs/info-policy.md). Sweeps over pairs of aircraft after the single moves
+// (tried) made the team of four worse at σ̂ = 10 (0.9983 against 0.9990), so they are not used.
+constexpr long kExhaustiveLimit = 50000;
 constexpr int kCoordinateSweeps = 8;
 // knowledge = "estimate": the field is solvable only for a target slower (relative to the air)
 // than the commanded speed; an early estimate's velocity (the prior draw) may be far faster. The
@@ -164,9 +168,9 @@ class InfoPolicy final : public Policy {
   }
 
   // What the plan predicts from: the true target and the loop's J_k (knowledge = "truth"), or the
-  // estimate's mean and information, with the position covariance of the predicted estimate at
-  // every horizon step for the range margin (knowledge = "estimate"). Returns the filter whose J
-  // is J_k (for the exact recursion with process noise).
+  // estimate's mean and information, with the estimate's position covariance at the next row for
+  // the range margin (knowledge = "estimate"). Returns the filter whose J is J_k (for the exact
+  // recursion with process noise).
   const InformationFilter& prepare_belief(const PolicyContext& context) {
     margin_active_ = false;
     radius_margin_m_ = 0.0;
