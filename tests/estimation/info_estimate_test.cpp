@@ -53,7 +53,8 @@ TEST(InfoEstimate, TinyNoiseFliesTheTruthTrajectory) {
   // ~1e-8 relative, and the 3σ margin is ~1.5e-7 m, far inside the 3e-5 m by which the truth
   // mode's closest approach (299.00003 m) clears the constraint. So the same candidates win at
   // every step and the paths agree to the estimate's error amplified by the closed loop over 150
-  // steps; 1e-4 m is far above that and far below the metres a different choice would make.
+  // steps (measured 7.2e-7 m); 1e-4 m is far above that and far below the metres a different
+  // choice would make.
   Scenario estimate = short_estimate_scenario(150);
   scale_noise(estimate, 1e-9);
   Scenario truth = estimate;
