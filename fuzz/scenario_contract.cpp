@@ -5,7 +5,8 @@
 // structured_marker; otherwise as JSON text when it parses as JSON ("__nan__", "__inf__",
 // "__-inf__" stand for the doubles Python dicts can hold). When it parses: the warnings are one
 // line each; scenario_to_json() is finite and parses back; and, over its first steps (at most
-// max_simulated_steps), simulate() succeeds or throws InfeasibleError, and
+// max_simulated_steps), simulate() (simulate_estimated() for a policy that plans on an
+// estimate) succeeds or throws InfeasibleError, and
 // every trajectory and information output is finite, except the documented values of a
 // singular J (log det −inf, η̂ 0, ρ_max = A = inf).
 #include <algorithm>
@@ -145,7 +146,15 @@ std::string check_parsed(const Scenario& scenario, const std::vector<std::string
   run.time.steps = std::min(run.time.steps, max_simulated_steps);
   Trajectory trajectory;
   try {
-    trajectory = simulate(run);
+    if (plans_on_estimate(run)) {
+      // A policy that plans on an estimate (info, knowledge = "estimate") flies with an
+      // estimator in the loop: one realisation, as `standoff simulate` flies it by default.
+      EstimatorSettings estimator;
+      estimator.init = Initialisation::measurements;
+      trajectory = simulate_estimated(run, 1, estimator);
+    } else {
+      trajectory = simulate(run);
+    }
   } catch (const InfeasibleError& error) {
     return expected_error(error, stage + ": simulate");  // the policy has no solution
   } catch (const std::exception& error) {
