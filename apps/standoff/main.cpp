@@ -47,32 +47,34 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string(kVersion));
   app.require_subcommand(1);
   app.fallthrough();
+  // Each subcommand: its name, its line in `standoff --help`, and what registers its options.
+  struct Subcommand {
+    const char* name;
+    const char* summary;
+    cli::Runner (*add)(CLI::App&);
+  };
+  static constexpr Subcommand subcommands[] = {
+      {"reproduce", "every figure and table of the paper as CSV + JSON, figures and a report",
+       cli::add_reproduce_command},
+      {"simulate", "run a scenario file: trajectory, Fisher information, criteria",
+       cli::add_simulate_command},
+      {"policies", "the coordination policies, what each does, and the keys each accepts",
+       cli::add_policies_command},
+      {"montecarlo", "an estimator (ekf, ukf, mle) in Monte Carlo against the Cramer-Rao bound",
+       cli::add_montecarlo_command},
+      {"plot", "draw run.png/run.svg of a simulate folder (tracks, ellipses, criteria)",
+       cli::add_plot_command},
+      {"explore", "the browser explorer: move a control, see the orbits and the bound change",
+       cli::add_explore_command},
+      {"sweep", "a design study: scenario keys varied on axes, metrics per case, SQLite + CSV",
+       cli::add_sweep_command},
+      {"recommend", "which policy, gamma_des and standoff to fly for your scenario (a sweep)",
+       cli::add_recommend_command},
+  };
   std::map<CLI::App*, cli::Runner> runners;
-  {
-    auto* reproduce = app.add_subcommand(
-        "reproduce", "every figure and table of the paper as CSV + JSON, figures and a report");
-    runners[reproduce] = cli::add_reproduce_command(*reproduce);
-    auto* simulate = app.add_subcommand(
-        "simulate", "run a scenario file: trajectory, Fisher information, criteria");
-    runners[simulate] = cli::add_simulate_command(*simulate);
-    auto* policies = app.add_subcommand(
-        "policies", "the coordination policies, what each does, and the keys each accepts");
-    runners[policies] = cli::add_policies_command(*policies);
-    auto* montecarlo = app.add_subcommand(
-        "montecarlo", "an estimator (ekf, ukf, mle) in Monte Carlo against the Cramer-Rao bound");
-    runners[montecarlo] = cli::add_montecarlo_command(*montecarlo);
-    auto* plot = app.add_subcommand(
-        "plot", "draw run.png/run.svg of a simulate folder (tracks, ellipses, criteria)");
-    runners[plot] = cli::add_plot_command(*plot);
-    auto* explore = app.add_subcommand(
-        "explore", "the browser explorer: move a control, see the orbits and the bound change");
-    runners[explore] = cli::add_explore_command(*explore);
-    auto* sweep = app.add_subcommand(
-        "sweep", "a design study: scenario keys varied on axes, metrics per case, SQLite + CSV");
-    runners[sweep] = cli::add_sweep_command(*sweep);
-    auto* recommend = app.add_subcommand(
-        "recommend", "which policy, gamma_des and standoff to fly for your scenario (a sweep)");
-    runners[recommend] = cli::add_recommend_command(*recommend);
+  for (const Subcommand& subcommand : subcommands) {
+    CLI::App* command = app.add_subcommand(subcommand.name, subcommand.summary);
+    runners[command] = subcommand.add(*command);
   }
   try {
     app.parse(argc, argv);

@@ -167,23 +167,14 @@ void report(const ReproduceOptions& options, const std::string& message) {
 }
 
 nlohmann::json info_setup_record(const ReproduceOptions& options) {
-  const AircraftSpec aircraft;
   PolicyParameters info;
   info.name = "info";
-  return {{"standoff_m", kStandoffM},
-          {"nominal_speed_mps", aircraft.nominal_speed_mps},
-          {"speed_limits_mps", {aircraft.limits.min_speed_mps, aircraft.limits.max_speed_mps}},
-          {"turn_rate_limit_radps", aircraft.limits.turn_rate_limit_radps},
-          {"step_s", kStepS},
-          {"steps", kSteps},
-          {"target_model", "constant_velocity"},
-          {"prior_covariance", "diag(1000^2, 1000^2, 100^2, 100^2) (Eq. 36)"},
-          {"bearing_sigma_deg", 1.0},
-          {"range_sigma", "r_min*sigma_theta/sigma_hat"},
-          {"info_options", resolve_policy_options(info)},
-          {"paper_policy_options", resolve_policy_options(PolicyParameters{})},
-          {"info_sigma_points", options.info_sigma_points},
-          {"eta_hat", "det J_450 / det J_450^ideal (docs/design.md normalisation of Eq. 37)"}};
+  nlohmann::json record = setup::moving_target_record();
+  record["info_options"] = resolve_policy_options(info);
+  record["paper_policy_options"] = resolve_policy_options(PolicyParameters{});
+  record["info_sigma_points"] = options.info_sigma_points;
+  record["eta_hat"] = "det J_450 / det J_450^ideal (docs/design.md normalisation of Eq. 37)";
+  return record;
 }
 
 void add_range_rows(Table& ranges, const std::string& scenario, const std::string& sensor,

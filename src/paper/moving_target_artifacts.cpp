@@ -80,23 +80,14 @@ Scenario moving_target_scenario(const std::string& policy, double separation_rad
 }
 
 nlohmann::json moving_setup_record() {
-  const AircraftSpec aircraft;  // the scenarios above use the defaults: Sec. II's limits
   // The gains every policy here runs with: the vector-field policies' defaults.
   const nlohmann::json gvf_defaults = resolve_policy_options(PolicyParameters{});
-  return {{"standoff_m", kStandoffM},
-          {"nominal_speed_mps", aircraft.nominal_speed_mps},
-          {"speed_limits_mps", {aircraft.limits.min_speed_mps, aircraft.limits.max_speed_mps}},
-          {"turn_rate_limit_radps", aircraft.limits.turn_rate_limit_radps},
-          {"step_s", kStepS},
-          {"steps", kSteps},
-          {"target_velocity_mps", {10.0, 0.0}},
-          {"target_model", "constant_velocity"},
-          {"prior_covariance", "diag(1000^2, 1000^2, 100^2, 100^2) (Eq. 36)"},
-          {"bearing_sigma_deg", 1.0},
-          {"range_sigma", "r_min*sigma_theta/sigma_hat"},
-          {"heading_gain_per_s", gvf_defaults.at("heading_gain_per_s")},
-          {"phase_gain", gvf_defaults.at("phase_gain")},
-          {"eta_hat", "det J_k / det J_k^ideal (docs/design.md normalisation of Eq. 37)"}};
+  nlohmann::json record = setup::moving_target_record();
+  record["target_velocity_mps"] = {10.0, 0.0};
+  record["heading_gain_per_s"] = gvf_defaults.at("heading_gain_per_s");
+  record["phase_gain"] = gvf_defaults.at("phase_gain");
+  record["eta_hat"] = "det J_k / det J_k^ideal (docs/design.md normalisation of Eq. 37)";
+  return record;
 }
 
 void report(const ReproduceOptions& options, const std::string& message) {
@@ -104,6 +95,20 @@ void report(const ReproduceOptions& options, const std::string& message) {
 }
 
 }  // namespace
+
+nlohmann::json setup::moving_target_record() {
+  const AircraftSpec aircraft;  // the scenarios use the defaults: Sec. II's limits
+  return {{"standoff_m", kStandoffM},
+          {"nominal_speed_mps", aircraft.nominal_speed_mps},
+          {"speed_limits_mps", {aircraft.limits.min_speed_mps, aircraft.limits.max_speed_mps}},
+          {"turn_rate_limit_radps", aircraft.limits.turn_rate_limit_radps},
+          {"step_s", kStepS},
+          {"steps", kSteps},
+          {"target_model", "constant_velocity"},
+          {"prior_covariance", "diag(1000^2, 1000^2, 100^2, 100^2) (Eq. 36)"},
+          {"bearing_sigma_deg", 1.0},
+          {"range_sigma", "r_min*sigma_theta/sigma_hat"}};
+}
 
 // Fig. 3 / Table 1 (Sec. II): the printed initial states.
 Scenario fig3_scenario(const std::string& policy) {
