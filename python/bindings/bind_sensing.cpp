@@ -2,6 +2,7 @@
 
 #include "bindings.hpp"
 #include "standoff/error.hpp"
+#include "standoff/sensing/channels.hpp"
 #include "standoff/sensing/sensor_model.hpp"
 
 namespace standoff::python {
@@ -89,6 +90,25 @@ void bind_sensing(py::module_& module) {
              py::overload_cast<const SensorModel&, const SensingPose&>(&measurement_information),
              py::arg("sensor"), py::arg("pose"),
              "H^T R^-1 H of one measurement from this pose, every channel, limits and P_d.");
+  module.def(
+      "measurement_channels",
+      [] {
+        py::list channels;
+        for (const MeasurementChannel* channel : measurement_channels()) {
+          py::dict entry;
+          entry["name"] = std::string(channel->name());
+          entry["unit"] = std::string(channel->unit());
+          entry["sigma_key"] = std::string(channel->sigma_key());
+          entry["description"] = std::string(channel->description());
+          entry["angular"] = channel->angular();
+          entry["uses_velocity"] = channel->uses_velocity();
+          channels.append(entry);
+        }
+        return channels;
+      },
+      "The registered measurement channels in the order of h (measure(), measurement_jacobian()): "
+      "a list of dicts with name, unit (of h), sigma_key (its noise key of [sensor]), "
+      "description, angular (innovations wrapped) and uses_velocity.");
   module.def("in_view", &in_view, py::arg("limits"), py::arg("pose"),
              "Whether the sensor sees the target (max range, field of regard).");
 }

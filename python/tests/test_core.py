@@ -155,3 +155,18 @@ def test_help_is_worth_reading():
     assert "sigma_hat" in _core.__doc__
     assert "m/s" in _core.AircraftLimits.__doc__
     assert "Eq. 28" in _core.eta_hat_d.__doc__
+
+
+def test_measurement_channels_come_from_the_registry():
+    # The registry's channels in the order of h; measure() evaluates exactly these.
+    channels = standoff.measurement_channels()
+    assert [c["name"] for c in channels] == ["range", "bearing", "elevation"]
+    assert [c["sigma_key"] for c in channels] == ["range_sigma_m", "bearing_sigma_deg",
+                                                  "elevation_sigma_deg"]
+    assert [c["angular"] for c in channels] == [False, True, False]
+    pose = standoff.SensingPose(range_m=300.0, bearing_rad=0.4, height_m=400.0)
+    value = standoff.measure(pose)
+    # Closed form: s = 500 (3-4-5), theta, atan2(400, 300).
+    assert value[0] == pytest.approx(500.0, rel=1e-15)
+    assert value[1] == pytest.approx(0.4, abs=1e-15)
+    assert value[2] == pytest.approx(math.atan2(400.0, 300.0), abs=1e-15)

@@ -4,32 +4,74 @@
 #include <array>
 #include <cmath>
 #include <memory>
+#include <span>
 
 #include "standoff/estimation/estimators.hpp"
 #include "standoff/kinematics.hpp"
+#include "standoff/sensing/channels.hpp"
 
 namespace standoff::detail {
 
-// The noise of each channel as the estimators model it: σ_R(ŝ) = σ_R (ŝ/r_ref)^p at the
-// *estimated* slant range ŝ (the truth is not known to an estimator), σ_θ, σ_ε.
-struct ChannelNoise {
-  explicit ChannelNoise(const SensorModel& sensor)
-      : sigma{sensor.range_sigma_m, sensor.bearing_sigma_rad, sensor.elevation_sigma_rad},
-        exponent(sensor.limits.range_sigma_exponent),
-        reference_m(sensor.limits.range_sigma_reference_m) {}
-  double sigma_at(int channel, double slant_m) const {
-    if (channel != 0 || exponent == 0.0) return sigma[channel];
-    return sigma[0] * std::pow(slant_m / reference_m, exponent);
+// The channels the sensor measures (finite σ), in the order of h, as every estimator iterates
+// them: each with its plug-in (sensing/channels.hpp: h, ∂h/∂x, noise) and its σ. The noise is
+// modelled at the *estimated* geometry (σ_R(ŝ) = σ_R (ŝ/r_ref)^p at the estimated slant range
+// ŝ: the truth is not known to an estimator).
+class MeasuredChannels {
+ public:
+  struct Entry {
+    const MeasurementChannel* channel = nullptr;
+    int index = 0;  // Channel index: the entry of Observation::value
+    double sigma = 0.0;
+  };
+  explicit MeasuredChannels(const SensorModel& sensor) : limits_(sensor.limits) {
+    for (const MeasurementChannel* channel : measurement_channels()) {
+      const double sigma = channel->sigma(sensor);
+      if (!std::isfinite(sigma)) continue;
+      entries_[static_cast<std::size_t>(count_++)] =
+          Entry{channel, static_cast<int>(channel->channel()), sigma};
+    }
   }
-  std::array<double, 3> sigma;
-  double exponent;
-  double reference_m;
+  std::span<const Entry> entries() const {
+    return {entries_.data(), static_cast<std::size_t>(count_)};
+  }
+  // σ of the entry at the (estimated) slant range.
+  double sigma_at(const Entry& entry, double slant_m) const {
+    return entry.channel->sigma_at(entry.sigma, limits_, slant_m);
+  }
+
+ private:
+  std::array<Entry, channel_count> entries_{};
+  int count_ = 0;
+  SensorLimits limits_;
 };
 
-// Innovation z_c − h_c, with the bearing difference wrapped to (−π, π].
-inline double innovation(int channel, double measured, double predicted) {
+// Innovation z_c − h_c, with an angle's difference wrapped to (−π, π].
+inline double innovation(const MeasurementChannel& channel, double measured, double predicted) {
   const double difference = measured - predicted;
-  return channel == 1 ? wrap_angle_rad(difference) : difference;
+  return channel.angular() ? wrap_angle_rad(difference) : difference;
+}
+
+// h_c and ∂h_c/∂x of every measured channel of one observation at the target position (the
+// channels' own implementation; sensing/channels.hpp). `finite` is false when one of them is
+// not (the target on the aircraft's vertical).
+struct PredictedChannels {
+  std::array<ChannelPrediction, channel_count> channel{};
+  double slant_m = 0.0;
+  bool finite = true;
+};
+inline PredictedChannels predict_channels(const MeasuredChannels& channels,
+                                          const Eigen::Vector2d& target_position_m,
+                                          const Observation& observation) {
+  const ChannelGeometry geometry = ChannelGeometry::between(
+      observation.aircraft_position_m, target_position_m, observation.height_m);
+  PredictedChannels out;
+  out.slant_m = geometry.slant_m;
+  for (const MeasuredChannels::Entry& entry : channels.entries()) {
+    ChannelPrediction& prediction = out.channel[static_cast<std::size_t>(entry.index)];
+    prediction = entry.channel->predict(geometry);
+    out.finite = out.finite && std::isfinite(prediction.value) && prediction.jacobian.allFinite();
+  }
+  return out;
 }
 
 // Φ and Q of the problem as fixed-size matrices.

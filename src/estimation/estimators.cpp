@@ -110,7 +110,7 @@ std::optional<PositionFix> position_fix(const EstimationProblem& problem,
                                         std::span<const Observation> observations) {
   const std::optional<Eigen::Vector2d> start = algebraic_start(observations);
   if (!start) return std::nullopt;
-  const detail::ChannelNoise noise(problem.sensor);
+  const detail::MeasuredChannels channels(problem.sensor);
   Eigen::Vector2d position = *start, previous = position, step = Eigen::Vector2d::Zero();
   double previous_cost = std::numeric_limits<double>::infinity();
   Eigen::Matrix2d normal = Eigen::Matrix2d::Zero();
@@ -121,12 +121,14 @@ std::optional<PositionFix> position_fix(const EstimationProblem& problem,
     Eigen::Vector2d gradient = Eigen::Vector2d::Zero();
     double cost = 0.0;
     for (const Observation& o : observations) {
-      const PredictedMeasurement predicted = predict_measurement(position, o);
-      for (int c = 0; c < 3; ++c) {
-        if (!std::isfinite(o.value(c))) continue;
-        const double sigma = noise.sigma_at(c, predicted.slant_range_m);
-        const double r = detail::innovation(c, o.value(c), predicted.value(c)) / sigma;
-        const Eigen::RowVector2d a = predicted.jacobian.row(c) / sigma;
+      const detail::PredictedChannels predicted = detail::predict_channels(channels, position, o);
+      for (const detail::MeasuredChannels::Entry& entry : channels.entries()) {
+        const double measured = o.value(entry.index);
+        if (!std::isfinite(measured)) continue;
+        const ChannelPrediction& h = predicted.channel[static_cast<std::size_t>(entry.index)];
+        const double sigma = channels.sigma_at(entry, predicted.slant_m);
+        const double r = detail::innovation(*entry.channel, measured, h.value) / sigma;
+        const Eigen::RowVector2d a = h.jacobian.head<2>() / sigma;
         normal += a.transpose() * a;
         gradient += a.transpose() * r;
         cost += r * r;

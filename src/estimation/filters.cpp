@@ -17,7 +17,7 @@ class KalmanFilterBase : public Estimator {
   KalmanFilterBase(const EstimationProblem& problem, const EstimatorSettings& settings)
       : problem_(problem),
         settings_(settings),
-        noise_(problem.sensor),
+        channels_(problem.sensor),
         phi_(transition<D>(problem)),
         q_(process_noise<D>(problem)) {}
 
@@ -97,7 +97,7 @@ class KalmanFilterBase : public Estimator {
   enum class Phase { none, prior_only, one_fix, tracking };
   const EstimationProblem& problem_;
   EstimatorSettings settings_;
-  ChannelNoise noise_;
+  MeasuredChannels channels_;
   Matrix phi_, q_;
   Vector x_ = Vector::Zero();
   Matrix p_ = Matrix::Zero();
@@ -128,32 +128,48 @@ class ExtendedKalmanFilter final : public KalmanFilterBase<D> {
   void update(std::span<const Observation> observations) override {
     const Vector predicted_state = this->x_;
     for (const Observation& o : observations) {
-      const PredictedMeasurement predicted =
-          predict_measurement(predicted_state.template head<2>(), o);
-      if (!predicted.value.allFinite() || !predicted.jacobian.allFinite()) continue;
-      for (int c = 0; c < 3; ++c) {
-        if (!std::isfinite(o.value(c))) continue;
-        const double sigma = this->noise_.sigma_at(c, predicted.slant_range_m);
-        const double r = sigma * sigma;
-        // h = [j, 0]: the measurement depends on the position only, so every product with h
+      const PredictedChannels predicted =
+          predict_channels(this->channels_, predicted_state.template head<2>(), o);
+      if (!predicted.finite) continue;
+      for (const MeasuredChannels::Entry& entry : this->channels_.entries()) {
+        const double measured = o.value(entry.index);
+        if (!std::isfinite(measured)) continue;
+        const ChannelPrediction& h = predicted.channel[static_cast<std::size_t>(entry.index)];
+        const double sigma = this->channels_.sigma_at(entry, predicted.slant_m);
+        const double innovation_at_prediction = innovation(*entry.channel, measured, h.value);
+        // A channel that depends on the position only has h = [j, 0]: every product with h
         // uses its two position entries (the zero terms it skips add exactly 0, so the result
         // is bit-identical to the full 1×D products).
-        const Eigen::RowVector2d j = predicted.jacobian.row(c);
-        const double y = innovation(c, o.value(c), predicted.value(c)) -
-                         j.dot((this->x_ - predicted_state).template head<2>());
-        const Vector ph = this->p_.template leftCols<2>() * j.transpose();
-        const double s = j.dot(ph.template head<2>()) + r;
-        const Vector gain = ph / s;
-        this->x_ += gain * y;
-        // Joseph: (I − K h) P (I − K h)ᵀ + r K Kᵀ, with the congruence evaluated as two
-        // rank-one corrections, B = P − K (P hᵀ)ᵀ = (I − K h) P and B (I − K h)ᵀ =
-        // B − (B hᵀ) Kᵀ (the same products as forming I − K h, without the 4×4×4 multiplies).
-        const Matrix b = this->p_ - gain * ph.transpose();
-        this->p_ = b - (b.template leftCols<2>() * j.transpose()) * gain.transpose() +
-                   r * gain * gain.transpose();
+        if (entry.channel->uses_velocity()) {
+          scalar_update<D>(h.jacobian.template head<D>(), innovation_at_prediction, sigma * sigma,
+                           predicted_state);
+        } else {
+          scalar_update<2>(h.jacobian.template head<2>(), innovation_at_prediction, sigma * sigma,
+                           predicted_state);
+        }
       }
       this->p_ = (0.5 * (this->p_ + this->p_.transpose())).eval();
     }
+  }
+
+ private:
+  // One scalar channel with Jacobian j (its first C state columns; the rest zero), linearised at
+  // the predicted state: y = z − h(x⁻) − j (x − x⁻), then the Joseph update.
+  template <int C>
+  void scalar_update(const Eigen::Matrix<double, 1, C>& j, double innovation_at_prediction,
+                     double r, const Vector& predicted_state) {
+    const double y =
+        innovation_at_prediction - j.dot((this->x_ - predicted_state).template head<C>());
+    const Vector ph = this->p_.template leftCols<C>() * j.transpose();
+    const double s = j.dot(ph.template head<C>()) + r;
+    const Vector gain = ph / s;
+    this->x_ += gain * y;
+    // Joseph: (I − K h) P (I − K h)ᵀ + r K Kᵀ, with the congruence evaluated as two rank-one
+    // corrections, B = P − K (P hᵀ)ᵀ = (I − K h) P and B (I − K h)ᵀ = B − (B hᵀ) Kᵀ (the same
+    // products as forming I − K h, without the 4×4×4 multiplies).
+    const Matrix b = this->p_ - gain * ph.transpose();
+    this->p_ = b - (b.template leftCols<C>() * j.transpose()) * gain.transpose() +
+               r * gain * gain.transpose();
   }
 };
 
@@ -170,9 +186,10 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
   using Base = KalmanFilterBase<D>;
   using typename Base::Matrix;
   using typename Base::Vector;
-  using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 3, 1>;
-  using MeasurementMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 3, 3>;
-  using CrossMatrix = Eigen::Matrix<double, D, Eigen::Dynamic, 0, D, 3>;
+  using MeasurementVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, channel_count, 1>;
+  using MeasurementMatrix =
+      Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, channel_count, channel_count>;
+  using CrossMatrix = Eigen::Matrix<double, D, Eigen::Dynamic, 0, D, channel_count>;
 
  public:
   using Base::Base;
@@ -183,29 +200,32 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
     const double spread = std::sqrt(static_cast<double>(D));
     const double weight = 1.0 / points;
     for (const Observation& o : observations) {
-      std::array<int, 3> channels{};
+      std::array<const MeasuredChannels::Entry*, channel_count> channels{};
       int m = 0;
-      for (int c = 0; c < 3; ++c) {
-        if (std::isfinite(o.value(c))) channels[m++] = c;
+      for (const MeasuredChannels::Entry& entry : this->channels_.entries()) {
+        if (std::isfinite(o.value(entry.index))) channels[static_cast<std::size_t>(m++)] = &entry;
       }
       if (m == 0) continue;
       const Eigen::LLT<Matrix> factor(this->p_);
       if (factor.info() != Eigen::Success) continue;
       const Matrix l = factor.matrixL();
-      const PredictedMeasurement centre = predict_measurement(this->x_.template head<2>(), o);
+      const PredictedChannels centre =
+          predict_channels(this->channels_, this->x_.template head<2>(), o);
       Eigen::Matrix<double, D, points> sigma_points;
-      Eigen::Matrix<double, Eigen::Dynamic, points, 0, 3, points> z(m, points);
+      Eigen::Matrix<double, Eigen::Dynamic, points, 0, channel_count, points> z(m, points);
       for (int j = 0; j < D; ++j) {
         sigma_points.col(j) = this->x_ + spread * l.col(j);
         sigma_points.col(j + D) = this->x_ - spread * l.col(j);
       }
       for (int i = 0; i < points; ++i) {
-        const PredictedMeasurement p =
-            predict_measurement(sigma_points.col(i).template head<2>(), o);
+        const PredictedChannels p =
+            predict_channels(this->channels_, sigma_points.col(i).template head<2>(), o);
         for (int row = 0; row < m; ++row) {
-          const int c = channels[row];
-          z(row, i) =
-              c == 1 ? centre.value(1) + wrap_angle_rad(p.value(1) - centre.value(1)) : p.value(c);
+          const MeasuredChannels::Entry& entry = *channels[static_cast<std::size_t>(row)];
+          const double value = p.channel[static_cast<std::size_t>(entry.index)].value;
+          const double centre_value = centre.channel[static_cast<std::size_t>(entry.index)].value;
+          z(row, i) = entry.channel->angular() ? centre_value + wrap_angle_rad(value - centre_value)
+                                               : value;
         }
       }
       if (!z.allFinite()) continue;
@@ -219,10 +239,10 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
       }
       MeasurementVector nu(m);
       for (int row = 0; row < m; ++row) {
-        const int c = channels[row];
-        const double sigma = this->noise_.sigma_at(c, centre.slant_range_m);
+        const MeasuredChannels::Entry& entry = *channels[static_cast<std::size_t>(row)];
+        const double sigma = this->channels_.sigma_at(entry, centre.slant_m);
         pzz(row, row) += sigma * sigma;
-        nu(row) = innovation(c, o.value(c), mean(row));
+        nu(row) = innovation(*entry.channel, o.value(entry.index), mean(row));
       }
       const Eigen::LLT<MeasurementMatrix> pzz_factor(pzz);
       if (pzz_factor.info() != Eigen::Success) continue;

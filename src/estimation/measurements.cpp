@@ -13,23 +13,6 @@
 
 namespace standoff {
 
-PredictedMeasurement predict_measurement(const Eigen::Vector2d& target_position_m,
-                                         const Observation& observation) {
-  const Eigen::Vector2d d = observation.aircraft_position_m - target_position_m;
-  const double rho = d.norm();
-  const double c = d.x() / rho, s = d.y() / rho;
-  const double dh = observation.height_m;
-  const double slant = dh == 0.0 ? rho : std::sqrt(rho * rho + dh * dh);
-  PredictedMeasurement out;
-  out.slant_range_m = slant;
-  out.value << slant, std::atan2(d.y(), d.x()), dh == 0.0 ? 0.0 : std::atan2(dh, rho);
-  const double elevation_rate = dh / (slant * slant);
-  out.jacobian << -(rho / slant) * c, -(rho / slant) * s,  // ∂s/∂p_t = −(ρ/s) uᵀ
-      s / rho, -c / rho,                                   // ∂θ/∂p_t = vᵀ/ρ
-      elevation_rate * c, elevation_rate * s;              // ∂ε/∂p_t = (Δh/s²) uᵀ
-  return out;
-}
-
 bool plans_on_estimate(const Scenario& scenario) {
   return make_policy(scenario.policy, scenario.time.step_s,
                      static_cast<int>(scenario.aircraft.size()))

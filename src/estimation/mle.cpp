@@ -36,13 +36,10 @@ class BatchMle final : public Estimator {
   BatchMle(const EstimationProblem& problem, const EstimatorSettings& settings)
       : problem_(problem),
         settings_(settings),
-        noise_(problem.sensor),
+        channels_(problem.sensor),
         phi_(transition<D>(problem)),
         prior_information_(problem.prior_information.topLeftCorner<D, D>()) {
     observations_.reserve(static_cast<std::size_t>(problem.epochs) * problem.aircraft);
-    const SensorModel& sensor = problem.sensor;
-    measured_ = {std::isfinite(sensor.range_sigma_m), std::isfinite(sensor.bearing_sigma_rad),
-                 std::isfinite(sensor.elevation_sigma_rad)};
     epochs_.reserve(observations_.capacity());
   }
 
@@ -101,33 +98,19 @@ class BatchMle final : public Estimator {
       const double tau = (epochs_[n] - epoch_) * step;  // x_j = Φ^{j−k} θ
       Eigen::Vector2d position = theta.template head<2>();
       if constexpr (D == 4) position += tau * theta.template tail<2>();
-      // h and ∂h/∂p_t of predict_measurement(), only for the measured channels (this loop is
-      // the MLE's whole cost): with d = a − p_t, ∂s/∂p_t = −dᵀ/s, ∂θ/∂p_t = [d_y, −d_x]/ρ²,
-      // ∂ε/∂p_t = Δh dᵀ/(s² ρ).
-      const Eigen::Vector2d d = o.aircraft_position_m - position;
-      const double rho2 = d.squaredNorm();
-      const double dh = o.height_m;
-      const double slant2 = rho2 + dh * dh, slant = std::sqrt(slant2);
-      for (int c = 0; c < 3; ++c) {
-        if (!measured_[c]) continue;
-        double predicted = 0.0;
-        Eigen::RowVector2d jacobian;
-        if (c == 0) {
-          predicted = slant;
-          jacobian = -d.transpose() / slant;
-        } else if (c == 1) {
-          predicted = std::atan2(d.y(), d.x());
-          jacobian << d.y() / rho2, -d.x() / rho2;
-        } else {
-          const double rho = std::sqrt(rho2);
-          predicted = std::atan2(dh, rho);
-          jacobian = (dh / (slant2 * rho)) * d.transpose();
-        }
-        const double sigma = noise_.sigma_at(c, slant);
-        const double r = innovation(c, o.value(c), predicted) / sigma;
+      const ChannelGeometry geometry =
+          ChannelGeometry::between(o.aircraft_position_m, position, o.height_m);
+      for (const MeasuredChannels::Entry& entry : channels_.entries()) {
+        const ChannelPrediction h = entry.channel->predict(geometry);
+        const double sigma = channels_.sigma_at(entry, geometry.slant_m);
+        const double r = innovation(*entry.channel, o.value(entry.index), h.value) / sigma;
         Eigen::Matrix<double, 1, D> a;
-        a.template head<2>() = jacobian / sigma;
-        if constexpr (D == 4) a.template tail<2>() = tau * a.template head<2>();
+        a.template head<2>() = h.jacobian.head<2>() / sigma;
+        if constexpr (D == 4) {
+          // ∂h/∂θ_v = τ ∂h/∂p + ∂h/∂v (the channel's own velocity columns, if any).
+          a.template tail<2>() = tau * a.template head<2>();
+          if (entry.channel->uses_velocity()) a.template tail<2>() += h.jacobian.tail<2>() / sigma;
+        }
         normal.noalias() += a.transpose() * a;
         gradient.noalias() += a.transpose() * r;
         cost += r * r;
@@ -184,8 +167,7 @@ class BatchMle final : public Estimator {
 
   const EstimationProblem& problem_;
   EstimatorSettings settings_;
-  ChannelNoise noise_;
-  std::array<bool, 3> measured_{};  // channels with a finite sigma (every arrived value is set)
+  MeasuredChannels channels_;  // the measured channels (every arrived value of them is set)
   Matrix phi_;
   Matrix prior_information_;
   std::vector<Observation> observations_;

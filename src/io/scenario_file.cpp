@@ -57,6 +57,7 @@
 
 #include "standoff/error.hpp"
 #include "standoff/policies/registry.hpp"
+#include "standoff/sensing/channels.hpp"
 
 namespace standoff {
 namespace {
@@ -215,11 +216,34 @@ constexpr std::array<std::string_view, 2> start_keys{"on_orbit", "polar_angle_de
 // The keys every policy shares; a policy's own keys are its definition's (policies/registry.hpp).
 constexpr std::array<std::string_view, 4> shared_policy_keys{"name", "standoff_m", "separation_deg",
                                                              "separation_rad"};
-constexpr std::array<std::string_view, 11> sensor_keys{
-    "range_sigma_m",        "bearing_sigma_deg",      "bearing_sigma_rad",
-    "elevation_sigma_deg",  "elevation_sigma_rad",    "max_range_m",
-    "field_of_regard_deg",  "field_of_regard_rad",    "detection_probability",
-    "range_sigma_exponent", "range_sigma_reference_m"};
+// The keys of [sensor]: each measurement channel's noise key(s) (sensing/channels.hpp; a channel
+// in radians has <name>_sigma_deg and <name>_sigma_rad), then the limits'.
+constexpr std::array<std::string_view, 6> sensor_limit_keys{
+    "max_range_m",           "field_of_regard_deg",  "field_of_regard_rad",
+    "detection_probability", "range_sigma_exponent", "range_sigma_reference_m"};
+
+bool in_radians(const MeasurementChannel& channel) { return channel.unit() == "rad"; }
+
+std::string radians_key(const MeasurementChannel& channel) {
+  return fmt::format("{}_sigma_rad", channel.name());
+}
+
+const std::vector<std::string_view>& sensor_keys() {
+  static const std::vector<std::string> channel_keys = [] {
+    std::vector<std::string> keys;
+    for (const MeasurementChannel* channel : measurement_channels()) {
+      keys.emplace_back(channel->sigma_key());
+      if (in_radians(*channel)) keys.push_back(radians_key(*channel));
+    }
+    return keys;
+  }();
+  static const std::vector<std::string_view> keys = [] {
+    std::vector<std::string_view> all(channel_keys.begin(), channel_keys.end());
+    all.insert(all.end(), sensor_limit_keys.begin(), sensor_limit_keys.end());
+    return all;
+  }();
+  return keys;
+}
 constexpr std::array<std::string_view, 5> estimation_keys{
     "target_model", "prior_position_sigma_m", "prior_velocity_sigma_mps",
     "process_noise_acceleration_sigma_mps2", "process_noise_position_sigma_m"};
@@ -609,6 +633,13 @@ class Reader {
     return "one of " + names;
   }
 
+  // The unit of a channel's noise, in words.
+  static std::string unit_words(std::string_view unit) {
+    if (unit == "m") return "metres";
+    if (unit == "m/s") return "metres per second";
+    return std::string(unit);
+  }
+
   // A sigma in degrees or radians (two exclusive keys), converted to radians; nullopt if absent.
   std::optional<double> angle_sigma(const json& section, std::string_view stem,
                                     std::string_view what) const {
@@ -626,21 +657,24 @@ class Reader {
   }
 
   void read_sensor(const json& section, SensorModel& sensor) const {
-    check_keys(section, "sensor", sensor_keys);
-    if (const json* range = find(section, "range_sigma_m")) {
-      sensor.range_sigma_m = sigma(*range, "sensor.range_sigma_m", "range noise σ_R in metres");
-    }
-    if (const auto bearing = angle_sigma(section, "bearing", "bearing")) {
-      if (std::isinf(*bearing) && std::isinf(sensor.range_sigma_m) &&
-          find(section, "bearing_sigma_deg") != nullptr) {
+    check_keys(section, "sensor", sensor_keys());
+    // Each measurement channel's noise, from the channel registry (sensing/channels.hpp).
+    for (const MeasurementChannel* channel : measurement_channels()) {
+      std::optional<double> value;
+      if (in_radians(*channel)) {
+        value = angle_sigma(section, channel->name(), channel->noise_name());
+      } else if (const json* given = find(section, channel->sigma_key())) {
+        value = sigma(*given, join("sensor", std::string(channel->sigma_key())),
+                      fmt::format("{} in {}", channel->noise_name(), unit_words(channel->unit())));
+      }
+      if (!value) continue;
+      if (channel->channel() == Channel::bearing && std::isinf(*value) &&
+          std::isinf(sensor.range_sigma_m) && find(section, "bearing_sigma_deg") != nullptr) {
         fail("sensor.range_sigma_m", "inf",
              "sensor.range_sigma_m and sensor.bearing_sigma_deg cannot both be inf (the sensor "
              "would measure nothing)");
       }
-      sensor.bearing_sigma_rad = *bearing;
-    }
-    if (const auto elevation = angle_sigma(section, "elevation", "elevation")) {
-      sensor.elevation_sigma_rad = *elevation;
+      sensor.*(channel->sigma_field()) = *value;
     }
     SensorLimits& limits = sensor.limits;
     if (const json* range = find(section, "max_range_m")) {
@@ -1031,10 +1065,14 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
   const auto angle_degrees = [](double radians) {
     return std::isinf(radians) ? radians : degrees_for(radians);
   };
-  json sensor_json = {{"range_sigma_m", sigma_json(sensor.range_sigma_m)},
-                      {"bearing_sigma_deg", sigma_json(angle_degrees(sensor.bearing_sigma_rad))}};
-  if (!std::isinf(sensor.elevation_sigma_rad)) {
-    sensor_json["elevation_sigma_deg"] = angle_degrees(sensor.elevation_sigma_rad);
+  // Each channel's noise (angles in degrees): written when measured, and also as inf when the
+  // default sensor measures that channel (so that the default does not come back on reading).
+  json sensor_json = json::object();
+  for (const MeasurementChannel* channel : measurement_channels()) {
+    const double value = channel->sigma(sensor);
+    if (std::isinf(value) && std::isinf(channel->sigma(SensorModel{}))) continue;
+    sensor_json[std::string(channel->sigma_key())] =
+        sigma_json(in_radians(*channel) ? angle_degrees(value) : value);
   }
   const SensorLimits& limits = sensor.limits;
   if (!std::isinf(limits.max_range_m)) sensor_json["max_range_m"] = limits.max_range_m;

@@ -8,6 +8,7 @@
 
 #include "standoff/error.hpp"
 #include "standoff/kinematics.hpp"
+#include "standoff/sensing/channels.hpp"
 
 namespace standoff {
 namespace {
@@ -54,17 +55,7 @@ double positive_angle(double angle_rad) {
 
 }  // namespace
 
-std::string_view channel_name(Channel channel) {
-  switch (channel) {
-    case Channel::range:
-      return "range";
-    case Channel::bearing:
-      return "bearing";
-    case Channel::elevation:
-      return "elevation";
-  }
-  return "unknown";
-}
+std::string_view channel_name(Channel channel) { return measurement_channel(channel).name(); }
 
 bool SensorLimits::unlimited() const {
   return std::isinf(max_range_m) && !field_of_regard_rad && detection_probability == 1.0 &&
@@ -127,9 +118,7 @@ void SensorModel::validate() const {
 }
 
 double SensorModel::weight(Channel channel) const {
-  double sigma = range_sigma_m;
-  if (channel == Channel::bearing) sigma = bearing_sigma_rad;
-  if (channel == Channel::elevation) sigma = elevation_sigma_rad;
+  const double sigma = measurement_channel(channel).sigma(*this);
   return 1.0 / (sigma * sigma);
 }
 
@@ -189,22 +178,37 @@ bool in_view(const SensorLimits& limits, const SensingPose& pose) {
   return true;
 }
 
-Eigen::Vector3d measure(const SensingPose& pose) {
-  check_pose(pose);
-  return {slant_range_m(pose), pose.bearing_rad, std::atan2(pose.height_m, pose.range_m)};
+namespace {
+
+// The pose as the channels see it: d = ρ [cos θ, sin θ], Δh.
+ChannelGeometry channel_geometry(const SensingPose& pose) {
+  const Eigen::Vector2d offset =
+      pose.range_m * Eigen::Vector2d(std::cos(pose.bearing_rad), std::sin(pose.bearing_rad));
+  return ChannelGeometry::between(offset, Eigen::Vector2d::Zero(), pose.height_m);
 }
 
-// The derivatives of the header comment: ∂s/∂p_t = −(ρ/s) uᵀ, ∂θ/∂p_t = vᵀ/ρ,
-// ∂ε/∂p_t = (Δh/s²) uᵀ (ε = atan2(Δh, ρ), ∂ε/∂ρ = −Δh/s², ∂ρ/∂p_t = −uᵀ).
+}  // namespace
+
+// h and ∂h/∂p_t are the channels' own (channels.hpp; src/sensing/channels/), evaluated at the
+// pose: the estimators evaluate the same functions.
+Eigen::Vector3d measure(const SensingPose& pose) {
+  check_pose(pose);
+  const ChannelGeometry geometry = channel_geometry(pose);
+  Eigen::Vector3d value;
+  for (const MeasurementChannel* channel : measurement_channels()) {
+    value(static_cast<int>(channel->channel())) = channel->predict(geometry).value;
+  }
+  return value;
+}
+
 Eigen::Matrix<double, 3, 2> measurement_jacobian(const SensingPose& pose) {
   check_pose(pose);
-  const double c = std::cos(pose.bearing_rad), s = std::sin(pose.bearing_rad);
-  const double rho = pose.range_m, slant = slant_range_m(pose);
+  const ChannelGeometry geometry = channel_geometry(pose);
   Eigen::Matrix<double, 3, 2> jacobian;
-  jacobian.row(0) << -(rho / slant) * c, -(rho / slant) * s;
-  jacobian.row(1) << s / rho, -c / rho;
-  const double elevation_rate = pose.height_m / (slant * slant);
-  jacobian.row(2) << elevation_rate * c, elevation_rate * s;
+  for (const MeasurementChannel* channel : measurement_channels()) {
+    jacobian.row(static_cast<int>(channel->channel())) =
+        channel->predict(geometry).jacobian.head<2>();
+  }
   return jacobian;
 }
 

@@ -1,4 +1,4 @@
-// Truth and measurement simulation, the fixed-size measurement function, the per-run streams.
+// Truth and measurement simulation, the per-run streams.
 #include "standoff/estimation/measurements.hpp"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,7 @@
 #include "standoff/estimation/estimators.hpp"
 #include "standoff/estimation/random.hpp"
 #include "standoff/io/scenario_file.hpp"
+#include "standoff/sensing/channels.hpp"
 #include "standoff/simulation.hpp"
 
 namespace standoff {
@@ -21,27 +22,6 @@ using testing::Compare;
 using testing::MatricesNear;
 
 Scenario fig3() { return load_scenario(STANDOFF_SOURCE_DIR "/examples/fig3_gvf.toml"); }
-
-TEST(Measurements, PredictionMatchesTheSensingModule) {
-  // predict_measurement re-implements measure() and measurement_jacobian() of sensing/ without
-  // checks; they must agree at random poses, negative heights and the ±π cut included.
-  std::mt19937_64 random(7);
-  std::uniform_real_distribution<double> coordinate(-800.0, 800.0), height(-300.0, 300.0);
-  for (int i = 0; i < 500; ++i) {
-    Observation o;
-    o.aircraft_position_m << coordinate(random), coordinate(random);
-    o.height_m = height(random);
-    const Eigen::Vector2d target(coordinate(random), coordinate(random));
-    const Eigen::Vector2d d = o.aircraft_position_m - target;
-    SensingPose pose;
-    pose.range_m = d.norm();
-    pose.bearing_rad = std::atan2(d.y(), d.x());
-    pose.height_m = o.height_m;
-    const PredictedMeasurement p = predict_measurement(target, o);
-    EXPECT_TRUE(MatricesNear(p.value, measure(pose), 1e-12));
-    EXPECT_TRUE(MatricesNear(p.jacobian, measurement_jacobian(pose), 1e-12, Compare::absolute));
-  }
-}
 
 TEST(Measurements, RunStreamsDependOnSeedAndRunOnly) {
   std::set<std::uint64_t> seeds;
@@ -91,10 +71,14 @@ TEST(Measurements, NoiseHasTheModelsStatistics) {
   for (int k = 1; k <= problem.epochs; ++k) {
     simulator.advance(k, observations);
     for (const Observation& o : observations) {
-      const PredictedMeasurement truth = predict_measurement(simulator.truth().head<2>(), o);
-      const double r = (o.value(0) - truth.value(0)) / 7.0;
+      // The noise-free value from the channels' h (sensing/channels.hpp) at the truth.
+      const ChannelGeometry geometry =
+          ChannelGeometry::between(o.aircraft_position_m, simulator.truth().head<2>(), o.height_m);
+      const Eigen::Vector2d truth(measurement_channel(Channel::range).predict(geometry).value,
+                                  measurement_channel(Channel::bearing).predict(geometry).value);
+      const double r = (o.value(0) - truth(0)) / 7.0;
       const double b =
-          std::remainder(o.value(1) - truth.value(1), 2 * M_PI) / scenario.sensor.bearing_sigma_rad;
+          std::remainder(o.value(1) - truth(1), 2 * M_PI) / scenario.sensor.bearing_sigma_rad;
       EXPECT_TRUE(std::isnan(o.value(2)));  // elevation not measured
       sum[0] += r, sum2[0] += r * r, sum[1] += b, sum2[1] += b * b;
       ++n;
@@ -205,8 +189,9 @@ TEST(Measurements, PositionFixInvertsRangeAndBearing) {
   Observation o;
   o.aircraft_position_m << 250.0, 120.0;
   const Eigen::Vector2d target(10.0, -30.0);
-  o.value = predict_measurement(target, o).value;
-  o.value(2) = std::numeric_limits<double>::quiet_NaN();
+  const Eigen::Vector2d offset = o.aircraft_position_m - target;
+  o.value << offset.norm(), std::atan2(offset.y(), offset.x()),
+      std::numeric_limits<double>::quiet_NaN();
   const std::optional<PositionFix> fix = position_fix(problem, std::span(&o, 1));
   ASSERT_TRUE(fix);
   EXPECT_TRUE(MatricesNear(fix->position_m, target, 1e-9, Compare::absolute));

@@ -50,17 +50,6 @@ struct Observation {
   Eigen::Vector3d value{0.0, 0.0, 0.0};
 };
 
-// The noise-free measurement of a target at `target_position_m` by the aircraft of `observation`
-// and its Jacobian with respect to the target position (the formulas of sensing/, fixed-size and
-// without checks, for the estimators' inner loops). Requires a horizontal distance > 0.
-struct PredictedMeasurement {
-  Eigen::Vector3d value;                 // [s, θ, ε]
-  Eigen::Matrix<double, 3, 2> jacobian;  // ∂h/∂p_t
-  double slant_range_m = 0.0;
-};
-PredictedMeasurement predict_measurement(const Eigen::Vector2d& target_position_m,
-                                         const Observation& observation);
-
 // The estimation problem of a scenario, built once and shared (read-only) by every run.
 struct EstimationProblem {
   TargetModel model = TargetModel::constant_velocity;

@@ -1,0 +1,39 @@
+// The bearing θ = atan2(d_y, d_x) (d = p_a − p_t: the paper's polar angle of the aircraft seen
+// from the target, Eq. 17). ∂θ/∂p_t = [d_y, −d_x]/ρ², no velocity. An angle: wrapped.
+#include <cmath>
+
+#include "standoff/sensing/channels.hpp"
+
+namespace standoff {
+namespace {
+
+class BearingChannel final : public MeasurementChannel {
+ public:
+  Channel channel() const override { return Channel::bearing; }
+  std::string_view name() const override { return "bearing"; }
+  std::string_view unit() const override { return "rad"; }
+  std::string_view sigma_key() const override { return "bearing_sigma_deg"; }
+  std::string_view description() const override {
+    return "azimuth of the aircraft seen from the target in the ground plane, noise sigma_theta";
+  }
+  bool angular() const override { return true; }
+  double SensorModel::*sigma_field() const override { return &SensorModel::bearing_sigma_rad; }
+  std::string_view noise_name() const override { return "bearing noise"; }
+  ChannelPrediction predict(const ChannelGeometry& geometry) const override {
+    const Eigen::Vector2d& d = geometry.offset_m;
+    const double rho2 = geometry.horizontal_squared_m2;
+    ChannelPrediction out;
+    out.value = std::atan2(d.y(), d.x());
+    out.jacobian.head<2>() << d.y() / rho2, -d.x() / rho2;
+    return out;
+  }
+};
+
+}  // namespace
+
+const MeasurementChannel& bearing_channel() {
+  static const BearingChannel channel;
+  return channel;
+}
+
+}  // namespace standoff

@@ -1,0 +1,40 @@
+// The elevation ε = atan2(Δh, ρ) of the aircraft seen from the target. With ∂ε/∂ρ = −Δh/s² and
+// ∂ρ/∂p_t = −dᵀ/ρ: ∂ε/∂p_t = Δh dᵀ/(s² ρ), no velocity.
+#include <cmath>
+
+#include "standoff/sensing/channels.hpp"
+
+namespace standoff {
+namespace {
+
+class ElevationChannel final : public MeasurementChannel {
+ public:
+  Channel channel() const override { return Channel::elevation; }
+  std::string_view name() const override { return "elevation"; }
+  std::string_view unit() const override { return "rad"; }
+  std::string_view sigma_key() const override { return "elevation_sigma_deg"; }
+  std::string_view description() const override {
+    return "elevation atan2(dh, rho) of the aircraft seen from the target, noise sigma_epsilon";
+  }
+  bool angular() const override { return false; }
+  double SensorModel::*sigma_field() const override { return &SensorModel::elevation_sigma_rad; }
+  std::string_view noise_name() const override { return "elevation noise"; }
+  ChannelPrediction predict(const ChannelGeometry& geometry) const override {
+    const double rho = std::sqrt(geometry.horizontal_squared_m2);
+    const double dh = geometry.height_m;
+    ChannelPrediction out;
+    out.value = std::atan2(dh, rho);
+    out.jacobian.head<2>() =
+        (dh / (geometry.slant_squared_m2 * rho)) * geometry.offset_m.transpose();
+    return out;
+  }
+};
+
+}  // namespace
+
+const MeasurementChannel& elevation_channel() {
+  static const ElevationChannel channel;
+  return channel;
+}
+
+}  // namespace standoff

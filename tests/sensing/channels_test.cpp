@@ -1,0 +1,137 @@
+// The measurement channel registry (sensing/channels.hpp): the registered channels in the order
+// of h, each channel's h against an independent closed form in long double, its Jacobian against
+// central differences of its own h. (The bound's unit information U_c against these Jacobians:
+// altitude_limits_test.cpp, ChannelInformation.EqualsJacobianAssembledInLongDouble, through
+// measurement_jacobian(), which evaluates the channels.)
+#include "standoff/sensing/channels.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+#include <string>
+#include <vector>
+
+namespace standoff {
+namespace {
+
+constexpr double kPi = std::numbers::pi;
+
+struct GeometryCase {
+  Eigen::Vector2d aircraft_m, target_m;
+  double height_m;
+};
+
+// Ordinary, near-degenerate (almost overhead: ρ ≪ Δh; almost planar; near the bearing's ±π cut)
+// and random geometries.
+std::vector<GeometryCase> geometry_cases() {
+  std::vector<GeometryCase> cases = {
+      {{300.0, 40.0}, {17.0, -4.0}, 0.0},    {{-250.0, 80.0}, {10.0, 5.0}, 1000.0},
+      {{120.0, -300.0}, {0.0, 0.0}, -400.0}, {{3.0, 4.0}, {0.0, 0.0}, 1000.0},
+      {{3000.0, 10.0}, {0.0, 0.0}, 1e-3},    {{-500.0, 1e-3}, {0.0, 0.0}, 200.0},
+  };
+  std::mt19937_64 random(19);
+  std::uniform_real_distribution<double> coordinate(-3000.0, 3000.0), height(-500.0, 2000.0);
+  for (int i = 0; i < 60; ++i) {
+    cases.push_back({{coordinate(random), coordinate(random)},
+                     {coordinate(random), coordinate(random)},
+                     height(random)});
+  }
+  return cases;
+}
+
+TEST(MeasurementChannels, RegistryListsTheChannelsInTheOrderOfH) {
+  const auto channels = measurement_channels();
+  ASSERT_EQ(static_cast<int>(channels.size()), channel_count);
+  const char* const names[] = {"range", "bearing", "elevation"};
+  const char* const keys[] = {"range_sigma_m", "bearing_sigma_deg", "elevation_sigma_deg"};
+  const SensorModel sensor(11.0, 0.02, 0.03);
+  const double sigmas[] = {11.0, 0.02, 0.03};
+  for (int i = 0; i < channel_count; ++i) {
+    const MeasurementChannel& channel = *channels[static_cast<std::size_t>(i)];
+    EXPECT_EQ(static_cast<int>(channel.channel()), i);
+    EXPECT_EQ(&measurement_channel(static_cast<Channel>(i)), &channel);
+    EXPECT_EQ(channel.name(), names[i]);
+    EXPECT_EQ(channel_name(static_cast<Channel>(i)), names[i]);
+    EXPECT_EQ(channel.sigma_key(), keys[i]);
+    EXPECT_EQ(find_measurement_channel(names[i]), &channel);
+    EXPECT_EQ(channel.sigma(sensor), sigmas[i]);
+    EXPECT_EQ(sensor.weight(static_cast<Channel>(i)), 1.0 / (sigmas[i] * sigmas[i]));
+    EXPECT_FALSE(channel.description().empty());
+  }
+  EXPECT_EQ(find_measurement_channel("doppler"), nullptr);
+  EXPECT_TRUE(measurement_channel(Channel::bearing).angular());
+  EXPECT_FALSE(measurement_channel(Channel::range).angular());
+  EXPECT_FALSE(measurement_channel(Channel::elevation).angular());
+}
+
+TEST(MeasurementChannels, ValuesMatchAnIndependentClosedFormInLongDouble) {
+  // Reference: s = √(d_x² + d_y² + Δh²), θ = atan2(d_y, d_x), ε = atan2(Δh, ρ) in long double.
+  // The double evaluation is a handful of correctly rounded operations: 1e-14 relative (angles
+  // absolute, in radians).
+  for (const GeometryCase& c : geometry_cases()) {
+    const ChannelGeometry geometry = ChannelGeometry::between(c.aircraft_m, c.target_m, c.height_m);
+    const long double dx = static_cast<long double>(c.aircraft_m.x()) - c.target_m.x();
+    const long double dy = static_cast<long double>(c.aircraft_m.y()) - c.target_m.y();
+    const long double dh = c.height_m;
+    const long double rho = std::sqrt(dx * dx + dy * dy);
+    const long double slant = std::sqrt(rho * rho + dh * dh);
+    const double range = measurement_channel(Channel::range).predict(geometry).value;
+    const double bearing = measurement_channel(Channel::bearing).predict(geometry).value;
+    const double elevation = measurement_channel(Channel::elevation).predict(geometry).value;
+    EXPECT_NEAR(range, static_cast<double>(slant), 1e-14 * static_cast<double>(slant));
+    EXPECT_NEAR(bearing, static_cast<double>(std::atan2(dy, dx)), 1e-14);
+    EXPECT_NEAR(elevation, static_cast<double>(std::atan2(dh, rho)), 1e-14);
+  }
+}
+
+TEST(MeasurementChannels, JacobiansMatchCentralDifferencesOfTheirOwnH) {
+  // Central differences have error O(δ²)·|h'''| ≈ (δ/ρ)² relative for these smooth functions;
+  // δ = 1e-4·min(ρ, s) gives ~1e-8, plus round-off ~ε|h|/δ ≈ 1e-12 relative: tolerance 1e-6
+  // relative to the row's scale. The velocity columns are zero for channels that do not use it.
+  for (const GeometryCase& c : geometry_cases()) {
+    const ChannelGeometry geometry = ChannelGeometry::between(c.aircraft_m, c.target_m, c.height_m);
+    const double delta = 1e-4 * std::sqrt(geometry.horizontal_squared_m2);
+    for (const MeasurementChannel* channel : measurement_channels()) {
+      SCOPED_TRACE(std::string(channel->name()) + " at aircraft (" +
+                   std::to_string(c.aircraft_m.x()) + ", " + std::to_string(c.aircraft_m.y()) +
+                   "), dh " + std::to_string(c.height_m));
+      const ChannelPrediction analytic = channel->predict(geometry);
+      Eigen::RowVector2d numeric;
+      for (int axis = 0; axis < 2; ++axis) {
+        Eigen::Vector2d step = Eigen::Vector2d::Zero();
+        step(axis) = delta;
+        const double plus =
+            channel->predict(ChannelGeometry::between(c.aircraft_m, c.target_m + step, c.height_m))
+                .value;
+        const double minus =
+            channel->predict(ChannelGeometry::between(c.aircraft_m, c.target_m - step, c.height_m))
+                .value;
+        double difference = plus - minus;
+        if (channel->angular()) difference = std::remainder(difference, 2 * kPi);  // ±π cut
+        numeric(axis) = difference / (2 * delta);
+      }
+      const double scale = std::max(analytic.jacobian.head<2>().norm(), 1e-12);
+      EXPECT_LT((analytic.jacobian.head<2>() - numeric).norm(), 1e-6 * scale);
+      if (!channel->uses_velocity()) {
+        EXPECT_EQ(analytic.jacobian.tail<2>(), Eigen::RowVector2d::Zero());
+      }
+    }
+  }
+}
+
+TEST(MeasurementChannels, RangeNoiseGrowsWithSlantRangeOnlyForTheRange) {
+  // σ_R(s) = σ_R (s/r_ref)^p (closed form); the angles' noise does not depend on s.
+  SensorLimits limits;
+  limits.range_sigma_exponent = 1.5;
+  limits.range_sigma_reference_m = 500.0;
+  const MeasurementChannel& range = measurement_channel(Channel::range);
+  EXPECT_DOUBLE_EQ(range.sigma_at(10.0, limits, 2000.0), 10.0 * std::pow(4.0, 1.5));
+  EXPECT_EQ(range.sigma_at(10.0, SensorLimits{}, 2000.0), 10.0);
+  EXPECT_EQ(measurement_channel(Channel::bearing).sigma_at(0.01, limits, 2000.0), 0.01);
+  EXPECT_EQ(measurement_channel(Channel::elevation).sigma_at(0.01, limits, 2000.0), 0.01);
+}
+
+}  // namespace
+}  // namespace standoff
