@@ -13,7 +13,7 @@ namespace {
 
 using namespace standoff;
 
-void monte_carlo(benchmark::State& state, EstimatorKind kind, Initialisation init, int steps) {
+void monte_carlo(benchmark::State& state, const char* kind, Initialisation init, int steps) {
   // The example file is the one copy of the set-up; found beside this source (CMake passes
   // absolute paths, so __FILE__ is absolute).
   Scenario scenario = load_scenario(std::filesystem::path(__FILE__).parent_path().parent_path() /
@@ -23,7 +23,7 @@ void monte_carlo(benchmark::State& state, EstimatorKind kind, Initialisation ini
   options.runs = state.range(0);
   options.threads = static_cast<int>(state.range(1));
   options.seed = 1;
-  options.estimator.kind = kind;
+  options.estimator.name = kind;
   options.estimator.init = init;
   for (auto _ : state) {
     MonteCarloResult result = run_monte_carlo(scenario, options);
@@ -37,16 +37,14 @@ void monte_carlo(benchmark::State& state, EstimatorKind kind, Initialisation ini
 }
 
 void BM_Ekf(benchmark::State& state) {
-  monte_carlo(state, EstimatorKind::ekf, Initialisation::measurements, 450);
+  monte_carlo(state, "ekf", Initialisation::measurements, 450);
 }
-void BM_EkfPrior(benchmark::State& state) {
-  monte_carlo(state, EstimatorKind::ekf, Initialisation::prior, 450);
-}
+void BM_EkfPrior(benchmark::State& state) { monte_carlo(state, "ekf", Initialisation::prior, 450); }
 void BM_Ukf(benchmark::State& state) {
-  monte_carlo(state, EstimatorKind::ukf, Initialisation::measurements, 450);
+  monte_carlo(state, "ukf", Initialisation::measurements, 450);
 }
 void BM_Mle(benchmark::State& state) {
-  monte_carlo(state, EstimatorKind::mle, Initialisation::measurements, 450);
+  monte_carlo(state, "mle", Initialisation::measurements, 450);
 }
 
 // Args: runs, threads. 1 thread is the per-core figure; 2 threads the scaling.

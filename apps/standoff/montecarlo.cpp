@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <string_view>
 
 #include "commands.hpp"
 #include "standoff/error.hpp"
@@ -113,8 +114,12 @@ Runner add_montecarlo_command(CLI::App& app) {
   app.add_option("--seed", arguments->seed, "seed of the study, an integer >= 0")
       ->required()
       ->type_name("S");
-  app.add_option("--estimator", arguments->estimator, "ekf (default), ukf or mle")
+  // The registry's names ("ekf (default), ukf or mle").
+  app.add_option("--estimator", arguments->estimator,
+                 fmt::format("ekf (default), {}",
+                             estimator_names_text().substr(std::string_view("ekf, ").size())))
       ->type_name("NAME");
+
   app.add_option("--init", arguments->init,
                  "prior (default: initial estimate drawn from P0) or measurements (the first "
                  "epochs' fixes)")
@@ -146,7 +151,7 @@ Runner add_montecarlo_command(CLI::App& app) {
     options.runs = a.runs;
     options.seed = static_cast<std::uint64_t>(a.seed);
     options.threads = a.threads;
-    options.estimator.kind = parse_estimator(a.estimator, "--estimator");
+    options.estimator.name = parse_estimator(a.estimator, "--estimator");
     options.estimator.init = parse_initialisation(a.init, "--init");
     options.validate();
     // A misfit (mle with process noise) is refused before anything is written.
@@ -154,10 +159,12 @@ Runner add_montecarlo_command(CLI::App& app) {
       const InformationOptions information = scenario.information_options();
       const bool noise =
           information.process_noise && information.process_noise->cwiseAbs().maxCoeff() > 0.0;
-      if (options.estimator.kind == EstimatorKind::mle && noise) {
-        throw InputError("--estimator", "mle",
-                         "needs a deterministic target: the scenario sets estimation."
-                         "process_noise_*; use ekf or ukf, or remove the process noise");
+      if (noise && !estimator_definition(options.estimator.name).supports_process_noise) {
+        throw InputError("--estimator", options.estimator.name,
+                         fmt::format("needs a deterministic target: the scenario sets "
+                                     "estimation.process_noise_*; use {}, or remove the process "
+                                     "noise",
+                                     estimator_names_text(true)));
       }
     }
     prepare_output_directory(a.out);
@@ -214,20 +221,9 @@ Runner add_montecarlo_command(CLI::App& app) {
     const std::string init_used = has_prior ? a.init : "measurements";
     estimator["init_used"] =
         has_prior ? a.init : "measurements (the model has no prior to draw from)";
-    if (options.estimator.kind == EstimatorKind::ekf) {
-      estimator["form"] =
-          "covariance form, Joseph update, sequential scalar channels "
-          "linearised at the predicted state";
-    } else if (options.estimator.kind == EstimatorKind::ukf) {
-      estimator["sigma_points"] =
-          "spherical-radial cubature: 2d points, weights 1/(2d) "
-          "(alpha = 1, beta = 0, kappa = 0); sequential over aircraft";
-    } else {
-      estimator["solver"] = "Gauss-Newton with step halving over epochs 1..k, warm-started";
-      estimator["decrement_tolerance"] = options.estimator.mle_decrement_tolerance;
-      estimator["max_iterations"] = options.estimator.mle_max_iterations;
-      estimator["prior_term"] = has_prior;
-    }
+    // The estimator's own record of its form and settings (its registry definition).
+    estimator.update(
+        estimator_definition(options.estimator.name).record(options.estimator, has_prior));
     run["estimator"] = estimator;
     run["bound"] =
         plans_on_estimate(scenario)

@@ -204,7 +204,7 @@ Runner add_simulate_command(CLI::App& app) {
       throw InputError("--seed", std::to_string(arguments->seed), "must be an integer >= 0");
     }
     EstimatorSettings estimator;
-    estimator.kind = parse_estimator(arguments->estimator, "--estimator");
+    estimator.name = parse_estimator(arguments->estimator, "--estimator");
     estimator.init = parse_initialisation(arguments->init, "--init");
     const bool steered = plans_on_estimate(scenario);
     if (steered && arguments->summary_only) {
@@ -269,7 +269,7 @@ Runner add_simulate_command(CLI::App& app) {
     run["summary"] = run_summary(trajectory, history);
     if (steered) {
       run["closed_loop"] = {{"seed", arguments->seed},
-                            {"estimator", std::string(estimator_name(estimator.kind))},
+                            {"estimator", estimator.name},
                             {"init", std::string(initialisation_name(estimator.init))},
                             {"monte_carlo_run", 0},
                             {"run_seed", "splitmix64(splitmix64(seed) xor 0)"}};

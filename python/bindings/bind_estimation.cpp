@@ -18,7 +18,7 @@ void bind_estimation(py::module_& module) {
         options.runs = runs;
         options.seed = static_cast<std::uint64_t>(seed);
         options.threads = threads;
-        options.estimator.kind = parse_estimator(estimator, "estimator");
+        options.estimator.name = parse_estimator(estimator, "estimator");
         options.estimator.init = parse_initialisation(init, "init");
         options.estimator.covariance_scale = covariance_scale;
         MonteCarloResult result;
@@ -30,7 +30,8 @@ void bind_estimation(py::module_& module) {
       },
       py::arg("scenario"), py::arg("runs"), py::arg("seed"), py::arg("estimator") = "ekf",
       py::arg("init") = "prior", py::arg("threads") = 1, py::arg("covariance_scale") = 1.0,
-      "Runs `estimator` ('ekf', 'ukf' or 'mle') `runs` times on simulated measurements of the "
+      "Runs `estimator` ('ekf', 'ukf' or 'mle'; estimators() lists them) `runs` times on "
+      "simulated measurements of the "
       "scenario and returns the columns of montecarlo.csv as a dict of NumPy arrays: k, t_s, "
       "rmse_position_m, crlb_position_m, rmse_velocity_mps, crlb_velocity_mps, anees, "
       "anees_lower_95, anees_upper_95, runs_diverged, runs_estimated, rmse_position_se_m, "
@@ -38,6 +39,23 @@ void bind_estimation(py::module_& module) {
       "(the first epochs' fixes). Bit-identical for any `threads`. covariance_scale scales the "
       "reported covariances (tests of the ANEES check only). ValueError on bad input, e.g. "
       "estimator='mle' with process noise.");
+  module.def(
+      "estimators",
+      [] {
+        py::list estimators;
+        for (const EstimatorDefinition* definition : estimator_definitions()) {
+          py::dict entry;
+          entry["name"] = definition->name;
+          entry["title"] = definition->title;
+          entry["description"] = definition->description;
+          entry["supports_process_noise"] = definition->supports_process_noise;
+          estimators.append(entry);
+        }
+        return estimators;
+      },
+      "The registered estimators (the names monte_carlo() and simulate() accept), in the "
+      "registry's order: a list of dicts with name, title, description and "
+      "supports_process_noise.");
 }
 
 }  // namespace standoff::python

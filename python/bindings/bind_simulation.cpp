@@ -285,7 +285,7 @@ void bind_simulation(py::module_& module) {
           throw InputError("seed", std::to_string(*seed), "must be an integer >= 0");
         }
         EstimatorSettings settings;
-        settings.kind = parse_estimator(estimator, "estimator");
+        settings.name = parse_estimator(estimator, "estimator");
         settings.init = parse_initialisation(init, "init");
         return simulate_estimated(scenario, static_cast<std::uint64_t>(seed.value_or(1)), settings);
       },

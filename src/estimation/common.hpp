@@ -89,11 +89,4 @@ Eigen::Matrix<double, D, D> process_noise(const EstimationProblem& problem) {
   return Eigen::Matrix<double, D, D>::Zero();
 }
 
-std::unique_ptr<Estimator> make_ekf(const EstimationProblem& problem,
-                                    const EstimatorSettings& settings);
-std::unique_ptr<Estimator> make_ukf(const EstimationProblem& problem,
-                                    const EstimatorSettings& settings);
-std::unique_ptr<Estimator> make_mle(const EstimationProblem& problem,
-                                    const EstimatorSettings& settings);
-
 }  // namespace standoff::detail

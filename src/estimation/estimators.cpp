@@ -1,43 +1,64 @@
 #include "standoff/estimation/estimators.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Cholesky>
 #include <Eigen/LU>
 #include <array>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "common.hpp"
 #include "standoff/error.hpp"
 
 namespace standoff {
 
-std::string_view estimator_name(EstimatorKind kind) {
-  switch (kind) {
-    case EstimatorKind::ekf:
-      return "ekf";
-    case EstimatorKind::ukf:
-      return "ukf";
-    case EstimatorKind::mle:
-      return "mle";
-  }
-  return "unknown";
-}
-
 std::string_view initialisation_name(Initialisation init) {
   return init == Initialisation::prior ? "prior" : "measurements";
-}
-
-EstimatorKind parse_estimator(std::string_view name, std::string_view field) {
-  for (EstimatorKind kind : {EstimatorKind::ekf, EstimatorKind::ukf, EstimatorKind::mle}) {
-    if (name == estimator_name(kind)) return kind;
-  }
-  throw InputError(field, std::string(name), "must be ekf, ukf or mle");
 }
 
 Initialisation parse_initialisation(std::string_view name, std::string_view field) {
   if (name == "prior") return Initialisation::prior;
   if (name == "measurements") return Initialisation::measurements;
   throw InputError(field, std::string(name), "must be prior or measurements");
+}
+
+std::string estimator_names_text(bool with_process_noise) {
+  std::vector<std::string_view> names;
+  for (const EstimatorDefinition* definition : estimator_definitions()) {
+    if (!with_process_noise || definition->supports_process_noise) {
+      names.push_back(definition->name);
+    }
+  }
+  std::string text;
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (i > 0) text += i + 1 == names.size() ? " or " : ", ";
+    text += names[i];
+  }
+  return text;
+}
+
+const EstimatorDefinition& estimator_definition(std::string_view name, std::string_view field) {
+  for (const EstimatorDefinition* definition : estimator_definitions()) {
+    if (definition->name == name) return *definition;
+  }
+  throw InputError(field, std::string(name), "must be " + estimator_names_text());
+}
+
+std::string parse_estimator(std::string_view name, std::string_view field) {
+  return estimator_definition(name, field).name;
+}
+
+void check_estimator_supports(const EstimatorDefinition& definition, bool with_process_noise,
+                              std::string_view field) {
+  if (with_process_noise && !definition.supports_process_noise) {
+    throw InputError(field, definition.name,
+                     fmt::format("needs a deterministic target: the {} estimates a static or "
+                                 "constant-velocity trajectory, so estimation.process_noise_* "
+                                 "must be unset or 0 (use {} with process noise)",
+                                 definition.title, estimator_names_text(true)));
+  }
 }
 
 std::unique_ptr<Estimator> make_estimator(const EstimationProblem& problem,
@@ -50,21 +71,9 @@ std::unique_ptr<Estimator> make_estimator(const EstimationProblem& problem,
     throw InputError("mle_decrement_tolerance", format_value(settings.mle_decrement_tolerance),
                      "must be > 0, with mle_max_iterations >= 1");
   }
-  switch (settings.kind) {
-    case EstimatorKind::ekf:
-      return detail::make_ekf(problem, settings);
-    case EstimatorKind::ukf:
-      return detail::make_ukf(problem, settings);
-    case EstimatorKind::mle:
-      if (problem.has_process_noise()) {
-        throw InputError("estimator", "mle",
-                         "needs a deterministic target: the batch MLE estimates a static or "
-                         "constant-velocity trajectory, so estimation.process_noise_* must be "
-                         "unset or 0 (use ekf or ukf with process noise)");
-      }
-      return detail::make_mle(problem, settings);
-  }
-  throw InputError("estimator", "?", "must be ekf, ukf or mle");
+  const EstimatorDefinition& definition = estimator_definition(settings.name);
+  check_estimator_supports(definition, problem.has_process_noise());
+  return definition.make(problem, settings);
 }
 
 namespace {

@@ -256,16 +256,51 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
 
 }  // namespace
 
-std::unique_ptr<Estimator> make_ekf(const EstimationProblem& problem,
-                                    const EstimatorSettings& settings) {
-  if (problem.dimension == 2) return std::make_unique<ExtendedKalmanFilter<2>>(problem, settings);
-  return std::make_unique<ExtendedKalmanFilter<4>>(problem, settings);
-}
-
-std::unique_ptr<Estimator> make_ukf(const EstimationProblem& problem,
-                                    const EstimatorSettings& settings) {
-  if (problem.dimension == 2) return std::make_unique<UnscentedKalmanFilter<2>>(problem, settings);
-  return std::make_unique<UnscentedKalmanFilter<4>>(problem, settings);
-}
-
 }  // namespace standoff::detail
+
+namespace standoff {
+
+EstimatorDefinition ekf_estimator_definition() {
+  EstimatorDefinition definition;
+  definition.name = "ekf";
+  definition.title = "EKF";
+  definition.description =
+      "extended Kalman filter: covariance form, Joseph update, sequential scalar channels "
+      "linearised at the predicted state";
+  definition.record = [](const EstimatorSettings&, bool) {
+    return nlohmann::json{{"form",
+                           "covariance form, Joseph update, sequential scalar channels "
+                           "linearised at the predicted state"}};
+  };
+  definition.make = [](const EstimationProblem& problem,
+                       const EstimatorSettings& settings) -> std::unique_ptr<Estimator> {
+    if (problem.dimension == 2) {
+      return std::make_unique<detail::ExtendedKalmanFilter<2>>(problem, settings);
+    }
+    return std::make_unique<detail::ExtendedKalmanFilter<4>>(problem, settings);
+  };
+  return definition;
+}
+
+EstimatorDefinition ukf_estimator_definition() {
+  EstimatorDefinition definition;
+  definition.name = "ukf";
+  definition.title = "UKF";
+  definition.description =
+      "unscented (spherical-radial cubature) Kalman filter, sequential over aircraft";
+  definition.record = [](const EstimatorSettings&, bool) {
+    return nlohmann::json{{"sigma_points",
+                           "spherical-radial cubature: 2d points, weights 1/(2d) "
+                           "(alpha = 1, beta = 0, kappa = 0); sequential over aircraft"}};
+  };
+  definition.make = [](const EstimationProblem& problem,
+                       const EstimatorSettings& settings) -> std::unique_ptr<Estimator> {
+    if (problem.dimension == 2) {
+      return std::make_unique<detail::UnscentedKalmanFilter<2>>(problem, settings);
+    }
+    return std::make_unique<detail::UnscentedKalmanFilter<4>>(problem, settings);
+  };
+  return definition;
+}
+
+}  // namespace standoff

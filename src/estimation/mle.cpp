@@ -98,18 +98,43 @@ class BatchMle final : public Estimator {
       const double tau = (epochs_[n] - epoch_) * step;  // x_j = Φ^{j−k} θ
       Eigen::Vector2d position = theta.template head<2>();
       if constexpr (D == 4) position += tau * theta.template tail<2>();
-      const ChannelGeometry geometry =
-          ChannelGeometry::between(o.aircraft_position_m, position, o.height_m);
+      // A fast path: h and ∂h/∂p_t of the three built-in channels in this loop's own operation
+      // order (this loop is the MLE's whole cost), the functions of sensing/channels/ equal to
+      // round-off, with d = a − p_t: ∂s/∂p_t = −dᵀ/s, ∂θ/∂p_t = [d_y, −d_x]/ρ²,
+      // ∂ε/∂p_t = Δh dᵀ/(s² ρ). Kept so that the batch MLE's outputs stay bit-identical (the
+      // channels' order, −(ρ/s)uᵀ, vᵀ/ρ, (Δh/s²)uᵀ, differs in the last bits). Every other
+      // channel goes through its plug-in.
+      const Eigen::Vector2d d = o.aircraft_position_m - position;
+      const double rho2 = d.squaredNorm();
+      const double dh = o.height_m;
+      const double slant2 = rho2 + dh * dh, slant = std::sqrt(slant2);
       for (const MeasuredChannels::Entry& entry : channels_.entries()) {
-        const ChannelPrediction h = entry.channel->predict(geometry);
-        const double sigma = channels_.sigma_at(entry, geometry.slant_m);
-        const double r = innovation(*entry.channel, o.value(entry.index), h.value) / sigma;
+        double predicted = 0.0;
+        Eigen::Matrix<double, 1, 4> jacobian = Eigen::Matrix<double, 1, 4>::Zero();
+        if (entry.channel->channel() == Channel::range) {
+          predicted = slant;
+          jacobian.head<2>() = -d.transpose() / slant;
+        } else if (entry.channel->channel() == Channel::bearing) {
+          predicted = std::atan2(d.y(), d.x());
+          jacobian.head<2>() << d.y() / rho2, -d.x() / rho2;
+        } else if (entry.channel->channel() == Channel::elevation) {
+          const double rho = std::sqrt(rho2);
+          predicted = std::atan2(dh, rho);
+          jacobian.head<2>() = (dh / (slant2 * rho)) * d.transpose();
+        } else {
+          const ChannelPrediction h = entry.channel->predict(
+              ChannelGeometry::between(o.aircraft_position_m, position, o.height_m));
+          predicted = h.value;
+          jacobian = h.jacobian;
+        }
+        const double sigma = channels_.sigma_at(entry, slant);
+        const double r = innovation(*entry.channel, o.value(entry.index), predicted) / sigma;
         Eigen::Matrix<double, 1, D> a;
-        a.template head<2>() = h.jacobian.head<2>() / sigma;
+        a.template head<2>() = jacobian.head<2>() / sigma;
         if constexpr (D == 4) {
           // ∂h/∂θ_v = τ ∂h/∂p + ∂h/∂v (the channel's own velocity columns, if any).
           a.template tail<2>() = tau * a.template head<2>();
-          if (entry.channel->uses_velocity()) a.template tail<2>() += h.jacobian.tail<2>() / sigma;
+          if (entry.channel->uses_velocity()) a.template tail<2>() += jacobian.tail<2>() / sigma;
         }
         normal.noalias() += a.transpose() * a;
         gradient.noalias() += a.transpose() * r;
@@ -183,10 +208,32 @@ class BatchMle final : public Estimator {
 
 }  // namespace
 
-std::unique_ptr<Estimator> make_mle(const EstimationProblem& problem,
-                                    const EstimatorSettings& settings) {
-  if (problem.dimension == 2) return std::make_unique<BatchMle<2>>(problem, settings);
-  return std::make_unique<BatchMle<4>>(problem, settings);
+}  // namespace standoff::detail
+
+namespace standoff {
+
+EstimatorDefinition mle_estimator_definition() {
+  EstimatorDefinition definition;
+  definition.name = "mle";
+  definition.title = "batch MLE";
+  definition.description =
+      "batch maximum-likelihood estimate over epochs 1..k (Gauss-Newton, warm-started); needs a "
+      "deterministic target";
+  definition.supports_process_noise = false;
+  definition.record = [](const EstimatorSettings& settings, bool has_prior) {
+    return nlohmann::json{
+        {"solver", "Gauss-Newton with step halving over epochs 1..k, warm-started"},
+        {"decrement_tolerance", settings.mle_decrement_tolerance},
+        {"max_iterations", settings.mle_max_iterations},
+        {"prior_term", has_prior},
+    };
+  };
+  definition.make = [](const EstimationProblem& problem,
+                       const EstimatorSettings& settings) -> std::unique_ptr<Estimator> {
+    if (problem.dimension == 2) return std::make_unique<detail::BatchMle<2>>(problem, settings);
+    return std::make_unique<detail::BatchMle<4>>(problem, settings);
+  };
+  return definition;
 }
 
-}  // namespace standoff::detail
+}  // namespace standoff

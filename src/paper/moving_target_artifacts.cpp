@@ -288,7 +288,7 @@ constexpr double kSettledRatio = 1.1;
 constexpr std::uint64_t kEstimatorSeed = 1;
 
 struct EstimatorCase {
-  EstimatorKind kind;
+  const char* name;  // a registered estimator
   Initialisation init;
   bool mle;  // uses ReproduceOptions::mle_runs
 };
@@ -299,9 +299,9 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
   const std::vector<std::string> policies = {"gvf", "gvf_rad", "rad", "ideal"};
   const std::vector<double> sigma_hats = {0.1, 1.0, 10.0};
   const std::vector<EstimatorCase> cases = {
-      {EstimatorKind::ekf, Initialisation::prior, false},
-      {EstimatorKind::ekf, Initialisation::measurements, false},
-      {EstimatorKind::mle, Initialisation::measurements, true},
+      {"ekf", Initialisation::prior, false},
+      {"ekf", Initialisation::measurements, false},
+      {"mle", Initialisation::measurements, true},
   };
   std::vector<std::string> policy_column, estimator_column, init_column;
   std::vector<double> sigma_column, runs, k_final, rmse_position, rmse_position_se, crlb_position,
@@ -315,11 +315,11 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
       for (const EstimatorCase& c : cases) {
         report(options,
                fmt::format("estimators: {} at sigma_hat {} ({}, {} init)", policy, sigma_hat,
-                           estimator_name(c.kind), initialisation_name(c.init)));
+                           c.name, initialisation_name(c.init)));
         MonteCarloOptions mc;
         mc.runs = c.mle ? options.mle_runs : options.estimator_runs;
         mc.seed = kEstimatorSeed;  // the same draws for every estimator: common random numbers
-        mc.estimator.kind = c.kind;
+        mc.estimator.name = c.name;
         mc.estimator.init = c.init;
         const MonteCarloResult r = run_monte_carlo(scenario, mc);
         const Eigen::Index last = r.epoch.size() - 1;
@@ -336,7 +336,7 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
         }
         policy_column.push_back(policy);
         sigma_column.push_back(sigma_hat);
-        estimator_column.emplace_back(estimator_name(c.kind));
+        estimator_column.emplace_back(c.name);
         init_column.emplace_back(initialisation_name(c.init));
         runs.push_back(static_cast<double>(mc.runs));
         k_final.push_back(r.epoch(last));

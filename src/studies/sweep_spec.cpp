@@ -422,9 +422,9 @@ class SpecReader {
     montecarlo.seed = static_cast<std::uint64_t>(seed->get<long long>());
     if (const json* estimator = find(table, "estimator")) {
       if (!estimator->is_string())
-        fail("montecarlo.estimator", describe(*estimator), "ekf, ukf or mle");
+        fail("montecarlo.estimator", describe(*estimator), estimator_names_text());
       try {
-        montecarlo.estimator.kind =
+        montecarlo.estimator.name =
             parse_estimator(estimator->get<std::string>(), "montecarlo.estimator");
       } catch (const InputError& error) {
         throw InputError(prefix("montecarlo.estimator") + error.what());
@@ -577,7 +577,7 @@ nlohmann::json SweepSpec::canonical() const {
   if (montecarlo) {
     tree["montecarlo"] = {{"runs", montecarlo->runs},
                           {"seed", montecarlo->seed},
-                          {"estimator", std::string(estimator_name(montecarlo->estimator.kind))},
+                          {"estimator", montecarlo->estimator.name},
                           {"init", std::string(initialisation_name(montecarlo->estimator.init))}};
   }
   return tree;

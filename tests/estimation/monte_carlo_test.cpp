@@ -39,13 +39,13 @@ Scenario nearly_linear(int steps) {
   return scenario;
 }
 
-MonteCarloResult study(const Scenario& scenario, EstimatorKind kind, Initialisation init,
+MonteCarloResult study(const Scenario& scenario, const char* kind, Initialisation init,
                        long long runs, int threads = 2, double covariance_scale = 1.0) {
   MonteCarloOptions options;
   options.runs = runs;
   options.seed = 20261215;
   options.threads = threads;
-  options.estimator.kind = kind;
+  options.estimator.name = kind;
   options.estimator.init = init;
   options.estimator.covariance_scale = covariance_scale;
   return run_monte_carlo(scenario, options);
@@ -68,9 +68,9 @@ TEST(Efficiency, EkfCovarianceIsTheInverseInformationInTheLinearCase) {
   const EstimationProblem problem = EstimationProblem::from_scenario(scenario, trajectory);
   const std::vector<Eigen::MatrixXd> information = fisher_information(
       trajectory.sensing_geometry(), scenario.sensor, scenario.information_options());
-  for (EstimatorKind kind : {EstimatorKind::ekf, EstimatorKind::ukf, EstimatorKind::mle}) {
+  for (const char* kind : {"ekf", "ukf", "mle"}) {
     EstimatorSettings settings;
-    settings.kind = kind;
+    settings.name = kind;
     auto estimator = make_estimator(problem, settings);
     MeasurementSimulator simulator(problem);
     simulator.reset(1, 0);
@@ -84,7 +84,7 @@ TEST(Efficiency, EkfCovarianceIsTheInverseInformationInTheLinearCase) {
       ASSERT_TRUE(e.covariance_valid);
       for (int i = 0; i < 4; ++i) {
         EXPECT_NEAR(e.covariance(i, i), bound(i, i), 1e-3 * bound(i, i))
-            << estimator_name(kind) << " k = " << k << " i = " << i;
+            << kind << " k = " << k << " i = " << i;
       }
     }
   }
@@ -92,10 +92,10 @@ TEST(Efficiency, EkfCovarianceIsTheInverseInformationInTheLinearCase) {
 
 TEST(Efficiency, EveryEstimatorAttainsTheBoundInTheLinearCase) {
   const Scenario scenario = nearly_linear(60);
-  for (EstimatorKind kind : {EstimatorKind::ekf, EstimatorKind::ukf, EstimatorKind::mle}) {
+  for (const char* kind : {"ekf", "ukf", "mle"}) {
     const MonteCarloResult r = study(scenario, kind, Initialisation::prior, 2000);
     for (Eigen::Index j : {Eigen::Index{0}, Eigen::Index{9}, r.epoch.size() - 1}) {
-      expect_efficient(r, j, std::string(estimator_name(kind)).c_str());
+      expect_efficient(r, j, kind);
     }
     // Power: 3 se is a few percent of the bound, so the check would see a 10 % shortfall.
     const Eigen::Index last = r.epoch.size() - 1;
@@ -110,11 +110,11 @@ TEST(Efficiency, FiltersAttainThePosteriorBoundWithProcessNoiseInTheLinearCase) 
   // the same Q attains the posterior CRLB.
   Scenario scenario = nearly_linear(60);
   scenario.estimation.process_noise_acceleration_sigma_mps2 = 0.01;
-  for (EstimatorKind kind : {EstimatorKind::ekf, EstimatorKind::ukf}) {
+  for (const char* kind : {"ekf", "ukf"}) {
     const MonteCarloResult r = study(scenario, kind, Initialisation::prior, 2000);
     const Eigen::Index last = r.epoch.size() - 1;
-    expect_efficient(r, last, std::string(estimator_name(kind)).c_str());
-    expect_efficient(r, 9, std::string(estimator_name(kind)).c_str());
+    expect_efficient(r, last, kind);
+    expect_efficient(r, 9, kind);
     EXPECT_GE(r.anees(last), r.anees_lower_95(last));
     EXPECT_LE(r.anees(last), r.anees_upper_95(last));
   }
@@ -128,18 +128,18 @@ TEST(Efficiency, StaticTargetWithoutPriorStartsFromTheFirstFix) {
   scenario.target.velocity_mps.setZero();
   scenario.estimation = EstimationOptions{};
   scenario.estimation.target_model = TargetModel::static_position;
-  for (EstimatorKind kind : {EstimatorKind::ekf, EstimatorKind::ukf, EstimatorKind::mle}) {
+  for (const char* kind : {"ekf", "ukf", "mle"}) {
     const MonteCarloResult r = study(scenario, kind, Initialisation::prior, 2000);
     EXPECT_EQ(r.runs_estimated(0), 2000.0);
     EXPECT_TRUE(std::isnan(r.rmse_velocity_mps(0)));
-    expect_efficient(r, r.epoch.size() - 1, std::string(estimator_name(kind)).c_str());
-    expect_efficient(r, 0, std::string(estimator_name(kind)).c_str());
+    expect_efficient(r, r.epoch.size() - 1, kind);
+    expect_efficient(r, 0, kind);
   }
 }
 
 TEST(Consistency, AneesInsideTheBandAndAMistunedFilterOutside) {
   const Scenario scenario = nearly_linear(60);
-  const MonteCarloResult good = study(scenario, EstimatorKind::ekf, Initialisation::prior, 2000);
+  const MonteCarloResult good = study(scenario, "ekf", Initialisation::prior, 2000);
   const Eigen::Index last = good.epoch.size() - 1;
   // N d = 8000 degrees of freedom: band ≈ 1 ± 0.031.
   EXPECT_NEAR(good.anees_lower_95(last), 7753.98169654498 / 8000.0, 1e-9);
@@ -153,7 +153,7 @@ TEST(Consistency, AneesInsideTheBandAndAMistunedFilterOutside) {
   EXPECT_GE(inside, 0.8 * good.epoch.size());
   // Covariance scaled by 0.1: the NEES is 10 times larger, far above the band at every epoch.
   const MonteCarloResult bad =
-      study(scenario, EstimatorKind::ekf, Initialisation::prior, 2000, 2, 0.1);
+      study(scenario, "ekf", Initialisation::prior, 2000, 2, 0.1);
   for (Eigen::Index j = 0; j <= last; ++j) {
     EXPECT_GT(bad.anees(j), bad.anees_upper_95(j)) << "k = " << bad.epoch(j);
   }
@@ -170,24 +170,24 @@ TEST(Efficiency, Table1ScenarioMleAndMeasurementInitialisedEkf) {
   Scenario scenario = fig3();
   scenario.time.steps = 150;
   struct Case {
-    EstimatorKind kind;
+    const char* kind;
     int runs;
     double tolerance;
   };
   for (const Case& c :
-       {Case{EstimatorKind::mle, 500, 0.10}, Case{EstimatorKind::ekf, 2000, 0.05}}) {
+       {Case{"mle", 500, 0.10}, Case{"ekf", 2000, 0.05}}) {
     const MonteCarloResult r = study(scenario, c.kind, Initialisation::measurements, c.runs);
     const Eigen::Index last = r.epoch.size() - 1;
     const double ratio = r.rmse_position_m(last) / r.crlb_position_m(last);
     const double se = r.rmse_position_se_m(last) / r.crlb_position_m(last);
-    std::cout << estimator_name(c.kind) << " (measurements, " << c.runs
+    std::cout << c.kind << " (measurements, " << c.runs
               << " runs): RMSE/sqrt(CRLB) = " << ratio << " +- " << se
               << " at k = " << r.epoch(last) << '\n';
     EXPECT_LE(3.0 * se, c.tolerance);
-    EXPECT_NEAR(ratio, 1.0, c.tolerance) << estimator_name(c.kind);
+    EXPECT_NEAR(ratio, 1.0, c.tolerance) << c.kind;
   }
   // The prior-initialised EKF: measured and reported, not asserted (docs/estimation.md).
-  const MonteCarloResult naive = study(scenario, EstimatorKind::ekf, Initialisation::prior, 500);
+  const MonteCarloResult naive = study(scenario, "ekf", Initialisation::prior, 500);
   const Eigen::Index last = naive.epoch.size() - 1;
   std::cout << "ekf (prior): RMSE/sqrt(CRLB) = "
             << naive.rmse_position_m(last) / naive.crlb_position_m(last) << ", diverged "
@@ -251,7 +251,7 @@ TEST(Determinism, ClosedLoopWithProcessNoiseIsBitIdenticalForAnyThreadCount) {
     options.runs = 150;
     options.seed = 7;
     options.threads = threads;
-    options.estimator.kind = EstimatorKind::ukf;
+    options.estimator.name = "ukf";
     options.estimator.init = Initialisation::measurements;
     results.push_back(run_monte_carlo(scenario, options));
   }
@@ -299,7 +299,7 @@ TEST(BadInput, OptionsAndMisfits) {
   // The batch MLE with process noise: refused, naming the estimator.
   Scenario noisy = load_scenario(STANDOFF_SOURCE_DIR "/examples/process_noise_gvf.toml");
   noisy.time.steps = 5;
-  options.estimator.kind = EstimatorKind::mle;
+  options.estimator.name = "mle";
   try {
     run_monte_carlo(noisy, options);
     ADD_FAILURE() << "no throw";
@@ -309,8 +309,8 @@ TEST(BadInput, OptionsAndMisfits) {
         << error.what();
   }
   // EKF and UKF with process noise run, and compare against the posterior CRLB.
-  for (EstimatorKind kind : {EstimatorKind::ekf, EstimatorKind::ukf}) {
-    options.estimator.kind = kind;
+  for (const char* kind : {"ekf", "ukf"}) {
+    options.estimator.name = kind;
     EXPECT_NO_THROW(run_monte_carlo(noisy, options));
   }
 }

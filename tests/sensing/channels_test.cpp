@@ -92,7 +92,7 @@ TEST(MeasurementChannels, JacobiansMatchCentralDifferencesOfTheirOwnH) {
   // relative to the row's scale. The velocity columns are zero for channels that do not use it.
   for (const GeometryCase& c : geometry_cases()) {
     const ChannelGeometry geometry = ChannelGeometry::between(c.aircraft_m, c.target_m, c.height_m);
-    const double delta = 1e-4 * std::sqrt(geometry.horizontal_squared_m2);
+    const double delta = 1e-4 * geometry.horizontal_m;
     for (const MeasurementChannel* channel : measurement_channels()) {
       SCOPED_TRACE(std::string(channel->name()) + " at aircraft (" +
                    std::to_string(c.aircraft_m.x()) + ", " + std::to_string(c.aircraft_m.y()) +

@@ -1,28 +1,30 @@
 #pragma once
-// Estimators of the target state from simulated measurements (docs/estimation.md): an extended
-// Kalman filter, an unscented (cubature) Kalman filter and a batch maximum-likelihood estimator,
-// each with a prior or a measurement initialisation.
+// Estimators of the target state from simulated measurements (docs/estimation.md), as plug-ins
+// chosen by name from a registry: an extended Kalman filter, an unscented (cubature) Kalman filter
+// and a batch maximum-likelihood estimator, each with a prior or a measurement initialisation.
+// Adding an estimator: a source file defining the Estimator subclass and a function returning its
+// EstimatorDefinition, plus one line in src/estimation/estimator_registry.cpp. The CLI
+// (--estimator), sweeps (montecarlo.estimator), Python and the report read the registry.
 #include <Eigen/Core>
+#include <functional>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "standoff/estimation/measurements.hpp"
 
 namespace standoff {
 
-enum class EstimatorKind { ekf, ukf, mle };
 enum class Initialisation { prior, measurements };
 
-std::string_view estimator_name(EstimatorKind kind);        // "ekf", "ukf", "mle"
 std::string_view initialisation_name(Initialisation init);  // "prior", "measurements"
-// InputError(field, value, "ekf, ukf or mle") for anything else.
-EstimatorKind parse_estimator(std::string_view name, std::string_view field = "estimator");
 Initialisation parse_initialisation(std::string_view name, std::string_view field = "init");
 
 struct EstimatorSettings {
-  EstimatorKind kind = EstimatorKind::ekf;
+  std::string name = "ekf";  // a registered estimator (estimator_definitions())
   Initialisation init = Initialisation::prior;
   // Batch MLE: Gauss–Newton stops when the Newton decrement gᵀN⁻¹g (the predicted reduction of
   // twice the negative log-likelihood) falls below this, or after max_iterations per epoch.
@@ -52,8 +54,37 @@ class Estimator {
   virtual Estimate estimate() const = 0;
 };
 
+// A registered estimator: what the CLI, sweeps, Python and run.json know of it.
+struct EstimatorDefinition {
+  std::string name;         // "ekf": --estimator, montecarlo.estimator, Python's estimator=
+  std::string title;        // "extended Kalman filter"
+  std::string description;  // one line: what it is (docs, --help)
+  // False: it needs a deterministic target (refused with estimation.process_noise_*).
+  bool supports_process_noise = true;
+  // What run.json records of its form and settings (beside name and init), given the settings
+  // and whether the scenario has a prior.
+  std::function<nlohmann::json(const EstimatorSettings&, bool has_prior)> record;
+  // Builds it for a problem it supports (make_estimator() checks the support first).
+  std::function<std::unique_ptr<Estimator>(const EstimationProblem&, const EstimatorSettings&)>
+      make;
+};
+
+// The registered estimators, in the order of the registry (ekf, ukf, mle).
+std::span<const EstimatorDefinition* const> estimator_definitions();
+// "ekf, ukf or mle" (of those with supports_process_noise when `with_process_noise`).
+std::string estimator_names_text(bool with_process_noise = false);
+// The definition called `name`; InputError(field, name, "must be ekf, ukf or mle") otherwise.
+const EstimatorDefinition& estimator_definition(std::string_view name,
+                                                std::string_view field = "estimator");
+// The registered name `name` (InputError as estimator_definition() otherwise).
+std::string parse_estimator(std::string_view name, std::string_view field = "estimator");
+// InputError("estimator", name, ...) when the estimator cannot run on a scenario with process
+// noise `with_process_noise` (the batch MLE needs a deterministic target).
+void check_estimator_supports(const EstimatorDefinition& definition, bool with_process_noise,
+                              std::string_view field = "estimator");
+
 // Throws InputError when the estimator does not fit the problem (the batch MLE with process
-// noise).
+// noise) or its name is not registered.
 std::unique_ptr<Estimator> make_estimator(const EstimationProblem& problem,
                                           const EstimatorSettings& settings);
 

@@ -18,23 +18,25 @@
 namespace standoff {
 
 // The relative geometry of one aircraft and the target at one epoch, the quantities every
-// channel's h and Jacobian are written in: d = p_a − p_t (horizontal), ρ² = ‖d‖², Δh = h_a − h_t,
-// s² = ρ² + Δh², s = √(s²). Domain of every channel: ρ > 0, finite.
+// channel's h and Jacobian are written in (sensor_model.hpp's notation): d = p_a − p_t
+// (horizontal), ρ = ‖d‖, u = d/ρ = [cos θ, sin θ], Δh = h_a − h_t, s = √(ρ² + Δh²) (exactly ρ
+// when Δh = 0). Domain of every channel: ρ > 0, finite.
 struct ChannelGeometry {
-  Eigen::Vector2d offset_m{0.0, 0.0};  // d = p_a − p_t, m
-  double height_m = 0.0;               // Δh, m (any sign)
-  double horizontal_squared_m2 = 0.0;  // ρ²
-  double slant_squared_m2 = 0.0;       // s²
-  double slant_m = 0.0;                // s
+  Eigen::Vector2d offset_m{0.0, 0.0};   // d = p_a − p_t, m
+  Eigen::Vector2d direction{0.0, 0.0};  // u = d/ρ
+  double height_m = 0.0;                // Δh, m (any sign)
+  double horizontal_m = 0.0;            // ρ
+  double slant_m = 0.0;                 // s
 
   static ChannelGeometry between(const Eigen::Vector2d& aircraft_position_m,
                                  const Eigen::Vector2d& target_position_m, double height_m) {
     ChannelGeometry geometry;
     geometry.offset_m = aircraft_position_m - target_position_m;
+    const double rho = geometry.offset_m.norm();
+    geometry.horizontal_m = rho;
+    geometry.direction << geometry.offset_m.x() / rho, geometry.offset_m.y() / rho;
     geometry.height_m = height_m;
-    geometry.horizontal_squared_m2 = geometry.offset_m.squaredNorm();
-    geometry.slant_squared_m2 = geometry.horizontal_squared_m2 + height_m * height_m;
-    geometry.slant_m = std::sqrt(geometry.slant_squared_m2);
+    geometry.slant_m = height_m == 0.0 ? rho : std::sqrt(rho * rho + height_m * height_m);
     return geometry;
   }
 };

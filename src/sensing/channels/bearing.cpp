@@ -1,5 +1,6 @@
 // The bearing θ = atan2(d_y, d_x) (d = p_a − p_t: the paper's polar angle of the aircraft seen
-// from the target, Eq. 17). ∂θ/∂p_t = [d_y, −d_x]/ρ², no velocity. An angle: wrapped.
+// from the target, Eq. 17). ∂θ/∂p_t = vᵀ/ρ with v = [sin θ, −cos θ] = [u_y, −u_x], no velocity. An
+// angle: wrapped.
 #include <cmath>
 
 #include "standoff/sensing/channels.hpp"
@@ -21,10 +22,11 @@ class BearingChannel final : public MeasurementChannel {
   std::string_view noise_name() const override { return "bearing noise"; }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     const Eigen::Vector2d& d = geometry.offset_m;
-    const double rho2 = geometry.horizontal_squared_m2;
+    const Eigen::Vector2d& u = geometry.direction;
+    const double rho = geometry.horizontal_m;
     ChannelPrediction out;
     out.value = std::atan2(d.y(), d.x());
-    out.jacobian.head<2>() << d.y() / rho2, -d.x() / rho2;
+    out.jacobian.head<2>() << u.y() / rho, -u.x() / rho;
     return out;
   }
 };

@@ -1,5 +1,5 @@
 // The elevation ε = atan2(Δh, ρ) of the aircraft seen from the target. With ∂ε/∂ρ = −Δh/s² and
-// ∂ρ/∂p_t = −dᵀ/ρ: ∂ε/∂p_t = Δh dᵀ/(s² ρ), no velocity.
+// ∂ρ/∂p_t = −uᵀ: ∂ε/∂p_t = (Δh/s²) uᵀ, no velocity.
 #include <cmath>
 
 #include "standoff/sensing/channels.hpp"
@@ -20,12 +20,13 @@ class ElevationChannel final : public MeasurementChannel {
   double SensorModel::*sigma_field() const override { return &SensorModel::elevation_sigma_rad; }
   std::string_view noise_name() const override { return "elevation noise"; }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
-    const double rho = std::sqrt(geometry.horizontal_squared_m2);
     const double dh = geometry.height_m;
+    const double slant = geometry.slant_m;
     ChannelPrediction out;
-    out.value = std::atan2(dh, rho);
-    out.jacobian.head<2>() =
-        (dh / (geometry.slant_squared_m2 * rho)) * geometry.offset_m.transpose();
+    out.value = dh == 0.0 ? 0.0 : std::atan2(dh, geometry.horizontal_m);
+    const double elevation_rate = dh / (slant * slant);
+    out.jacobian.head<2>() << elevation_rate * geometry.direction.x(),
+        elevation_rate * geometry.direction.y();
     return out;
   }
 };

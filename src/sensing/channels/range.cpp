@@ -1,5 +1,5 @@
 // The slant range s = √(ρ² + Δh²) (Sec. III, Eq. 17 generalised to altitudes), with the
-// range-dependent noise σ_R(s) = σ_R (s/r_ref)^p. ∂s/∂p_t = −dᵀ/s (d = p_a − p_t), no velocity.
+// range-dependent noise σ_R(s) = σ_R (s/r_ref)^p. ∂s/∂p_t = −(ρ/s) uᵀ (u = d/ρ), no velocity.
 #include <cmath>
 
 #include "standoff/sensing/channels.hpp"
@@ -26,7 +26,8 @@ class RangeChannel final : public MeasurementChannel {
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     ChannelPrediction out;
     out.value = geometry.slant_m;
-    out.jacobian.head<2>() = -geometry.offset_m.transpose() / geometry.slant_m;
+    const double cosine = geometry.horizontal_m / geometry.slant_m;  // ∂s/∂ρ = ρ/s
+    out.jacobian.head<2>() << -cosine * geometry.direction.x(), -cosine * geometry.direction.y();
     return out;
   }
 };
