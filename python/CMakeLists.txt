@@ -22,6 +22,12 @@ if(STANDOFF_BINDING_SOURCES)
   set(PYBIND11_FINDPYTHON ON)
   find_package(Python3 REQUIRED COMPONENTS Interpreter Development NumPy)
   find_package(pybind11 CONFIG REQUIRED)
+  # No link-time optimisation (pybind11_add_module's default in Release): the bindings only
+  # convert arguments and call the library, and LTO's serial code generation at link time made
+  # linking _core one of the slowest steps of the build (docs/testing.md).
+  if(NOT DEFINED CMAKE_INTERPROCEDURAL_OPTIMIZATION)
+    set(CMAKE_INTERPROCEDURAL_OPTIMIZATION OFF)
+  endif()
   pybind11_add_module(_core ${STANDOFF_BINDING_SOURCES})
   target_link_libraries(_core PRIVATE standoff fmt::fmt standoff_warnings)
   set_target_properties(_core PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${STANDOFF_PYTHON_OUT})

@@ -4,25 +4,33 @@
 # Usage: scripts/reproduce.sh [OUT]
 #
 # Builds only what the reproduction runs: the library, the `standoff` command and the Python
-# module (not the test programs or benchmarks; scripts/test.sh builds everything). The build
-# tree is the same `build` folder scripts/test.sh uses, so a later test run reuses these objects.
+# module (not the test programs or benchmarks). The build folder is the one every script uses
+# (`build`, scripts/build-config.sh), so a later `scripts/test.sh` reuses these objects.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/paper}
-bash scripts/setup.sh
+bash scripts/setup.sh --product
+source scripts/build-config.sh
 jobs=$(nproc)
-# Up-front estimate: about 10 core-minutes for these targets from scratch (the issue's full first
-# run, tests and benchmarks included, was about 12 minutes on 2 cores, half of it tests).
-estimate=$(( (10 + jobs - 1) / jobs ))
-echo "reproduce: building the library, the standoff command and the Python module (no tests," \
-  "no benchmarks) with ${jobs} job(s): about ${estimate} min from scratch on an idle machine," \
-  "longer on a busy one; a rebuild compiles only what changed" >&2
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 >/dev/null
+standoff_configure build >/dev/null
 # Targets: the CLI (pulls in the library and copies the Python package) and the compiled module.
 targets=(standoff_cli _core)
-# The build tool prints its own progress ([ 42%] or [17/46]) on the terminal.
+
+# Up-front estimate from what is left to compile: the CPU seconds of these targets' translation
+# units from scratch, measured on the 2-core development machine (docs/testing.md), scaled by the
+# share of compile steps still to do and divided over the cores (a busy machine takes longer).
+full_build_cpu_s=420
+all_steps=$(ninja -C build -t commands "${targets[@]}" 2>/dev/null | grep -c -- ' -c ' || true)
+left_steps=$(ninja -C build -n "${targets[@]}" 2>/dev/null | grep -c 'Building CXX' || true)
+if ((all_steps > 0 && left_steps > 0)); then
+  estimate_s=$((full_build_cpu_s * left_steps / all_steps / jobs + 10))
+  echo "reproduce: building the library, the standoff command and the Python module" \
+    "(${left_steps} of ${all_steps} files to compile, ${jobs} job(s)): about" \
+    "$(((estimate_s + 30) / 60)) min on an idle machine (load now: $(cut -d' ' -f1 /proc/loadavg))" >&2
+fi
+# The build tool prints its own progress ([17/46]) on the terminal.
 start=$(date +%s)
 cmake --build build --parallel "$jobs" --target "${targets[@]}"
-echo "reproduce: build done in $(( $(date +%s) - start )) s; computing the paper's artifacts" >&2
+echo "reproduce: build done in $(($(date +%s) - start)) s; computing the paper's artifacts" >&2
 ./build/standoff reproduce --out "$out"
 echo "report: $out/report.html (and $out/report.md)" >&2

@@ -1,17 +1,23 @@
 #!/usr/bin/env bash
-# Sets up a fresh Debian machine and runs every test standoff has, each once:
-#   release   (GCC, Ninja, -O3, warnings are errors): the library, the CLI, the Python module and
-#             the benchmarks (compiled, not run); then the integration tests (the find_package
-#             consumer, pip install) and the pytest suite, in the background beside:
-#   sanitize  (GCC, Ninja, ASan + UBSan, -O1, warnings are errors): the library, the CLI and one
-#             GoogleTest executable per module; the unit, property and fuzz-regression tests;
-#   fuzz      (Clang, libFuzzer, ASan + UBSan): the library and the harnesses; each fuzzer for
-#             STANDOFF_FUZZ_SECONDS (default 60 s, scripts/fuzz.sh), beside the sanitizer tests;
-#   web       (emscripten): the explorer's WebAssembly build and its headless-Chromium test
-#             (scripts/test-web.sh), beside the sanitizer build.
+# Sets up a fresh Debian machine and runs standoff's tests. Two tiers:
+#
+#   bash scripts/test.sh          the README's test command (about 10 min on 2 cores, docs/testing.md):
+#     release (GCC, Ninja, -O3, warnings are errors; the `build` folder of scripts/build-config.sh):
+#             the library, the CLI, the Python module and one GoogleTest executable per module;
+#             every unit, property and fuzz-regression test (CTest, label unit), beside the
+#             integration tests (the find_package consumer, pip install) and the pytest suite.
+#   bash scripts/test.sh --full   what CI runs (.ci/run): all of the above, and
+#     bench     the Google Benchmark programs (compiled, not run) in the same release folder;
+#     sanitize  (GCC, Ninja, ASan + UBSan, -O1, warnings are errors): the library, the CLI and one
+#               GoogleTest executable per module; the unit, property, MPI and fuzz-regression tests;
+#     fuzz      (Clang, libFuzzer, ASan + UBSan): the library and the harnesses; each fuzzer for
+#               STANDOFF_FUZZ_SECONDS (default 60 s, scripts/fuzz.sh), beside the sanitizer tests;
+#     web       (emscripten): the explorer's WebAssembly build and its headless-Chromium test
+#               (scripts/test-web.sh), beside the sanitizer build.
 # Prints each phase's wall time and ends with one line, "N passed, M failed", counting CTest
-# tests (both builds), pytest tests and fuzzers (a build that fails counts as one failure); the
-# exit status is non-zero when M > 0. Logs and JUnit files are in build-results/.
+# tests (every build), pytest tests, the browser test's checks and fuzzers (a build that fails
+# counts as one failure); the exit status is non-zero when M > 0. Logs and JUnit files are in
+# build-results/.
 #
 # A new phase is one line: `phase NAME COMMAND...` runs in the foreground, `phase_background
 # NAME COMMAND...` beside what follows (wait_phases collects them), e.g. a browser test beside
@@ -20,7 +26,15 @@
 # build (setup, NAME_configure, NAME_build) counts only when it fails.
 set -uo pipefail
 cd "$(dirname "$0")/.."
+full=0
+case ${1:-} in
+  --full) full=1 ;;
+  "") ;;
+  -h | --help) sed -n '2,20p' "$0" | sed 's/^# \{0,1\}//'; exit 0 ;;
+  *) echo "test.sh: unknown argument '$1': expected nothing or --full" >&2; exit 2 ;;
+esac
 jobs=$(nproc)
+source scripts/build-config.sh
 export STANDOFF_FUZZ_SECONDS=${STANDOFF_FUZZ_SECONDS:-60}
 results=$PWD/build-results
 rm -rf "$results"
@@ -74,15 +88,13 @@ PY
 }
 
 # ---- the phases ------------------------------------------------------------------------------
-# A compiler cache when one is installed (STANDOFF_CCACHE=0 turns it off): a fresh CI machine has
-# none, so this changes nothing there; on a developer machine a second run rebuilds almost nothing.
-launcher=()
-if [[ ${STANDOFF_CCACHE:-1} != 0 ]] && command -v ccache >/dev/null; then
-  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache -DCMAKE_C_COMPILER_LAUNCHER=ccache)
-fi
+# A compiler cache when one is installed (STANDOFF_CCACHE=0 turns it off; scripts/build-config.sh):
+# a fresh CI machine has none, so this changes nothing there; on a developer machine a second run
+# rebuilds almost nothing.
+launcher=("${standoff_launcher[@]}")
+# The release folder of every script (scripts/build-config.sh); the benchmarks only in --full.
 release_configure() {
-  cmake -S . -B build -G Ninja "${launcher[@]}" -DCMAKE_BUILD_TYPE=Release -DPython3_EXECUTABLE=/usr/bin/python3 \
-    -DSTANDOFF_WARNINGS_AS_ERRORS=ON -DSTANDOFF_BUILD_UNIT_TESTS=OFF
+  standoff_configure build -DSTANDOFF_BUILD_UNIT_TESTS=ON -DSTANDOFF_BUILD_BENCHMARKS=$( ((full)) && echo ON || echo OFF)
 }
 # -O1 -g1: sanitizer builds compile much faster than -O2 -g and still catch what they catch.
 sanitize_configure() {
@@ -119,24 +131,41 @@ sanitize_ctest() {
     --output-junit "$results/sanitize_ctest.xml"
 }
 
-phase setup bash scripts/setup.sh || { echo "0 passed, 1 failed"; exit 1; }
+release_ctest() {  # every unit, property and fuzz-regression test against the release build
+  ctest --test-dir build --output-on-failure --parallel "$jobs" -L unit \
+    --output-junit "$results/release_ctest.xml"
+}
+
+# Clang, libFuzzer, emscripten, chromium and npm only for --full (scripts/setup.sh).
+setup_scope=()
+((full)) || setup_scope=(--product)
+phase setup bash scripts/setup.sh "${setup_scope[@]}" || { echo "0 passed, 1 failed"; exit 1; }
 phase release_configure release_configure &&
   phase release_build cmake --build build --parallel "$jobs"
-# The release tests (pip and the consumer build little) beside the sanitizer build.
 if phase_ok release_build; then
+  # The integration tests and pytest (pip and the consumer build little) beside the unit tests,
+  # and, in --full, beside the browser test and the sanitizer build.
   phase_background release_tests release_tests
-  phase_background web web_test
+  if ((full)); then
+    phase_background web web_test
+  else
+    phase release_ctest release_ctest
+  fi
 fi
-phase sanitize_configure sanitize_configure &&
-  phase sanitize_build cmake --build build-sanitize --parallel "$jobs"
-phase fuzz_configure fuzz_configure &&
-  phase fuzz_build cmake --build build-fuzz --parallel "$jobs" --target standoff_fuzzers
-# The fuzzers (one core) beside the sanitizer tests.
-if phase_ok fuzz_build; then
-  STANDOFF_FUZZ_COUNTS="$results/fuzz.counts" \
-    phase_background fuzz bash scripts/fuzz.sh "$STANDOFF_FUZZ_SECONDS" build-fuzz
+if ((full)); then
+  # The release unit tests beside the sanitizer build (both builds' tests run).
+  if phase_ok release_build; then phase_background release_ctest release_ctest; fi
+  phase sanitize_configure sanitize_configure &&
+    phase sanitize_build cmake --build build-sanitize --parallel "$jobs"
+  phase fuzz_configure fuzz_configure &&
+    phase fuzz_build cmake --build build-fuzz --parallel "$jobs" --target standoff_fuzzers
+  # The fuzzers (one core) beside the sanitizer tests.
+  if phase_ok fuzz_build; then
+    STANDOFF_FUZZ_COUNTS="$results/fuzz.counts" \
+      phase_background fuzz bash scripts/fuzz.sh "$STANDOFF_FUZZ_SECONDS" build-fuzz
+  fi
+  if phase_ok sanitize_build; then phase sanitize_ctest sanitize_ctest; fi
 fi
-if phase_ok sanitize_build; then phase sanitize_ctest sanitize_ctest; fi
 wait_phases
 
 # ---- the summary -----------------------------------------------------------------------------

@@ -87,6 +87,15 @@ if(STANDOFF_BUILD_PYTHON AND NOT STANDOFF_SANITIZE)
   set_tests_properties(pip_install PROPERTIES LABELS integration TIMEOUT 600)
 endif()
 
+# The one build folder of scripts/build-config.sh: reproduce.sh then test.sh in one clone (a
+# folder made with another generator is configured again without a clash). Configure only.
+if(NOT STANDOFF_SANITIZE)
+  add_test(NAME build_folder_convention
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/build_folder.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/build_folder_work)
+  set_tests_properties(build_folder_convention PROPERTIES LABELS integration TIMEOUT 300)
+endif()
+
 # The one-way module order of docs/design.md, checked on the sources.
 add_test(NAME architecture_layers
          COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/architecture/check_layers.py

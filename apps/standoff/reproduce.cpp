@@ -89,23 +89,60 @@ Runner add_reproduce_command(CLI::App& app) {
   app.add_option("--mle-runs", arguments->options.mle_runs,
                  "estimators: Monte Carlo runs of the batch MLE per (policy, sigma_hat)")
       ->capture_default_str();
+  app.add_option("--threads", arguments->options.threads,
+                 "worker threads for estimators and info (0: every core); the tables are the "
+                 "same for any count")
+      ->capture_default_str();
 
   return [arguments]() {
     const std::vector<std::string> names = parse_only(arguments->only);
     arguments->options.validate();
     prepare_output_directory(arguments->out);
-    arguments->options.progress = [](const std::string& message) { print_progress(message); };
+    // Overall progress: each artifact weighs its typical CPU time (the catalog's), the running
+    // one by the fraction of its work it reports; the time left extrapolates the elapsed time.
+    const auto weight_of = [](const std::string& name) {
+      for (const auto& info : paper::artifact_catalog())
+        if (info.name == name) return info.typical_cpu_s;
+      return 0.1;
+    };
+    double total_weight = 0.0;
+    for (const std::string& name : names) total_weight += weight_of(name);
+    const auto started = std::chrono::steady_clock::now();
+    auto last_line = started;
+    double done_weight = 0.0, current_weight = 0.0, current_fraction = 0.0;
+    const auto overall = [&]() {
+      const double fraction = (done_weight + current_weight * current_fraction) / total_weight;
+      const double elapsed =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (fraction <= 0.0 || elapsed < 0.5) return fmt::format("[{:3.0f}%]", 100.0 * fraction);
+      return fmt::format("[{:3.0f}%, about {:.0f} s left]", 100.0 * fraction,
+                         elapsed * (1.0 - fraction) / fraction);
+    };
+    arguments->options.progress = [&](const std::string& message) {
+      print_progress(fmt::format("{} {}", overall(), message));
+    };
+    arguments->options.fraction_done = [&](double fraction) {
+      current_fraction = fraction;
+      const auto now = std::chrono::steady_clock::now();
+      if (now - last_line < std::chrono::seconds(2) || fraction >= 1.0) return;
+      last_line = now;
+      print_progress(fmt::format("{} {:.0f}% of this artifact", overall(), 100.0 * fraction));
+    };
     std::vector<std::string> written;
     for (const std::string& name : names) {
       const auto start = std::chrono::steady_clock::now();
-      print_progress(fmt::format("{}: computing", name));
+      current_weight = weight_of(name);
+      current_fraction = 0.0;
+      print_progress(fmt::format("{} {}: computing", overall(), name));
       for (const Artifact& artifact : paper::compute_artifact(name, arguments->options)) {
         write_artifact(arguments->out, artifact);
         written.push_back(artifact.name);
       }
+      done_weight += current_weight;
+      current_weight = 0.0;
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      print_progress(fmt::format("{}: written ({:.2f} s)", name, seconds));
+      print_progress(fmt::format("{} {}: written ({:.2f} s)", overall(), name, seconds));
     }
     if (!arguments->no_render) {
       print_progress("rendering figures and report");

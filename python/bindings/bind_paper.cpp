@@ -16,8 +16,10 @@ void bind_paper(py::module_& module) {
   module.def(
       "compute_artifact",
       [](const std::string& name, int surface_points, int curve_points, int sigma_points,
-         int settling_grid_points, int estimator_runs, int mle_runs, int info_sigma_points) {
+         int settling_grid_points, int estimator_runs, int mle_runs, int info_sigma_points,
+         int threads) {
         paper::ReproduceOptions options;
+        options.threads = threads;
         options.estimator_runs = estimator_runs;
         options.mle_runs = mle_runs;
         options.info_sigma_points = info_sigma_points;
@@ -43,9 +45,11 @@ void bind_paper(py::module_& module) {
       py::arg("estimator_runs") = paper::ReproduceOptions{}.estimator_runs,
       py::arg("mle_runs") = paper::ReproduceOptions{}.mle_runs,
       py::arg("info_sigma_points") = paper::ReproduceOptions{}.info_sigma_points,
+      py::arg("threads") = paper::ReproduceOptions{}.threads,
       "Compute a paper artifact (see artifact_catalog()) as tables: dict table name -> dict "
       "column -> array, the same tables `standoff reproduce` writes (fig9 gives fig9 and "
-      "fig9_settling).");
+      "fig9_settling). threads: worker threads for estimators and info (0: every core); the "
+      "tables do not depend on it.");
   module.def(
       "artifact_parameters",
       [](const std::string& name) {

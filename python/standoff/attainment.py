@@ -116,7 +116,7 @@ def run_attainment_checks(tables: Mapping[str, Table]) -> list[Outcome]:
                    else f"within 10 % from k = {int(row['settled_k'])}")
         detail = (f"ANEES {row['anees']:.3g} in [{row['anees_lower_95']:.3f}, "
                   f"{row['anees_upper_95']:.3f}] → {consistency} (outside the band at "
-                  f"{int(row['epochs_anees_outside_band'])} of {int(row['k'])} epochs); "
+                  f"{int(row['epochs_anees_outside_band'])} of {int(row['epochs_scored'])} epochs); "
                   f"diverged {int(row['runs_diverged_final'])} of {runs} runs at k = "
                   f"{int(row['k'])} ({int(row['runs_ever_diverged'])} ever); "
                   f"r = {_ratio_text(row['position_ratio_k10'])} at k = 10, "

@@ -185,7 +185,7 @@ def _bound_cells(row, outcome) -> list[str]:
             ratio(row["velocity_ratio"]),
             f"{row['anees']:.3g} [{row['anees_lower_95']:.3f}, {row['anees_upper_95']:.3f}]"
             + ("" if row["consistent"] else " (outside)"),
-            f"{int(row['epochs_anees_outside_band'])} of {int(row['k'])}",
+            f"{int(row['epochs_anees_outside_band'])} of {int(row['epochs_scored'])}",
             f"{int(row['runs_diverged_final'])}",
             f"{ratio(row['position_ratio_k10'])} / {ratio(row['position_ratio_k50'])}",
             outcome.verdict]

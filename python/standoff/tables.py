@@ -100,7 +100,7 @@ ARTIFACTS: dict[str, ArtifactSpec] = dict(
               "rmse_position_se_m crlb_position_m position_ratio position_ratio_se "
               "rmse_velocity_mps crlb_velocity_mps velocity_ratio anees anees_lower_95 "
               "anees_upper_95 epochs_anees_outside_band runs_diverged_final runs_ever_diverged "
-              "position_ratio_k10 position_ratio_k50 settled_k",
+              "position_ratio_k10 position_ratio_k50 settled_k epochs_scored",
               "Beyond the paper: is the bound attained? EKF and batch MLE in Monte Carlo "
               "(Table 1 set-up)"),
         _spec("info_dominance", "scenario sigma_hat eta_hat_info eta_hat_best_gvf "

@@ -21,7 +21,8 @@ def _table(rows):
                     rmse_velocity_mps=0.05, crlb_velocity_mps=0.05, velocity_ratio=1.0,
                     anees=1.0, anees_lower_95=0.96, anees_upper_95=1.04,
                     epochs_anees_outside_band=12, runs_diverged_final=0, runs_ever_diverged=0,
-                    position_ratio_k10=1.8, position_ratio_k50=1.2, settled_k=60)
+                    position_ratio_k10=1.8, position_ratio_k50=1.2, settled_k=60,
+                    epochs_scored=450)
     for row in rows:
         full = dict(defaults, **row)
         for c in columns:

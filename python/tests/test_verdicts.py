@@ -363,13 +363,14 @@ def test_the_cli_tables_grade_the_same(cli_tables, real_outcomes, bound_outcomes
 def test_the_costly_artifacts_are_what_the_library_computes(tmp_path):
     """The estimators and info tables that the pinning takes from the CLI equal the library's
     in-memory ones, bit for bit, at reduced sizes (10 Monte Carlo runs, 3 sigma_hat samples):
-    the CLI adds only the writing."""
+    the CLI adds only the writing. The CLI computes on two threads, the library here on one, so
+    this also checks that the tables do not depend on the thread count."""
     core = _core()
     reproduce(tmp_path, "--only", "estimators,info", "--estimator-runs", "10", "--mle-runs", "10",
-              "--info-sigma-points", "3")
+              "--info-sigma-points", "3", "--threads", "2")
     from_files = load_all(tmp_path)
-    in_memory = {**core.compute_artifact("estimators", estimator_runs=10, mle_runs=10),
-                 **core.compute_artifact("info", info_sigma_points=3)}
+    in_memory = {**core.compute_artifact("estimators", estimator_runs=10, mle_runs=10, threads=1),
+                 **core.compute_artifact("info", info_sigma_points=3, threads=1)}
     for names in COSTLY.values():
         for name in names:
             memory = Table(in_memory[name], name=name)

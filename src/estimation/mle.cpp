@@ -54,6 +54,7 @@ class BatchMle final : public Estimator {
     prior_covariance_ = problem_.prior_covariance.topLeftCorner<D, D>();
     started_ = problem_.has_prior && settings_.init == Initialisation::prior;
     covariance_valid_ = false;
+    solved_ = true;  // nothing to solve before the first epoch
     epoch_ = 0;
   }
 
@@ -71,10 +72,11 @@ class BatchMle final : public Estimator {
       theta_.template head<2>() = fix->position_m;  // velocity: the prior mean's, predicted
       started_ = true;
     }
-    solve();
+    solved_ = false;  // solved when the estimate is asked for (a study may skip epochs)
   }
 
   Estimate estimate() const override {
+    if (started_ && !solved_) solve();
     Estimate out;
     out.state.head<D>() = theta_;
     if (started_) {
@@ -148,7 +150,9 @@ class BatchMle final : public Estimator {
     return cost;
   }
 
-  void solve() {
+  // Gauss–Newton over epochs 1..k from the warm start θ (the last solution, predicted to k).
+  void solve() const {
+    solved_ = true;
     Matrix normal;
     Vector gradient;
     Vector previous = theta_, step = Vector::Zero();
@@ -191,11 +195,14 @@ class BatchMle final : public Estimator {
   std::vector<Observation> observations_;
   std::vector<int> epochs_;
   Vector prior_mean_ = Vector::Zero();
-  Vector theta_ = Vector::Zero();
+  // The solution and its covariance are computed lazily by estimate() (the MLE is O(k) per
+  // epoch, so a Monte Carlo study that evaluates few epochs solves only at those).
+  mutable Vector theta_ = Vector::Zero();
   Matrix prior_covariance_ = Matrix::Zero();
-  Matrix covariance_ = Matrix::Zero();
+  mutable Matrix covariance_ = Matrix::Zero();
   bool started_ = false;
-  bool covariance_valid_ = false;
+  mutable bool solved_ = true;
+  mutable bool covariance_valid_ = false;
   int epoch_ = 0;
 };
 

@@ -1,5 +1,7 @@
 #include "standoff/estimation/monte_carlo.hpp"
 
+#include <fmt/format.h>
+
 #include <Eigen/Cholesky>
 #include <atomic>
 #include <cmath>
@@ -8,6 +10,7 @@
 #include <mutex>
 #include <string>
 #include <thread>
+#include <type_traits>
 
 #include "standoff/error.hpp"
 #include "standoff/estimation/chi_square.hpp"
@@ -91,7 +94,9 @@ class Worker {
     }
   }
 
-  RunRecord run(long long index, Sums& sums) {
+  // `evaluated` (one flag per epoch, empty: every epoch) says at which epochs the estimate is
+  // asked for and scored; the estimator still processes every epoch's measurements.
+  RunRecord run(long long index, Sums& sums, const std::vector<char>& evaluated) {
     simulator_.reset(options_.seed, static_cast<std::uint64_t>(index));
     estimator_->reset(simulator_.draw_initial_estimate());
     simulator_.steer(estimator_->estimate(), 0);
@@ -102,6 +107,7 @@ class Worker {
     for (int k = 1; k <= problem_.epochs; ++k) {
       simulator_.advance(k, observations_);
       estimator_->process(k, observations_);
+      if (!evaluated.empty() && !evaluated[static_cast<std::size_t>(k - 1)]) continue;
       const Estimate estimate = estimator_->estimate();
       simulator_.steer(estimate, k);
       const std::size_t j = static_cast<std::size_t>(k - 1);
@@ -294,13 +300,31 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
   }
   const Eigen::VectorXd crlb_position = a_position.cwiseSqrt();
   const Eigen::VectorXd threshold = options.divergence_factor * crlb_position;
+  // The epochs scored (options.evaluated_epochs; the last always): one flag per epoch.
+  std::vector<char> evaluated;
+  if (!options.evaluated_epochs.empty()) {
+    evaluated.assign(static_cast<std::size_t>(epochs), 0);
+    int previous = 0;
+    for (std::size_t i = 0; i < options.evaluated_epochs.size(); ++i) {
+      const int k = options.evaluated_epochs[i];
+      if (k <= previous || k > epochs) {
+        throw InputError(
+            fmt::format("evaluated_epochs[{}]", i), std::to_string(k),
+            fmt::format("must increase and lie in 1..{} (the scenario's epochs)", epochs));
+      }
+      evaluated[static_cast<std::size_t>(k - 1)] = 1;
+      previous = k;
+    }
+    evaluated.back() = 1;
+    if (steered) evaluated.clear();  // the loop steers on every epoch's estimate anyway
+  }
 
   Sums total(epochs);
   long long ever_diverged = 0, diverged_final = 0;
   for_each_run(
       problem, options, threshold, total,
-      [](Worker& worker, long long run, Sums& sums, std::vector<RunRecord>& records) {
-        records.push_back(worker.run(run, sums));
+      [&](Worker& worker, long long run, Sums& sums, std::vector<RunRecord>& records) {
+        records.push_back(worker.run(run, sums, evaluated));
       },
       [&](const RunRecord& record) {
         ever_diverged += record.first_diverged_epoch != 0;
@@ -357,6 +381,26 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
       }
       result.anees_lower_95(j) = band.lower;
       result.anees_upper_95(j) = band.upper;
+    }
+  }
+  if (!evaluated.empty()) {  // keep the scored epochs' rows only
+    std::vector<int> rows;
+    for (int j = 0; j < epochs; ++j)
+      if (evaluated[static_cast<std::size_t>(j)]) rows.push_back(j);
+    const auto keep = [&](auto& vector) {
+      using Vector = std::decay_t<decltype(vector)>;
+      Vector kept(static_cast<Eigen::Index>(rows.size()));
+      for (std::size_t r = 0; r < rows.size(); ++r)
+        kept(static_cast<Eigen::Index>(r)) = vector(rows[r]);
+      vector = kept;
+    };
+    keep(result.epoch);
+    keep(result.time_s);
+    for (auto* v : {&result.crlb_position_m, &result.crlb_velocity_mps, &result.rmse_position_m,
+                    &result.rmse_position_se_m, &result.rmse_velocity_mps,
+                    &result.rmse_velocity_se_mps, &result.anees, &result.anees_lower_95,
+                    &result.anees_upper_95, &result.runs_diverged, &result.runs_estimated}) {
+      keep(*v);
     }
   }
   return result;

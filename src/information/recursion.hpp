@@ -1,9 +1,7 @@
 #pragma once
 // Internal (not installed): the fixed-size kernels of the Fisher recursion shared by
 // fisher.cpp (direct recursion) and basis.cpp (information basis).
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
-#include <Eigen/Eigenvalues>
 #include <array>
 #include <cmath>
 #include <span>
@@ -51,51 +49,21 @@ struct ProcessNoiseFactor {
   bool active = false;  // false: Q = 0, the deterministic recursion
 };
 
+// Q = G Gᵀ (above); defined, for N = 2 and 4, in recursion.cpp, so that the eigensolver is
+// compiled once.
 template <int N>
-ProcessNoiseFactor<N> factor_process_noise(const Eigen::MatrixXd& process_noise) {
-  ProcessNoiseFactor<N> factor;
-  const Square<N> q = 0.5 * (process_noise + process_noise.transpose());
-  const Eigen::SelfAdjointEigenSolver<Square<N>> solver(q);
-  const double largest = solver.eigenvalues().cwiseAbs().maxCoeff();
-  if (!(largest > 0.0)) return factor;
-  for (int i = 0; i < N; ++i) {
-    const double lambda = solver.eigenvalues()(i);
-    if (lambda > 1e-14 * largest)
-      factor.g.col(i) = solver.eigenvectors().col(i) * std::sqrt(lambda);
-  }
-  factor.active = true;
-  return factor;
-}
+ProcessNoiseFactor<N> factor_process_noise(const Eigen::MatrixXd& process_noise);
 
-// (Ĵ⁻¹ + G Gᵀ)⁻¹ in a form that is positive semidefinite by construction (Ĵ may be singular):
-// with Ĵ = F Fᵀ from a pivoted LDLᵀ (F = Pᵀ L D^{1/2}, round-off negative pivots clamped to 0),
-//   (Ĵ⁻¹ + G Gᵀ)⁻¹ = F (I + Fᵀ G Gᵀ F)⁻¹ Fᵀ = Y Yᵀ,  Y = F K⁻ᵀ,  K Kᵀ = I + (GᵀF)ᵀ (GᵀF).
-// I + (GᵀF)ᵀ(GᵀF) is a Gram matrix plus I (eigenvalues ≥ 1), so K always exists, and Y Yᵀ is
-// symmetric and positive semidefinite however ill-conditioned Ĵ is (no subtraction).
+// (Ĵ⁻¹ + G Gᵀ)⁻¹ for an active noise factor, positive semidefinite by construction (recursion.cpp,
+// N = 2 and 4: the LDLᵀ and Cholesky factorisations compiled once).
 template <int N>
-Square<N> add_process_noise(const Square<N>& predicted, const ProcessNoiseFactor<N>& noise) {
+Square<N> add_active_process_noise(const Square<N>& predicted, const ProcessNoiseFactor<N>& noise);
+
+// The process-noise step; the deterministic case (Q = 0, the paper's) stays inline.
+template <int N>
+inline Square<N> add_process_noise(const Square<N>& predicted, const ProcessNoiseFactor<N>& noise) {
   if (!noise.active) return predicted;
-  // F: the Cholesky factor when Ĵ is positive definite (the usual case, and the cheap one);
-  // otherwise Pᵀ L D^{1/2} from the pivoted LDLᵀ (singular or round-off-indefinite Ĵ).
-  Square<N> factor;
-  const Eigen::LLT<Square<N>> cholesky_of_predicted(predicted);
-  if (cholesky_of_predicted.info() == Eigen::Success) {
-    factor = cholesky_of_predicted.matrixL();
-  } else {
-    const Eigen::LDLT<Square<N>> ldlt(predicted);
-    Eigen::Matrix<double, N, 1> root = ldlt.vectorD();
-    for (int i = 0; i < N; ++i) root(i) = root(i) > 0.0 ? std::sqrt(root(i)) : 0.0;
-    factor = ldlt.matrixL();
-    factor = factor * root.asDiagonal();
-    factor = ldlt.transpositionsP().transpose() * factor;
-  }
-  const Square<N> gf = noise.g.transpose() * factor;
-  Square<N> inner = gf.transpose() * gf;
-  inner.diagonal().array() += 1.0;
-  const Eigen::LLT<Square<N>> cholesky(inner);
-  // Y = F K⁻ᵀ  ⇔  Yᵀ = K⁻¹ Fᵀ.
-  const Square<N> y_transpose = cholesky.matrixL().solve(factor.transpose());
-  return y_transpose.transpose() * y_transpose;
+  return add_active_process_noise<N>(predicted, noise);
 }
 
 // One prediction step J_{k-1} → (Φ J_{k-1}⁻¹ Φᵀ + Q)⁻¹.

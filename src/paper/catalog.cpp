@@ -21,6 +21,7 @@ void ReproduceOptions::validate() const {
   check("--estimator-runs", estimator_runs, 10, 1000000);
   check("--mle-runs", mle_runs, 10, 1000000);
   check("--info-sigma-points", info_sigma_points, 2, 401);  // one info run per sample
+  check("--threads", threads, 0, 256);
 }
 
 const std::vector<ArtifactInfo>& artifact_catalog() {
@@ -37,8 +38,9 @@ const std::vector<ArtifactInfo>& artifact_catalog() {
       {"fig11", "moving target: eta_hat_450 and 1 - eta_hat_450 against sigma_hat"},
       {"estimators",
        "beyond the paper: EKF and batch MLE in Monte Carlo against the CRLB "
-       "(Table 1 set-up, 4 policies x sigma_hat 0.1, 1, 10)"},
-      {"info", "beyond the paper: the info policy against the best gvf/gvf_rad separations"},
+       "(Table 1 set-up, 4 policies x sigma_hat 0.1, 1, 10)",
+       25.0},
+      {"info", "beyond the paper: the info policy against the best gvf/gvf_rad separations", 42.0},
   };
   return catalog;
 }

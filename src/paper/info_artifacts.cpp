@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 
@@ -21,6 +22,7 @@
 #include "standoff/information/history.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/paper/artifacts.hpp"
+#include "standoff/parallel.hpp"
 #include "standoff/policies/registry.hpp"
 #include "standoff/simulation.hpp"
 
@@ -162,10 +164,6 @@ BestOf best_over_separations(const InfoCase& info_case, const std::string& polic
   return best;
 }
 
-void report(const ReproduceOptions& options, const std::string& message) {
-  if (options.progress) options.progress(message);
-}
-
 nlohmann::json info_setup_record(const ReproduceOptions& options) {
   PolicyParameters info;
   info.name = "info";
@@ -201,20 +199,86 @@ void add_range_rows(Table& ranges, const std::string& scenario, const std::strin
 std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
   const Eigen::VectorXd sigma_hat = log_sigma_hats(options.info_sigma_points);
   const auto n = static_cast<std::size_t>(sigma_hat.size());
+  const std::vector<InfoCase>& cases = dominance_cases();
   Table dominance, sensors, ranges;
 
-  for (const InfoCase& info_case : dominance_cases()) {
-    report(options, fmt::format("info: {}: gvf and gvf_rad over 37 separations", info_case.name));
-    const BestOf gvf = best_over_separations(info_case, "gvf", sigma_hat);
-    const BestOf gvf_rad = best_over_separations(info_case, "gvf_rad", sigma_hat);
-    report(options, fmt::format("info: {}: info at {} sigma_hat", info_case.name, n));
+  // Pure sensors (two aircraft, Table 1 scenario) and larger teams (evenly spaced start), each
+  // against μ_gvf at the closed-form separation: 90° for two, 360°/N for N.
+  struct SensorCase {
+    const char* name;
+    int aircraft;
+    double sigma_hat;  // 0: bearings only; inf: range only
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  const std::vector<SensorCase> sensor_cases = {
+      {"bearings_only", 2, 0.0}, {"range_only", 2, inf}, {"team3", 3, 0.1}, {"team3", 3, 1.0},
+      {"team3", 3, 10.0},        {"team4", 4, 0.1},      {"team4", 4, 1.0}, {"team4", 4, 10.0},
+  };
+  const InfoCase& table1 = cases.front();
+  const auto sensor_of = [&](const SensorCase& sensor_case) {
+    return std::isinf(sensor_case.sigma_hat)
+               ? SensorModel(
+                     SensorModel::from_sigma_hat(1.0, kStandoffM, kBearingSigmaRad).range_sigma_m,
+                     inf)
+               : SensorModel::from_sigma_hat(sensor_case.sigma_hat, kStandoffM, kBearingSigmaRad);
+  };
+  const auto sensor_separation = [](const SensorCase& sensor_case) {
+    const double spacing = 2.0 * std::numbers::pi / sensor_case.aircraft;
+    return sensor_case.aircraft == 2 ? std::numbers::pi / 2.0 : spacing;
+  };
+
+  // Every simulation of the comparison is an independent job, run on options.threads threads
+  // and stored in its own slot; the tables are assembled afterwards in a fixed order, so they
+  // do not depend on the thread count. The costly jobs (three- and four-aircraft teams) first.
+  const std::size_t case_count = cases.size(), sensor_count = sensor_cases.size();
+  std::vector<BestOf> best_gvf(case_count), best_gvf_rad(case_count);
+  std::vector<InfoRun> info_runs(case_count * n), sensor_info(sensor_count),
+      sensor_gvf(sensor_count);
+  std::vector<std::function<void()>> jobs;
+  // One sensor case under `policy` (info, or gvf at the closed-form separation).
+  const auto sensor_run = [&](std::size_t s, const char* policy) {
+    const SensorCase& sensor_case = sensor_cases[s];
+    const double spacing = 2.0 * std::numbers::pi / sensor_case.aircraft;
+    Scenario scenario = team_scenario(table1, policy, sensor_separation(sensor_case),
+                                      sensor_case.aircraft, spacing);
+    scenario.sensor = sensor_of(sensor_case);
+    return run_info(scenario);
+  };
+  for (std::size_t s = sensor_count; s-- > 0;) {
+    jobs.emplace_back([&, s] { sensor_info[s] = sensor_run(s, "info"); });
+    jobs.emplace_back([&, s] { sensor_gvf[s] = sensor_run(s, "gvf"); });
+  }
+  for (std::size_t c = 0; c < case_count; ++c) {
+    jobs.emplace_back([&, c] { best_gvf[c] = best_over_separations(cases[c], "gvf", sigma_hat); });
+    jobs.emplace_back(
+        [&, c] { best_gvf_rad[c] = best_over_separations(cases[c], "gvf_rad", sigma_hat); });
+    for (std::size_t i = 0; i < n; ++i) {
+      jobs.emplace_back([&, c, i] {
+        Scenario scenario =
+            team_scenario(cases[c], "info", std::numbers::pi / 2.0, 2, std::numbers::pi / 2.0);
+        scenario.sensor = SensorModel::from_sigma_hat(sigma_hat[static_cast<Eigen::Index>(i)],
+                                                      kStandoffM, kBearingSigmaRad);
+        info_runs[c * n + i] = run_info(scenario);
+      });
+    }
+  }
+  setup::Progress progress(options, jobs.size());
+  progress.message(fmt::format(
+      "info: {} simulations (3 scenarios: gvf and gvf_rad over 37 separations, info at {} "
+      "sigma_hat; {} sensor and team cases) on {} thread(s)",
+      jobs.size(), n, sensor_count, resolve_thread_count(options.threads)));
+  parallel_for(jobs.size(), options.threads, [&](std::size_t j) {
+    jobs[j]();
+    progress.item_done();
+  });
+
+  for (std::size_t c = 0; c < case_count; ++c) {
+    const InfoCase& info_case = cases[c];
+    const BestOf& gvf = best_gvf[c];
+    const BestOf& gvf_rad = best_gvf_rad[c];
     std::vector<double> info_eta(n), info_min_range(n), info_separation(n);
     for (std::size_t i = 0; i < n; ++i) {
-      Scenario scenario =
-          team_scenario(info_case, "info", std::numbers::pi / 2.0, 2, std::numbers::pi / 2.0);
-      scenario.sensor = SensorModel::from_sigma_hat(sigma_hat[static_cast<Eigen::Index>(i)],
-                                                    kStandoffM, kBearingSigmaRad);
-      const InfoRun run = run_info(scenario);
+      const InfoRun& run = info_runs[c * n + i];
       info_eta[i] = run.eta_hat;
       info_min_range[i] = run.min_range_m.minCoeff();
       info_separation[i] = run.settled_separation_deg;
@@ -248,38 +312,14 @@ std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
     dominance.append(part);
   }
 
-  // Pure sensors (two aircraft, Table 1 scenario) and larger teams (evenly spaced start), each
-  // against μ_gvf at the closed-form separation: 90° for two, 360°/N for N.
-  struct SensorCase {
-    const char* name;
-    int aircraft;
-    double sigma_hat;  // 0: bearings only; inf: range only
-  };
-  const double inf = std::numeric_limits<double>::infinity();
-  const std::vector<SensorCase> sensor_cases = {
-      {"bearings_only", 2, 0.0}, {"range_only", 2, inf}, {"team3", 3, 0.1}, {"team3", 3, 1.0},
-      {"team3", 3, 10.0},        {"team4", 4, 0.1},      {"team4", 4, 1.0}, {"team4", 4, 10.0},
-  };
-  const InfoCase& table1 = dominance_cases().front();
   std::vector<std::string> names, sensor_names;
   std::vector<double> aircraft_counts, sigma_column, info_eta, gvf_eta, gvf_separation,
       info_separation, closed_separation, settled_range, min_range;
-  for (const SensorCase& sensor_case : sensor_cases) {
-    report(options, fmt::format("info: {} (sigma_hat {})", sensor_case.name,
-                                format_value(sensor_case.sigma_hat)));
-    const double spacing = 2.0 * std::numbers::pi / sensor_case.aircraft;
-    const double separation = sensor_case.aircraft == 2 ? std::numbers::pi / 2.0 : spacing;
-    const SensorModel sensor =
-        std::isinf(sensor_case.sigma_hat)
-            ? SensorModel(
-                  SensorModel::from_sigma_hat(1.0, kStandoffM, kBearingSigmaRad).range_sigma_m, inf)
-            : SensorModel::from_sigma_hat(sensor_case.sigma_hat, kStandoffM, kBearingSigmaRad);
-    Scenario info = team_scenario(table1, "info", separation, sensor_case.aircraft, spacing);
-    info.sensor = sensor;
-    const InfoRun run = run_info(info);
-    Scenario gvf = team_scenario(table1, "gvf", separation, sensor_case.aircraft, spacing);
-    gvf.sensor = sensor;
-    const InfoRun baseline = run_info(gvf);
+  for (std::size_t s = 0; s < sensor_count; ++s) {
+    const SensorCase& sensor_case = sensor_cases[s];
+    const double separation = sensor_separation(sensor_case);
+    const InfoRun& run = sensor_info[s];
+    const InfoRun& baseline = sensor_gvf[s];
     const std::string sensor_name = sensor_case.sigma_hat == 0.0        ? "bearings_only"
                                     : std::isinf(sensor_case.sigma_hat) ? "range_only"
                                                                         : "sigma_hat";
@@ -310,9 +350,9 @@ std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
       .add("info_min_range_m", min_range);
 
   nlohmann::json record = info_setup_record(options);
-  nlohmann::json cases = nlohmann::json::array();
-  for (const InfoCase& info_case : dominance_cases()) {
-    cases.push_back(
+  nlohmann::json case_records = nlohmann::json::array();
+  for (const InfoCase& info_case : cases) {
+    case_records.push_back(
         {{"name", info_case.name},
          {"description", info_case.description},
          {"target_velocity_mps",
@@ -323,7 +363,7 @@ std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options) {
                                 : "on the standoff circle at 0 and 90 deg, field "
                                   "headings at the nominal speed"}});
   }
-  record["scenarios"] = cases;
+  record["scenarios"] = case_records;
   record["sigma_hat"] = {{"first", 1e-2}, {"last", 1e2}, {"points", n}, {"spacing", "log"}};
   record["paper_separations_deg"] = {{"first", 0}, {"last", 180}, {"step", kSeparationStepDeg}};
   Artifact dominance_artifact{"info_dominance", std::move(dominance), record};

@@ -16,6 +16,7 @@
 #include "standoff/information/history.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/paper/artifacts.hpp"
+#include "standoff/parallel.hpp"
 #include "standoff/policies/registry.hpp"
 #include "standoff/simulation.hpp"
 
@@ -293,6 +294,18 @@ struct EstimatorCase {
   bool mle;  // uses ReproduceOptions::mle_runs
 };
 
+// The epochs at which the batch MLE (O(k) per solve) is solved and scored: every epoch to 50,
+// then every 10th to 450 (the report's k = 10, 50 and 450 among them), 90 of 450 and a ninth of
+// the cost. Up to k = 50, where a range-dominated run may still sit in a mirror solution, the
+// MLE is solved exactly as at every epoch; later solves start from the solution 10 epochs back
+// and stop at the same Gauss–Newton tolerance. Its settled_k is the first of these epochs, and
+// its ANEES band is counted over them. The EKF rows score every epoch.
+std::vector<int> mle_scored_epochs() {
+  std::vector<int> epochs;
+  for (int k = 1; k <= setup::kSteps; k += k < 50 ? 1 : 10) epochs.push_back(k);
+  return epochs;
+}
+
 }  // namespace
 
 Artifact estimator_efficiency(const ReproduceOptions& options) {
@@ -307,59 +320,92 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
   std::vector<double> sigma_column, runs, k_final, rmse_position, rmse_position_se, crlb_position,
       position_ratio, position_ratio_se, rmse_velocity, crlb_velocity, velocity_ratio, anees,
       anees_lower, anees_upper, outside_band, diverged_final, ever_diverged, ratio_k10, ratio_k50,
-      settled_k;
-  for (const std::string& policy : policies) {
-    for (double sigma_hat : sigma_hats) {
-      Scenario scenario = fig3_scenario(policy);
-      scenario.sensor = SensorModel::from_sigma_hat(sigma_hat, kStandoffM, kBearingSigmaRad);
-      for (const EstimatorCase& c : cases) {
-        report(options,
-               fmt::format("estimators: {} at sigma_hat {} ({}, {} init)", policy, sigma_hat,
-                           estimator_name(c.kind), initialisation_name(c.init)));
-        MonteCarloOptions mc;
-        mc.runs = c.mle ? options.mle_runs : options.estimator_runs;
-        mc.seed = kEstimatorSeed;  // the same draws for every estimator: common random numbers
-        mc.estimator.kind = c.kind;
-        mc.estimator.init = c.init;
-        const MonteCarloResult r = run_monte_carlo(scenario, mc);
-        const Eigen::Index last = r.epoch.size() - 1;
-        const Eigen::VectorXd ratio = r.rmse_position_m.cwiseQuotient(r.crlb_position_m);
-        Eigen::Index settled = last + 1;
-        while (settled > 0 &&
-               ratio(settled - 1) <= kSettledRatio + 3.0 * r.rmse_position_se_m(settled - 1) /
-                                                         r.crlb_position_m(settled - 1)) {
-          --settled;
-        }
-        int outside = 0;
-        for (Eigen::Index j = 0; j <= last; ++j) {
-          outside += !(r.anees(j) >= r.anees_lower_95(j) && r.anees(j) <= r.anees_upper_95(j));
-        }
-        policy_column.push_back(policy);
-        sigma_column.push_back(sigma_hat);
-        estimator_column.emplace_back(estimator_name(c.kind));
-        init_column.emplace_back(initialisation_name(c.init));
-        runs.push_back(static_cast<double>(mc.runs));
-        k_final.push_back(r.epoch(last));
-        rmse_position.push_back(r.rmse_position_m(last));
-        rmse_position_se.push_back(r.rmse_position_se_m(last));
-        crlb_position.push_back(r.crlb_position_m(last));
-        position_ratio.push_back(ratio(last));
-        position_ratio_se.push_back(r.rmse_position_se_m(last) / r.crlb_position_m(last));
-        rmse_velocity.push_back(r.rmse_velocity_mps(last));
-        crlb_velocity.push_back(r.crlb_velocity_mps(last));
-        velocity_ratio.push_back(r.rmse_velocity_mps(last) / r.crlb_velocity_mps(last));
-        anees.push_back(r.anees(last));
-        anees_lower.push_back(r.anees_lower_95(last));
-        anees_upper.push_back(r.anees_upper_95(last));
-        outside_band.push_back(outside);
-        diverged_final.push_back(static_cast<double>(r.runs_diverged_final));
-        ever_diverged.push_back(static_cast<double>(r.runs_ever_diverged));
-        ratio_k10.push_back(ratio(std::min<Eigen::Index>(9, last)));
-        ratio_k50.push_back(ratio(std::min<Eigen::Index>(49, last)));
-        settled_k.push_back(settled <= last ? static_cast<double>(r.epoch(settled))
-                                            : std::numeric_limits<double>::quiet_NaN());
-      }
+      settled_k, scored;
+  // The 36 Monte Carlo studies are independent: run them on options.threads threads (each
+  // study on one; the MLE's, the costliest, first), store each in its slot, and assemble the
+  // rows in a fixed order, so the table does not depend on the thread count.
+  struct Study {
+    std::string policy;
+    double sigma_hat;
+    EstimatorCase estimator;
+  };
+  std::vector<Study> studies;
+  for (const std::string& policy : policies)
+    for (double sigma_hat : sigma_hats)
+      for (const EstimatorCase& c : cases) studies.push_back({policy, sigma_hat, c});
+  std::vector<std::size_t> order(studies.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_partition(order.begin(), order.end(),
+                        [&](std::size_t i) { return studies[i].estimator.mle; });
+  std::vector<MonteCarloResult> results(studies.size());
+  setup::Progress progress(options, studies.size());
+  progress.message(
+      fmt::format("estimators: {} Monte Carlo studies ({} EKF runs, {} MLE runs each) "
+                  "on {} thread(s)",
+                  studies.size(), options.estimator_runs, options.mle_runs,
+                  resolve_thread_count(options.threads)));
+  parallel_for(order.size(), options.threads, [&](std::size_t j) {
+    const Study& study = studies[order[j]];
+    Scenario scenario = fig3_scenario(study.policy);
+    scenario.sensor = SensorModel::from_sigma_hat(study.sigma_hat, kStandoffM, kBearingSigmaRad);
+    MonteCarloOptions mc;
+    mc.runs = study.estimator.mle ? options.mle_runs : options.estimator_runs;
+    mc.seed = kEstimatorSeed;  // the same draws for every estimator: common random numbers
+    mc.estimator.kind = study.estimator.kind;
+    mc.estimator.init = study.estimator.init;
+    if (study.estimator.mle) mc.evaluated_epochs = mle_scored_epochs();
+    results[order[j]] = run_monte_carlo(scenario, mc);
+    progress.item_done();
+  });
+  for (std::size_t index = 0; index < studies.size(); ++index) {
+    const std::string& policy = studies[index].policy;
+    const double sigma_hat = studies[index].sigma_hat;
+    const EstimatorCase& c = studies[index].estimator;
+    const MonteCarloResult& r = results[index];
+    const long long run_count = c.mle ? options.mle_runs : options.estimator_runs;
+    const Eigen::Index last = r.epoch.size() - 1;
+    const Eigen::VectorXd ratio = r.rmse_position_m.cwiseQuotient(r.crlb_position_m);
+    // The row of epoch k (or of the last scored epoch before it).
+    const auto row_of = [&](int k) {
+      Eigen::Index row = 0;
+      while (row < last && r.epoch(row + 1) <= k) ++row;
+      return row;
+    };
+    Eigen::Index settled = last + 1;
+    while (settled > 0 &&
+           ratio(settled - 1) <= kSettledRatio + 3.0 * r.rmse_position_se_m(settled - 1) /
+                                                     r.crlb_position_m(settled - 1)) {
+      --settled;
     }
+    int outside = 0;
+    for (Eigen::Index j = 0; j <= last; ++j) {
+      outside += !(r.anees(j) >= r.anees_lower_95(j) && r.anees(j) <= r.anees_upper_95(j));
+    }
+    policy_column.push_back(policy);
+    sigma_column.push_back(sigma_hat);
+    estimator_column.emplace_back(estimator_name(c.kind));
+    init_column.emplace_back(initialisation_name(c.init));
+    runs.push_back(static_cast<double>(run_count));
+    k_final.push_back(r.epoch(last));
+    rmse_position.push_back(r.rmse_position_m(last));
+    rmse_position_se.push_back(r.rmse_position_se_m(last));
+    crlb_position.push_back(r.crlb_position_m(last));
+    position_ratio.push_back(ratio(last));
+    position_ratio_se.push_back(r.rmse_position_se_m(last) / r.crlb_position_m(last));
+    rmse_velocity.push_back(r.rmse_velocity_mps(last));
+    crlb_velocity.push_back(r.crlb_velocity_mps(last));
+    velocity_ratio.push_back(r.rmse_velocity_mps(last) / r.crlb_velocity_mps(last));
+    anees.push_back(r.anees(last));
+    anees_lower.push_back(r.anees_lower_95(last));
+    anees_upper.push_back(r.anees_upper_95(last));
+    outside_band.push_back(outside);
+    scored.push_back(static_cast<double>(r.epoch.size()));
+    diverged_final.push_back(static_cast<double>(r.runs_diverged_final));
+    ever_diverged.push_back(static_cast<double>(r.runs_ever_diverged));
+    ratio_k10.push_back(ratio(row_of(10)));
+    ratio_k50.push_back(ratio(row_of(50)));
+    settled_k.push_back(settled <= last ? static_cast<double>(r.epoch(settled))
+                                        : std::numeric_limits<double>::quiet_NaN());
   }
   Table table;
   table.add("policy", policy_column)
@@ -384,7 +430,8 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
       .add("runs_ever_diverged", ever_diverged)
       .add("position_ratio_k10", ratio_k10)
       .add("position_ratio_k50", ratio_k50)
-      .add("settled_k", settled_k);
+      .add("settled_k", settled_k)
+      .add("epochs_scored", scored);
   nlohmann::json record = moving_setup_record();
   record["initial_states"] = {{{"position_m", {300.0, 0.0}}, {"heading_rad", 1.05}},
                               {{"position_m", {0.0, 300.0}}, {"heading_rad", 3.14}}};
@@ -401,6 +448,9 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
        "Gauss-Newton with step halving over epochs 1..k, warm-started; measurement "
        "init"}};
   record["divergence"] = "position error > 5 sqrt(trace CRLB_pos,k), or not finite";
+  record["epochs_scored"] = {
+      {"ekf", "every epoch 1..450"},
+      {"mle", "every epoch to 50, then every 10th to 450 (the MLE is solved only there)"}};
   record["settled_k"] = fmt::format(
       "first epoch from which RMSE_pos / sqrt(CRLB_pos) stays <= {} + 3 standard errors (nan: "
       "never)",

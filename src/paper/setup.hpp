@@ -3,8 +3,13 @@
 // noise. Internal to src/paper/ (the public scenario of Fig. 3 is paper::fig3_scenario()).
 #pragma once
 
+#include <cstddef>
+#include <mutex>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <string>
+
+#include "standoff/paper/artifacts.hpp"
 
 namespace standoff::paper::setup {
 
@@ -19,5 +24,31 @@ inline constexpr double kBearingSigmaRad = 1.0 * kDegree;  // σ_θ
 // default aircraft's speed and limits, Δt, the steps, the target model, J₀ of Eq. 36, σ_θ and
 // σ_R = r_min σ_θ / σ̂); each artifact adds its own keys. Defined in moving_target_artifacts.cpp.
 nlohmann::json moving_target_record();
+
+// The progress of one artifact's computation, reported through ReproduceOptions (messages and
+// the fraction done); safe to call from the worker threads of parallel_for (one call at a time).
+class Progress {
+ public:
+  Progress(const ReproduceOptions& options, std::size_t total_items)
+      : options_(options), total_(total_items) {}
+  void message(const std::string& text) {
+    if (!options_.progress) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    options_.progress(text);
+  }
+  // One of the artifact's total_items items is done.
+  void item_done() {
+    if (!options_.fraction_done || total_ == 0) return;
+    const std::lock_guard<std::mutex> lock(mutex_);
+    ++done_;
+    options_.fraction_done(static_cast<double>(done_) / static_cast<double>(total_));
+  }
+
+ private:
+  const ReproduceOptions& options_;
+  std::size_t total_;
+  std::size_t done_ = 0;
+  std::mutex mutex_;
+};
 
 }  // namespace standoff::paper::setup

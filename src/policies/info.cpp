@@ -69,23 +69,24 @@ struct Candidate {
   std::vector<Eigen::Matrix2d> measurements;  // λ^{j−1} M_j per horizon step (noise path)
 };
 
-// log det of a symmetric positive definite J, scaled to unit diagonal first (so that the prior's
-// 1000² m² and a centimetre range sensor do not fail the factorisation); −inf when not PD.
-double scaled_log_det(const SmallMatrix& information) {
-  const Eigen::Index n = information.rows();
-  Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1> scale(n);
+// log det of a symmetric positive definite J (N×N, N = 2 or 4), scaled to unit diagonal first
+// (so that the prior's 1000² m² and a centimetre range sensor do not fail the factorisation);
+// −inf when not PD. Fixed-size: the joint search evaluates it for every combination.
+template <int N>
+double scaled_log_det(const Eigen::Matrix<double, N, N>& information) {
+  Eigen::Matrix<double, N, 1> scale;
   double log_det = 0.0;
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (int i = 0; i < N; ++i) {
     const double diagonal = information(i, i);
     if (!(diagonal > 0.0)) return -std::numeric_limits<double>::infinity();
     scale(i) = 1.0 / std::sqrt(diagonal);
     log_det += std::log(diagonal);
   }
-  const SmallMatrix scaled = scale.asDiagonal() * information * scale.asDiagonal();
-  const Eigen::LLT<SmallMatrix> factor(scaled);
+  const Eigen::Matrix<double, N, N> scaled = scale.asDiagonal() * information * scale.asDiagonal();
+  const Eigen::LLT<Eigen::Matrix<double, N, N>> factor(scaled);
   if (factor.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
   const auto& lower = factor.matrixLLT();
-  for (Eigen::Index i = 0; i < n; ++i) {
+  for (int i = 0; i < N; ++i) {
     const double pivot = lower(i, i);
     // The singularity rule of criteria.hpp (scaled pivot of LDLᵀ, here squared Cholesky pivot).
     if (!(pivot * pivot > 1e-12)) return -std::numeric_limits<double>::infinity();
@@ -95,13 +96,13 @@ double scaled_log_det(const SmallMatrix& information) {
 }
 
 // −trace (J⁻¹)_pos, −inf when J is not positive definite.
-double negative_position_trace(const SmallMatrix& information) {
-  const Eigen::LLT<SmallMatrix> factor(information);
+template <int N>
+double negative_position_trace(const Eigen::Matrix<double, N, N>& information) {
+  const Eigen::LLT<Eigen::Matrix<double, N, N>> factor(information);
   if (factor.info() != Eigen::Success) return -std::numeric_limits<double>::infinity();
   double trace = 0.0;
   for (int axis = 0; axis < 2; ++axis) {
-    Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1> unit =
-        Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 4, 1>::Zero(information.rows());
+    Eigen::Matrix<double, N, 1> unit = Eigen::Matrix<double, N, 1>::Zero();
     unit(axis) = 1.0;
     trace += unit.dot(factor.solve(unit));
   }
@@ -326,9 +327,20 @@ class InfoPolicy final : public Policy {
       candidate.measurements[static_cast<std::size_t>(j - 1)] += measurement;
       return;
     }
+    // The top rows of Φ^{−m} are [A B] (B only for the 4-state model): the congruence
+    // [A B]ᵀ M [A B] in 2×2 blocks.
     const SmallMatrix& power = inverse_powers_[static_cast<std::size_t>(total_steps() - j)];
-    const auto rows = power.topRows(2);
-    candidate.contribution.noalias() += rows.transpose() * measurement * rows;
+    const Eigen::Matrix2d a = power.topLeftCorner<2, 2>();
+    const Eigen::Matrix2d ma = measurement * a;
+    candidate.contribution.topLeftCorner<2, 2>().noalias() += a.transpose() * ma;
+    if (dimension_ == 4) {
+      const Eigen::Matrix2d b = power.topRightCorner<2, 2>();
+      const Eigen::Matrix2d cross = a.transpose() * (measurement * b);
+      candidate.contribution.topRightCorner<2, 2>() += cross;
+      candidate.contribution.bottomLeftCorner<2, 2>() += cross.transpose();
+      candidate.contribution.bottomRightCorner<2, 2>().noalias() +=
+          b.transpose() * (measurement * b);
+    }
   }
 
   // Constraint tiers, per aircraft (the constraints are separable): candidates meeting the
@@ -351,19 +363,29 @@ class InfoPolicy final : public Policy {
   }
 
   double score(const SmallMatrix& information) const {
-    return criterion_ == Criterion::a_optimal ? negative_position_trace(information)
-                                              : scaled_log_det(information);
+    if (information.rows() == 4) return score_fixed<4>(information);
+    return score_fixed<2>(information);
+  }
+  template <int N>
+  double score_fixed(const Eigen::Matrix<double, N, N>& information) const {
+    return criterion_ == Criterion::a_optimal ? negative_position_trace<N>(information)
+                                              : scaled_log_det<N>(information);
+  }
+
+  // Without process noise: the criterion of base + Σ_i the chosen contributions, in fixed size.
+  template <int N>
+  double sum_and_score(const SmallMatrix& base, const std::vector<int>& choice) const {
+    Eigen::Matrix<double, N, N> total = base;
+    for (std::size_t i = 0; i < choice.size(); ++i)
+      total += candidates_[i][static_cast<std::size_t>(choice[i])].contribution;
+    return score_fixed<N>(total);
   }
 
   // The predicted criterion of the team choosing candidate choice[i] for aircraft i.
   double evaluate(const InformationFilter& filter, const SmallMatrix& base,
                   const std::vector<int>& choice) {
-    if (!noise_) {
-      SmallMatrix total = base;
-      for (std::size_t i = 0; i < choice.size(); ++i)
-        total += candidates_[i][static_cast<std::size_t>(choice[i])].contribution;
-      return score(total);
-    }
+    if (!noise_)
+      return dimension_ == 4 ? sum_and_score<4>(base, choice) : sum_and_score<2>(base, choice);
     // With process noise the prediction is not linear in J: run the exact recursion.
     InformationFilter rollout = filter;
     for (int j = 0; j < total_steps(); ++j) {

@@ -13,7 +13,7 @@ import sys
 # top-level headers. io/ is split: its table headers sit below paper, the scenario-file reader on
 # top.
 LAYERS = {
-    "error": 0, "version": 0,
+    "error": 0, "version": 0, "parallel": 0,
     "kinematics": 1, "sensing": 1,
     "information": 2,
     "guidance": 3,

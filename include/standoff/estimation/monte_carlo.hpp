@@ -42,6 +42,11 @@ struct MonteCarloOptions {
   // happens with probability Pr(χ²₁ > 25) = 5.7e-7 at most (all the bound's position variance
   // in one direction; e^{−12.5}·… far less when it is spread), so a diverged run is not bad luck.
   double divergence_factor = 5.0;
+  // The epochs at which every run's estimate is asked for and scored, increasing, in 1..K (the
+  // last epoch is always scored); empty: every epoch. The result then has one element per
+  // scored epoch. For the batch MLE, which solves when asked (O(k) per solve), this is what a
+  // study costs; a closed loop that steers on the estimate scores every epoch.
+  std::vector<int> evaluated_epochs;
   // Called with the number of runs done after every chunk of 64 (from worker threads, one call
   // at a time).
   std::function<void(long long runs_done)> progress;
@@ -51,7 +56,8 @@ struct MonteCarloOptions {
   void validate() const;  // InputError naming "runs", "threads", "divergence_factor"
 };
 
-// Per epoch k = 1..K (element j is epoch j + 1).
+// Per scored epoch (element j is epoch epoch(j): every k = 1..K unless evaluated_epochs says
+// otherwise).
 struct MonteCarloResult {
   long long runs = 0;
   int dimension = 4;

@@ -20,11 +20,16 @@ struct ReproduceOptions {
   int settling_grid_points = 21;  // fig9 settling grid per axis (2 … 401)
   // estimators: Monte Carlo runs per (policy, σ̂) of each EKF initialisation, and of the batch
   // MLE (O(k) per epoch, so ~50× the EKF's cost per run). Standard errors: docs/estimation.md.
-  int estimator_runs = 1000;  // 10 … 1000000
-  int mle_runs = 100;         // 10 … 1000000
-  int info_sigma_points = 41;     // info_*: σ̂ samples of the info comparison (2 … 401)
-  // Called with a short progress message for long computations (may be empty).
+  int estimator_runs = 1000;   // 10 … 1000000
+  int mle_runs = 100;          // 10 … 1000000
+  int info_sigma_points = 41;  // info_*: σ̂ samples of the info comparison (2 … 401)
+  // Worker threads for the costly artifacts (estimators, info): 0 = the hardware's. Every
+  // result is the same for any thread count (each item is computed alone and stored in order).
+  int threads = 0;  // 0 … 256
+  // Called with a short progress message for long computations (may be empty), and with the
+  // fraction of the current artifact's work done (may be empty); one call at a time.
   std::function<void(const std::string&)> progress;
+  std::function<void(double)> fraction_done;
 
   void validate() const;  // InputError naming the option (--surface-points, ...)
 };
@@ -32,6 +37,9 @@ struct ReproduceOptions {
 struct ArtifactInfo {
   std::string name;         // "fig5"
   std::string description;  // one line for --help
+  // Its computation's typical CPU time at the default options (s, measured by
+  // bench/reproduce_bench.cpp); only for the overall progress and time left of `reproduce`.
+  double typical_cpu_s = 0.1;
 };
 
 // Sec. V.A set-up: aircraft 1 orbits a static target at r_min with angular step v T_s / r_min
