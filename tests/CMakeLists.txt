@@ -55,6 +55,9 @@ foreach(module IN LISTS STANDOFF_TEST_MODULES)
   target_link_libraries(${target} PRIVATE standoff_test_support standoff_fuzz_contracts
                         standoff_warnings)
   target_compile_definitions(${target} PRIVATE ${STANDOFF_TEST_DEFINITIONS})
+  # The code under test is the library, built with the build type's flags (-O3 in Release); the
+  # test code itself compiles at -O1, ~40 % less CPU per test file (docs/testing.md).
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
   if(STANDOFF_TEST_PCH)
     target_precompile_headers(${target} REUSE_FROM standoff_test_pch)
   endif()
