@@ -22,13 +22,24 @@ class MeasuredChannels {
     const MeasurementChannel* channel = nullptr;
     int index = 0;  // Channel index: the entry of Observation::value
     double sigma = 0.0;
+    // The channel's declarations, read once (the estimators' inner loops test them).
+    Channel id = Channel::range;
+    bool angular = false;
+    bool uses_velocity = false;
+    bool slant_dependent_noise = false;
   };
   explicit MeasuredChannels(const SensorModel& sensor) : limits_(sensor.limits) {
     for (const MeasurementChannel* channel : measurement_channels()) {
       const double sigma = channel->sigma(sensor);
       if (!std::isfinite(sigma)) continue;
       entries_[static_cast<std::size_t>(count_++)] =
-          Entry{channel, static_cast<int>(channel->channel()), sigma};
+          Entry{channel,
+                static_cast<int>(channel->channel()),
+                sigma,
+                channel->channel(),
+                channel->angular(),
+                channel->uses_velocity(),
+                channel->noise_depends_on_slant(sensor.limits)};
     }
   }
   std::span<const Entry> entries() const {
@@ -36,6 +47,7 @@ class MeasuredChannels {
   }
   // σ of the entry at the (estimated) slant range.
   double sigma_at(const Entry& entry, double slant_m) const {
+    if (!entry.slant_dependent_noise) return entry.sigma;
     return entry.channel->sigma_at(entry.sigma, limits_, slant_m);
   }
 
@@ -46,9 +58,10 @@ class MeasuredChannels {
 };
 
 // Innovation z_c − h_c, with an angle's difference wrapped to (−π, π].
-inline double innovation(const MeasurementChannel& channel, double measured, double predicted) {
+inline double innovation(const MeasuredChannels::Entry& entry, double measured,
+                         double predicted) {
   const double difference = measured - predicted;
-  return channel.angular() ? wrap_angle_rad(difference) : difference;
+  return entry.angular ? wrap_angle_rad(difference) : difference;
 }
 
 // h_c and ∂h_c/∂x of every measured channel of one observation at the target position (the

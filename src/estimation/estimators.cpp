@@ -136,7 +136,7 @@ std::optional<PositionFix> position_fix(const EstimationProblem& problem,
         if (!std::isfinite(measured)) continue;
         const ChannelPrediction& h = predicted.channel[static_cast<std::size_t>(entry.index)];
         const double sigma = channels.sigma_at(entry, predicted.slant_m);
-        const double r = detail::innovation(*entry.channel, measured, h.value) / sigma;
+        const double r = detail::innovation(entry, measured, h.value) / sigma;
         const Eigen::RowVector2d a = h.jacobian.head<2>() / sigma;
         normal += a.transpose() * a;
         gradient += a.transpose() * r;

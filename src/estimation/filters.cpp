@@ -136,11 +136,11 @@ class ExtendedKalmanFilter final : public KalmanFilterBase<D> {
         if (!std::isfinite(measured)) continue;
         const ChannelPrediction& h = predicted.channel[static_cast<std::size_t>(entry.index)];
         const double sigma = this->channels_.sigma_at(entry, predicted.slant_m);
-        const double innovation_at_prediction = innovation(*entry.channel, measured, h.value);
+        const double innovation_at_prediction = innovation(entry, measured, h.value);
         // A channel that depends on the position only has h = [j, 0]: every product with h
         // uses its two position entries (the zero terms it skips add exactly 0, so the result
         // is bit-identical to the full 1×D products).
-        if (entry.channel->uses_velocity()) {
+        if (entry.uses_velocity) {
           scalar_update<D>(h.jacobian.template head<D>(), innovation_at_prediction, sigma * sigma,
                            predicted_state);
         } else {
@@ -224,7 +224,7 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
           const MeasuredChannels::Entry& entry = *channels[static_cast<std::size_t>(row)];
           const double value = p.channel[static_cast<std::size_t>(entry.index)].value;
           const double centre_value = centre.channel[static_cast<std::size_t>(entry.index)].value;
-          z(row, i) = entry.channel->angular() ? centre_value + wrap_angle_rad(value - centre_value)
+          z(row, i) = entry.angular ? centre_value + wrap_angle_rad(value - centre_value)
                                                : value;
         }
       }
@@ -242,7 +242,7 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
         const MeasuredChannels::Entry& entry = *channels[static_cast<std::size_t>(row)];
         const double sigma = this->channels_.sigma_at(entry, centre.slant_m);
         pzz(row, row) += sigma * sigma;
-        nu(row) = innovation(*entry.channel, o.value(entry.index), mean(row));
+        nu(row) = innovation(entry, o.value(entry.index), mean(row));
       }
       const Eigen::LLT<MeasurementMatrix> pzz_factor(pzz);
       if (pzz_factor.info() != Eigen::Success) continue;

@@ -51,6 +51,7 @@ class BatchMle final : public Estimator {
     prior_covariance_ = problem_.prior_covariance.topLeftCorner<D, D>();
     started_ = problem_.has_prior && settings_.init == Initialisation::prior;
     covariance_valid_ = false;
+    solved_ = true;  // nothing to solve before the first epoch
     epoch_ = 0;
   }
 
@@ -68,10 +69,11 @@ class BatchMle final : public Estimator {
       theta_.template head<2>() = fix->position_m;  // velocity: the prior mean's, predicted
       started_ = true;
     }
-    solve();
+    solved_ = false;  // solved when the estimate is asked for (a study may skip epochs)
   }
 
   Estimate estimate() const override {
+    if (started_ && !solved_) solve();
     Estimate out;
     out.state.head<D>() = theta_;
     if (started_) {
@@ -111,13 +113,13 @@ class BatchMle final : public Estimator {
       for (const MeasuredChannels::Entry& entry : channels_.entries()) {
         double predicted = 0.0;
         Eigen::Matrix<double, 1, 4> jacobian = Eigen::Matrix<double, 1, 4>::Zero();
-        if (entry.channel->channel() == Channel::range) {
+        if (entry.id == Channel::range) {
           predicted = slant;
           jacobian.head<2>() = -d.transpose() / slant;
-        } else if (entry.channel->channel() == Channel::bearing) {
+        } else if (entry.id == Channel::bearing) {
           predicted = std::atan2(d.y(), d.x());
           jacobian.head<2>() << d.y() / rho2, -d.x() / rho2;
-        } else if (entry.channel->channel() == Channel::elevation) {
+        } else if (entry.id == Channel::elevation) {
           const double rho = std::sqrt(rho2);
           predicted = std::atan2(dh, rho);
           jacobian.head<2>() = (dh / (slant2 * rho)) * d.transpose();
@@ -128,13 +130,13 @@ class BatchMle final : public Estimator {
           jacobian = h.jacobian;
         }
         const double sigma = channels_.sigma_at(entry, slant);
-        const double r = innovation(*entry.channel, o.value(entry.index), predicted) / sigma;
+        const double r = innovation(entry, o.value(entry.index), predicted) / sigma;
         Eigen::Matrix<double, 1, D> a;
         a.template head<2>() = jacobian.head<2>() / sigma;
         if constexpr (D == 4) {
           // ∂h/∂θ_v = τ ∂h/∂p + ∂h/∂v (the channel's own velocity columns, if any).
           a.template tail<2>() = tau * a.template head<2>();
-          if (entry.channel->uses_velocity()) a.template tail<2>() += jacobian.tail<2>() / sigma;
+          if (entry.uses_velocity) a.template tail<2>() += jacobian.tail<2>() / sigma;
         }
         normal.noalias() += a.transpose() * a;
         gradient.noalias() += a.transpose() * r;
@@ -156,7 +158,9 @@ class BatchMle final : public Estimator {
     return cost;
   }
 
-  void solve() {
+  // Gauss–Newton over epochs 1..k from the warm start θ (the last solution, predicted to k).
+  void solve() const {
+    solved_ = true;
     Matrix normal;
     Vector gradient;
     Vector previous = theta_, step = Vector::Zero();
@@ -198,11 +202,14 @@ class BatchMle final : public Estimator {
   std::vector<Observation> observations_;
   std::vector<int> epochs_;
   Vector prior_mean_ = Vector::Zero();
-  Vector theta_ = Vector::Zero();
+  // The solution and its covariance are computed lazily by estimate() (the MLE is O(k) per
+  // epoch, so a Monte Carlo study that evaluates few epochs solves only at those).
+  mutable Vector theta_ = Vector::Zero();
   Matrix prior_covariance_ = Matrix::Zero();
-  Matrix covariance_ = Matrix::Zero();
+  mutable Matrix covariance_ = Matrix::Zero();
   bool started_ = false;
-  bool covariance_valid_ = false;
+  mutable bool solved_ = true;
+  mutable bool covariance_valid_ = false;
   int epoch_ = 0;
 };
 

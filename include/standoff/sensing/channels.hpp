@@ -77,6 +77,11 @@ class MeasurementChannel {
     (void)slant_m;
     return sigma;
   }
+  // Whether sigma_at() depends on the slant range with these limits (default: never).
+  virtual bool noise_depends_on_slant(const SensorLimits& limits) const {
+    (void)limits;
+    return false;
+  }
   // h_c and ∂h_c/∂[p_t, v_t] at the geometry. No checks (the estimators' inner loop): the caller
   // guarantees ρ > 0.
   virtual ChannelPrediction predict(const ChannelGeometry& geometry) const = 0;

@@ -23,6 +23,9 @@ class RangeChannel final : public MeasurementChannel {
     if (limits.range_sigma_exponent == 0.0) return sigma;
     return sigma * std::pow(slant_m / limits.range_sigma_reference_m, limits.range_sigma_exponent);
   }
+  bool noise_depends_on_slant(const SensorLimits& limits) const override {
+    return limits.range_sigma_exponent != 0.0;
+  }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     ChannelPrediction out;
     out.value = geometry.slant_m;
