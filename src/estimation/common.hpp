@@ -58,8 +58,7 @@ class MeasuredChannels {
 };
 
 // Innovation z_c − h_c, with an angle's difference wrapped to (−π, π].
-inline double innovation(const MeasuredChannels::Entry& entry, double measured,
-                         double predicted) {
+inline double innovation(const MeasuredChannels::Entry& entry, double measured, double predicted) {
   const double difference = measured - predicted;
   return entry.angular ? wrap_angle_rad(difference) : difference;
 }

@@ -224,8 +224,7 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
           const MeasuredChannels::Entry& entry = *channels[static_cast<std::size_t>(row)];
           const double value = p.channel[static_cast<std::size_t>(entry.index)].value;
           const double centre_value = centre.channel[static_cast<std::size_t>(entry.index)].value;
-          z(row, i) = entry.angular ? centre_value + wrap_angle_rad(value - centre_value)
-                                               : value;
+          z(row, i) = entry.angular ? centre_value + wrap_angle_rad(value - centre_value) : value;
         }
       }
       if (!z.allFinite()) continue;
