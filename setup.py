@@ -69,8 +69,8 @@ class CMakeBuild(build_ext):
 
 setup(
     version=project_version(),
-    packages=["standoff"],
-    package_dir={"standoff": "python/standoff"},
+    packages=["standoff", "standoff.checks"],
+    package_dir={"standoff": "python/standoff", "standoff.checks": "python/standoff/checks"},
     package_data={"standoff": ["*.json", "bin/standoff"]},
     ext_modules=[Extension("standoff._core", sources=[])],
     cmdclass={"build_ext": CMakeBuild},

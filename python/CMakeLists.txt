@@ -3,12 +3,15 @@
 #   PYTHONPATH=<build>/python /usr/bin/python3 -c "import standoff"
 # works right after the build.
 set(STANDOFF_PYTHON_OUT ${PROJECT_BINARY_DIR}/python/standoff)
-# paper_facts.json (the paper's printed numbers) ships beside the modules that read it.
-file(GLOB STANDOFF_PY_FILES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.py
-     ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.json)
+# paper_facts.json (the paper's printed numbers) ships beside the modules that read it;
+# subpackages (standoff/checks/) are copied with their folder.
+file(GLOB_RECURSE STANDOFF_PY_FILES CONFIGURE_DEPENDS
+     RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/standoff
+     ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.py ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.json)
+list(FILTER STANDOFF_PY_FILES EXCLUDE REGEX "(^|/)(__pycache__|bin)/")
 set(copied)
-foreach(py IN LISTS STANDOFF_PY_FILES)
-  get_filename_component(name ${py} NAME)
+foreach(name IN LISTS STANDOFF_PY_FILES)
+  set(py ${CMAKE_CURRENT_SOURCE_DIR}/standoff/${name})
   add_custom_command(OUTPUT ${STANDOFF_PYTHON_OUT}/${name}
                      COMMAND ${CMAKE_COMMAND} -E copy_if_different ${py} ${STANDOFF_PYTHON_OUT}/${name}
                      DEPENDS ${py} COMMENT "Copying python/standoff/${name}")

@@ -39,7 +39,7 @@ from .checks import (FALLS_SHORT, HOLDS, INFO_SCENARIOS, info_dominance_rows,  #
 from .facts import (CAPTIONS, PAPER_TABLE1, PAPER_TITLE, POLICY_TEXT,  # noqa: F401
                     TABLE1_DECIMALS, TABLE1_QUANTITIES)
 from .tables import ARTIFACTS, FIGURE_ARTIFACTS, Table, load_all, standoff_versions
-from . import attainment
+from .checks import estimators as attainment
 from .document import (Alt, Bold, BulletList, Cell, Code, Details, Document, Figure, Heading,
                        Italic, Line, Verbatim, Paragraph, Table as DocumentTable, Verdict, Why,
                        to_html, to_markdown)

@@ -22,43 +22,65 @@ PACKAGE_PARENT = str(Path(standoff.__file__).resolve().parents[1])  # the packag
 
 
 # -- the import graph, read with ast (lazy imports inside functions count too) -------------------
+def _modules(package_dir: Path, package: str) -> dict[str, Path]:
+    """module name -> source file, subpackages included (``pkg.sub`` is ``sub/__init__.py``)."""
+    out = {}
+    for path in sorted(package_dir.rglob("*.py")):
+        parts = list(path.relative_to(package_dir).with_suffix("").parts)
+        if parts[-1] == "__init__":
+            parts = parts[:-1]
+        out[".".join([package] + parts)] = path
+    return out
+
+
 def import_graph(package_dir: Path, package: str) -> dict[str, set[str]]:
     """module -> the package's modules it imports (anywhere in its source, including inside
-    functions). Modules are ``package`` (its ``__init__``) and ``package.<name>``; compiled
-    modules without a ``.py`` source (``_core``) are left out."""
-    files = {(package if p.stem == "__init__" else f"{package}.{p.stem}"): p
-             for p in sorted(package_dir.glob("*.py"))}
+    functions). Modules are ``package`` (its ``__init__``), ``package.<name>`` and the modules
+    of its subpackages; compiled modules without a ``.py`` source (``_core``) are left out."""
+    files = _modules(package_dir, package)
     graph: dict[str, set[str]] = {}
     for module, path in files.items():
+        here = module if path.stem == "__init__" else module.rsplit(".", 1)[0]
         targets: set[str] = set()
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"), filename=str(path))):
             if isinstance(node, ast.Import):
                 targets.update(alias.name for alias in node.names)
             elif isinstance(node, ast.ImportFrom):
-                if node.level > 1:
-                    raise AssertionError(f"{path.name}: import above the package: "
-                                         f"{ast.unparse(node)}")
-                base = package if node.level == 1 else (node.module or "")
-                if node.level == 1 and node.module:
-                    base = f"{package}.{node.module}"
+                if node.level:
+                    up = here.split(".")
+                    if node.level - 1 >= len(up):
+                        raise AssertionError(f"{path.name}: import above the package: "
+                                             f"{ast.unparse(node)}")
+                    base = ".".join(up[:len(up) - (node.level - 1)])
+                    if node.module:
+                        base = f"{base}.{node.module}"
+                else:
+                    base = node.module or ""
                 for alias in node.names:  # `from . import x`: x is the submodule imported
                     sub = f"{base}.{alias.name}"
                     targets.add(sub if sub in files else base)
+        # importing pkg.sub.x runs pkg.sub too (unless it is a package the importer is in)
+        for target in list(targets):
+            parts = target.split(".")
+            for n in range(2, len(parts)):
+                parent = ".".join(parts[:n])
+                if parent in files and not f"{module}.".startswith(f"{parent}."):
+                    targets.add(parent)
         graph[module] = {t for t in targets if t in files and t != module}
     return graph
 
 
-def all_imports(package_dir: Path) -> dict[str, set[str]]:
-    """file stem -> every top-level module name it imports (``matplotlib``, ``numpy``, ...)."""
+def all_imports(package_dir: Path, package: str = "standoff") -> dict[str, set[str]]:
+    """module -> every top-level module name it imports (``matplotlib``, ``numpy``, ...)."""
     out = {}
-    for path in sorted(package_dir.glob("*.py")):
+    for module, path in _modules(package_dir, package).items():
         names = set()
         for node in ast.walk(ast.parse(path.read_text(encoding="utf-8"))):
             if isinstance(node, ast.Import):
                 names.update(a.name.split(".")[0] for a in node.names)
             elif isinstance(node, ast.ImportFrom) and node.level == 0 and node.module:
                 names.add(node.module.split(".")[0])
-        out[path.stem] = names
+        out[module] = names
     return out
 
 
@@ -93,7 +115,10 @@ def test_no_import_cycle_among_the_package_modules():
     assert not cycles, "import cycle(s): " + "; ".join(" -> ".join(c) for c in cycles)
     # the intended layering: facts, tables <- checks <- figures, report <- render
     assert graph["standoff.facts"] == set()
-    assert graph["standoff.checks"] == {"standoff.facts", "standoff.tables"}
+    # the checks package (one module per artifact) reaches outside itself only facts and tables
+    outside = {t for m, targets in graph.items() if m.split(".")[:2] == ["standoff", "checks"]
+               for t in targets if t.split(".")[:2] != ["standoff", "checks"]}
+    assert outside == {"standoff.facts", "standoff.tables"}
     assert "standoff.figures" not in graph["standoff.report"]
 
 
@@ -115,8 +140,7 @@ def test_the_cycle_finder_finds_cycles(tmp_path):
 
 
 def test_verdict_logic_never_imports_matplotlib_in_its_source():
-    imports = {("standoff" if stem == "__init__" else f"standoff.{stem}"): names
-               for stem, names in all_imports(PACKAGE_DIR).items()}
+    imports = all_imports(PACKAGE_DIR)
     graph = import_graph(PACKAGE_DIR, "standoff")
     for start in ("standoff.facts", "standoff.tables", "standoff.checks", "standoff.report"):
         reach, todo = set(), [start]
