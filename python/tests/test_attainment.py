@@ -97,3 +97,22 @@ def test_a_missing_number_is_not_attained(column):
     table[column] = np.array([math.nan])
     [outcome] = attainment.run_attainment_checks({"estimators": table})
     assert outcome.verdict == attainment.NOT_ATTAINED
+
+
+def test_rows_that_fall_short_say_why_when_the_cause_is_known():
+    """checklist.csv's `why`: the prior-initialised EKF's stated cause on its rows that fall
+    short; attained rows, and other estimators (no single cause), leave it empty."""
+    base = dict(policy="gvf", sigma_hat=1.0, position_ratio_se=0.016)
+    table = _table([dict(base, estimator="ekf", init="prior", position_ratio=5.0),
+                    dict(base, estimator="ekf", init="prior", position_ratio=1.08),
+                    dict(base, estimator="ekf", init="prior", position_ratio=1.0),
+                    dict(base, estimator="mle", init="measurements", position_ratio=5.0)])
+    outcomes = attainment.run_attainment_checks({"estimators": table})
+    assert [o.verdict for o in outcomes] == [attainment.NOT_ATTAINED, attainment.NEARLY,
+                                             attainment.ATTAINED, attainment.NOT_ATTAINED]
+    reason = attainment.WHY[("ekf", "prior")]
+    assert [o.why for o in outcomes] == [reason, reason, "", ""]
+    # the sentence states the cause the report's findings give for these rows
+    findings = " ".join(attainment.findings({"estimators": table}))
+    assert "linearise the measurements about a point ~1000 m from the truth" in findings
+    assert "linearise the measurements about a point ~1000 m from the truth" in reason

@@ -574,3 +574,37 @@ def test_docs_list_every_column():
             assert f"`{column}`" in section, (name, column)
     for column in report.CHECKLIST_COLUMNS:
         assert f"`{column}`" in text
+
+
+# -- one module per artifact ------------------------------------------------------------------------
+def test_a_new_artifacts_checks_are_one_module_and_one_registration(data, tables_of):
+    """A module with CHECKS and WHY, registered by listing it, is graded and explained like the
+    paper's own (here: a made-up artifact "fig6" statement on the real synthetic table)."""
+    import types
+
+    def check_fig6_bounded(tables):
+        top = float(np.max(tables["fig6"]["J_r"]))
+        return Result(f"max Ĵ_r = {top:.3f}", NOT_REPRODUCED if top > 0.5 else REPRODUCED,
+                      "largest Ĵ_r", (top,))
+
+    module = types.ModuleType("fig6_checks")
+    module.CHECKS = (Check("fig6.bounded", "Fig. 6: Ĵ_r ≤ 1/2", "≤ 0.5", "max ≤ 0.5",
+                           (("fig6",),), check_fig6_bounded, "max Ĵ_r"),)
+    module.WHY = {"fig6.bounded": "Ĵ_r reaches 1 as r̂ grows (Eq. 29)."}
+    registered = checks.collect(checks.ARTIFACT_CHECKS + (module,))
+    assert [c.id for c in registered] == CHECK_IDS + ["fig6.bounded"]
+    outcome = run_checks(tables_of(data), registered)[-1]
+    assert outcome.verdict == NOT_REPRODUCED and outcome.why == module.WHY["fig6.bounded"]
+    assert run_checks({}, registered)[-1].verdict == NOT_COMPUTED
+    with pytest.raises(ValueError, match="registered twice: fig6.bounded"):
+        checks.collect((module, module))
+
+
+def test_the_artifact_modules_register_the_checklist_in_report_order():
+    assert checks.CHECKS == checks.collect(checks.ARTIFACT_CHECKS)
+    for module in checks.ARTIFACT_CHECKS:
+        artifact = module.__name__.rsplit(".", 1)[1]
+        # every check of a module grades its artifact (table1's min_range reads fig3 too)
+        assert all(c.id.split(".")[0] == artifact for c in module.CHECKS), artifact
+        assert set(module.WHY) <= {c.id for c in module.CHECKS}, artifact
+    assert checks.WHY == {c.id: c.why for c in checks.CHECKS if c.why}

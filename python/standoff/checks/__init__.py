@@ -51,12 +51,26 @@ from . import grading as _grading
 #: each, exporting CHECKS and WHY.  A new artifact's checks are one module and one entry here.
 ARTIFACT_CHECKS = (sec4, fig5, fig7, fig8, fig9, fig10, fig11, table1)
 
+
+
+def collect(modules) -> tuple[Check, ...]:
+    """The checks of ``modules`` (each with ``CHECKS`` and ``WHY``), in order, each carrying
+    its WHY sentence; an id registered twice is an error."""
+    out: list[Check] = []
+    for module in modules:
+        out += [replace(check, why=module.WHY.get(check.id, "")) for check in module.CHECKS]
+    ids = [c.id for c in out]
+    twice = sorted({i for i in ids if ids.count(i) > 1})
+    if twice:
+        raise ValueError(f"check ids registered twice: {', '.join(twice)}")
+    return tuple(out)
+
+
 #: Why a row is not "reproduced", by check id (every artifact's WHY).
 WHY: dict[str, str] = {key: text for module in ARTIFACT_CHECKS for key, text in module.WHY.items()}
 
 #: Every check of the paper's statements, in report order, each with its WHY sentence.
-CHECKS: tuple[Check, ...] = tuple(replace(check, why=WHY.get(check.id, ""))
-                                  for module in ARTIFACT_CHECKS for check in module.CHECKS)
+CHECKS: tuple[Check, ...] = collect(ARTIFACT_CHECKS)
 
 
 def run_checks(tables, checks=CHECKS):
@@ -68,6 +82,6 @@ def run_checks(tables, checks=CHECKS):
 __all__ = [
     "APPROXIMATELY", "ARTIFACT_CHECKS", "CHECKS", "Check", "MissingDataError", "NOT_COMPUTED",
     "NO_DATA", "CALIBRATED", "NOT_REPRODUCED", "NoData", "Outcome", "REPRODUCED", "Result",
-    "VERDICTS", "WHY", "grade", "grade_inequality", "log_crossing", "run_checks", "summary",
+    "VERDICTS", "WHY", "collect", "grade", "grade_inequality", "log_crossing", "run_checks", "summary",
     "summary_text", "table1_comparison", "worst",
 ]

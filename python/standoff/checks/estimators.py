@@ -33,7 +33,7 @@ from ..tables import Table
 from .grading import Outcome
 
 __all__ = ["ATTAINED", "BELOW", "NEAR_EXCESS", "NEARLY", "NOT_ATTAINED", "SE_FACTOR",
-           "ATTAINMENT_VERDICTS", "TOLERANCE", "attainment_rows", "findings",
+           "ATTAINMENT_VERDICTS", "TOLERANCE", "WHY", "attainment_rows", "findings",
            "run_attainment_checks"]
 
 ATTAINED = "attained"
@@ -55,6 +55,19 @@ _ESTIMATOR_TEXT = {("ekf", "prior"): "EKF, prior init", ("ekf", "measurements"):
                    ("mle", "prior"): "batch MLE (prior start)",
                    ("ukf", "prior"): "UKF, prior init", ("ukf", "measurements"):
                    "UKF, measurement init"}
+
+
+#: Why a row falls short of the bound, by (estimator, init): the cause :func:`findings` states,
+#: as one sentence for the row's ``why`` (the numbers stay in its detail).  Rows of other
+#: estimators that fall short have no single cause and keep an empty ``why``.
+WHY: dict[tuple[str, str], str] = {
+    ("ekf", "prior"): (
+        "Started from x̂₀ drawn from the prior (Eq. 36: 1000 m, 100 m/s), the EKF's first updates "
+        "linearise the measurements about a point ~1000 m from the truth, far outside the "
+        "region where h is close to linear, and the covariance contracts around a wrong "
+        "solution; not the bound's fault: on the same draws the measurement-initialised EKF "
+        "attains it."),
+}
 
 
 def policy_text(p: str) -> str:
@@ -132,6 +145,8 @@ def run_attainment_checks(tables: Mapping[str, Table]) -> list[Outcome]:
                       f"{row['position_ratio_se']:.3f}"),
             verdict=row["verdict"], detail=detail, tolerance=TOLERANCE,
             artifacts=["estimators"],
+            why=(WHY.get((row["estimator"], row["init"]), "")
+                 if row["verdict"] in (NEARLY, NOT_ATTAINED) else ""),
             headline=(row["position_ratio"], row["position_ratio_se"], row["velocity_ratio"],
                       row["anees"], row["epochs_anees_outside_band"],
                       row["runs_diverged_final"])))
