@@ -66,6 +66,35 @@ void require_plausible_positive(double value, std::string_view field, std::strin
   }
 }
 
+std::span<const ErrorKindInfo> error_kinds() {
+  static constexpr ErrorKindInfo kinds[] = {
+      {ErrorKind::input, "InputError", 2, "", "ValueError"},
+      {ErrorKind::infeasible, "InfeasibleError", 2, "", "ValueError"},
+      {ErrorKind::not_yet, "NotYetError", 3, "not yet: ", "NotImplementedError"},
+      {ErrorKind::io, "IoError", 4, "", "OSError"},
+      {ErrorKind::unavailable, "UnavailableError", 5, "not available: ", "RuntimeError"},
+      {ErrorKind::internal, "InternalError", 1, "internal error: ", "RuntimeError"},
+  };
+  return kinds;
+}
+
+ErrorKind error_kind(const std::exception& error) {
+  if (dynamic_cast<const InfeasibleError*>(&error)) return ErrorKind::infeasible;
+  if (dynamic_cast<const NotYetError*>(&error)) return ErrorKind::not_yet;
+  if (dynamic_cast<const IoError*>(&error)) return ErrorKind::io;
+  if (dynamic_cast<const UnavailableError*>(&error)) return ErrorKind::unavailable;
+  if (dynamic_cast<const InternalError*>(&error)) return ErrorKind::internal;
+  if (dynamic_cast<const Error*>(&error)) return ErrorKind::input;  // InputError, or the base
+  return ErrorKind::internal;
+}
+
+const ErrorKindInfo& describe(ErrorKind kind) {
+  for (const ErrorKindInfo& info : error_kinds()) {
+    if (info.kind == kind) return info;
+  }
+  throw InternalError("describe: an ErrorKind without a row in error_kinds()");
+}
+
 std::string format_value(double value) {
   if (std::isnan(value)) return "nan";
   if (std::isinf(value)) return value > 0 ? "inf" : "-inf";

@@ -59,7 +59,7 @@ Runner add_explore_command(CLI::App& app) {
     const std::filesystem::path script = source / "scripts" / "explore.sh";
     std::error_code error;
     if (source.empty() || !std::filesystem::exists(script, error)) {
-      throw NotYetError(
+      throw UnavailableError(
           "standoff explore runs from a build tree of the source (it builds the page with "
           "emscripten there); in a source checkout run: bash scripts/explore.sh");
     }
@@ -69,7 +69,7 @@ Runner add_explore_command(CLI::App& app) {
     for (std::string& argument : arguments) argv.push_back(argument.data());
     argv.push_back(nullptr);
     execvp("bash", argv.data());
-    throw Error(fmt::format("cannot run bash {}: {}", script.string(), std::strerror(errno)));
+    throw UnavailableError(fmt::format("cannot run bash {}: {}", script.string(), std::strerror(errno)));
   };
 }
 

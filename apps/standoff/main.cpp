@@ -41,7 +41,8 @@ int main(int argc, char** argv) {
       "  standoff recommend examples/recommend_survey_pair.toml --out out/rec --horizon-s 300\n\n"
       "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
       "stderr names the field, the value and what is allowed); 3 capability not built yet;\n"
-      "4 rendering failed (the CSV and JSON tables are complete); 1 internal error.\n"
+      "4 a file could not be written or read, or rendering failed (the CSV and JSON tables\n"
+      "are complete); 5 not available in this build (e.g. MPI); 1 internal error (a defect).\n"
       "'standoff SUBCOMMAND --help' explains each subcommand.\n",
       "standoff"};
   app.set_version_flag("--version", std::string(kVersion));
@@ -92,15 +93,10 @@ int main(int argc, char** argv) {
     for (auto& [command, run] : runners) {
       if (command->parsed()) return run();
     }
-  } catch (const NotYetError& error) {
-    cli::print_error(fmt::format("not yet: {}", error.what()));
-    return 3;
-  } catch (const Error& error) {
-    cli::print_error(error.what());
-    return 2;
-  } catch (const std::exception& error) {
-    cli::print_error(fmt::format("internal error: {}", error.what()));
-    return 1;
+  } catch (const std::exception& error) {  // one line; the exit status of its kind
+    const ErrorKindInfo& kind = describe(error_kind(error));
+    cli::print_error(fmt::format("{}{}", kind.message_prefix, error.what()));
+    return kind.exit_status;
   }
   return 0;
 }

@@ -41,7 +41,7 @@ class RunsFile {
   explicit RunsFile(const std::filesystem::path& path)
       : path_(path), temporary_(path.parent_path() / ("." + path.filename().string() + ".part")) {
     stream_.open(temporary_, std::ios::out | std::ios::trunc);
-    if (!stream_) throw Error(fmt::format("cannot write {}", temporary_.string()));
+    if (!stream_) throw IoError(fmt::format("cannot write {}", temporary_.string()));
     stream_ << "run,final_position_error_m,final_velocity_error_mps,final_nees,diverged,"
                "first_diverged_epoch\n";
   }
@@ -60,7 +60,7 @@ class RunsFile {
   void commit() {
     stream_.flush();
     stream_.close();
-    if (!stream_) throw Error(fmt::format("writing {} failed", temporary_.string()));
+    if (!stream_) throw IoError(fmt::format("writing {} failed", temporary_.string()));
     std::filesystem::rename(temporary_, path_);
     committed_ = true;
   }

@@ -54,7 +54,7 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
     for (const auto& candidate : package_candidates()) {
       looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
     }
-    throw Error("cannot find the standoff Python package (looked in " + looked +
+    throw UnavailableError("cannot find the standoff Python package (looked in " + looked +
                 "); rebuild or reinstall, or " + without);
   }
   if (std::getenv("STANDOFF_VERBOSE_PYTHON") != nullptr) {
@@ -75,12 +75,12 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
   const int spawn_error =
       ::posix_spawn(&pid, interpreter.c_str(), nullptr, nullptr, argv.data(), environ);
   if (spawn_error != 0) {
-    throw Error("cannot start " + interpreter + ": " + std::strerror(spawn_error) +
+    throw UnavailableError("cannot start " + interpreter + ": " + std::strerror(spawn_error) +
                 " (set STANDOFF_PYTHON, or " + without + ")");
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) throw Error("waiting for " + interpreter + " failed");
+    if (errno != EINTR) throw IoError("waiting for " + interpreter + " failed");
   }
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return 128 + (WIFSIGNALED(status) ? WTERMSIG(status) : 0);

@@ -23,7 +23,7 @@
 
 #include "commands.hpp"
 #include "standoff/error.hpp"
-#include "sweep.hpp"
+#include "sweep_command.hpp"
 
 namespace standoff::cli {
 namespace {
@@ -43,7 +43,7 @@ void put(std::vector<char>& buffer, const T& value) {
 }
 template <typename T>
 T take(const std::vector<char>& buffer, std::size_t& position) {
-  if (position + sizeof(T) > buffer.size()) throw Error("sweep (MPI): truncated result message");
+  if (position + sizeof(T) > buffer.size()) throw InternalError("sweep (MPI): truncated result message");
   T value;
   std::memcpy(&value, buffer.data() + position, sizeof(T));
   position += sizeof(T);
@@ -76,7 +76,7 @@ std::vector<CaseResult> decode(const std::vector<char>& buffer) {
     result.metrics.resize(take<std::uint32_t>(buffer, position));
     for (double& metric : result.metrics) metric = take<double>(buffer, position);
     const auto length = take<std::uint32_t>(buffer, position);
-    if (position + length > buffer.size()) throw Error("sweep (MPI): truncated result message");
+    if (position + length > buffer.size()) throw InternalError("sweep (MPI): truncated result message");
     result.error.assign(buffer.data() + position, length);
     position += length;
   }

@@ -1,9 +1,16 @@
 #pragma once
-// Errors that reach users. Bad user input throws InputError whose message names the field, the
-// value and what is allowed; a request that is physically impossible (a target that outruns the
-// aircraft, a singular information matrix where an inverse is asked for) throws InfeasibleError.
-// Internal invariants are debug assertions, not exceptions. The CLI turns any standoff::Error into
-// one line on stderr and exit status 2; the Python module raises ValueError with the same text.
+// Errors that reach users, one kind per cause (docs/design.md, "Errors and exit codes", has the
+// table the CLI and the Python module follow):
+//   InputError        bad input: names the field, the value and what is allowed   exit 2  ValueError
+//   InfeasibleError   a physically impossible request (a target that outruns the
+//                     aircraft, a singular matrix where an inverse is asked for)   exit 2  ValueError
+//   NotYetError       a planned capability that is not built yet                   exit 3  NotImplementedError
+//   IoError           a file or the system failed (cannot write, disk full, SQLite) exit 4  OSError
+//   UnavailableError  a capability this build or installation lacks (built
+//                     without MPI, no Python package, no source tree)              exit 5  RuntimeError
+//   InternalError     a broken invariant: a defect of standoff, not of the input   exit 1  RuntimeError
+// Invariants cheap enough to check always throw InternalError; the others are debug assertions.
+// The CLI prints any of them as one line on stderr.
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -33,6 +40,46 @@ class NotYetError : public Error {
  public:
   using Error::Error;
 };
+
+// A capability this build or installation lacks although standoff has it (e.g. MPI when built
+// without it); the message says how to get it.
+class UnavailableError : public Error {
+ public:
+  using Error::Error;
+};
+
+// Reading or writing a file, or a system call, failed; the message names the file.
+class IoError : public Error {
+ public:
+  using Error::Error;
+};
+
+// An invariant of standoff's own code does not hold: a defect to report, never bad input.
+class InternalError : public Error {
+ public:
+  using Error::Error;
+};
+
+// The kinds above as one table: what the CLI prints before the message, its exit status and
+// the Python exception (docs/design.md shows the same table; tests/error checks both).
+enum class ErrorKind { input, infeasible, not_yet, io, unavailable, internal };
+
+struct ErrorKindInfo {
+  ErrorKind kind;
+  std::string_view type_name;         // "InputError", ...
+  int exit_status;                    // of the CLI
+  std::string_view message_prefix;    // printed before the message: "", "not yet: ", ...
+  std::string_view python_exception;  // "ValueError", ...
+};
+
+// Every kind, in the order of the table above.
+std::span<const ErrorKindInfo> error_kinds();
+
+// The kind of an exception: a standoff error by its type (the base Error counts as bad input);
+// anything else (std::logic_error, std::bad_alloc, ...) is a defect, ErrorKind::internal.
+ErrorKind error_kind(const std::exception& error);
+
+const ErrorKindInfo& describe(ErrorKind kind);
 
 // Formats a double for messages: shortest round-trip form, "inf", "-inf", "nan".
 std::string format_value(double value);

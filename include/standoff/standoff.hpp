@@ -1,8 +1,13 @@
 #pragma once
-// Umbrella header: everything a user of the standoff library needs.
+// Umbrella header: every public header of the standoff library (tests/architecture/check_layers.py
+// checks that none is left out).
 #include "standoff/analysis/sensitivity.hpp"
 #include "standoff/error.hpp"
+#include "standoff/estimation/chi_square.hpp"
+#include "standoff/estimation/estimators.hpp"
+#include "standoff/estimation/measurements.hpp"
 #include "standoff/estimation/monte_carlo.hpp"
+#include "standoff/estimation/random.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/basis.hpp"
 #include "standoff/information/criteria.hpp"
@@ -19,6 +24,7 @@
 #include "standoff/scenario.hpp"
 #include "standoff/sensing/sensor_model.hpp"
 #include "standoff/simulation.hpp"
+#include "standoff/studies/recommend.hpp"
 #include "standoff/studies/sweep.hpp"
 #include "standoff/studies/sweep_spec.hpp"
 #include "standoff/version.hpp"

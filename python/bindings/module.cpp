@@ -83,6 +83,32 @@ py::dict table_to_dict(const Table& table) {
 
 }  // namespace standoff::python
 
+namespace {
+
+PyObject* python_exception(standoff::ErrorKind kind) {
+  switch (kind) {
+    case standoff::ErrorKind::input:
+    case standoff::ErrorKind::infeasible: return PyExc_ValueError;
+    case standoff::ErrorKind::not_yet: return PyExc_NotImplementedError;
+    case standoff::ErrorKind::io: return PyExc_OSError;
+    case standoff::ErrorKind::unavailable:
+    case standoff::ErrorKind::internal: return PyExc_RuntimeError;
+  }
+  return PyExc_RuntimeError;
+}
+
+[[noreturn]] void throw_error_of_type(const std::string& type_name, const std::string& message) {
+  if (type_name == "InputError") throw standoff::InputError(message);
+  if (type_name == "InfeasibleError") throw standoff::InfeasibleError(message);
+  if (type_name == "NotYetError") throw standoff::NotYetError(message);
+  if (type_name == "IoError") throw standoff::IoError(message);
+  if (type_name == "UnavailableError") throw standoff::UnavailableError(message);
+  if (type_name == "InternalError") throw standoff::InternalError(message);
+  throw standoff::InputError("type_name", type_name, "must name a standoff error type");
+}
+
+}  // namespace
+
 PYBIND11_MODULE(_core, module) {
   namespace py = pybind11;
   using namespace standoff::python;
@@ -92,17 +118,24 @@ PYBIND11_MODULE(_core, module) {
       "Units: metres, seconds, radians (degrees only where a name ends in _deg).\n"
       "Nondimensional: sigma_hat = r_min*sigma_theta/sigma_R, r_hat = (r - r_min)/r_min,\n"
       "gamma_hat = gamma - pi/2, eta_hat = det J / det J_ideal.\n"
-      "Bad input raises ValueError with the same message as the standoff CLI.";
+      "Bad input raises ValueError with the same message as the standoff CLI; a capability not\n"
+      "built yet NotImplementedError, a file or system failure OSError, a capability this build\n"
+      "lacks or a defect (broken invariant) RuntimeError.";
   module.attr("__version__") = standoff::kVersion;
   py::register_exception_translator([](std::exception_ptr pointer) {
     try {
       if (pointer) std::rethrow_exception(pointer);
-    } catch (const standoff::NotYetError& error) {
-      PyErr_SetString(PyExc_NotImplementedError, error.what());
-    } catch (const standoff::Error& error) {
-      PyErr_SetString(PyExc_ValueError, error.what());
+    } catch (const standoff::Error& error) {  // the Python exception of its kind (error.hpp)
+      PyErr_SetString(python_exception(standoff::error_kind(error)), error.what());
     }
   });
+  // For the tests of that translation: raises the standoff error named `type_name`.
+  module.def(
+      "_raise_error",
+      [](const std::string& type_name, const std::string& message) {
+        throw_error_of_type(type_name, message);
+      },
+      py::arg("type_name"), py::arg("message"));
   bind_sensing(module);
   bind_information(module);
   bind_analysis(module);

@@ -155,3 +155,17 @@ def test_help_is_worth_reading():
     assert "sigma_hat" in _core.__doc__
     assert "m/s" in _core.AircraftLimits.__doc__
     assert "Eq. 28" in _core.eta_hat_d.__doc__
+
+
+@pytest.mark.parametrize("type_name, python_error", [
+    ("InputError", ValueError), ("InfeasibleError", ValueError),
+    ("NotYetError", NotImplementedError), ("IoError", OSError),
+    ("UnavailableError", RuntimeError), ("InternalError", RuntimeError)])
+def test_each_error_kind_raises_its_python_exception(type_name, python_error):
+    """error.hpp's table: the translator raises each kind's exception with the message as is."""
+    with pytest.raises(python_error) as raised:
+        _core._raise_error(type_name, f"a {type_name} message")
+    assert str(raised.value) == f"a {type_name} message"
+    if python_error is RuntimeError:  # not the ValueError of bad input
+        assert not isinstance(raised.value, ValueError)
+

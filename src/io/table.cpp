@@ -44,7 +44,7 @@ std::string temporary_sibling(const std::filesystem::path& path) {
 
 Table& Table::add(std::string name, NumberColumn values) {
   if (!names_.empty() && values.size() != rows()) {
-    throw Error(fmt::format("table column '{}' has {} rows, the table has {}", name, values.size(),
+    throw InternalError(fmt::format("table column '{}' has {} rows, the table has {}", name, values.size(),
                             rows()));
   }
   names_.push_back(std::move(name));
@@ -54,7 +54,7 @@ Table& Table::add(std::string name, NumberColumn values) {
 
 Table& Table::add(std::string name, TextColumn values) {
   if (!names_.empty() && values.size() != rows()) {
-    throw Error(fmt::format("table column '{}' has {} rows, the table has {}", name, values.size(),
+    throw InternalError(fmt::format("table column '{}' has {} rows, the table has {}", name, values.size(),
                             rows()));
   }
   names_.push_back(std::move(name));
@@ -67,10 +67,10 @@ Table& Table::append(const Table& other) {
     *this = other;
     return *this;
   }
-  if (other.names_ != names_) throw Error("table append: the columns differ");
+  if (other.names_ != names_) throw InternalError("table append: the columns differ");
   for (std::size_t c = 0; c < data_.size(); ++c) {
     if (data_[c].index() != other.data_[c].index()) {
-      throw Error(fmt::format("table append: column '{}' changes kind", names_[c]));
+      throw InternalError(fmt::format("table append: column '{}' changes kind", names_[c]));
     }
     std::visit(
         [&](auto& mine) {
@@ -139,13 +139,13 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   {
     std::ofstream stream(temporary, std::ios::binary | std::ios::trunc);
     if (!stream)
-      throw Error(fmt::format("cannot write '{}': cannot create the file", path.string()));
+      throw IoError(fmt::format("cannot write '{}': cannot create the file", path.string()));
     stream.write(contents.data(), static_cast<std::streamsize>(contents.size()));
     stream.flush();
     if (!stream) {
       std::error_code ignored;
       std::filesystem::remove(temporary, ignored);
-      throw Error(fmt::format("cannot write '{}': write failed (disk full?)", path.string()));
+      throw IoError(fmt::format("cannot write '{}': write failed (disk full?)", path.string()));
     }
   }
   std::error_code error;
@@ -153,7 +153,7 @@ void write_file_atomically(const std::filesystem::path& path, const std::string&
   if (error) {
     std::error_code ignored;
     std::filesystem::remove(temporary, ignored);
-    throw Error(fmt::format("cannot write '{}': {}", path.string(), error.message()));
+    throw IoError(fmt::format("cannot write '{}': {}", path.string(), error.message()));
   }
 }
 

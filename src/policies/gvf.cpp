@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "common.hpp"
+#include "policy_helpers.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/policies/registry.hpp"
 

@@ -4,7 +4,7 @@
 // by Eq. 8. Respects the limits.
 #include <algorithm>
 
-#include "common.hpp"
+#include "policy_helpers.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/policies/registry.hpp"
 

@@ -8,7 +8,7 @@
 // = (a × ȧ)/|a|² with ȧ = −ω² r_des e_r.
 #include <cmath>
 
-#include "common.hpp"
+#include "policy_helpers.hpp"
 #include "standoff/policies/registry.hpp"
 
 namespace standoff {

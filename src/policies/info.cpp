@@ -31,7 +31,7 @@
 #include <optional>
 #include <vector>
 
-#include "common.hpp"
+#include "policy_helpers.hpp"
 #include "standoff/error.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/filter.hpp"

@@ -9,7 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "common.hpp"
+#include "policy_helpers.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/policies/registry.hpp"
 

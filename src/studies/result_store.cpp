@@ -30,7 +30,7 @@ class Statement {
  public:
   Statement(sqlite3* db, const std::string& sql) {
     if (sqlite3_prepare_v2(db, sql.c_str(), -1, &statement_, nullptr) != SQLITE_OK) {
-      throw Error(fmt::format("results.sqlite: {} ({})", sqlite3_errmsg(db), sql.substr(0, 80)));
+      throw IoError(fmt::format("results.sqlite: {} ({})", sqlite3_errmsg(db), sql.substr(0, 80)));
     }
   }
   ~Statement() { sqlite3_finalize(statement_); }
@@ -47,7 +47,7 @@ void execute(sqlite3* db, const std::string& sql) {
   if (sqlite3_exec(db, sql.c_str(), nullptr, nullptr, &message) != SQLITE_OK) {
     const std::string text = message != nullptr ? message : "unknown error";
     sqlite3_free(message);
-    throw Error(fmt::format("results.sqlite: {}", text));
+    throw IoError(fmt::format("results.sqlite: {}", text));
   }
 }
 
@@ -148,7 +148,7 @@ ResultStore::ResultStore(const std::filesystem::path& path, const SweepPlan& pla
     sqlite3_bind_text(insert.get(), 1, key.c_str(), -1, SQLITE_TRANSIENT);
     sqlite3_bind_text(insert.get(), 2, value.c_str(), -1, SQLITE_TRANSIENT);
     if (sqlite3_step(insert.get()) != SQLITE_DONE)
-      throw Error("results.sqlite: writing the spec failed");
+      throw IoError("results.sqlite: writing the spec failed");
   }
   execute(db, "COMMIT");
 }
@@ -216,7 +216,7 @@ void ResultStore::write(std::span<const CaseResult> results) {
       }
       sqlite3_bind_double(statement, column++, result.seconds);
       if (sqlite3_step(statement) != SQLITE_DONE) {
-        throw Error(fmt::format("results.sqlite: {}", sqlite3_errmsg(db)));
+        throw IoError(fmt::format("results.sqlite: {}", sqlite3_errmsg(db)));
       }
     }
   } catch (...) {

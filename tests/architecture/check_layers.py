@@ -2,8 +2,10 @@
 """The one-way module order of docs/design.md ("Dependencies"), checked on the sources.
 
 Every `#include "standoff/..."` in include/standoff and src must point at a module at the same or
-a lower layer; peers on one layer (analysis and paper) must not include each other. Exits 1 and
-names each offending include otherwise. Run by CTest (architecture_layers).
+a lower layer; peers on one layer (analysis and paper) must not include each other. Two more rules
+of docs/design.md: no two C++ files of the library and its front ends share a name, and the
+umbrella header standoff/standoff.hpp includes every public header. Exits 1 and names each
+problem otherwise. Run by CTest (architecture_layers).
 """
 import pathlib
 import re
@@ -24,7 +26,7 @@ LAYERS = {
     "analysis": 8,
     "estimation": 8,  # measurement simulation, EKF/UKF/MLE, Monte Carlo (on simulation, tables)
     "paper": 9,  # builds on analysis (Figs. 5-7) and on the tables
-    "io/scenario_file": 10,
+    "io/scenario_file": 10, "io/toml_shim": 10,  # the reader and its toml++ patches
     "studies": 11,  # sweep specs, the sweep executor and its SQLite store, recommend
     "standoff": 12,  # the umbrella header
 }
@@ -37,6 +39,28 @@ def module_of(relative: str) -> str:
     if stem.startswith("io/"):
         return stem
     return path.parts[0] if len(path.parts) > 1 else path.stem
+
+
+#: The folders whose C++ files must have names unique among them all.
+SOURCE_FOLDERS = ("include/standoff", "src", "apps", "python/bindings", "web/src")
+
+
+def duplicate_names(root: pathlib.Path) -> list:
+    seen: dict = {}
+    for folder in SOURCE_FOLDERS:
+        for source in sorted((root / folder).rglob("*.[ch]pp")):
+            seen.setdefault(source.name, []).append(source.relative_to(root).as_posix())
+    return [f"file name {name} is used {len(paths)} times: {', '.join(paths)}"
+            for name, paths in sorted(seen.items()) if len(paths) > 1]
+
+
+def umbrella_omissions(root: pathlib.Path) -> list:
+    base = root / "include" / "standoff"
+    umbrella = base / "standoff.hpp"
+    included = set(re.findall(r'#include\s+"standoff/([^"]+)"', umbrella.read_text()))
+    return [f"{umbrella}: does not include standoff/{header}" for header in
+            (p.relative_to(base).as_posix() for p in sorted(base.rglob("*.hpp")))
+            if header != "standoff.hpp" and header not in included]
 
 
 def main(root: pathlib.Path) -> int:
@@ -61,6 +85,7 @@ def main(root: pathlib.Path) -> int:
                 elif target != own and {own, target} <= PEERS:
                     problems.append(f"{source}:{number}: peers {own} and {target} must not "
                                     "include each other")
+    problems += duplicate_names(root) + umbrella_omissions(root)
     for problem in problems:
         print(problem)
     print(f"{len(problems)} layering problem(s)")

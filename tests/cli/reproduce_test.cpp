@@ -58,6 +58,17 @@ TEST(ReproduceCli, UnwritableFolderIsRejected) {
   EXPECT_THAT(result.output, HasSubstr("--out"));
 }
 
+TEST(ReproduceCli, AFileThatCannotBeWrittenIsAnIoErrorExit4) {
+  // An I/O failure, not bad input: the folder is fine, but fig7.csv's name is taken by a folder,
+  // so the atomic rename of the finished table onto it fails (docs/design.md: exit 4).
+  const auto dir = scratch_directory("io-error");
+  std::filesystem::create_directories(dir / "fig7.csv");
+  const auto result = run_cli("reproduce --no-render --out " + dir.string() + " --only fig7");
+  EXPECT_EQ(result.status, 4) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("cannot write"));
+  EXPECT_THAT(result.output, HasSubstr("fig7.csv"));
+}
+
 TEST(ReproduceCli, MissingOutIsAUsageError) {
   const auto result = run_cli("reproduce --only fig7");
   EXPECT_EQ(result.status, 2);

@@ -11,6 +11,7 @@
 #include <sstream>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 #include "standoff/error.hpp"
 #include "standoff/io/scenario_file.hpp"
@@ -205,7 +206,9 @@ TEST(PolicyRegistry, DocsListEveryKeyOfEveryBuiltInPolicy) {
   std::stringstream contents;
   contents << file.rdbuf();
   const std::string page = contents.str();
-  for (const char* name : {"gvf", "rad", "gvf_rad", "ideal"}) {
+  const std::vector<std::string> names = available_policies();
+  ASSERT_GE(names.size(), 5u) << "the paper's four policies and info";
+  for (const std::string& name : names) {
     EXPECT_THAT(page, HasSubstr(fmt::format("`{}`", name))) << "policy " << name;
     for (const PolicyKey& key : find_policy(name).keys) {
       EXPECT_THAT(page, HasSubstr(fmt::format("| `{}` |", key.name)))

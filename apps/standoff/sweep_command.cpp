@@ -1,6 +1,6 @@
 // `standoff sweep SPEC.toml --out DIR`: a design study over scenario keys, stored in
 // DIR/results.sqlite, exported to DIR/results.csv (docs/sweeps.md).
-#include "sweep.hpp"
+#include "sweep_command.hpp"
 
 #include <fmt/format.h>
 #include <unistd.h>
@@ -174,7 +174,7 @@ Runner add_sweep_command(CLI::App& app) {
 #ifdef STANDOFF_WITH_MPI
       return run_sweep_mpi(a.spec_path, a.out, a.threads, a.resume, show_progress);
 #else
-      throw NotYetError(
+      throw UnavailableError(
           "this standoff was built without MPI (STANDOFF_MPI=OFF); run it without mpirun "
           "(--threads T), or rebuild with libopenmpi-dev installed");
 #endif

@@ -1,5 +1,5 @@
 #pragma once
-// Shared by the serial and the MPI drivers of `standoff sweep` (sweep.cpp, sweep_mpi.cpp).
+// Shared by the serial and the MPI drivers of `standoff sweep` (sweep_command.cpp, sweep_mpi.cpp).
 #include <filesystem>
 #include <memory>
 #include <string>

@@ -1,4 +1,4 @@
-#include "common.hpp"
+#include "policy_helpers.hpp"
 
 #include <fmt/format.h>
 

@@ -15,7 +15,7 @@
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/io/table.hpp"
 #include "standoff/version.hpp"
-#include "sweep.hpp"
+#include "sweep_command.hpp"
 
 namespace standoff::cli {
 namespace {
