@@ -122,6 +122,18 @@ Scenario fig3_scenario(const std::string& policy) {
   return scenario;
 }
 
+namespace {
+// The initial states of fig3_scenario() for the artifacts' JSON records.
+nlohmann::json fig3_initial_states_record() {
+  nlohmann::json states = nlohmann::json::array();
+  for (const AircraftSpec& aircraft : fig3_scenario("gvf").aircraft) {
+    states.push_back({{"position_m", {aircraft.position_m.x(), aircraft.position_m.y()}},
+                      {"heading_rad", aircraft.heading_rad}});
+  }
+  return states;
+}
+}  // namespace
+
 const nlohmann::json& paper_facts() {
   static const nlohmann::json facts = nlohmann::json::parse(
 #include "paper_facts_json.inc"
@@ -165,12 +177,7 @@ std::vector<Artifact> fig3_and_table1(const ReproduceOptions&) {
     paper_max_r2.push_back(paper.max_r2_m);
   }
   nlohmann::json record = moving_setup_record();
-  record["initial_states"] = nlohmann::json::array();
-  for (const AircraftSpec& aircraft : fig3_scenario("gvf").aircraft) {
-    record["initial_states"].push_back(
-        {{"position_m", {aircraft.position_m.x(), aircraft.position_m.y()}},
-         {"heading_rad", aircraft.heading_rad}});
-  }
+  record["initial_states"] = fig3_initial_states_record();
   record["separation_deg"] = 90.0;
   Artifact fig3{"fig3", std::move(trajectories), record};
   fig3.parameters["description"] =
@@ -386,8 +393,7 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
       .add("position_ratio_k50", ratio_k50)
       .add("settled_k", settled_k);
   nlohmann::json record = moving_setup_record();
-  record["initial_states"] = {{{"position_m", {300.0, 0.0}}, {"heading_rad", 1.05}},
-                              {{"position_m", {0.0, 300.0}}, {"heading_rad", 3.14}}};
+  record["initial_states"] = fig3_initial_states_record();
   record["separation_deg"] = 90.0;
   record["policies"] = policies;
   record["sigma_hat"] = sigma_hats;
