@@ -14,7 +14,7 @@ for tool in emcmake emcc node npm; do
   if ! command -v "$tool" >/dev/null; then
     case $tool in emcmake|emcc) package=emscripten ;; node) package=nodejs ;; *) package=npm ;; esac
     echo "build-web: '$tool' not found: install Debian's $package (bash scripts/setup.sh)" >&2
-    exit 3
+    exit 5  # not available here (docs/design.md, "Errors and exit codes")
   fi
 done
 # Debian's emscripten runs its JavaScript optimizer with the system node, which must find

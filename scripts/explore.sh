@@ -24,7 +24,7 @@ if ((build)); then
   bash scripts/build-web.sh "${STANDOFF_WEB_BUILD_DIR:-build-web}"
 elif [[ ! -f "$page/standoff.js" ]]; then
   echo "explore: the page is not built ($page); run without --no-build" >&2
-  exit 3
+  exit 5  # not available here (docs/design.md, "Errors and exit codes")
 fi
 if ((port == 0)); then
   port=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
