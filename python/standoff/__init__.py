@@ -29,12 +29,15 @@ Submodules (imported on demand, so ``import standoff`` stays light):
 * :mod:`standoff.facts`   -- the paper's printed numbers, thresholds and captions (read from
   ``paper_facts.json``, their only copy);
 * :mod:`standoff.tables`  -- CSV + JSON sidecar reading into dicts of NumPy arrays;
-* :mod:`standoff.checks`  -- the checklist of the paper's statements: verdicts (NumPy only);
+* :mod:`standoff.checks`  -- the checklist of the paper's statements: verdicts (NumPy only;
+  a package, one module per artifact);
 * :mod:`standoff.figures` -- one matplotlib figure per paper artifact, ``save_figure``;
-* :mod:`standoff.report`  -- ``report.html``/``.md`` and ``checklist.csv`` (no matplotlib);
+* :mod:`standoff.document` -- a document as plain data, written as HTML or Markdown;
+* :mod:`standoff.report`  -- ``report.html``/``.md`` and ``checklist.csv`` (one document, no
+  matplotlib);
 * :mod:`standoff.render`  -- the command-line entry point.
 
-Imports go one way: facts, tables <- checks <- figures, report <- render.
+Imports go one way: facts, tables <- checks <- figures, report <- render; document <- report.
 
 When the compiled module ``standoff._core`` (pybind11) is present, its names are re-exported
 here; without it the package imports fine and :data:`HAVE_CORE` is ``False``.
