@@ -69,7 +69,8 @@ Runner add_explore_command(CLI::App& app) {
     for (std::string& argument : arguments) argv.push_back(argument.data());
     argv.push_back(nullptr);
     execvp("bash", argv.data());
-    throw UnavailableError(fmt::format("cannot run bash {}: {}", script.string(), std::strerror(errno)));
+    throw UnavailableError(
+        fmt::format("cannot run bash {}: {}", script.string(), std::strerror(errno)));
   };
 }
 

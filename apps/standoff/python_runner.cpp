@@ -55,7 +55,7 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
       looked += (looked.empty() ? "" : ", ") + candidate.lexically_normal().string();
     }
     throw UnavailableError("cannot find the standoff Python package (looked in " + looked +
-                "); rebuild or reinstall, or " + without);
+                           "); rebuild or reinstall, or " + without);
   }
   if (std::getenv("STANDOFF_VERBOSE_PYTHON") != nullptr) {
     std::fprintf(stderr, "standoff: rendering with the Python package in %s\n", root.c_str());
@@ -76,7 +76,7 @@ int run_python_module(const std::string& module, const std::vector<std::string>&
       ::posix_spawn(&pid, interpreter.c_str(), nullptr, nullptr, argv.data(), environ);
   if (spawn_error != 0) {
     throw UnavailableError("cannot start " + interpreter + ": " + std::strerror(spawn_error) +
-                " (set STANDOFF_PYTHON, or " + without + ")");
+                           " (set STANDOFF_PYTHON, or " + without + ")");
   }
   int status = 0;
   while (::waitpid(pid, &status, 0) < 0) {

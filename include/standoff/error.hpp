@@ -1,16 +1,16 @@
 #pragma once
-// Errors that reach users, one kind per cause (docs/design.md, "Errors and exit codes", has the
-// table the CLI and the Python module follow):
-//   InputError        bad input: names the field, the value and what is allowed   exit 2  ValueError
-//   InfeasibleError   a physically impossible request (a target that outruns the
-//                     aircraft, a singular matrix where an inverse is asked for)   exit 2  ValueError
-//   NotYetError       a planned capability that is not built yet                   exit 3  NotImplementedError
-//   IoError           a file or the system failed (cannot write, disk full, SQLite) exit 4  OSError
-//   UnavailableError  a capability this build or installation lacks (built
-//                     without MPI, no Python package, no source tree)              exit 5  RuntimeError
-//   InternalError     a broken invariant: a defect of standoff, not of the input   exit 1  RuntimeError
+// Errors that reach users, one kind per cause; error_kinds() below is the table the CLI and the
+// Python module follow (docs/design.md, "Errors and exit codes", shows it):
+//   InputError        bad input, naming the field, the value and what is allowed: exit 2
+//   InfeasibleError   a physically impossible request (a target that outruns the aircraft, a
+//                     singular matrix where an inverse is asked for): exit 2
+//   NotYetError       a planned capability that is not built yet: exit 3
+//   IoError           a file or the system failed (cannot write, disk full, SQLite): exit 4
+//   UnavailableError  a capability this build or installation lacks (MPI, the Python package,
+//                     a source tree): exit 5
+//   InternalError     a broken invariant, a defect of standoff, never of the input: exit 1
 // Invariants cheap enough to check always throw InternalError; the others are debug assertions.
-// The CLI prints any of them as one line on stderr.
+// The CLI prints any of them as one line on stderr; Python exceptions: see error_kinds().
 #include <span>
 #include <stdexcept>
 #include <string>

@@ -88,11 +88,15 @@ namespace {
 PyObject* python_exception(standoff::ErrorKind kind) {
   switch (kind) {
     case standoff::ErrorKind::input:
-    case standoff::ErrorKind::infeasible: return PyExc_ValueError;
-    case standoff::ErrorKind::not_yet: return PyExc_NotImplementedError;
-    case standoff::ErrorKind::io: return PyExc_OSError;
+    case standoff::ErrorKind::infeasible:
+      return PyExc_ValueError;
+    case standoff::ErrorKind::not_yet:
+      return PyExc_NotImplementedError;
+    case standoff::ErrorKind::io:
+      return PyExc_OSError;
     case standoff::ErrorKind::unavailable:
-    case standoff::ErrorKind::internal: return PyExc_RuntimeError;
+    case standoff::ErrorKind::internal:
+      return PyExc_RuntimeError;
   }
   return PyExc_RuntimeError;
 }

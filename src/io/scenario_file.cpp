@@ -3,10 +3,10 @@
 // keys, missing keys, wrong types, array lengths) and the degree-valued keys; the ranges of
 // everything else are Scenario::validate()'s, so messages match those C++ and Python users get.
 // The format is documented in docs/scenario-files.md.
-
+// clang-format off
 #include "toml_shim.hpp"  // first: it compiles toml++ into this file (header-only)
 #include "standoff/io/scenario_file.hpp"
-
+// clang-format on
 #include <fmt/format.h>
 
 #include <algorithm>

@@ -44,8 +44,8 @@ std::string temporary_sibling(const std::filesystem::path& path) {
 
 Table& Table::add(std::string name, NumberColumn values) {
   if (!names_.empty() && values.size() != rows()) {
-    throw InternalError(fmt::format("table column '{}' has {} rows, the table has {}", name, values.size(),
-                            rows()));
+    throw InternalError(fmt::format("table column '{}' has {} rows, the table has {}", name,
+                                    values.size(), rows()));
   }
   names_.push_back(std::move(name));
   data_.emplace_back(std::move(values));
@@ -54,8 +54,8 @@ Table& Table::add(std::string name, NumberColumn values) {
 
 Table& Table::add(std::string name, TextColumn values) {
   if (!names_.empty() && values.size() != rows()) {
-    throw InternalError(fmt::format("table column '{}' has {} rows, the table has {}", name, values.size(),
-                            rows()));
+    throw InternalError(fmt::format("table column '{}' has {} rows, the table has {}", name,
+                                    values.size(), rows()));
   }
   names_.push_back(std::move(name));
   data_.emplace_back(std::move(values));
