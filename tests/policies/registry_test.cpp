@@ -206,7 +206,8 @@ TEST(PolicyRegistry, DocsListEveryKeyOfEveryBuiltInPolicy) {
   std::stringstream contents;
   contents << file.rdbuf();
   const std::string page = contents.str();
-  const std::vector<std::string> names = available_policies();
+  std::vector<std::string> names = available_policies();
+  std::erase(names, "straight_test");  // registered by a test above; not the library's
   ASSERT_GE(names.size(), 5u) << "the paper's four policies and info";
   for (const std::string& name : names) {
     EXPECT_THAT(page, HasSubstr(fmt::format("`{}`", name))) << "policy " << name;
