@@ -9,6 +9,8 @@ file(GLOB_RECURSE STANDOFF_PY_FILES CONFIGURE_DEPENDS
      RELATIVE ${CMAKE_CURRENT_SOURCE_DIR}/standoff
      ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.py ${CMAKE_CURRENT_SOURCE_DIR}/standoff/*.json)
 list(FILTER STANDOFF_PY_FILES EXCLUDE REGEX "(^|/)(__pycache__|bin)/")
+# checks.py became the package checks/: a build tree from before must not keep the old module.
+file(REMOVE ${STANDOFF_PYTHON_OUT}/checks.py)
 set(copied)
 foreach(name IN LISTS STANDOFF_PY_FILES)
   set(py ${CMAKE_CURRENT_SOURCE_DIR}/standoff/${name})
