@@ -55,6 +55,9 @@ foreach(module IN LISTS STANDOFF_TEST_MODULES)
   target_link_libraries(${target} PRIVATE standoff_test_support standoff_fuzz_contracts
                         standoff_warnings)
   target_compile_definitions(${target} PRIVATE ${STANDOFF_TEST_DEFINITIONS})
+  # The code under test is the library, built with the build type's flags (-O3 in Release); the
+  # test code itself compiles at -O1, ~40 % less CPU per test file (docs/testing.md).
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O1>)
   if(STANDOFF_TEST_PCH)
     target_precompile_headers(${target} REUSE_FROM standoff_test_pch)
   endif()
@@ -85,6 +88,15 @@ if(STANDOFF_BUILD_PYTHON AND NOT STANDOFF_SANITIZE)
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/pip_install.sh ${PROJECT_SOURCE_DIR}
                    ${PROJECT_BINARY_DIR} ${CMAKE_CURRENT_BINARY_DIR}/pip_work)
   set_tests_properties(pip_install PROPERTIES LABELS integration TIMEOUT 600)
+endif()
+
+# The one build folder of scripts/build-config.sh: reproduce.sh then test.sh in one clone (a
+# folder made with another generator is configured again without a clash). Configure only.
+if(NOT STANDOFF_SANITIZE)
+  add_test(NAME build_folder_convention
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/build_folder.sh ${PROJECT_SOURCE_DIR}
+                   ${CMAKE_CURRENT_BINARY_DIR}/build_folder_work)
+  set_tests_properties(build_folder_convention PROPERTIES LABELS integration TIMEOUT 300)
 endif()
 
 # The one-way module order of docs/design.md, checked on the sources.

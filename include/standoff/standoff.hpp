@@ -19,6 +19,7 @@
 #include "standoff/io/table.hpp"
 #include "standoff/kinematics.hpp"
 #include "standoff/paper/artifacts.hpp"
+#include "standoff/parallel.hpp"
 #include "standoff/policies/policy.hpp"
 #include "standoff/policies/registry.hpp"
 #include "standoff/scenario.hpp"

@@ -231,7 +231,7 @@ def _bound_row(row: Mapping[str, Any], outcome: Outcome) -> list[Cell]:
             _number(ratio(row["velocity_ratio"])),
             Cell([anees], numeric=True,
                  tint=None if row["consistent"] else attainment.NOT_ATTAINED),
-            _number(f"{int(row['epochs_anees_outside_band'])} of {int(row['k'])}"),
+            _number(f"{int(row['epochs_anees_outside_band'])} of {int(row['epochs_scored'])}"),
             _number(f"{int(row['runs_diverged_final'])}"),
             _number(f"{ratio(row['position_ratio_k10'])} / {ratio(row['position_ratio_k50'])}"),
             Cell([Verdict(outcome.verdict)])]
