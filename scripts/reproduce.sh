@@ -9,7 +9,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-out/paper}
-bash scripts/setup.sh
+STANDOFF_SKIP_NPM=1 bash scripts/setup.sh  # no npm ci: the web page is not built here
 jobs=$(nproc)
 # Up-front estimate: about 10 core-minutes for these targets from scratch (the issue's full first
 # run, tests and benchmarks included, was about 12 minutes on 2 cores, half of it tests).

@@ -23,8 +23,10 @@ done
 # brings its own npm, which Debian's npm package would conflict with.
 command -v npm >/dev/null || missing+=(npm)
 
-# The explorer's npm packages (uPlot, puppeteer-core), at the versions web/package-lock.json pins.
+# The explorer's npm packages (uPlot, puppeteer-core), at the versions web/package-lock.json pins;
+# STANDOFF_SKIP_NPM=1 skips them (scripts/reproduce.sh never builds the web page).
 install_npm_packages() {
+  [[ "${STANDOFF_SKIP_NPM:-0}" == 1 ]] && return 0
   local web
   web="$(cd "$(dirname "$0")/.." && pwd)/web"
   if [[ -f "$web/package-lock.json" ]] && command -v npm >/dev/null &&

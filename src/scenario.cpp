@@ -200,11 +200,30 @@ void Scenario::validate() const {
   require_sigma(sensor.range_sigma_m, "sensor.range_sigma_m");
   require_sigma(sensor.bearing_sigma_rad, "sensor.bearing_sigma_rad");
   require_sigma(sensor.elevation_sigma_rad, "sensor.elevation_sigma_rad");
-  if (std::isinf(sensor.range_sigma_m) && std::isinf(sensor.bearing_sigma_rad) &&
-      std::isinf(sensor.elevation_sigma_rad)) {
-    throw InputError("sensor.range_sigma_m", "inf",
-                     "sensor.range_sigma_m and sensor.bearing_sigma_rad cannot both be inf (the "
-                     "sensor would measure nothing)");
+  // What the channels can observe (docs/design.md, measurement model): range and bearing need
+  // nothing else; the elevation ε = atan2(Δh, r) carries information only where Δh ≠ 0, so an
+  // elevation-only sensor locates the target from aircraft above (or below) it, and measures
+  // nothing when every aircraft flies at the target's altitude.
+  if (std::isinf(sensor.range_sigma_m) && std::isinf(sensor.bearing_sigma_rad)) {
+    if (std::isinf(sensor.elevation_sigma_rad)) {
+      throw InputError("sensor.range_sigma_m", "inf",
+                       "every channel's noise is inf (sensor.range_sigma_m, bearing_sigma_deg, "
+                       "elevation_sigma_deg), so the sensor would measure nothing; give at least "
+                       "one a finite sigma");
+    }
+    const bool any_height_difference =
+        std::any_of(aircraft.begin(), aircraft.end(),
+                    [&](const AircraftSpec& spec) { return spec.altitude_m != target.altitude_m; });
+    if (!any_height_difference) {
+      throw InputError(
+          "sensor.elevation_sigma_rad", format_value(sensor.elevation_sigma_rad),
+          fmt::format("the elevation is the only channel measured (range and bearing sigmas are "
+                      "inf), and it carries no information when every aircraft flies at the "
+                      "target's altitude (target.altitude_m = {}: the elevation is 0 at every "
+                      "range); give the aircraft an altitude_m above the target's, or a finite "
+                      "bearing or range sigma",
+                      format_value(target.altitude_m)));
+    }
   }
   sensor.validate();  // 1/σ² representable, and the limits
 
@@ -298,6 +317,28 @@ std::vector<std::string> Scenario::warnings() const {
       }
     }
   }
+  // Speeds typed in km/h: legal, but a small aircraft's nominal airspeed above 50 m/s (180 km/h),
+  // a ground target above 40 m/s (144 km/h) or a wind above 30 m/s (108 km/h, beyond what a small
+  // aircraft flies in) is more likely km/h than m/s. One warning per key, with the m/s it would be.
+  const auto kilometres_per_hour = [&](double value, const std::string& field, double threshold,
+                                       std::string_view what) {
+    if (std::isfinite(value) && value > threshold) {
+      messages.push_back(fmt::format(
+          "{} = {}: {} {} m/s ({} km/h) is unusually fast; if you wrote km/h, the value in m/s "
+          "is {:.4g} (every speed of a scenario is in m/s)",
+          field, format_value(value), what, format_value(value), format_value(value * 3.6),
+          value / 3.6));
+    }
+  };
+  for (std::size_t index = 0; index < aircraft.size(); ++index) {
+    kilometres_per_hour(aircraft[index].nominal_speed_mps,
+                        fmt::format("aircraft[{}].nominal_speed_mps", index + 1), 50.0,
+                        "a nominal airspeed of");
+  }
+  kilometres_per_hour(target.velocity_mps.norm(), "target.speed_mps", 40.0,
+                      "a target moving at");
+  kilometres_per_hour(wind_velocity_mps.norm(), "wind.speed_mps", 30.0,
+                      "a wind of");
   if (!find_policy(policy.name).flies_vector_field) return messages;
   const double relative_speed = (target.velocity_mps - wind_velocity_mps).norm();
   for (std::size_t index = 0; index < aircraft.size(); ++index) {

@@ -2,8 +2,11 @@
 // Subcommands of the `standoff` tool. Each registers its options on the CLI11 app and returns
 // the function that runs it (exit status).
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <functional>
+#include <span>
 #include <string>
+#include <string_view>
 
 namespace standoff::cli {
 
@@ -22,6 +25,13 @@ Runner add_explore_command(CLI::App& app);
 int render_folder_plot(const std::string& out, const std::string& without);
 Runner add_sweep_command(CLI::App& app);
 Runner add_recommend_command(CLI::App& app);
+
+// Refuses an --out folder that holds files other than `own_files` (what `standoff <command>`
+// writes there; a temporary "<file>.tmp-..." counts as its file) unless `force`, so that old and
+// new outputs never mix; then removes the previous run's files, run.json first.
+void claim_output_directory(const std::filesystem::path& out,
+                            std::span<const std::string_view> own_files, std::string_view command,
+                            bool force);
 
 // One line on stderr, prefixed with "standoff: ".
 void print_error(const std::string& message);

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -28,7 +29,12 @@ struct MonteCarloArguments {
   int threads = 1;
   bool progress = false;
   bool plot = false;
+  bool force = false;
 };
+
+// What `standoff montecarlo` writes into --out; anything else there is someone else's.
+constexpr std::array<std::string_view, 6> kMonteCarloFiles{
+    "run.json", "montecarlo.csv", "runs.csv", ".runs.csv.part", "montecarlo.png", "montecarlo.svg"};
 
 nlohmann::json number(double value) {
   if (std::isfinite(value)) return value;
@@ -98,6 +104,7 @@ Runner add_montecarlo_command(CLI::App& app) {
       "Run r draws from mt19937_64 seeded by splitmix64(splitmix64(seed) xor r): the outputs are\n"
       "bit-identical for any --threads. Progress (runs, runs/s, ETA) goes to stderr when it is a\n"
       "terminal, or with --progress. See docs/estimation.md.\n"
+      "An --out folder holding files montecarlo did not write is refused unless --force.\n"
       "Examples:\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc --plot\n"
       "  standoff montecarlo examples/fig3_info_estimate.toml --runs 64 --seed 1 \\\n"
@@ -123,6 +130,8 @@ Runner add_montecarlo_command(CLI::App& app) {
       ->type_name("T");
   app.add_flag("--progress", arguments->progress,
                "print progress on stderr even when it is not a terminal");
+  app.add_flag("--force", arguments->force,
+               "write into an --out folder even if it holds files montecarlo did not write");
   app.add_flag("--plot", arguments->plot,
                "also draw DIR/montecarlo.png and .svg (needs the Python package and matplotlib)");
   app.add_option("--out", arguments->out, "output folder (created if missing)")
@@ -160,13 +169,11 @@ Runner add_montecarlo_command(CLI::App& app) {
                          "process_noise_*; use ekf or ukf, or remove the process noise");
       }
     }
-    prepare_output_directory(a.out);
     const std::filesystem::path out(a.out);
-    std::error_code ignored;
-    std::filesystem::remove(out / "run.json", ignored);  // would vouch for files not yet written
-    for (const char* stale : {"montecarlo.png", "montecarlo.svg"}) {  // would show the old study
-      std::filesystem::remove(out / stale, ignored);
-    }
+    // Refuses a folder of someone else's files; removes run.json first (it would vouch for files
+    // not yet written) and the old figure (it would show the old study).
+    claim_output_directory(out, kMonteCarloFiles, "montecarlo", a.force);
+    prepare_output_directory(a.out);
 
     const bool show_progress = a.progress || ::isatty(::fileno(stderr)) != 0;
     const auto start = std::chrono::steady_clock::now();

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 
@@ -29,6 +30,7 @@ struct RecommendArguments {
   std::vector<std::string> vary;
   int vary_points = 3;
   std::string aggregate = "worst";
+  double tolerance = 0.02;
   std::vector<std::string> policies;
   std::vector<double> separations_deg;
   std::vector<double> standoff_factors;
@@ -36,30 +38,6 @@ struct RecommendArguments {
   bool plot = true;
   bool resume = false;
 };
-
-studies::UncertainRange parse_vary(const std::string& text) {
-  const auto equals = text.find('=');
-  const auto colon = text.find(':', equals == std::string::npos ? 0 : equals);
-  const auto fail = [&]() {
-    throw InputError("--vary", text,
-                     "must be KEY=LOW:HIGH, e.g. target.speed_mps=0:12 or wind.from_deg=0:360");
-  };
-  if (equals == std::string::npos || colon == std::string::npos || equals == 0) fail();
-  studies::UncertainRange range;
-  range.key = text.substr(0, equals);
-  try {
-    std::size_t used = 0;
-    const std::string low = text.substr(equals + 1, colon - equals - 1);
-    const std::string high = text.substr(colon + 1);
-    range.low = std::stod(low, &used);
-    if (used != low.size()) fail();
-    range.high = std::stod(high, &used);
-    if (used != high.size()) fail();
-  } catch (const std::logic_error&) {
-    fail();
-  }
-  return range;
-}
 
 }  // namespace
 
@@ -74,10 +52,16 @@ Runner add_recommend_command(CLI::App& app) {
       "(or mean) over the uncertainty; a candidate is admissible when its policy is flyable and\n"
       "no aircraft comes inside the minimum in any case. rad and ideal place aircraft (break\n"
       "the limits): they are shown as references, never recommended.\n"
+      "info finds its own separation: it is tried once per standoff (aircraft 90 deg apart).\n"
       "Criteria: rho_max (smallest final rho_max, m; default), eta_hat (largest final\n"
       "det J / det J_ideal with the ideal pair at the minimum standoff), time_to_m (shortest\n"
       "time until rho_max <= --target-m).\n"
-      "Writes DIR/recommendation.csv (every candidate, ranked), DIR/recommendation.json (the\n"
+      "Candidates within --tolerance (default 2 %) of the best are listed: the ranking is flat\n"
+      "there, and any of them may be chosen by other concerns.\n"
+      "Writes DIR/recommended.toml (your scenario with the recommended policy, standoff,\n"
+      "gamma_des and starts: `standoff simulate DIR/recommended.toml --out RUN --plot` flies it\n"
+      "and, without --vary, prints the recommended number), DIR/recommendation.csv (every\n"
+      "candidate, ranked), DIR/recommendation.json (the\n"
       "answer, the binding constraint, the best per policy), DIR/recommendation.png/.svg (the\n"
       "criterion against gamma_des per policy at the recommended standoff) and DIR/sweep/ (the\n"
       "sweep database results.sqlite and results.csv it used; see standoff sweep --help).\n"
@@ -85,7 +69,8 @@ Runner add_recommend_command(CLI::App& app) {
       "  standoff recommend examples/recommend_survey_pair.toml --out out/rec --horizon-s 300\n"
       "  standoff recommend my.toml --out out/rec --vary target.speed_mps=0:12 \\\n"
       "      --vary wind.from_deg=0:360 --criterion time_to_m --target-m 5\n"
-      "Exit status: 0 done, 2 bad scenario or arguments, 4 plotting failed (tables complete).");
+      "Exit status: 0 done, 2 bad scenario or arguments (or no case ran), 4 plotting failed\n"
+      "(tables complete).");
   app.add_option("scenario", arguments->scenario_path, "your scenario (TOML), two aircraft")
       ->required()
       ->type_name("SCENARIO.toml");
@@ -109,8 +94,12 @@ Runner add_recommend_command(CLI::App& app) {
   app.add_option("--aggregate", arguments->aggregate,
                  "worst (default) or mean over the uncertainty")
       ->type_name("HOW");
+  app.add_option("--tolerance", arguments->tolerance,
+                 "fraction of the best value within which candidates count as equally good "
+                 "(default 0.02 = 2 %)")
+      ->type_name("F");
   app.add_option("--policies", arguments->policies,
-                 "policies to try (default gvf gvf_rad rad ideal)")
+                 "policies to try (default gvf gvf_rad rad ideal info)")
       ->type_name("NAME");
   app.add_option("--separations-deg", arguments->separations_deg,
                  "gamma_des values to try (default 0, 15, ..., 180)")
@@ -147,6 +136,7 @@ Runner add_recommend_command(CLI::App& app) {
       throw InputError("--aggregate", a.aggregate, "must be worst or mean");
     }
     request.use_mean = a.aggregate == "mean";
+    request.tolerance = a.tolerance;
     if (!a.policies.empty()) request.policies = a.policies;
     if (!a.separations_deg.empty()) request.separations_deg = a.separations_deg;
     if (!a.standoff_factors.empty()) request.standoff_factors = a.standoff_factors;
@@ -164,6 +154,12 @@ Runner add_recommend_command(CLI::App& app) {
     const Recommendation recommendation =
         recommend(plan, results, scenario.policy.standoff_m, request);
     write_file_atomically(out / "recommendation.csv", recommendation.table.to_csv());
+    std::error_code no_file;
+    std::filesystem::remove(out / "recommended.toml", no_file);
+    if (recommendation.cases > 0 && recommendation.failed_cases == recommendation.cases) {
+      // Nothing ran: one line with the first reason (the CSV has every case's), exit 2.
+      throw InputError(fmt::format("recommend: {}", recommendation.answer));
+    }
 
     // The ranked table, top ten admissible candidates and the references.
     const Table& table = recommendation.table;
@@ -188,13 +184,30 @@ Runner add_recommend_command(CLI::App& app) {
       }
       if (!show) continue;
       shown += admissible;
+      const double separation = table.numbers("separation_deg")[r];
       std::cout << fmt::format(
           "{:>4}  {:<8} {:>9} {:>10}  {:<22} {:>14.4g} {:>12.1f}\n", table.numbers("rank")[r],
-          policy, format_value(table.numbers("separation_deg")[r]),
+          policy, std::isnan(separation) ? std::string("-") : format_value(separation),
           format_value(table.numbers("standoff_m")[r]), table.text("flyable")[r],
           table.numbers(value_column)[r], table.numbers("closest_range_m")[r]);
     }
-    std::cout << "\n" << recommendation.answer << "\n" << recommendation.binding << "\n";
+    std::cout << "\n"
+              << recommendation.answer << "\n"
+              << recommendation.binding << "\n"
+              << recommendation.flatness << "\n";
+    if (recommendation.best) {
+      const Candidate& best = *recommendation.best;
+      const nlohmann::json chosen = candidate_scenario_tree(tree.tree, a.scenario_path, request, best);
+      std::string header = fmt::format(
+          "Written by standoff recommend {} from {}.\n{}\n\nstandoff simulate recommended.toml "
+          "--out RUN --plot flies it.",
+          kVersion, a.scenario_path, recommendation.answer);
+      header += request.vary.empty()
+                    ? "\nIts final criterion is the number above (the same case)."
+                    : "\nIt flies your nominal scenario; the number above is the worst case (or "
+                      "mean) over --vary, so simulate gives that scenario's own value.";
+      write_file_atomically(out / "recommended.toml", scenario_tree_to_toml(chosen, header) + "\n");
+    }
 
     nlohmann::json record = recommendation.record;
     record["standoff_version"] = kVersion;
@@ -205,6 +218,7 @@ Runner add_recommend_command(CLI::App& app) {
                       {"standoff_factors", request.standoff_factors}};
     record["sweep_database"] = "sweep/results.sqlite";
     record["files"] = {"recommendation.csv", "sweep/results.sqlite", "sweep/results.csv"};
+    if (recommendation.best) record["files"].push_back("recommended.toml");
     int status = 0;
     if (a.plot) {
       try {

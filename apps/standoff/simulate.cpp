@@ -11,6 +11,7 @@
 #include "python_runner.hpp"
 #include "standoff/error.hpp"
 #include "standoff/estimation/monte_carlo.hpp"
+#include "standoff/information/circular_error.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/simulation.hpp"
@@ -35,36 +36,39 @@ struct SimulateArguments {
 constexpr std::array<std::string_view, 5> kRunFiles{"run.json", "trajectory.csv", "information.csv",
                                                     "run.png", "run.svg"};
 
-bool is_run_file(const std::string& name) {
-  if (std::find(kRunFiles.begin(), kRunFiles.end(), name) != kRunFiles.end()) return true;
-  // A temporary of an interrupted atomic write ("run.json.tmp-<pid>-<hex>").
-  return std::any_of(kRunFiles.begin(), kRunFiles.end(), [&](std::string_view file) {
-    return name.rfind(std::string(file) + ".tmp-", 0) == 0;
-  });
-}
+}  // namespace
 
-// Refuses an --out folder that holds files a simulate run did not write (unless --force), so
-// that old and new outputs never mix; then removes the previous run's files, run.json first.
-void claim_run_directory(const std::filesystem::path& out, bool force) {
+void claim_output_directory(const std::filesystem::path& out,
+                            std::span<const std::string_view> own_files, std::string_view command,
+                            bool force) {
+  const auto is_own = [&](const std::string& name) {
+    if (std::find(own_files.begin(), own_files.end(), name) != own_files.end()) return true;
+    // A temporary of an interrupted atomic write ("run.json.tmp-<pid>-<hex>").
+    return std::any_of(own_files.begin(), own_files.end(), [&](std::string_view file) {
+      return name.rfind(std::string(file) + ".tmp-", 0) == 0;
+    });
+  };
   std::error_code error;
   if (!std::filesystem::is_directory(out, error)) return;
   std::vector<std::string> foreign;
   for (const auto& entry : std::filesystem::directory_iterator(out, error)) {
     const std::string name = entry.path().filename().string();
-    if (!is_run_file(name)) foreign.push_back(name);
+    if (!is_own(name)) foreign.push_back(name);
   }
   std::sort(foreign.begin(), foreign.end());
   if (!foreign.empty() && !force) {
     throw InputError(
         "--out", out.string(),
-        fmt::format("holds {} that standoff simulate did not write ('{}'{}); choose a new or "
+        fmt::format("holds {} that standoff {} did not write ('{}'{}); choose a new or "
                     "empty folder, or pass --force to write the run beside them",
                     foreign.size() == 1 ? "a file" : fmt::format("{} files", foreign.size()),
-                    foreign.front(), foreign.size() > 1 ? ", ..." : ""));
+                    command, foreign.front(), foreign.size() > 1 ? ", ..." : ""));
   }
   std::filesystem::remove(out / "run.json", error);  // first: its presence vouches for the rest
-  for (const std::string_view file : kRunFiles) std::filesystem::remove(out / file, error);
+  for (const std::string_view file : own_files) std::filesystem::remove(out / file, error);
 }
+
+namespace {
 
 void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& warning : warnings) print_progress("warning: " + warning);
@@ -101,6 +105,76 @@ nlohmann::json streamed_summary(const RunSummary& summary) {
   json["final_log_det_J"] = finite_or_text(criteria.log_det);
   json["final_singular"] = criteria.singular;
   return json;
+}
+
+// What η̂ is measured against, said where it is printed: the planar ideal team of
+// docs/design.md ("Normalising η̂", "The η̂ reference with altitude").
+std::string eta_hat_reference(const Scenario& scenario, double eta_hat) {
+  const bool elevated = std::any_of(
+      scenario.aircraft.begin(), scenario.aircraft.end(),
+      [&](const AircraftSpec& spec) { return spec.altitude_m != scenario.target.altitude_m; });
+  std::string text = fmt::format(
+      "det J / det J_ideal; the ideal is {} aircraft in the target's plane at r_min = {} m, always "
+      "in view, with this sensor's range and bearing noise",
+      scenario.aircraft.size() == 1 ? std::string("one") : std::to_string(scenario.aircraft.size()),
+      format_value(scenario.policy.minimum_range_m()));
+  if (eta_hat > 1.0) {
+    text += std::isinf(scenario.sensor.elevation_sigma_rad) || !elevated
+                ? "; above 1: the team measures from closer than r_min"
+                : "; above 1: the team also measures elevation from above, which the planar ideal "
+                  "cannot";
+  }
+  return text;
+}
+
+// The run's headline on stdout, and the same numbers for run.json's summary: final ρ_max,
+// √trace and CEP of the position CRLB, η̂ (with what it is against), the closest range of each
+// aircraft against the minimum standoff, and the fraction of epochs each had the target in view.
+nlohmann::json print_headline(const Scenario& scenario, const Trajectory& trajectory,
+                              const InformationHistory& history) {
+  nlohmann::json headline;
+  if (history.epochs() == 0) return headline;
+  const int last = history.epochs() - 1;
+  Eigen::Matrix2d covariance;
+  covariance << history.position_covariance_m2(last, 0), history.position_covariance_m2(last, 1),
+      history.position_covariance_m2(last, 1), history.position_covariance_m2(last, 2);
+  const double rho = history.rho_max_m(last);
+  const double root_trace = std::sqrt(history.a_position_m2(last));
+  const double cep = circular_error_probable_m(covariance);
+  const double eta = history.eta_hat(last);
+  const double horizon_s = history.epoch(last) * scenario.time.step_s;
+  const auto in_view = trajectory.measured(scenario.sensor.limits);
+  const double minimum = scenario.policy.minimum_range_m();
+  std::string ranges, views;
+  std::vector<double> fractions;
+  for (int i = 0; i < trajectory.aircraft(); ++i) {
+    const double closest = trajectory.range_m.col(i).minCoeff();
+    int seen = 0;
+    for (Eigen::Index k = 1; k < in_view.rows(); ++k) seen += in_view(k, i) ? 1 : 0;
+    const double fraction = in_view.rows() > 1 ? double(seen) / double(in_view.rows() - 1) : 0.0;
+    fractions.push_back(fraction);
+    ranges += fmt::format("{}{} {:.1f} m{}", ranges.empty() ? "" : ", ", i + 1, closest,
+                          comes_inside_standoff(closest, minimum) ? " (inside)" : "");
+    views += fmt::format("{}{} {:.0f} %", views.empty() ? "" : ", ", i + 1, 100.0 * fraction);
+  }
+  const double detection = scenario.sensor.limits.detection_probability;
+  fmt::print(
+      "after {} s: rho_max {:.3g} m, sqrt(trace) {:.3g} m, CEP {:.3g} m (position CRLB, 1 sigma "
+      "semi-major axis / RMS radius / 50 % circle)\n"
+      "eta_hat {:.3g} ({})\n"
+      "closest range (minimum standoff {} m): aircraft {}\n"
+      "target in view, fraction of {} epochs: aircraft {}{}\n",
+      format_value(horizon_s), rho, root_trace, cep, eta, eta_hat_reference(scenario, eta),
+      format_value(minimum), ranges, in_view.rows() - 1, views,
+      detection < 1.0 ? fmt::format(" (each measurement arrives with P_d = {})",
+                                    format_value(detection))
+                      : std::string());
+  headline["final_sqrt_trace_m"] = finite_or_text(root_trace);
+  headline["final_cep_m"] = finite_or_text(cep);
+  headline["measured_fraction"] = fractions;
+  headline["minimum_standoff_m"] = minimum;
+  headline["eta_hat_reference"] = eta_hat_reference(scenario, eta);
+  return headline;
 }
 
 }  // namespace
@@ -219,20 +293,21 @@ Runner add_simulate_command(CLI::App& app) {
           "(policy.knowledge = \"estimate\"); this run has no random element and ignores them");
     }
     const std::filesystem::path out(arguments->out);
-    claim_run_directory(out, arguments->force);
+    claim_output_directory(out, kRunFiles, "simulate", arguments->force);
     prepare_output_directory(arguments->out);
     print_warnings(warnings);
     if (arguments->summary_only) {
       const RunSummary summary = simulate_summary(scenario);
       std::vector<std::string> run_warnings;
+      const double minimum = scenario.policy.minimum_range_m();
       for (int i = 0; i < summary.min_range_m.size(); ++i) {
-        const double inside = scenario.policy.standoff_m - summary.min_range_m(i);
-        if (inside > 1.0) {
+        // The same words and definition as range_warnings() of a stored run.
+        if (comes_inside_standoff(summary.min_range_m(i), minimum)) {
           run_warnings.push_back(fmt::format(
-              "aircraft[{}] came {:.1f} m inside policy.standoff_m = {}: min range {:.1f} m at t "
-              "= {} s; the bound there is better than the standoff allows",
-              i + 1, inside, format_value(scenario.policy.standoff_m), summary.min_range_m(i),
-              format_value(summary.min_range_t_s(i))));
+              "aircraft[{}] came {:.3g} m inside the minimum standoff {} m: min range {:.2f} m at "
+              "t = {} s; the bound there is better than the standoff allows",
+              i + 1, minimum - summary.min_range_m(i), format_value(minimum),
+              summary.min_range_m(i), format_value(summary.min_range_t_s(i))));
         }
       }
       print_warnings(run_warnings);
@@ -256,7 +331,7 @@ Runner add_simulate_command(CLI::App& app) {
             : simulate(scenario);
     const InformationHistory history = scenario_information(scenario, trajectory);
     const std::vector<std::string> run_warnings =
-        range_warnings(trajectory, scenario.policy.standoff_m);
+        range_warnings(trajectory, scenario.policy.minimum_range_m());
     print_warnings(run_warnings);
     warnings.insert(warnings.end(), run_warnings.begin(), run_warnings.end());
 
@@ -267,6 +342,7 @@ Runner add_simulate_command(CLI::App& app) {
     const double sigma_hat = scenario.sensor.sigma_hat(scenario.policy.standoff_m);
     run["sigma_hat"] = std::isfinite(sigma_hat) ? nlohmann::json(sigma_hat) : nlohmann::json("inf");
     run["summary"] = run_summary(trajectory, history);
+    run["summary"].update(print_headline(scenario, trajectory, history));
     if (steered) {
       run["closed_loop"] = {{"seed", arguments->seed},
                             {"estimator", std::string(estimator_name(estimator.kind))},

@@ -5,6 +5,7 @@
 #include "standoff/estimation/monte_carlo.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/basis.hpp"
+#include "standoff/information/circular_error.hpp"
 #include "standoff/information/criteria.hpp"
 #include "standoff/information/filter.hpp"
 #include "standoff/information/fisher.hpp"

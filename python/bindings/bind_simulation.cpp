@@ -84,6 +84,10 @@ void bind_simulation(py::module_& module) {
       .def_readwrite("name", &PolicyParameters::name)
       .def_readwrite("standoff_m", &PolicyParameters::standoff_m)
       .def_readwrite("separation_rad", &PolicyParameters::separation_rad)
+      .def_readwrite("minimum_standoff_m", &PolicyParameters::minimum_standoff_m,
+                     "the range no aircraft may come inside, m (None: standoff_m)")
+      .def("minimum_range_m", &PolicyParameters::minimum_range_m,
+           "minimum_standoff_m, or standoff_m when it is not set (m)")
       .def_property(
           "options", [](const PolicyParameters& p) { return from_json(p.options); },
           [](PolicyParameters& p, const py::dict& options) {
@@ -219,7 +223,7 @@ void bind_simulation(py::module_& module) {
       [](const Trajectory& trajectory, double standoff_m, double tolerance_m) {
         return range_warnings(trajectory, standoff_m, tolerance_m);
       },
-      py::arg("trajectory"), py::arg("standoff_m"), py::arg("tolerance_m") = 1.0,
+      py::arg("trajectory"), py::arg("standoff_m"), py::arg("tolerance_m") = 0.0,
       "One message per aircraft that came more than tolerance_m inside the standoff.");
 
   const auto view = py::return_value_policy::reference_internal;

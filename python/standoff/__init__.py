@@ -87,3 +87,43 @@ def sweep(spec, threads: int = 1):
 
 
 __all__ += ["sweep"]
+
+
+def recommend(scenario, *, horizon_s=None, criterion: str = "rho_max", target_m=None,
+              vary=(), vary_points: int = 3, aggregate: str = "worst", tolerance: float = 0.02,
+              policies=(), separations_deg=(), standoff_factors=(), threads: int = 1):
+    """``standoff recommend`` in memory: which policy, gamma_des and standoff to fly.
+
+    ``scenario`` is a scenario file's path or a dict of its sections (two aircraft; its
+    ``policy.minimum_standoff_m``, or else ``policy.standoff_m``, is the minimum standoff). The
+    keyword arguments are the CLI's options: ``horizon_s`` (s), ``criterion`` ("rho_max",
+    "eta_hat" or "time_to_m" with ``target_m`` in metres), ``vary`` (a list of "KEY=LOW:HIGH"),
+    ``vary_points``, ``aggregate`` ("worst" or "mean"), ``tolerance`` (a fraction, 0.02 = 2 %),
+    ``policies``, ``separations_deg`` (deg), ``standoff_factors`` (multiples >= 1 of the
+    minimum), ``threads``. Returns a dict: ``table`` (the columns of recommendation.csv, ranked,
+    NumPy arrays; a pandas DataFrame when pandas is installed), ``answer``, ``binding`` and
+    ``flatness`` (the sentences the CLI prints), ``record`` (recommendation.json's content) and
+    ``recommended_scenario`` (the dict of recommended.toml, for ``Scenario.from_dict``; None when
+    nothing is admissible). Bad input raises ``ValueError`` with the CLI's message.
+    """
+    if not HAVE_CORE:
+        raise ImportError(f"standoff._core is not built: {CORE_IMPORT_ERROR}")
+    import numpy as np
+
+    if isinstance(vary, str):
+        vary = [vary]
+    result = _core_module._recommend(
+        scenario if isinstance(scenario, dict) else str(scenario), horizon_s, criterion,
+        target_m, list(vary), vary_points, aggregate, tolerance, list(policies),
+        [float(v) for v in separations_deg], [float(v) for v in standoff_factors], threads)
+    columns = {name: (value if isinstance(value, np.ndarray) else np.asarray(value, dtype=str))
+               for name, value in result["table"].items()}
+    try:
+        import pandas
+        result["table"] = pandas.DataFrame(columns)
+    except ImportError:
+        result["table"] = columns
+    return result
+
+
+__all__ += ["recommend"]

@@ -95,11 +95,23 @@ def _count(columns: Mapping[str, Any]) -> int:
     return n
 
 
+def came_inside(closest_range_m: float, minimum_standoff_m: float) -> bool:
+    """True when a closest range is below the minimum standoff, by any amount: the one
+    definition of standoff's C++ ``comes_inside_standoff`` (simulate's warning, recommend)."""
+    return closest_range_m < minimum_standoff_m
+
+
 @_styled
 def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, Any], *,
                      standoff_m: float, separation_deg: float | None = None,
-                     title: str | None = None, epochs: int = 4) -> Figure:
-    """The run plot from the columns of trajectory.csv and information.csv (dicts of arrays)."""
+                     title: str | None = None, epochs: int = 4,
+                     minimum_standoff_m: float | None = None) -> Figure:
+    """The run plot from the columns of trajectory.csv and information.csv (dicts of arrays).
+
+    ``minimum_standoff_m`` (default ``standoff_m``) is the range no aircraft may come inside
+    (``policy.minimum_standoff_m``); panel (b) marks an aircraft whose closest range is below it,
+    by any amount -- the definition ``standoff simulate`` warns by and ``standoff recommend``
+    ranks by (``came_inside``)."""
     traj = {k: np.asarray(v) for k, v in trajectory.items()}
     info = {k: np.asarray(v) for k, v in information.items()}
     aircraft = _count(traj)
@@ -172,8 +184,20 @@ def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, An
     for i in range(aircraft):
         ax_range.plot(t, traj[f"r{i + 1}_m"], color=colours[i], lw=1.0, label=f"$r_{i + 1}$")
     ax_range.axhline(standoff_m, color="#777777", ls="--", lw=0.8, label="$r_{des}$")
+    minimum = standoff_m if minimum_standoff_m is None else float(minimum_standoff_m)
+    if minimum != standoff_m:
+        ax_range.axhline(minimum, color="#B00000", ls=":", lw=0.9, label="minimum standoff")
+    inside = []
+    for i in range(aircraft):
+        r = np.asarray(traj[f"r{i + 1}_m"], dtype=float)
+        closest = int(np.argmin(r))
+        if came_inside(float(r[closest]), minimum):
+            inside.append(f"{i + 1}: {minimum - r[closest]:.3g} m")
+            ax_range.plot(t[closest], r[closest], "v", color="#B00000", ms=6)
     ax_range.set_ylabel("range [m]")
-    ax_range.set_title("(b) horizontal range of each aircraft")
+    ax_range.set_title("(b) horizontal range of each aircraft"
+                       + (f" — inside the minimum {minimum:g} m (aircraft " + ", ".join(inside)
+                          + ")" if inside else ""))
     ax_range.legend(loc="upper right", fontsize=7, ncol=aircraft + 1)
 
     # (c) gamma
@@ -225,7 +249,8 @@ def plot_run(trajectory: Any, history: Any, scenario: Any, *, title: str | None 
                                                policy["standoff_m"])
     return plot_run_columns(columns, information, standoff_m=policy["standoff_m"],
                             separation_deg=policy["separation_deg"],
-                            title=title or f"policy {policy['name']}", epochs=epochs)
+                            title=title or f"policy {policy['name']}", epochs=epochs,
+                            minimum_standoff_m=policy.get("minimum_standoff_m"))
 
 
 def plot_run_directory(directory: str | os.PathLike, *, epochs: int = 4) -> Figure:
@@ -239,7 +264,8 @@ def plot_run_directory(directory: str | os.PathLike, *, epochs: int = 4) -> Figu
     title = f"{Path(str(source)).name}: policy {policy['name']}"
     return plot_run_columns(trajectory, information, standoff_m=float(policy["standoff_m"]),
                             separation_deg=float(policy["separation_deg"]), title=title,
-                            epochs=epochs)
+                            epochs=epochs,
+                            minimum_standoff_m=policy.get("minimum_standoff_m"))
 
 
 def save_run_plot(directory: str | os.PathLike,

@@ -178,7 +178,10 @@ def test_simulate_plot_and_render_a_simulate_folder(tmp_path):
     header = (out / "information.csv").read_text().splitlines()[0].split(",")
     assert header[-3:] == ["p_xx_m2", "p_xy_m2", "p_yy_m2"]
     run = json.loads((out / "run.json").read_text())
-    assert run["warnings"] == []
+    # Table 1's turn-limited loop dips a fraction of a metre inside r_des: inside by any amount
+    # is inside (the definition recommend ranks by), and that is the only kind of warning.
+    assert run["warnings"] and all("inside the minimum standoff 300 m" in w
+                                   for w in run["warnings"])
     # python3 -m standoff.render on a simulate folder draws the run plot, not a paper report.
     (out / "run.png").unlink()
     rendered = subprocess.run([sys.executable, "-m", "standoff.render", str(out)],

@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "standoff/error.hpp"
+#include "standoff/policies/policy.hpp"
 
 namespace standoff {
 Table trajectory_table(const Trajectory& trajectory, const SensorLimits& limits) {
@@ -77,10 +78,10 @@ std::vector<std::string> range_warnings(const Trajectory& trajectory, double sta
     if (trajectory.rows() == 0) break;
     Eigen::Index row = 0;
     const double closest = trajectory.range_m.col(i).minCoeff(&row);
-    if (closest < standoff_m - tolerance_m) {
+    if (comes_inside_standoff(closest + tolerance_m, standoff_m)) {
       messages.push_back(fmt::format(
-          "aircraft[{}] came {:.1f} m inside policy.standoff_m = {}: min range {:.1f} m at t = {} "
-          "s (k = {}); the bound there is better than the standoff allows",
+          "aircraft[{}] came {:.3g} m inside the minimum standoff {} m: min range {:.2f} m at t = "
+          "{} s (k = {}); the bound there is better than the standoff allows",
           i + 1, standoff_m - closest, format_value(standoff_m), closest,
           format_value(trajectory.time_s(row)), row));
     }

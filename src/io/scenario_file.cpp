@@ -206,15 +206,16 @@ std::string key_list(std::span<const std::string_view> keys) {
 constexpr std::array<std::string_view, 7> section_keys{"time",   "target", "wind",      "aircraft",
                                                        "policy", "sensor", "estimation"};
 constexpr std::array<std::string_view, 2> time_keys{"step_s", "steps"};
-constexpr std::array<std::string_view, 3> target_keys{"position_m", "velocity_mps", "altitude_m"};
+constexpr std::array<std::string_view, 5> target_keys{"position_m", "velocity_mps", "speed_mps",
+                                                      "course_deg", "altitude_m"};
 constexpr std::array<std::string_view, 3> wind_keys{"velocity_mps", "speed_mps", "from_deg"};
 constexpr std::array<std::string_view, 7> aircraft_keys{
     "position_m", "heading_rad", "speed_limits_mps", "nominal_speed_mps", "turn_rate_limit_radps",
     "altitude_m", "start"};
 constexpr std::array<std::string_view, 2> start_keys{"on_orbit", "polar_angle_deg"};
 // The keys every policy shares; a policy's own keys are its definition's (policies/registry.hpp).
-constexpr std::array<std::string_view, 4> shared_policy_keys{"name", "standoff_m", "separation_deg",
-                                                             "separation_rad"};
+constexpr std::array<std::string_view, 5> shared_policy_keys{
+    "name", "standoff_m", "minimum_standoff_m", "separation_deg", "separation_rad"};
 constexpr std::array<std::string_view, 11> sensor_keys{
     "range_sigma_m",        "bearing_sigma_deg",      "bearing_sigma_rad",
     "elevation_sigma_deg",  "elevation_sigma_rad",    "max_range_m",
@@ -226,6 +227,11 @@ constexpr std::array<std::string_view, 5> estimation_keys{
 constexpr std::array<std::string_view, 2> target_model_names{"constant_velocity", "static"};
 
 const char* const sigma_allowed = "must be > 0, or inf for a channel that carries no information";
+// An angle noise below 0.05° (180 arcseconds) under a _deg key, or above 0.3 rad
+// (17°) under a _rad key, is legal but most likely the other unit: 0.0087 is 0.5° in radians,
+// and no gimballed sensor we know of is specified finer than 0.05° or coarser than 17°.
+constexpr double kSmallestLikelySigmaDeg = 0.05;
+constexpr double kLargestLikelySigmaRad = 0.3;
 
 class Reader {
  public:
@@ -456,14 +462,65 @@ class Reader {
     target.position_m = vector2(
         require(section, "target", "position_m", "initial target position [x, y] in metres"),
         "target.position_m", "[x, y] in metres");
-    target.velocity_mps = vector2(require(section, "target", "velocity_mps",
-                                          "target velocity [x, y] in m/s; [0, 0] for a static "
-                                          "target"),
-                                  "target.velocity_mps", "[x, y] in m/s");
+    target.velocity_mps = read_target_velocity(section);
     if (const json* altitude = find(section, "altitude_m")) {
       target.altitude_m = number(*altitude, "target.altitude_m",
                                  "target altitude in metres above the reference plane, >= 0");
     }
+  }
+
+  // [target]: velocity_mps = [x, y], or speed_mps with course_deg (the compass direction it
+  // moves towards, degrees clockwise from north = +y; east = +x): v = speed [sin c, cos c].
+  Eigen::Vector2d read_target_velocity(const json& section) const {
+    const json* velocity = find(section, "velocity_mps");
+    const json* speed = find(section, "speed_mps");
+    const json* course = find(section, "course_deg");
+    if (velocity != nullptr) {
+      if (speed != nullptr || course != nullptr) {
+        const std::string key = speed != nullptr ? "target.speed_mps" : "target.course_deg";
+        fail(key, describe(speed != nullptr ? *speed : *course),
+             "give target.velocity_mps = [x, y], or target.speed_mps with target.course_deg, "
+             "not both");
+      }
+      return vector2(*velocity, "target.velocity_mps", "[x, y] in m/s");
+    }
+    if (speed == nullptr && course == nullptr) {
+      missing("target.velocity_mps",
+              "target velocity [x, y] in m/s ([0, 0] for a static target), or target.speed_mps "
+              "with target.course_deg");
+    }
+    if (speed == nullptr) missing("target.speed_mps", "target speed in m/s, with course_deg");
+    const double magnitude = number(*speed, "target.speed_mps", "target speed in m/s");
+    if (!(std::isfinite(magnitude) && magnitude >= 0.0)) {
+      fail("target.speed_mps", format_value(magnitude), "must be finite and >= 0 (m/s)");
+    }
+    if (course == nullptr) {
+      if (magnitude == 0.0) return Eigen::Vector2d::Zero();
+      missing("target.course_deg",
+              "compass direction the target moves towards, degrees clockwise from north (+y): "
+              "0 north, 90 east; with target.speed_mps");
+    }
+    const double compass = number(*course, "target.course_deg", "compass degrees");
+    if (!(std::isfinite(compass) && std::abs(compass) <= 360.0)) {
+      fail("target.course_deg", format_value(compass),
+           "must be finite, in [-360, 360] (compass direction the target moves towards, degrees "
+           "clockwise from north: 0 north, 90 east, 180 south, 270 west)");
+    }
+    const auto [sine, cosine] = compass_sin_cos(compass);
+    return Eigen::Vector2d(magnitude * sine + 0.0, magnitude * cosine + 0.0);
+  }
+
+  // sin and cos of a compass angle in degrees, exact at multiples of 90° (so that "north" has no
+  // 1e-16 east component).
+  static std::pair<double, double> compass_sin_cos(double degrees) {
+    const double quarter = degrees / 90.0;
+    if (quarter == std::floor(quarter)) {
+      const int q = ((static_cast<int>(quarter) % 4) + 4) % 4;
+      constexpr std::array<std::pair<double, double>, 4> table{
+          std::pair{0.0, 1.0}, std::pair{1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{-1.0, 0.0}};
+      return table[static_cast<std::size_t>(q)];
+    }
+    return {std::sin(degrees * radians_per_degree), std::cos(degrees * radians_per_degree)};
   }
 
   void read_aircraft(const json& root, std::vector<AircraftSpec>& aircraft) const {
@@ -555,11 +612,22 @@ class Reader {
     policy.standoff_m =
         number(require(section, "policy", "standoff_m", "standoff radius r_des in metres, > 0"),
                "policy.standoff_m", "standoff radius r_des in metres");
+    if (const json* minimum = find(section, "minimum_standoff_m")) {
+      policy.minimum_standoff_m =
+          number(*minimum, "policy.minimum_standoff_m",
+                 "the range no aircraft may come inside, metres; at most standoff_m");
+    }
     const auto separation = exclusive(section, "policy", "separation_deg", "separation_rad");
-    if (!separation) {
+    if (!separation && known_policy && !find_policy(policy.name).uses_separation) {
+      policy.separation_rad = M_PI / 2.0;  // ignored by this policy
+    } else if (!separation) {
       missing("policy.separation_deg",
               "desired phase separation γ_des in degrees, in [-180, 180]; or give "
               "policy.separation_rad");
+    }
+    if (!separation) {
+      copy_policy_options(section, policy);
+      return;
     }
     const std::string field = join("policy", separation->first);
     if (separation->first == "separation_deg") {
@@ -590,8 +658,12 @@ class Reader {
                          format_value(policy.separation_rad)));
       }
     }
-    // Everything else is the policy's: resolve_policy_options() checks types, the definition
-    // ranges (both through Scenario::validate(), located there).
+    copy_policy_options(section, policy);
+  }
+
+  // Everything else is the policy's: resolve_policy_options() checks types, the definition
+  // ranges (both through Scenario::validate(), located there).
+  static void copy_policy_options(const json& section, PolicyParameters& policy) {
     policy.options = json::object();
     for (const auto& item : section.items()) {
       if (std::find(shared_policy_keys.begin(), shared_policy_keys.end(), item.key()) ==
@@ -618,10 +690,29 @@ class Reader {
     if (!given) return std::nullopt;
     const std::string field = join("sensor", given->first);
     if (given->first == radians_key) {
-      return sigma(*given->second, field, fmt::format("{} noise in radians", what));
+      const double radians = sigma(*given->second, field, fmt::format("{} noise in radians", what));
+      if (std::isfinite(radians) && radians > kLargestLikelySigmaRad) {
+        // 0.5 typed under _rad for half a degree: legal (a 29° noise), rarely meant.
+        warnings_.push_back(
+            prefix(field) +
+            fmt::format("{} = {}: a {} noise of {:.3g}°; if you meant degrees, write {} = {}",
+                        field, format_value(radians), what, radians * degrees_per_radian,
+                        join("sensor", degrees_key), format_value(radians)));
+      }
+      return radians;
     }
     const double degrees = sigma(*given->second, field, fmt::format("{} noise in degrees", what));
     if (!(degrees > 0.0)) fail(field, format_value(degrees), sigma_allowed);
+    if (std::isfinite(degrees) && degrees < kSmallestLikelySigmaDeg) {
+      // 0.0087 typed under _deg for half a degree in radians: legal (31 arcseconds), rarely meant.
+      warnings_.push_back(
+          prefix(field) +
+          fmt::format("{} = {}: a {} noise of only {:.3g} arcseconds; if you meant radians, write "
+                      "{} = {} ({:.4g}°)",
+                      field, format_value(degrees), what, degrees * 3600.0,
+                      join("sensor", radians_key), format_value(degrees),
+                      degrees * degrees_per_radian));
+    }
     return degrees * radians_per_degree;
   }
 
@@ -630,13 +721,9 @@ class Reader {
     if (const json* range = find(section, "range_sigma_m")) {
       sensor.range_sigma_m = sigma(*range, "sensor.range_sigma_m", "range noise σ_R in metres");
     }
+    // Which channels together can locate the target is Scenario::validate()'s to judge (it
+    // knows the altitudes the elevation channel needs).
     if (const auto bearing = angle_sigma(section, "bearing", "bearing")) {
-      if (std::isinf(*bearing) && std::isinf(sensor.range_sigma_m) &&
-          find(section, "bearing_sigma_deg") != nullptr) {
-        fail("sensor.range_sigma_m", "inf",
-             "sensor.range_sigma_m and sensor.bearing_sigma_deg cannot both be inf (the sensor "
-             "would measure nothing)");
-      }
       sensor.bearing_sigma_rad = *bearing;
     }
     if (const auto elevation = angle_sigma(section, "elevation", "elevation")) {
@@ -767,19 +854,8 @@ class Reader {
            "must be finite, in [-360, 360] (compass direction the wind blows from, degrees "
            "clockwise from north: 0 north, 90 east, 180 south, 270 west)");
     }
-    // From compass φ the air moves towards φ + 180°: v = −speed [sin φ, cos φ] (x east, y north),
-    // exact at multiples of 90° so that "from the north" has no 1e-16 east component.
-    const auto exact_sin_cos = [](double degrees) -> std::pair<double, double> {
-      const double quarter = degrees / 90.0;
-      if (quarter == std::floor(quarter)) {
-        const int q = ((static_cast<int>(quarter) % 4) + 4) % 4;
-        constexpr std::array<std::pair<double, double>, 4> table{
-            std::pair{0.0, 1.0}, std::pair{1.0, 0.0}, std::pair{0.0, -1.0}, std::pair{-1.0, 0.0}};
-        return table[static_cast<std::size_t>(q)];
-      }
-      return {std::sin(degrees * radians_per_degree), std::cos(degrees * radians_per_degree)};
-    };
-    const auto [sine, cosine] = exact_sin_cos(compass);
+    // From compass φ the air moves towards φ + 180°: v = −speed [sin φ, cos φ] (x east, y north).
+    const auto [sine, cosine] = compass_sin_cos(compass);
     return Eigen::Vector2d(-magnitude * sine + 0.0, -magnitude * cosine + 0.0);
   }
 
@@ -978,8 +1054,12 @@ TomlTree parse_toml_tree(std::string_view text, std::string_view source_name) {
     document = toml::parse(text, source_name);
   } catch (const toml::parse_error& error) {
     const toml::source_position& where = error.source().begin;
-    throw InputError(location_prefix(source_name, where.line, where.column) +
-                     printable(error.description()));
+    std::string description = printable(error.description());
+    // A second [aircraft] (single brackets) redefines the table: say how to write a team.
+    if (description.find("'aircraft'") != std::string::npos) {
+      description += "; write one [[aircraft]] (double brackets) per aircraft";
+    }
+    throw InputError(location_prefix(source_name, where.line, where.column) + description);
   }
   LocationMap locations;
   TomlTree result;
@@ -1053,6 +1133,9 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
   json policy_json = {{"name", scenario.policy.name},
                       {"standoff_m", scenario.policy.standoff_m},
                       {"separation_deg", degrees_for(scenario.policy.separation_rad)}};
+  if (scenario.policy.minimum_standoff_m) {
+    policy_json["minimum_standoff_m"] = *scenario.policy.minimum_standoff_m;
+  }
   const json options = resolve_policy_options(scenario.policy);
   for (const auto& item : options.items()) policy_json[item.key()] = item.value();
   return {
@@ -1116,20 +1199,28 @@ void write_toml_table(std::ostringstream& text, std::string_view header, const j
 }  // namespace
 
 std::string scenario_to_toml(const Scenario& scenario, std::string_view header) {
+  return scenario_tree_to_toml(scenario_to_json(scenario), header);
+}
+
+std::string scenario_tree_to_toml(const nlohmann::json& tree, std::string_view header) {
   std::ostringstream text;
   std::istringstream lines{std::string(header)};
   for (std::string line; std::getline(lines, line);) {
     text << (line.empty() ? "#" : "# " + line) << '\n';
   }
   if (!header.empty()) text << '\n';
-  // Sections in the order of docs/scenario-files.md's complete file.
-  const json tree = scenario_to_json(scenario);
+  // Sections in the order of docs/scenario-files.md's complete file; absent ones left out.
+  const auto present = [&](const char* section) {
+    return tree.contains(section) && !tree[section].is_null();
+  };
   for (const char* section : {"time", "target", "wind"}) {
-    write_toml_table(text, fmt::format("[{}]", section), tree[section]);
+    if (present(section)) write_toml_table(text, fmt::format("[{}]", section), tree[section]);
   }
-  for (const json& aircraft : tree["aircraft"]) write_toml_table(text, "[[aircraft]]", aircraft);
+  if (present("aircraft")) {
+    for (const json& aircraft : tree["aircraft"]) write_toml_table(text, "[[aircraft]]", aircraft);
+  }
   for (const char* section : {"policy", "sensor", "estimation"}) {
-    write_toml_table(text, fmt::format("[{}]", section), tree[section]);
+    if (present(section)) write_toml_table(text, fmt::format("[{}]", section), tree[section]);
   }
   std::string written = text.str();
   written.pop_back();  // one newline at the end

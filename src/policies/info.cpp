@@ -509,6 +509,7 @@ PolicyDefinition info_policy_definition() {
        "standoff_m - 1 m still holds at every step"},
   };
   definition.depends_on_sensor = true;
+  definition.uses_separation = false;
   definition.validate = [](const PolicySetup& setup) {
     policies_detail::require_any_aircraft(setup.aircraft_count, "info");
     policies_detail::check_heading_gain(setup);

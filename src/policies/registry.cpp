@@ -178,6 +178,17 @@ void check_shared(const PolicyParameters& parameters) {
     throw InputError("policy.separation_rad", format_value(parameters.separation_rad),
                      "must be finite, in [-pi, pi] (desired phase separation γ_des)");
   }
+  if (parameters.minimum_standoff_m) {
+    const double minimum = *parameters.minimum_standoff_m;
+    require_plausible_positive(minimum, "policy.minimum_standoff_m",
+                               "the range no aircraft may come inside, metres, horizontal");
+    if (!(minimum <= parameters.standoff_m)) {
+      throw InputError("policy.minimum_standoff_m", format_value(minimum),
+                       fmt::format("must be at most policy.standoff_m = {} (the orbit flown; the "
+                                   "minimum is the range no aircraft may come inside)",
+                                   format_value(parameters.standoff_m)));
+    }
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <stdexcept>
 #include <tuple>
 
 #include "standoff/error.hpp"
@@ -94,39 +95,189 @@ void RecommendRequest::validate() const {
                        "every factor must be >= 1 (the scenario's standoff_m is the minimum)");
     }
   }
+  if (!(std::isfinite(tolerance) && tolerance >= 0.0 && tolerance < 1.0)) {
+    throw InputError("--tolerance", format_value(tolerance),
+                     "must be a fraction in [0, 1), e.g. 0.02 for 2 %");
+  }
   if (separations_deg.empty() || standoff_factors.empty()) {
     throw InputError("--separations-deg", "", "give at least one separation and one standoff");
   }
 }
 
-SweepSpec recommend_spec(const nlohmann::json& scenario_tree, const std::string& source_name,
-                         const RecommendRequest& request) {
+namespace {
+
+// The sweep's base: the user's tree with both aircraft started on the orbit (aircraft 1 at its
+// own polar angle, aircraft 2 90° ahead), the user's minimum kept as policy.minimum_standoff_m,
+// and the horizon applied. `first_deg` is aircraft 1's polar angle.
+struct RecommendBase {
+  json tree;
+  double first_deg = 0.0;
+  double minimum_m = 0.0;
+};
+
+RecommendBase recommend_base(const json& scenario_tree, const std::string& source_name,
+                             const RecommendRequest& request) {
   request.validate();
   const Scenario scenario = parse_scenario_json(scenario_tree, source_name);
   if (scenario.aircraft.size() != 2) {
     throw InputError("aircraft", fmt::format("{} aircraft", scenario.aircraft.size()),
                      "recommend searches the phase separation of a pair: give two [[aircraft]]");
   }
-  const double minimum_m = scenario.policy.standoff_m;
+  RecommendBase base;
+  base.minimum_m = scenario.policy.minimum_range_m();
   const Eigen::Vector2d offset = scenario.aircraft[0].position_m - scenario.target.position_m;
-  double first_deg = std::atan2(offset.y(), offset.x()) * 180.0 / std::numbers::pi;
-  first_deg = std::round(first_deg * 1e9) / 1e9;  // 90°, not 89.99999999999999°
-  json base = scenario_tree;
+  base.first_deg = std::atan2(offset.y(), offset.x()) * 180.0 / std::numbers::pi;
+  base.first_deg = std::round(base.first_deg * 1e9) / 1e9;  // 90°, not 89.99999999999999°
+  base.tree = scenario_tree;
   for (std::size_t i = 0; i < 2; ++i) {
-    json& aircraft = base["aircraft"][i];
+    json& aircraft = base.tree["aircraft"][i];
     aircraft.erase("position_m");
     aircraft.erase("heading_rad");
-    aircraft["start"] = {{"on_orbit", true}, {"polar_angle_deg", first_deg + 90.0 * double(i)}};
+    aircraft["start"] = {{"on_orbit", true},
+                         {"polar_angle_deg", base.first_deg + 90.0 * double(i)}};
   }
-  base["policy"].erase("separation_rad");
-  base["policy"]["separation_deg"] = 90.0;
+  base.tree["policy"].erase("separation_rad");
+  base.tree["policy"]["separation_deg"] = 90.0;
+  base.tree["policy"]["minimum_standoff_m"] = base.minimum_m;
   if (request.horizon_s) {
     const double steps = std::max(1.0, std::round(*request.horizon_s / scenario.time.step_s));
-    base["time"]["steps"] = static_cast<long long>(steps);
+    base.tree["time"]["steps"] = static_cast<long long>(steps);
+  }
+  return base;
+}
+
+// Aircraft 2's start γ_des ahead of aircraft 1, in (−360, 360].
+double second_start_deg(double first_deg, double separation_deg) {
+  double start = first_deg + separation_deg;
+  while (start > 360.0) start -= 360.0;
+  return start;
+}
+
+// The period of a direction key (its last name), or 0 for a key that is not periodic.
+double period_of(const std::string& key) {
+  const auto ends_with = [&](std::string_view suffix) {
+    return key.size() >= suffix.size() &&
+           key.compare(key.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  for (const std::string_view name : {"from_deg", "course_deg", "polar_angle_deg"}) {
+    if (ends_with(name)) return 360.0;
+  }
+  if (ends_with("heading_rad")) return 2.0 * std::numbers::pi;
+  return 0.0;
+}
+
+// --vary KEY=LOW:HIGH as the user typed it.
+std::string vary_text(const UncertainRange& range) {
+  return fmt::format("{}={}:{}", range.key, format_value(range.low), format_value(range.high));
+}
+
+// A key --vary cannot vary is refused up front: one that holds a vector or a table in the
+// scenario, or whose ends do not give a valid scenario (an unknown key, a value out of range).
+void check_uncertain_key(const json& base, const std::string& source_name,
+                         const UncertainRange& range) {
+  const json* node = &base;
+  std::string path;
+  for (std::size_t begin = 0; node != nullptr && begin <= range.key.size();) {
+    const std::size_t dot = std::min(range.key.find('.', begin), range.key.size());
+    const std::string name = range.key.substr(begin, dot - begin);
+    path += (path.empty() ? "" : ".") + name;
+    const auto found = node->is_object() ? node->find(name) : node->end();
+    node = (node->is_object() && found != node->end()) ? &*found : nullptr;
+    begin = dot + 1;
+  }
+  // The scenario keys that hold a vector or a table, whether or not this scenario gives them.
+  const std::string last = range.key.substr(range.key.find_last_of('.') + 1);
+  const bool vector_key =
+      last == "position_m" || last == "velocity_mps" || last == "speed_limits_mps" ||
+      last == "field_of_regard_deg" || last == "field_of_regard_rad" || last == "start";
+  if (vector_key || (node != nullptr && (node->is_array() || node->is_object()))) {
+    std::string hint;
+    if (range.key == "target.velocity_mps") {
+      hint = "; vary target.speed_mps (keeps the course) or target.course_deg";
+    } else if (range.key == "wind.velocity_mps") {
+      hint = "; vary wind.speed_mps or wind.from_deg";
+    }
+    throw InputError("--vary", vary_text(range),
+                     fmt::format("{} holds {}, not a number; --vary takes a key "
+                                 "holding one number (target.speed_mps, wind.from_deg, "
+                                 "sensor.bearing_sigma_deg, ...){}",
+                                 range.key,
+                                 (node != nullptr && node->is_object()) || last == "start"
+                                     ? "a table"
+                                     : "an array",
+                                 hint));
+  }
+  for (const double end : {range.low, range.high}) {
+    json tree = base;
+    set_key(tree, range.key, end, "--vary");
+    try {
+      parse_scenario_json(tree, source_name);
+    } catch (const Error& error) {
+      throw InputError("--vary", vary_text(range),
+                       fmt::format("at {} = {} the scenario is not valid: {}", range.key,
+                                   format_value(end), error.what()));
+    }
+  }
+}
+
+}  // namespace
+
+UncertainRange parse_vary(const std::string& text) {
+  const auto equals = text.find('=');
+  const auto colon = text.find(':', equals == std::string::npos ? 0 : equals);
+  const auto fail = [&]() {
+    throw InputError("--vary", text,
+                     "must be KEY=LOW:HIGH, e.g. target.speed_mps=0:12 or wind.from_deg=0:360");
+  };
+  if (equals == std::string::npos || colon == std::string::npos || equals == 0) fail();
+  UncertainRange range;
+  range.key = text.substr(0, equals);
+  try {
+    std::size_t used = 0;
+    const std::string low = text.substr(equals + 1, colon - equals - 1);
+    const std::string high = text.substr(colon + 1);
+    range.low = std::stod(low, &used);
+    if (used != low.size()) fail();
+    range.high = std::stod(high, &used);
+    if (used != high.size()) fail();
+  } catch (const std::logic_error&) {
+    fail();
+  }
+  return range;
+}
+
+std::vector<double> uncertain_values(const UncertainRange& range, int points) {
+  if (range.low == range.high || points == 1) return {range.low};
+  const double period = period_of(range.key);
+  const double span = range.high - range.low;
+  const bool whole_turn = period > 0.0 && std::abs(span - period) <= 1e-9 * period;
+  if (period > 0.0 && span > period && !whole_turn) {
+    throw InputError("--vary", vary_text(range),
+                     fmt::format("{} is a direction: a range spans at most one turn ({})",
+                                 range.key, format_value(period)));
+  }
+  std::vector<double> values;
+  // A whole turn: n points without the end (0:360 with 3 points is 0, 120, 240).
+  const int intervals = whole_turn ? points : points - 1;
+  for (int i = 0; i < points; ++i) {
+    values.push_back(i == 0 ? range.low
+                     : (!whole_turn && i + 1 == points)
+                         ? range.high
+                         : range.low + span * double(i) / double(intervals));
+  }
+  return values;
+}
+
+SweepSpec recommend_spec(const nlohmann::json& scenario_tree, const std::string& source_name,
+                         const RecommendRequest& request) {
+  const RecommendBase base = recommend_base(scenario_tree, source_name, request);
+  for (const UncertainRange& range : request.vary) {
+    check_uncertain_key(base.tree, source_name, range);
   }
   json spec = json::object();
-  spec["base"] = base;
-  json metrics = {"final_rho_max_m", "final_eta_hat:" + format_value(minimum_m), "min_range_m"};
+  spec["base"] = base.tree;
+  json metrics = {"final_rho_max_m", "final_eta_hat:" + format_value(base.minimum_m),
+                  "min_range_m"};
   if (request.criterion == RecommendCriterion::time_to_m) {
     metrics.push_back("time_to_rho_max_s:" + format_value(*request.target_m));
   }
@@ -134,27 +285,69 @@ SweepSpec recommend_spec(const nlohmann::json& scenario_tree, const std::string&
   json standoffs = json::array();
   for (const double factor : request.standoff_factors) {
     // 410 m, not 409.99999999999994 m (400 × 1.025): rounded to the micrometre.
-    standoffs.push_back(std::round(minimum_m * factor * 1e6) / 1e6);
+    standoffs.push_back(std::round(base.minimum_m * factor * 1e6) / 1e6);
   }
-  json axes = json::array({{{"key", "policy.name"}, {"values", request.policies}},
-                           {{"key", "policy.standoff_m"}, {"values", standoffs}}});
+  // (policy, γ_des, start) together: every γ_des for a policy that keeps one, a single 90°
+  // start for one that finds its own (info), so that it is flown and ranked once.
+  json names = json::array(), separations = json::array(), starts = json::array();
+  for (const std::string& policy : request.policies) {
+    const bool keeps = find_policy(policy).uses_separation;
+    for (const double separation : keeps ? request.separations_deg : std::vector<double>{90.0}) {
+      names.push_back(policy);
+      separations.push_back(separation);
+      starts.push_back(second_start_deg(base.first_deg, separation));
+    }
+  }
+  json axes = json::array({{{"key", "policy.standoff_m"}, {"values", standoffs}}});
   for (const UncertainRange& range : request.vary) {
-    axes.push_back(
-        {{"key", range.key},
-         {"linspace", {range.low, range.high, range.low == range.high ? 1 : request.vary_points}}});
+    axes.push_back({{"key", range.key}, {"values", uncertain_values(range, request.vary_points)}});
   }
   spec["axis"] = axes;
-  json starts = json::array();
-  for (const double separation : request.separations_deg) {
-    double start = first_deg + separation;
-    while (start > 360.0) start -= 360.0;
-    starts.push_back(start);
+  const json candidates = json::array({{{"key", "policy.name"}, {"values", names}},
+                                       {{"key", "policy.separation_deg"}, {"values", separations}},
+                                       {{"key", "aircraft[2].start.polar_angle_deg"},
+                                        {"values", starts}}});
+  if (names.size() == 1) {
+    // A zip group needs two values or more; one candidate is three plain axes.
+    for (const json& axis : candidates) spec["axis"].push_back(axis);
+  } else {
+    spec["zip"] = json::array({{{"axis", candidates}}});
   }
-  spec["zip"] = json::array(
-      {{{"axis",
-         json::array({{{"key", "policy.separation_deg"}, {"values", request.separations_deg}},
-                      {{"key", "aircraft[2].start.polar_angle_deg"}, {"values", starts}}})}}});
   return parse_sweep_spec_json(spec, source_name, std::nullopt);
+}
+
+nlohmann::json candidate_scenario_tree(const nlohmann::json& scenario_tree,
+                                       const std::string& source_name,
+                                       const RecommendRequest& request, const Candidate& candidate) {
+  const RecommendBase base = recommend_base(scenario_tree, source_name, request);
+  json tree = base.tree;
+  set_key(tree, "policy.standoff_m", candidate.standoff_m, "recommend");
+  set_key(tree, "policy.name", candidate.policy, "recommend");
+  set_key(tree, "policy.separation_deg", candidate.separation_deg, "recommend");
+  set_key(tree, "aircraft[2].start.polar_angle_deg",
+          second_start_deg(base.first_deg, candidate.separation_deg), "recommend");
+  if (!candidate.uses_separation) tree["policy"].erase("separation_deg");  // it finds its own
+  if (!(candidate.standoff_m > base.minimum_m)) tree["policy"].erase("minimum_standoff_m");
+  return tree;
+}
+
+RecommendRun run_recommend(const nlohmann::json& scenario_tree, const std::string& source_name,
+                           const RecommendRequest& request, int threads) {
+  RecommendRun run;
+  run.plan = plan_sweep(recommend_spec(scenario_tree, source_name, request));
+  std::vector<std::size_t> pending(run.plan.cases.size());
+  for (std::size_t i = 0; i < pending.size(); ++i) pending[i] = i;
+  SweepOptions options;
+  options.threads = threads;
+  options.on_results = [&](std::vector<CaseResult>&& batch) {
+    for (CaseResult& result : batch) run.results.push_back(std::move(result));
+  };
+  execute_sweep(run.plan, pending, options);
+  std::sort(run.results.begin(), run.results.end(),
+            [](const CaseResult& a, const CaseResult& b) { return a.index < b.index; });
+  const double minimum_m = parse_scenario_json(scenario_tree, source_name).policy.minimum_range_m();
+  run.recommendation = recommend(run.plan, run.results, minimum_m, request);
+  return run;
 }
 
 Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> results,
@@ -186,6 +379,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   using Key = std::tuple<std::string, double, double>;  // policy, separation, standoff
   std::map<Key, Candidate> candidates;
   std::map<Key, int> samples;
+  std::size_t failed_cases = 0;
   for (const CaseResult& result : results) {
     const SweepCase& sweep_case = plan.cases[result.index];
     const Key key{sweep_case.values[policy_axis].get<std::string>(),
@@ -198,10 +392,12 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
       candidate.separation_deg = std::get<1>(key);
       candidate.standoff_m = std::get<2>(key);
       candidate.flyable = !find_policy(candidate.policy).places_aircraft;
+      candidate.uses_separation = find_policy(candidate.policy).uses_separation;
       candidate.value = request.use_mean ? 0.0 : (lower_is_better ? -kInf : kInf);
       candidate.closest_range_m = kInf;
     }
     if (result.status != CaseStatus::ok) {
+      ++failed_cases;
       if (candidate.ok) candidate.error = result.error;
       candidate.ok = false;
       continue;
@@ -220,7 +416,8 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   std::vector<Candidate> all;
   for (auto& [key, candidate] : candidates) {
     if (request.use_mean && samples[key] > 0) candidate.value /= samples[key];
-    candidate.respects_minimum = candidate.closest_range_m >= minimum_standoff_m;
+    candidate.respects_minimum =
+        candidate.ok && !comes_inside_standoff(candidate.closest_range_m, minimum_standoff_m);
     all.push_back(candidate);
   }
   const auto better = [&](double a, double b) { return lower_is_better ? a < b : a > b; };
@@ -234,8 +431,22 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
     return a.standoff_m < b.standoff_m;
   });
   Recommendation recommendation;
+  recommendation.cases = results.size();
+  recommendation.failed_cases = failed_cases;
+  if (!all.empty() && admissible(all.front())) {
+    // Within the tolerance of the best: |value − best| ≤ tolerance·|best| (an infinite best, a
+    // time never reached, ties only with infinity).
+    const double best_value = all.front().value;
+    for (Candidate& candidate : all) {
+      if (!admissible(candidate)) continue;
+      candidate.within_tolerance =
+          std::isinf(best_value)
+              ? candidate.value == best_value
+              : std::abs(candidate.value - best_value) <= request.tolerance * std::abs(best_value);
+    }
+    recommendation.best = all.front();
+  }
   recommendation.ranked = all;
-  if (!all.empty() && admissible(all.front())) recommendation.best = all.front();
 
   // The best of each other policy (references for those that place aircraft).
   std::map<std::string, const Candidate*> best_of;
@@ -257,17 +468,23 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   std::string others;
   for (const auto& [policy, candidate] : best_of) {
     if (recommendation.best && policy == recommendation.best->policy) continue;
-    others +=
-        fmt::format("; {}{}: {} (gamma_des = {} deg, {} m)", policy,
-                    candidate->flyable ? "" : " (reference, not flyable)",
-                    short_value(request.criterion, candidate->value),
-                    format_value(candidate->separation_deg), format_value(candidate->standoff_m));
+    others += fmt::format("; {}{}: {} ({}{} m)", policy,
+                          candidate->flyable ? "" : " (reference, not flyable)",
+                          short_value(request.criterion, candidate->value),
+                          candidate->uses_separation
+                              ? fmt::format("gamma_des = {} deg, ",
+                                            format_value(candidate->separation_deg))
+                              : std::string(),
+                          format_value(candidate->standoff_m));
   }
   if (recommendation.best) {
     const Candidate& best = *recommendation.best;
     recommendation.answer = fmt::format(
-        "Fly {} with gamma_des = {} deg at {} m: {}{}, never inside {} m (closest {:.1f} m){}.",
-        best.policy, format_value(best.separation_deg), format_value(best.standoff_m),
+        "Fly {}{} at {} m: {}{}, never inside {} m (closest {:.1f} m){}.", best.policy,
+        best.uses_separation
+            ? fmt::format(" with gamma_des = {} deg", format_value(best.separation_deg))
+            : std::string(" (it finds its own separation; both aircraft start 90 deg apart)"),
+        format_value(best.standoff_m),
         describe_value(request.criterion, best.value, horizon_s, request), uncertainty,
         format_value(minimum_standoff_m), best.closest_range_m, others);
     // Which constraint binds: a smaller standoff of the same policy and γ_des that would be
@@ -295,34 +512,85 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
           format_value(best.standoff_m));
     } else if (best.standoff_m == smallest) {
       recommendation.binding = fmt::format(
-          "The standoff minimum binds: the smallest allowed standoff ({} m) is the best; a larger "
+          "The standoff minimum binds: the smallest standoff tried ({} m) is the best; a larger "
           "one collects less bearing information.",
-          format_value(minimum_standoff_m));
+          format_value(smallest));
     } else {
       recommendation.binding =
           "No constraint binds: a standoff above the minimum is better for this scenario.";
     }
+    // How flat the ranking is: the candidates within the tolerance, by policy and standoff.
+    std::map<std::pair<std::string, double>, std::vector<double>> flat;
+    std::size_t within = 0;
+    for (const Candidate& candidate : all) {
+      if (!candidate.within_tolerance) continue;
+      ++within;
+      flat[{candidate.policy, candidate.standoff_m}].push_back(candidate.separation_deg);
+    }
+    std::string groups;
+    for (auto& [where, separations] : flat) {
+      std::sort(separations.begin(), separations.end());
+      const bool keeps = find_policy(where.first).uses_separation;
+      std::string angles;
+      if (keeps && separations.size() == 1) {
+        angles = fmt::format(" at gamma_des {} deg", format_value(separations.front()));
+      } else if (keeps) {
+        angles = fmt::format(" at gamma_des {}-{} deg ({} values)",
+                             format_value(separations.front()), format_value(separations.back()),
+                             separations.size());
+      }
+      groups += fmt::format("{}{} {} m{}", groups.empty() ? "" : "; ", where.first,
+                            format_value(where.second), angles);
+    }
+    const std::string percent = format_value(request.tolerance * 100.0);
+    recommendation.flatness =
+        within <= 1
+            ? fmt::format("No other candidate is within {} % of the best.", percent)
+            : fmt::format("{} candidates are within {} % of the best ({}): the ranking is flat "
+                          "there, so pick among them by other concerns (--tolerance sets the "
+                          "band).",
+                          within, percent, groups);
+  } else if (failed_cases == results.size() && !results.empty()) {
+    // Nothing ran: the reason, not advice about standoffs.
+    const Candidate* first = nullptr;
+    for (const Candidate& candidate : all) {
+      if (!candidate.ok) {
+        first = &candidate;
+        break;
+      }
+    }
+    recommendation.answer =
+        fmt::format("No case ran: all {} cases failed; the first: {}", results.size(),
+                    first != nullptr ? first->error : std::string("(no message)"));
+    recommendation.binding = "No constraint can be judged: nothing ran.";
   } else {
     recommendation.answer = fmt::format(
         "No flyable candidate stays outside {} m in every case{}; try larger standoffs "
-        "(--standoff-factors) or another policy{}.",
-        format_value(minimum_standoff_m), uncertainty, others);
+        "(--standoff-factors) or another policy{}{}.",
+        format_value(minimum_standoff_m), uncertainty, others,
+        failed_cases > 0 ? fmt::format(" ({} of {} cases failed; see the error column of "
+                                       "recommendation.csv)",
+                                       failed_cases, results.size())
+                         : std::string());
     recommendation.binding = "The standoff minimum binds for every candidate tried.";
   }
 
   Table::TextColumn policy, flyable, status, error;
-  Table::NumberColumn rank, separation, standoff, value, closest, respects;
+  Table::NumberColumn rank, separation, standoff, value, closest, respects, within;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Candidate& c = all[i];
     rank.push_back(static_cast<double>(i + 1));
     policy.push_back(c.policy);
-    separation.push_back(c.separation_deg);
+    // A policy that finds its own separation has none to report (its start is 90° apart).
+    separation.push_back(c.uses_separation ? c.separation_deg
+                                           : std::numeric_limits<double>::quiet_NaN());
     standoff.push_back(c.standoff_m);
     flyable.emplace_back(c.flyable ? "yes" : "no (places aircraft)");
     status.emplace_back(c.ok ? "ok" : "failed");
     value.push_back(c.ok ? c.value : std::numeric_limits<double>::quiet_NaN());
     closest.push_back(c.ok ? c.closest_range_m : std::numeric_limits<double>::quiet_NaN());
     respects.push_back(c.respects_minimum ? 1.0 : 0.0);
+    within.push_back(c.within_tolerance ? 1.0 : 0.0);
     error.push_back(c.error);
   }
   const std::string value_name = fmt::format("{}_{}", request.use_mean ? "mean" : "worst", column);
@@ -335,11 +603,16 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
       .add(value_name, value)
       .add("closest_range_m", closest)
       .add("respects_minimum", respects)
+      .add("within_tolerance", within)
       .add("error", error);
 
   json record;
   record["answer"] = recommendation.answer;
   record["binding"] = recommendation.binding;
+  record["flatness"] = recommendation.flatness;
+  record["tolerance"] = request.tolerance;
+  record["cases"] = recommendation.cases;
+  record["failed_cases"] = recommendation.failed_cases;
   record["criterion"] = {{"name", column},
                          {"aggregate", request.use_mean ? "mean" : "worst"},
                          {"better", lower_is_better ? "lower" : "higher"},
@@ -355,7 +628,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   }
   const auto candidate_json = [&](const Candidate& c) {
     return json{{"policy", c.policy},
-                {"separation_deg", c.separation_deg},
+                {"separation_deg", c.uses_separation ? json(c.separation_deg) : json()},
                 {"standoff_m", c.standoff_m},
                 {"flyable", c.flyable},
                 {"value", std::isfinite(c.value) ? json(c.value) : json(format_value(c.value))},

@@ -609,6 +609,32 @@ void set_key(nlohmann::json& tree, std::string_view key, const nlohmann::json& v
              std::string_view field) {
   // Derived keys: the target's speed along its base direction; the wind as speed and compass
   // direction even when the base gives its velocity.
+  const bool target_by_course = tree.contains("target") && tree["target"].is_object() &&
+                                !tree["target"].contains("velocity_mps");
+  if (key == "target.course_deg" || (key == "target.speed_mps" && target_by_course)) {
+    // The file's own form (speed_mps, course_deg); a velocity_mps base is converted to it
+    // (course = compass direction of travel, clockwise from north = +y).
+    json& target = tree["target"];
+    if (!target.is_object()) target = json::object();
+    if (target.contains("velocity_mps")) {
+      const json velocity = target["velocity_mps"];
+      double x = 0.0, y = 0.0;
+      if (velocity.is_array() && velocity.size() == 2 && velocity[0].is_number() &&
+          velocity[1].is_number()) {
+        x = velocity[0].get<double>();
+        y = velocity[1].get<double>();
+      }
+      target.erase("velocity_mps");
+      target["speed_mps"] = std::hypot(x, y);
+      double course = std::hypot(x, y) > 0.0 ? std::atan2(x, y) * 180.0 / M_PI : 0.0;
+      if (course < 0.0) course += 360.0;
+      target["course_deg"] = course;
+    }
+    if (!target.contains("speed_mps")) target["speed_mps"] = 0.0;
+    if (!target.contains("course_deg")) target["course_deg"] = 0.0;
+    target[key == "target.course_deg" ? "course_deg" : "speed_mps"] = value;
+    return;
+  }
   if (key == "target.speed_mps") {
     if (!value.is_number()) {
       throw InputError(field, describe(value), "must be a number (target speed in m/s)");

@@ -53,7 +53,7 @@ TEST(RecommendCli, RecommendsTheBestAdmissibleCaseOfItsSweep) {
   const CliResult run = run_cli("recommend " + kExample + " --out " + dir.string() + kSmallGrid +
                                 (with_python ? "" : " --no-plot"));
   ASSERT_EQ(run.status, 0) << run.output;
-  EXPECT_THAT(run.output, HasSubstr("Fly gvf"));
+  EXPECT_THAT(run.output, HasSubstr("Fly "));  // info or gvf: the scan below decides
   EXPECT_THAT(run.output, HasSubstr("never inside 400 m"));
   EXPECT_THAT(run.output, HasSubstr("(reference, not flyable)"));
   EXPECT_THAT(run.output, HasSubstr("binds"));
@@ -66,7 +66,8 @@ TEST(RecommendCli, RecommendsTheBestAdmissibleCaseOfItsSweep) {
   // Independent check: scan the sweep's own table for the smallest final ρ_max among the cases
   // of flyable policies that stay outside 400 m.
   const auto cases = read_csv(read_text_file(dir / "sweep" / "results.csv"));
-  ASSERT_EQ(cases.at("status").size(), 4u * 3u * 3u);
+  // Four policies over 3 gamma_des x 3 standoffs, and info once per standoff.
+  ASSERT_EQ(cases.at("status").size(), 4u * 3u * 3u + 3u);
   double smallest = std::numeric_limits<double>::infinity();
   std::string policy;
   double separation = 0.0, standoff = 0.0;
@@ -86,7 +87,13 @@ TEST(RecommendCli, RecommendsTheBestAdmissibleCaseOfItsSweep) {
   }
   EXPECT_EQ(best.at("value").get<double>(), smallest);
   EXPECT_EQ(best.at("policy").get<std::string>(), policy);
-  EXPECT_EQ(best.at("separation_deg").get<double>(), separation);
+  if (policy == "info") {
+    // info finds its own separation: none is reported (its aircraft start 90° apart).
+    EXPECT_TRUE(best.at("separation_deg").is_null());
+    EXPECT_EQ(separation, 90.0);
+  } else {
+    EXPECT_EQ(best.at("separation_deg").get<double>(), separation);
+  }
   EXPECT_EQ(best.at("standoff_m").get<double>(), standoff);
   std::filesystem::remove_all(dir);
 }

@@ -53,12 +53,13 @@ TEST(SimulateUser, TwoAircraftAtOnePointWarn) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(SimulateUser, RunJsonHasMinAndMaxRangePerAircraftAndNoWarningsForFig3) {
+TEST(SimulateUser, RunJsonHasMinAndMaxRangePerAircraftAndOnlyTheStandoffWarningForFig3) {
   const auto dir = scratch_directory("ranges");
   const auto result =
       run_cli("simulate " + (kExamples / "fig3_gvf.toml").string() + " --out " + dir.string());
   ASSERT_EQ(result.status, 0) << result.output;
-  EXPECT_THAT(result.output, ::testing::Not(HasSubstr("warning")));
+  // Table 1's turn-limited loop dips 0.9 m inside r_des (299.1 m): inside by any amount is
+  // inside (the definition recommend ranks by), so that is the one kind of warning.
   const auto run = nlohmann::json::parse(read_text_file(dir / "run.json"));
   const auto& summary = run["summary"];
   ASSERT_EQ(summary["min_range_m"].size(), 2U);
@@ -68,7 +69,10 @@ TEST(SimulateUser, RunJsonHasMinAndMaxRangePerAircraftAndNoWarningsForFig3) {
     EXPECT_NEAR(summary["min_range_m"][i].get<double>(), 300.0, 1.0);
     EXPECT_NEAR(summary["max_range_m"][i].get<double>(), 300.0, 1.0);
   }
-  EXPECT_TRUE(run["warnings"].empty());
+  for (const auto& warning : run["warnings"]) {
+    EXPECT_THAT(warning.get<std::string>(), HasSubstr("m inside the minimum standoff 300 m"));
+  }
+  EXPECT_FALSE(run["warnings"].empty());
   std::filesystem::remove_all(dir);
 }
 
@@ -81,7 +85,7 @@ TEST(SimulateUser, ComingInsideTheStandoffWarnsWithHowMuchAndWhen) {
   ASSERT_EQ(result.status, 0) << result.output;
   EXPECT_THAT(result.output,
               AllOf(HasSubstr("warning: aircraft[1] came"),
-                    HasSubstr("m inside policy.standoff_m = 300"), HasSubstr("at t = 0 s")));
+                    HasSubstr("m inside the minimum standoff 300 m"), HasSubstr("at t = 0 s")));
   const auto run = nlohmann::json::parse(read_text_file(dir / "out" / "run.json"));
   EXPECT_THAT(run["warnings"].dump(), HasSubstr("aircraft[1] came"));
   EXPECT_NEAR(run["summary"]["min_range_m"][0].get<double>(), 200.0, 1e-9);

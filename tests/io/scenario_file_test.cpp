@@ -644,12 +644,12 @@ std::vector<BadCase> bad_cases() {
        [](json& t) {
          t["sensor"] = {{"range_sigma_m", inf}, {"bearing_sigma_deg", "inf"}};
        },
-       {"sensor.range_sigma_m = inf", "sensor.bearing_sigma_deg cannot both be inf"}},
+       {"sensor.range_sigma_m = inf", "would measure nothing"}},
       {"sigmas_both_inf_radians",
        [](json& t) {
          t["sensor"] = {{"range_sigma_m", "inf"}, {"bearing_sigma_rad", inf}};
        },
-       {"sensor.range_sigma_m = inf", "sensor.bearing_sigma_rad cannot both be inf"}},
+       {"sensor.range_sigma_m = inf", "would measure nothing"}},
       {"bearing_both_units",
        [](json& t) {
          t["sensor"] = {{"bearing_sigma_deg", 1}, {"bearing_sigma_rad", 0.01}};

@@ -229,13 +229,22 @@ TEST(RangeWarnings, SayByHowMuchAndWhen) {
   Scenario scenario = parse_scenario_toml(scenario_text(kFirst, kSecond), "user.toml");
   scenario.time.steps = 50;
   Trajectory trajectory = simulate(scenario);
-  EXPECT_TRUE(range_warnings(trajectory, 300.0).empty());  // Fig. 3 dips < 1 m inside
-  trajectory.range_m(7, 1) = 290.0;                        // pretend aircraft 2 dipped at k = 7
+  // Inside by any amount is inside (comes_inside_standoff): a 0.3 m dip warns, exactly 300 m
+  // does not. The ranges are set by hand so that the reference is the test's own numbers.
+  trajectory.range_m.setConstant(300.0);
+  EXPECT_TRUE(range_warnings(trajectory, 300.0).empty());
+  trajectory.range_m(4, 0) = 299.7;  // aircraft 1 dips 0.3 m at k = 4
+  trajectory.range_m(7, 1) = 290.0;  // aircraft 2 dips 10 m at k = 7
   const std::vector<std::string> warnings = range_warnings(trajectory, 300.0);
-  ASSERT_EQ(warnings.size(), 1U);
-  EXPECT_THAT(warnings[0], AllOf(HasSubstr("aircraft[2] came 10.0 m inside policy.standoff_m = "
-                                           "300"),
-                                 HasSubstr("min range 290.0 m at t = 7 s (k = 7)")));
+  ASSERT_EQ(warnings.size(), 2U);
+  EXPECT_THAT(warnings[0], AllOf(HasSubstr("aircraft[1] came 0.3 m inside the minimum standoff "
+                                           "300 m"),
+                                 HasSubstr("min range 299.70 m at t = 4 s (k = 4)")));
+  EXPECT_THAT(warnings[1], AllOf(HasSubstr("aircraft[2] came 10 m inside the minimum standoff "
+                                           "300 m"),
+                                 HasSubstr("min range 290.00 m at t = 7 s (k = 7)")));
+  // A tolerance, when a caller asks for one, allows that much.
+  EXPECT_EQ(range_warnings(trajectory, 300.0, 0.5).size(), 1U);
 }
 
 }  // namespace

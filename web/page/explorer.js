@@ -25,7 +25,13 @@ window.explorer = explorer;
 // ---- scenario tree helpers -------------------------------------------------------------------
 
 const clone = (value) => JSON.parse(JSON.stringify(value));
-const numberOf = (value) => (typeof value === "string" ? Number(value) : value);
+// A number of the tree; the string "inf" (how JSON carries an infinite sigma) is Infinity, not
+// the NaN that Number("inf") gives.
+const numberOf = (value) => {
+  if (typeof value !== "string") return value;
+  const text = value.trim().toLowerCase();
+  return text === "inf" || text === "+inf" || text === "infinity" ? Infinity : Number(value);
+};
 const format = (value, digits = 12) => {
   const x = numberOf(value);
   if (!Number.isFinite(x)) return String(x === Infinity ? "inf" : x);
@@ -214,7 +220,12 @@ function buildControls() {
           slider.value = sliderFrom(def, value);
           change(def, value);
         });
-        row.append(slider, box);
+        // The unit beside the box, not only in its tooltip.
+        const unit = document.createElement("span");
+        unit.className = "unit";
+        unit.id = def.id + "_unit";
+        unit.textContent = def.unit || "";
+        row.append(slider, box, unit);
         controls[def.id] = { def, slider, box };
       }
       aside.append(row);
@@ -627,7 +638,19 @@ function download() {
 }
 
 async function readFile(file) {
-  loadToml(await file.text(), file.name);
+  if (loadToml(await file.text(), file.name)) {
+    // The preset list no longer names what is shown: the loaded file does.
+    const preset = document.getElementById("preset");
+    let own = preset.querySelector("option[data-file]");
+    if (!own) {
+      own = new Option("", "");
+      own.dataset.file = "1";
+      preset.prepend(own);
+    }
+    own.textContent = "file: " + file.name;
+    own.value = "file:" + file.name;
+    preset.value = own.value;
+  }
 }
 
 // ---- start ------------------------------------------------------------------------------------
@@ -641,7 +664,9 @@ createStandoff().then((module) => {
   const preset = document.getElementById("preset");
   for (const name of Object.keys(window.STANDOFF_EXAMPLES)) preset.append(new Option(name, name));
   preset.value = "fig3_gvf";
-  preset.addEventListener("change", () => loadToml(window.STANDOFF_EXAMPLES[preset.value], preset.value + ".toml"));
+  preset.addEventListener("change", () => {
+    if (window.STANDOFF_EXAMPLES[preset.value] !== undefined) loadToml(window.STANDOFF_EXAMPLES[preset.value], preset.value + ".toml");
+  });
   document.getElementById("download").addEventListener("click", download);
   document.getElementById("load-file").addEventListener("change", (event) => {
     if (event.target.files.length) readFile(event.target.files[0]);

@@ -195,6 +195,18 @@ try {
     loaded.model === "static" && loaded.wind === 5 && relative(loaded.eta, windCli.eta) <= 1e-9 && relative(loaded.rho, windCli.rho) <= 1e-9,
     `model ${loaded.model}, wind ${loaded.wind} m/s, page ${loaded.eta} / ${loaded.rho}, CLI ${windCli.eta} / ${windCli.rho}`);
 
+  const afterLoad = await page.evaluate(() => ({
+    preset: document.getElementById("preset").value,
+    unit: document.getElementById("range_sigma_m_unit").textContent,
+  }));
+  check("a loaded file replaces the preset's name, and each box shows its unit",
+    afterLoad.preset === "file:wind_gvf.toml" && afterLoad.unit === "m", JSON.stringify(afterLoad));
+  // A bearings-only file: σ_R is inf, shown as "inf" (it once showed NaN).
+  await input.uploadFile(path.join(root, "examples/bearings_only_gvf.toml"));
+  await page.waitForFunction(() => window.explorer.error === "" && document.getElementById("preset").value === "file:bearings_only_gvf.toml", { timeout: 10000 });
+  const sigmaBox = await page.evaluate(() => document.getElementById("range_sigma_m_value").value);
+  check("an infinite σ_R shows as inf", sigmaBox === "inf", sigmaBox);
+
   // An invalid control value: the reader's message, the plots kept but marked stale.
   await page.evaluate(() => {
     const box = document.getElementById("turn_rate_limit_radps_value");

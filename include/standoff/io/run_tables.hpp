@@ -26,11 +26,12 @@ Table trajectory_table(const Trajectory& trajectory, const SensorLimits& limits 
 Table information_table(const InformationHistory& history, double step_s, double nominal_speed_mps,
                         double standoff_m);
 
-// One warning per aircraft whose horizontal range came more than tolerance_m inside the standoff,
-// saying by how much and when (the first row of the minimum): such a run measures closer than
-// r_min, so its bound is better than the standoff allows.
+// One warning per aircraft whose horizontal range came inside the minimum standoff `standoff_m`
+// (PolicyParameters::minimum_range_m(); comes_inside_standoff, by any amount unless tolerance_m
+// > 0 allows that much), saying by how much and when (the first row of the minimum): such a run
+// measures closer than r_min, so its bound is better than the standoff allows.
 std::vector<std::string> range_warnings(const Trajectory& trajectory, double standoff_m,
-                                        double tolerance_m = 1.0);
+                                        double tolerance_m = 0.0);
 
 // Summary for run.json: min/max γ (deg), min/max r_i (m), placed steps, final η̂, final ρ_max.
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history);

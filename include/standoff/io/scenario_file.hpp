@@ -59,6 +59,12 @@ nlohmann::json scenario_to_json(const Scenario& scenario);
 // sigma as the TOML float inf, one [[aircraft]] table per aircraft. `header` is written first as
 // comment lines (each prefixed with "# "; empty: none). Does not validate.
 std::string scenario_to_toml(const Scenario& scenario, std::string_view header = {});
+
+// A scenario tree (a scenario file's sections as JSON, as the file gave them: on-orbit starts,
+// wind from a compass direction, ...) as TOML text in the same form as scenario_to_toml: the
+// sections present, in the order of docs/scenario-files.md. `standoff recommend` writes its
+// recommended.toml this way, so the file keeps the user's own keys. Does not validate.
+std::string scenario_tree_to_toml(const nlohmann::json& tree, std::string_view header = {});
 // A TOML document as the JSON tree the readers take (inf and nan kept), with where each node
 // starts, keyed by its key path ("aircraft[2].position_m", 1-based array indices). Other files
 // built on scenarios (sweep specs, studies/) read TOML through it so that their messages are

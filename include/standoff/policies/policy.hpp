@@ -12,6 +12,7 @@
 #include <cmath>
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <span>
 #include <string>
 #include <string_view>
@@ -40,12 +41,25 @@ struct TargetEstimate {
 struct PolicyParameters {
   std::string name = "gvf";            // a registered policy: gvf, rad, gvf_rad, ideal, ...
   double standoff_m = 300.0;           // r_des (= r_min of Sec. III) > 0, a horizontal distance
-  double separation_rad = M_PI / 2.0;  // γ_des
+  double separation_rad = M_PI / 2.0;  // γ_des (ignored by a policy that finds its own, info)
   // The policy's own keys, as a scenario file names them (e.g. {"phase_gain": 0.02}); a key
   // left out takes the policy's default. Each policy declares, validates and documents its keys
   // (PolicyDefinition); resolve_policy_options() returns them with every default filled in.
   nlohmann::json options = nlohmann::json::object();
+  // The range no aircraft may come inside (m, horizontal); unset: standoff_m itself. A run whose
+  // closest range is below it "came inside the standoff" (comes_inside_standoff below): simulate
+  // warns, recommend ranks it inadmissible, the run plot marks it. `standoff recommend` writes it
+  // when the standoff it recommends is larger than the user's minimum.
+  std::optional<double> minimum_standoff_m;
+  double minimum_range_m() const { return minimum_standoff_m.value_or(standoff_m); }
 };
+
+// The one definition of "came inside the minimum standoff", shared by simulate's warning,
+// recommend's admissibility and the run plot: the closest horizontal range is below the minimum,
+// by any amount (a turn-limited orbit that dips 0.3 m inside a 400 m minimum came inside).
+inline bool comes_inside_standoff(double closest_range_m, double minimum_standoff_m) {
+  return closest_range_m < minimum_standoff_m;
+}
 
 // Everything a policy may know at step k besides the aircraft states (perfect information of
 // the target, as in the paper), plus the sensor and the team's current information.

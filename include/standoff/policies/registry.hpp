@@ -53,6 +53,9 @@ struct PolicyDefinition {
   // moves relative to the air as fast as an aircraft can fly; Scenario::validate() refuses such
   // a scenario up front. False for a policy that only places aircraft (μ_ideal).
   bool flies_vector_field = true;
+  // The policy keeps the phase separation γ_des (policy.separation_deg). False for a policy that
+  // finds its own (info): the key is then optional and ignored, and recommend tries it once.
+  bool uses_separation = true;
   // Range checks of the options and the team size; throws InputError naming "policy.<key>" or
   // "aircraft". May be empty.
   std::function<void(const PolicySetup&)> validate;

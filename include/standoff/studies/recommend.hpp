@@ -30,9 +30,16 @@ struct RecommendRequest {
   RecommendCriterion criterion = RecommendCriterion::rho_max;
   std::optional<double> target_m;  // time_to_m: the ρ_max to reach (m)
   std::vector<UncertainRange> vary;
-  int vary_points = 3;    // samples per uncertain range, ends included
+  // Samples per uncertain range, ends included; a direction over a whole turn
+  // (wind.from_deg=0:360) is sampled without repeating its end (0, 120, 240).
+  int vary_points = 3;
   bool use_mean = false;  // rank by the mean over the uncertainty instead of the worst case
-  std::vector<std::string> policies{"gvf", "gvf_rad", "rad", "ideal"};
+  // Candidates whose value is within this fraction of the best admissible one are reported as
+  // equally good (the ranking is flat there; a designer picks among them by other concerns).
+  double tolerance = 0.02;
+  // A policy that does not keep a separation (info) is tried once per standoff, its aircraft
+  // starting 90° apart.
+  std::vector<std::string> policies{"gvf", "gvf_rad", "rad", "ideal", "info"};
   std::vector<double> separations_deg{0, 15, 30, 45, 60, 75, 90, 105, 120, 135, 150, 165, 180};
   // Standoffs tried: the minimum times these factors.
   std::vector<double> standoff_factors{1.0, 1.0125, 1.025, 1.05, 1.1, 1.2};
@@ -47,16 +54,26 @@ struct RecommendRequest {
 SweepSpec recommend_spec(const nlohmann::json& scenario_tree, const std::string& source_name,
                          const RecommendRequest& request);
 
+// The values a --vary range takes: n points with both ends, or, for a direction over a whole
+// turn (a key ending in from_deg, course_deg, polar_angle_deg: 360°; heading_rad: 2π), n points
+// without the end, which is the start again. InputError for a direction spanning more than a turn.
+std::vector<double> uncertain_values(const UncertainRange& range, int points);
+
+// "KEY=LOW:HIGH" (the CLI's --vary, Python's vary=[...]) as a range; InputError naming --vary.
+UncertainRange parse_vary(const std::string& text);
+
 // One candidate (policy, γ_des, standoff) aggregated over the uncertainty.
 struct Candidate {
   std::string policy;
-  double separation_deg = 0.0;
+  double separation_deg = 0.0;  // γ_des; for a policy that finds its own, the start's 90°
   double standoff_m = 0.0;
+  bool uses_separation = true;   // false for info: separation_deg is then only its start
   bool flyable = true;           // false for a policy that places aircraft (rad, ideal)
   bool ok = true;                // every uncertain case ran
   double value = 0.0;            // the criterion, worst or mean over the uncertainty
   double closest_range_m = 0.0;  // smallest range of any aircraft in any case
-  bool respects_minimum = true;  // closest_range_m ≥ the scenario's standoff_m
+  bool respects_minimum = true;  // never comes_inside_standoff() the user's minimum
+  bool within_tolerance = false; // admissible and within request.tolerance of the best
   std::string error;             // of the first failed case
 };
 
@@ -65,11 +82,33 @@ struct Recommendation {
   std::optional<Candidate> best;  // the recommendation (flyable, respects the minimum)
   std::string answer;             // the plain sentence
   std::string binding;            // which constraint binds, one sentence
+  std::string flatness;           // which candidates are within the tolerance of the best
+  std::size_t failed_cases = 0;   // cases that did not run (their messages are in the table)
+  std::size_t cases = 0;
   nlohmann::json record;          // recommendation.json
   Table table;                    // recommendation.csv: every candidate
 };
 
 Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> results,
                          double minimum_standoff_m, const RecommendRequest& request);
+
+// The scenario tree of a candidate at the user's nominal values (no --vary applied): the user's
+// scenario with the candidate's policy, standoff and γ_des, both aircraft started on the orbit
+// as recommend flew them, the horizon as time.steps, and policy.minimum_standoff_m the user's
+// minimum when the candidate's standoff is larger. `standoff simulate` of it (recommended.toml)
+// flies the candidate's case; without --vary its final criterion is the candidate's value.
+nlohmann::json candidate_scenario_tree(const nlohmann::json& scenario_tree,
+                                       const std::string& source_name,
+                                       const RecommendRequest& request, const Candidate& candidate);
+
+// Everything `standoff recommend` and standoff.recommend() do, in memory: the sweep
+// (recommend_spec), its cases on `threads` worker threads, the ranking. The files are the CLI's.
+struct RecommendRun {
+  SweepPlan plan;
+  std::vector<CaseResult> results;
+  Recommendation recommendation;
+};
+RecommendRun run_recommend(const nlohmann::json& scenario_tree, const std::string& source_name,
+                           const RecommendRequest& request, int threads);
 
 }  // namespace standoff::studies

@@ -1,0 +1,89 @@
+"""standoff.recommend() (the CLI's arguments, in memory) and the recommend figure."""
+from __future__ import annotations
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import standoff
+from standoff import recommend_plot
+
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
+core = pytest.mark.skipif(not standoff.HAVE_CORE, reason="standoff._core is not built")
+
+
+def _columns(table):
+    return table if isinstance(table, dict) else {c: table[c].to_numpy() for c in table.columns}
+
+
+@core
+def test_recommend_ranks_like_the_cli_and_its_scenario_flies_the_number():
+    result = standoff.recommend(EXAMPLES / "camera_pair.toml", horizon_s=60,
+                                separations_deg=[60, 90], standoff_factors=[1, 1.0125],
+                                threads=2)
+    assert result["answer"].startswith("Fly ")
+    columns = _columns(result["table"])
+    assert columns["rank"][0] == 1
+    assert (columns["policy"] == "info").sum() == 2  # once per standoff
+    best = result["record"]["recommended"]
+    # Reference: the recommended scenario flown by simulate + scenario_information.
+    scenario = standoff.Scenario.from_dict(result["recommended_scenario"])
+    trajectory = standoff.simulate(scenario)
+    history = standoff.scenario_information(scenario, trajectory)
+    assert history.rho_max_m[-1] == best["value"]
+    assert "within 2 %" in result["flatness"] or "No other candidate" in result["flatness"]
+
+
+@core
+def test_recommend_refuses_what_the_cli_refuses():
+    with pytest.raises(ValueError, match="target.speed_mps"):
+        standoff.recommend(EXAMPLES / "camera_pair.toml", vary=["target.velocity_mps=0:5"])
+    with pytest.raises(ValueError, match="--tolerance"):
+        standoff.recommend(EXAMPLES / "camera_pair.toml", tolerance=2.0)
+
+
+def _write(path: Path, rows):
+    names = ["rank", "policy", "separation_deg", "standoff_m", "flyable", "status",
+             "worst_final_rho_max_m", "closest_range_m", "respects_minimum", "within_tolerance",
+             "error"]
+    with open(path / "recommendation.csv", "w", newline="", encoding="utf-8") as handle:
+        writer = csv.writer(handle)
+        writer.writerow(names)
+        writer.writerows(rows)
+
+
+def test_a_table_where_nothing_ran_gives_a_figure_not_a_traceback(tmp_path):
+    # Error messages hold commas (quoted in the CSV): once misread into an IndexError.
+    _write(tmp_path, [[1, "gvf", 90, 400, "yes", "failed", "nan", "nan", 0, 0,
+                       "target.velocity_mps = 0: must be an array of 2 numbers, [x, y]"],
+                      [2, "info", "nan", 400, "yes", "failed", "nan", "nan", 0, 0, "x, y"]])
+    assert recommend_plot.main([str(tmp_path)]) == 0
+    assert (tmp_path / "recommendation.png").exists()
+
+
+def test_info_without_gamma_des_is_a_line_and_a_broken_folder_is_one_line(tmp_path, capsys):
+    _write(tmp_path, [[1, "info", "nan", 405, "yes", "ok", 0.37, 404.6, 1, 1, ""],
+                      [2, "gvf", 45, 405, "yes", "ok", 0.372, 404.8, 1, 1, ""],
+                      [3, "gvf", 90, 405, "yes", "ok", 0.38, 404.8, 1, 0, ""]])
+    fig = recommend_plot.plot_recommendation(tmp_path)
+    assert any(np.allclose(line.get_ydata(), 0.37) for line in fig.axes[0].get_lines())
+    assert recommend_plot.main([str(tmp_path / "missing")]) == 1
+    error = capsys.readouterr().err
+    assert error.count("\n") == 1 and "Traceback" not in error
+
+
+def test_the_run_plot_marks_a_range_just_inside_the_minimum():
+    from standoff import run_plot
+    t = np.arange(5.0)
+    trajectory = {"k": t, "t_s": t, "x1_m": 400 + t, "y1_m": t, "r1_m": np.array(
+        [400.0, 400.2, 399.7, 400.1, 400.0]), "target_x_m": 0 * t, "target_y_m": 0 * t}
+    information = {"k": t[1:], "t_s": t[1:], "eta_hat": np.ones(4), "rho_max_m": np.ones(4)}
+    fig = run_plot.plot_run_columns(trajectory, information, standoff_m=405.0,
+                                    minimum_standoff_m=400.0)
+    titles = [ax.get_title(loc="left") for ax in fig.axes]
+    assert any("inside the minimum 400 m (aircraft 1: 0.3 m)" in title for title in titles)
+    fig = run_plot.plot_run_columns(trajectory, information, standoff_m=399.0)
+    assert not any("inside the minimum" in ax.get_title(loc="left") for ax in fig.axes)
+    assert run_plot.came_inside(399.7, 400.0) and not run_plot.came_inside(400.0, 400.0)
