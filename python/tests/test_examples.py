@@ -25,7 +25,7 @@ def test_readme_python_example_runs(tmp_path):
     blocks = re.findall(r"```python\n(.*?)```", readme, flags=re.S)
     assert blocks, "README has no python example"
     script = tmp_path / "readme_example.py"
-    script.write_text(blocks[0].replace('"examples/', f'"{REPO}/examples/'))
+    script.write_text(blocks[0])  # as written: it must not need the clone's files
     result = subprocess.run([sys.executable, str(script)], cwd=tmp_path, env=python_env(),
                             capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
