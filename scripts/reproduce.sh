@@ -17,9 +17,10 @@ standoff_configure build >/dev/null
 targets=(standoff_cli _core)
 
 # Up-front estimate from what is left to compile: the CPU seconds of these targets' translation
-# units from scratch, measured on the 2-core development machine (docs/testing.md), scaled by the
-# share of compile steps still to do and divided over the cores (a busy machine takes longer).
-full_build_cpu_s=420
+# units from scratch (the previous landing's ~10 CPU-minutes less this landing's cuts,
+# docs/testing.md; to be calibrated on an idle machine), scaled by the share of compile steps
+# still to do and divided over the cores (a busy machine takes longer).
+full_build_cpu_s=510
 all_steps=$(ninja -C build -t commands "${targets[@]}" 2>/dev/null | grep -c -- ' -c ' || true)
 left_steps=$(ninja -C build -n "${targets[@]}" 2>/dev/null | grep -c 'Building CXX' || true)
 if ((all_steps > 0 && left_steps > 0)); then

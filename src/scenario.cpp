@@ -68,6 +68,12 @@ void require_sigma(double value, std::string_view field) {
     throw InputError(field, format_value(value),
                      "must be > 0, or inf for a channel that carries no information");
   }
+  // A finite sigma is bounded like every length (1e9): an angle near 1e307 rad would be inf in
+  // degrees when the scenario is written back (fuzz finding, fuzz/regression/scenario/).
+  if (std::isfinite(value) && value > 1e9) {
+    throw InputError(field, format_value(value),
+                     "must be at most 1e9, or inf for a channel that carries no information");
+  }
 }
 
 }  // namespace
