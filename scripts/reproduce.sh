@@ -21,8 +21,13 @@ targets=(standoff_cli _core)
 # docs/testing.md; to be calibrated on an idle machine), scaled by the share of compile steps
 # still to do and divided over the cores (a busy machine takes longer).
 full_build_cpu_s=510
-all_steps=$(ninja -C build -t commands "${targets[@]}" 2>/dev/null | grep -c -- ' -c ' || true)
-left_steps=$(ninja -C build -n "${targets[@]}" 2>/dev/null | grep -c 'Building CXX' || true)
+all_steps=0
+left_steps=0
+while read -r object; do  # every compile step of the targets; "left" when its object is missing
+  all_steps=$((all_steps + 1))
+  [[ -f "build/$object" ]] || left_steps=$((left_steps + 1))
+done < <(ninja -C build -t commands "${targets[@]}" 2>/dev/null | grep -- ' -c ' |
+         sed -n 's/.* -o \([^ ]*\) .*/\1/p')
 if ((all_steps > 0 && left_steps > 0)); then
   estimate_s=$((full_build_cpu_s * left_steps / all_steps / jobs + 10))
   echo "reproduce: building the library, the standoff command and the Python module" \
