@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Sets up a fresh Debian machine and runs standoff's tests. Two tiers:
 #
-#   bash scripts/test.sh          the README's test command (about 10 min on 2 cores, docs/testing.md):
+#   bash scripts/test.sh          the README's test command (measured times: docs/testing.md):
 #     release (GCC, Ninja, -O3, warnings are errors; the `build` folder of scripts/build-config.sh):
 #             the library, the CLI, the Python module and one GoogleTest executable per module;
 #             every unit, property and fuzz-regression test (CTest, label unit), beside the
