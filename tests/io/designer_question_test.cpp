@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario_errors.hpp"
 #include "standoff/error.hpp"
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/studies/sweep_spec.hpp"
@@ -35,20 +36,8 @@ std::string scenario_text(const std::string& target = "velocity_mps = [4, 3]",
          "\n[policy]\nstandoff_m = 400\n" + policy + "\n[sensor]\n" + sensor + "\n";
 }
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario_toml(text, "user.toml");
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "(no error)";
-}
-
-std::vector<std::string> warnings_of(const std::string& text) {
-  std::vector<std::string> warnings;
-  parse_scenario_toml(text, "user.toml", warnings);
-  return warnings;
-}
+using testing::error_of;
+using testing::warnings_of;
 
 // Reference: v = speed [sin c, cos c] (compass c clockwise from north = +y), by hand.
 TEST(TargetSpeedAndCourse, GiveTheVelocityByTheCompass) {
@@ -97,8 +86,9 @@ TEST(UnitSlips, RadiansUnderADegreeKeyWarn) {
   const std::vector<std::string> radians =
       warnings_of(scenario_text("velocity_mps = [4, 3]", "bearing_sigma_deg = 0.0087"));
   ASSERT_EQ(radians.size(), 1u);
-  EXPECT_THAT(radians[0], AllOf(HasSubstr("user.toml:"), HasSubstr("sensor.bearing_sigma_deg = "
-                                                                   "0.0087"),
+  EXPECT_THAT(radians[0], AllOf(HasSubstr("user.toml:"),
+                                HasSubstr("sensor.bearing_sigma_deg = "
+                                          "0.0087"),
                                 HasSubstr("bearing_sigma_rad = 0.0087"), HasSubstr("0.4985°")));
   const std::vector<std::string> degrees =
       warnings_of(scenario_text("velocity_mps = [4, 3]", "elevation_sigma_rad = 0.5"));
@@ -130,15 +120,17 @@ TEST(UnitSlips, SpeedsInKilometresPerHourWarn) {
 
 // Elevation ε = atan2(Δh, r) carries (Δh/s²)² uuᵀ: something from 600 m up, nothing at Δh = 0.
 TEST(ElevationOnly, IsAcceptedFromAboveAndRefusedWithTheTrueReasonAtTheTargetsAltitude) {
-  const std::string camera = "range_sigma_m = inf\nbearing_sigma_deg = inf\nelevation_sigma_deg = 0.5";
+  const std::string camera =
+      "range_sigma_m = inf\nbearing_sigma_deg = inf\nelevation_sigma_deg = 0.5";
   EXPECT_EQ(error_of(scenario_text("velocity_mps = [4, 3]", camera)), "(no error)");
-  const std::string level = error_of(scenario_text("velocity_mps = [4, 3]", camera, "altitude_m = 0"));
+  const std::string level =
+      error_of(scenario_text("velocity_mps = [4, 3]", camera, "altitude_m = 0"));
   EXPECT_THAT(level, AllOf(HasSubstr("elevation"), HasSubstr("target's altitude"),
                            Not(HasSubstr("would measure nothing"))));
-  const std::string none = error_of(scenario_text(
-      "velocity_mps = [4, 3]", "range_sigma_m = inf\nbearing_sigma_deg = inf"));
-  EXPECT_THAT(none, AllOf(HasSubstr("sensor.range_sigma_m = inf"),
-                          HasSubstr("would measure nothing")));
+  const std::string none = error_of(
+      scenario_text("velocity_mps = [4, 3]", "range_sigma_m = inf\nbearing_sigma_deg = inf"));
+  EXPECT_THAT(none,
+              AllOf(HasSubstr("sensor.range_sigma_m = inf"), HasSubstr("would measure nothing")));
   // The reason names the channels honestly when only the bearing is given as inf in radians.
   EXPECT_THAT(error_of(scenario_text("velocity_mps = [4, 3]",
                                      "range_sigma_m = inf\nbearing_sigma_rad = inf")),
@@ -147,17 +139,16 @@ TEST(ElevationOnly, IsAcceptedFromAboveAndRefusedWithTheTrueReasonAtTheTargetsAl
 
 TEST(MinimumStandoff, IsAtMostTheStandoffAndRoundTrips) {
   const std::string policy = "name = \"gvf\"\nseparation_deg = 90\nminimum_standoff_m = 390";
-  const Scenario scenario =
-      parse_scenario_toml(scenario_text("velocity_mps = [4, 3]", "bearing_sigma_deg = 0.5",
-                                        "altitude_m = 600", policy),
-                          "user.toml");
+  const Scenario scenario = parse_scenario_toml(
+      scenario_text("velocity_mps = [4, 3]", "bearing_sigma_deg = 0.5", "altitude_m = 600", policy),
+      "user.toml");
   EXPECT_EQ(scenario.policy.minimum_range_m(), 390.0);
   EXPECT_EQ(parse_scenario_json(scenario_to_json(scenario)).policy.minimum_range_m(), 390.0);
-  EXPECT_THAT(error_of(scenario_text("velocity_mps = [4, 3]", "bearing_sigma_deg = 0.5",
-                                     "altitude_m = 600",
-                                     "name = \"gvf\"\nseparation_deg = 90\nminimum_standoff_m = "
-                                     "410")),
-              HasSubstr("policy.minimum_standoff_m = 410: must be at most policy.standoff_m"));
+  EXPECT_THAT(
+      error_of(scenario_text("velocity_mps = [4, 3]", "bearing_sigma_deg = 0.5", "altitude_m = 600",
+                             "name = \"gvf\"\nseparation_deg = 90\nminimum_standoff_m = "
+                             "410")),
+      HasSubstr("policy.minimum_standoff_m = 410: must be at most policy.standoff_m"));
   const Scenario plain = parse_scenario_toml(scenario_text(), "user.toml");
   EXPECT_EQ(plain.policy.minimum_range_m(), 400.0);
 }

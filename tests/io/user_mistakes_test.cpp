@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario_errors.hpp"
 #include "standoff/error.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/io/run_tables.hpp"
@@ -37,20 +38,8 @@ std::string scenario_text(const std::string& aircraft1, const std::string& aircr
 const std::string kFirst = "position_m = [300, 0]\nheading_rad = 1.05";
 const std::string kSecond = "position_m = [0, 300]\nheading_rad = 3.14";
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario_toml(text, "user.toml");
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "(no error)";
-}
-
-std::vector<std::string> warnings_of(const std::string& text) {
-  std::vector<std::string> warnings;
-  parse_scenario_toml(text, "user.toml", warnings);
-  return warnings;
-}
+using testing::error_of;
+using testing::warnings_of;
 
 TEST(UserMistakes, TurnRateInDegreesPerSecond) {
   const std::string message =
