@@ -91,10 +91,6 @@ nlohmann::json moving_setup_record() {
   return record;
 }
 
-void report(const ReproduceOptions& options, const std::string& message) {
-  if (options.progress) options.progress(message);
-}
-
 }  // namespace
 
 nlohmann::json setup::moving_target_record() {
@@ -204,9 +200,10 @@ std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options) {
   const std::vector<double> sigma_hats = {1e-2, 1.0, 1e2};
   const std::vector<double> separations_deg = {0.0, 30.0, 60.0, 90.0};
   Table table;
+  setup::Progress progress(options, kPolicies.size() * separations_deg.size());
   for (const std::string& policy : kPolicies) {
     for (double separation_deg : separations_deg) {
-      report(options, fmt::format("fig10: {} at separation {} deg", policy, separation_deg));
+      progress.message(fmt::format("fig10: {} at separation {} deg", policy, separation_deg));
       const Scenario scenario = moving_target_scenario(policy, separation_deg * kDegree);
       const Trajectory trajectory = simulate(scenario);
       const SensingGeometry geometry = trajectory.sensing_geometry();
@@ -228,6 +225,7 @@ std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options) {
             .add("rho_max_m", epochs.numbers("rho_max_m"));
         table.append(part);
       }
+      progress.item_done();
     }
   }
   nlohmann::json record = moving_setup_record();
@@ -250,9 +248,10 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
   }
   const std::vector<double> separations_deg = {0.0, 90.0};
   Table table;
+  setup::Progress progress(options, kPolicies.size() * separations_deg.size());
   for (const std::string& policy : kPolicies) {
     for (double separation_deg : separations_deg) {
-      report(options, fmt::format("fig11: {} at separation {} deg", policy, separation_deg));
+      progress.message(fmt::format("fig11: {} at separation {} deg", policy, separation_deg));
       const Scenario scenario = moving_target_scenario(policy, separation_deg * kDegree);
       const Trajectory trajectory = simulate(scenario);
       // One trajectory, every σ̂: the information basis (docs/design.md, fact 2), which holds only
@@ -273,6 +272,7 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
           .add("separation_deg", Table::NumberColumn(rows, separation_deg))
           .add("eta_hat", to_number_column(eta));
       table.append(part);
+      progress.item_done();
     }
   }
   nlohmann::json record = moving_setup_record();
