@@ -56,6 +56,50 @@ std::string artifact_help() {
   return text;
 }
 
+// The overall progress of a reproduction: each artifact weighs its typical CPU time (the
+// catalog's), the running one by the fraction of its work it reports; the time left extrapolates
+// the elapsed time. A fraction update prints a line at most every 2 s.
+class OverallProgress {
+ public:
+  explicit OverallProgress(const std::vector<std::string>& names) {
+    for (const std::string& name : names) total_weight_ += weight_of(name);
+  }
+  void start(const std::string& name) {
+    current_weight_ = weight_of(name);
+    current_fraction_ = 0.0;
+  }
+  void finish() {
+    done_weight_ += current_weight_;
+    current_weight_ = 0.0;
+  }
+  void artifact_fraction(double fraction) {
+    current_fraction_ = fraction;
+    const auto now = std::chrono::steady_clock::now();
+    if (now - last_line_ < std::chrono::seconds(2) || fraction >= 1.0) return;
+    last_line_ = now;
+    print_progress(fmt::format("{} {:.0f}% of this artifact", prefix(), 100.0 * fraction));
+  }
+  // "[ 38%, about 44 s left]" ("[ 38%]" before there is anything to extrapolate from).
+  std::string prefix() const {
+    const double fraction = (done_weight_ + current_weight_ * current_fraction_) / total_weight_;
+    const double elapsed =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
+    if (fraction <= 0.0 || elapsed < 0.5) return fmt::format("[{:3.0f}%]", 100.0 * fraction);
+    return fmt::format("[{:3.0f}%, about {:.0f} s left]", 100.0 * fraction,
+                       elapsed * (1.0 - fraction) / fraction);
+  }
+
+ private:
+  static double weight_of(const std::string& name) {
+    for (const auto& info : paper::artifact_catalog())
+      if (info.name == name) return info.typical_cpu_s;
+    return 0.1;
+  }
+  const std::chrono::steady_clock::time_point started_ = std::chrono::steady_clock::now();
+  std::chrono::steady_clock::time_point last_line_ = started_;
+  double total_weight_ = 0.0, done_weight_ = 0.0, current_weight_ = 0.0, current_fraction_ = 0.0;
+};
+
 }  // namespace
 
 Runner add_reproduce_command(CLI::App& app) {
@@ -98,51 +142,26 @@ Runner add_reproduce_command(CLI::App& app) {
     const std::vector<std::string> names = parse_only(arguments->only);
     arguments->options.validate();
     prepare_output_directory(arguments->out);
-    // Overall progress: each artifact weighs its typical CPU time (the catalog's), the running
-    // one by the fraction of its work it reports; the time left extrapolates the elapsed time.
-    const auto weight_of = [](const std::string& name) {
-      for (const auto& info : paper::artifact_catalog())
-        if (info.name == name) return info.typical_cpu_s;
-      return 0.1;
-    };
-    double total_weight = 0.0;
-    for (const std::string& name : names) total_weight += weight_of(name);
-    const auto started = std::chrono::steady_clock::now();
-    auto last_line = started;
-    double done_weight = 0.0, current_weight = 0.0, current_fraction = 0.0;
-    const auto overall = [&]() {
-      const double fraction = (done_weight + current_weight * current_fraction) / total_weight;
-      const double elapsed =
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
-      if (fraction <= 0.0 || elapsed < 0.5) return fmt::format("[{:3.0f}%]", 100.0 * fraction);
-      return fmt::format("[{:3.0f}%, about {:.0f} s left]", 100.0 * fraction,
-                         elapsed * (1.0 - fraction) / fraction);
-    };
+    OverallProgress overall(names);
     arguments->options.progress = [&](const std::string& message) {
-      print_progress(fmt::format("{} {}", overall(), message));
+      print_progress(fmt::format("{} {}", overall.prefix(), message));
     };
     arguments->options.fraction_done = [&](double fraction) {
-      current_fraction = fraction;
-      const auto now = std::chrono::steady_clock::now();
-      if (now - last_line < std::chrono::seconds(2) || fraction >= 1.0) return;
-      last_line = now;
-      print_progress(fmt::format("{} {:.0f}% of this artifact", overall(), 100.0 * fraction));
+      overall.artifact_fraction(fraction);
     };
     std::vector<std::string> written;
     for (const std::string& name : names) {
       const auto start = std::chrono::steady_clock::now();
-      current_weight = weight_of(name);
-      current_fraction = 0.0;
-      print_progress(fmt::format("{} {}: computing", overall(), name));
+      overall.start(name);
+      print_progress(fmt::format("{} {}: computing", overall.prefix(), name));
       for (const Artifact& artifact : paper::compute_artifact(name, arguments->options)) {
         write_artifact(arguments->out, artifact);
         written.push_back(artifact.name);
       }
-      done_weight += current_weight;
-      current_weight = 0.0;
+      overall.finish();
       const double seconds =
           std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-      print_progress(fmt::format("{} {}: written ({:.2f} s)", overall(), name, seconds));
+      print_progress(fmt::format("{} {}: written ({:.2f} s)", overall.prefix(), name, seconds));
     }
     if (!arguments->no_render) {
       print_progress("rendering figures and report");
