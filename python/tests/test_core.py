@@ -170,3 +170,17 @@ def test_measurement_channels_come_from_the_registry():
     assert value[0] == pytest.approx(500.0, rel=1e-15)
     assert value[1] == pytest.approx(0.4, abs=1e-15)
     assert value[2] == pytest.approx(math.atan2(400.0, 300.0), abs=1e-15)
+
+
+@pytest.mark.parametrize("type_name, python_error", [
+    ("InputError", ValueError), ("InfeasibleError", ValueError),
+    ("NotYetError", NotImplementedError), ("IoError", OSError),
+    ("UnavailableError", RuntimeError), ("InternalError", RuntimeError)])
+def test_each_error_kind_raises_its_python_exception(type_name, python_error):
+    """error.hpp's table: the translator raises each kind's exception with the message as is."""
+    with pytest.raises(python_error) as raised:
+        _core._raise_error(type_name, f"a {type_name} message")
+    assert str(raised.value) == f"a {type_name} message"
+    if python_error is RuntimeError:  # not the ValueError of bad input
+        assert not isinstance(raised.value, ValueError)
+

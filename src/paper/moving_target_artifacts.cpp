@@ -91,10 +91,6 @@ nlohmann::json moving_setup_record() {
   return record;
 }
 
-void report(const ReproduceOptions& options, const std::string& message) {
-  if (options.progress) options.progress(message);
-}
-
 }  // namespace
 
 nlohmann::json setup::moving_target_record() {
@@ -122,6 +118,18 @@ Scenario fig3_scenario(const std::string& policy) {
   scenario.aircraft = {first, second};
   return scenario;
 }
+
+namespace {
+// The initial states of fig3_scenario() for the artifacts' JSON records.
+nlohmann::json fig3_initial_states_record() {
+  nlohmann::json states = nlohmann::json::array();
+  for (const AircraftSpec& aircraft : fig3_scenario("gvf").aircraft) {
+    states.push_back({{"position_m", {aircraft.position_m.x(), aircraft.position_m.y()}},
+                      {"heading_rad", aircraft.heading_rad}});
+  }
+  return states;
+}
+}  // namespace
 
 const nlohmann::json& paper_facts() {
   static const nlohmann::json facts = nlohmann::json::parse(
@@ -166,12 +174,7 @@ std::vector<Artifact> fig3_and_table1(const ReproduceOptions&) {
     paper_max_r2.push_back(paper.max_r2_m);
   }
   nlohmann::json record = moving_setup_record();
-  record["initial_states"] = nlohmann::json::array();
-  for (const AircraftSpec& aircraft : fig3_scenario("gvf").aircraft) {
-    record["initial_states"].push_back(
-        {{"position_m", {aircraft.position_m.x(), aircraft.position_m.y()}},
-         {"heading_rad", aircraft.heading_rad}});
-  }
+  record["initial_states"] = fig3_initial_states_record();
   record["separation_deg"] = 90.0;
   Artifact fig3{"fig3", std::move(trajectories), record};
   fig3.parameters["description"] =
@@ -197,9 +200,10 @@ std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options) {
   const std::vector<double> sigma_hats = {1e-2, 1.0, 1e2};
   const std::vector<double> separations_deg = {0.0, 30.0, 60.0, 90.0};
   Table table;
+  setup::Progress progress(options, kPolicies.size() * separations_deg.size());
   for (const std::string& policy : kPolicies) {
     for (double separation_deg : separations_deg) {
-      report(options, fmt::format("fig10: {} at separation {} deg", policy, separation_deg));
+      progress.message(fmt::format("fig10: {} at separation {} deg", policy, separation_deg));
       const Scenario scenario = moving_target_scenario(policy, separation_deg * kDegree);
       const Trajectory trajectory = simulate(scenario);
       const SensingGeometry geometry = trajectory.sensing_geometry();
@@ -221,6 +225,7 @@ std::vector<Artifact> fig10_moving_target(const ReproduceOptions& options) {
             .add("rho_max_m", epochs.numbers("rho_max_m"));
         table.append(part);
       }
+      progress.item_done();
     }
   }
   nlohmann::json record = moving_setup_record();
@@ -243,9 +248,10 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
   }
   const std::vector<double> separations_deg = {0.0, 90.0};
   Table table;
+  setup::Progress progress(options, kPolicies.size() * separations_deg.size());
   for (const std::string& policy : kPolicies) {
     for (double separation_deg : separations_deg) {
-      report(options, fmt::format("fig11: {} at separation {} deg", policy, separation_deg));
+      progress.message(fmt::format("fig11: {} at separation {} deg", policy, separation_deg));
       const Scenario scenario = moving_target_scenario(policy, separation_deg * kDegree);
       const Trajectory trajectory = simulate(scenario);
       // One trajectory, every σ̂: the information basis (docs/design.md, fact 2), which holds only
@@ -266,6 +272,7 @@ std::vector<Artifact> fig11_final_information(const ReproduceOptions& options) {
           .add("separation_deg", Table::NumberColumn(rows, separation_deg))
           .add("eta_hat", to_number_column(eta));
       table.append(part);
+      progress.item_done();
     }
   }
   nlohmann::json record = moving_setup_record();
@@ -433,8 +440,7 @@ Artifact estimator_efficiency(const ReproduceOptions& options) {
       .add("settled_k", settled_k)
       .add("epochs_scored", scored);
   nlohmann::json record = moving_setup_record();
-  record["initial_states"] = {{{"position_m", {300.0, 0.0}}, {"heading_rad", 1.05}},
-                              {{"position_m", {0.0, 300.0}}, {"heading_rad", 3.14}}};
+  record["initial_states"] = fig3_initial_states_record();
   record["separation_deg"] = 90.0;
   record["policies"] = policies;
   record["sigma_hat"] = sigma_hats;

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "scenario_errors.hpp"
 #include "standoff/error.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/io/run_tables.hpp"
@@ -37,20 +38,8 @@ std::string scenario_text(const std::string& aircraft1, const std::string& aircr
 const std::string kFirst = "position_m = [300, 0]\nheading_rad = 1.05";
 const std::string kSecond = "position_m = [0, 300]\nheading_rad = 3.14";
 
-std::string error_of(const std::string& text) {
-  try {
-    parse_scenario_toml(text, "user.toml");
-  } catch (const Error& error) {
-    return error.what();
-  }
-  return "(no error)";
-}
-
-std::vector<std::string> warnings_of(const std::string& text) {
-  std::vector<std::string> warnings;
-  parse_scenario_toml(text, "user.toml", warnings);
-  return warnings;
-}
+using testing::error_of;
+using testing::warnings_of;
 
 TEST(UserMistakes, TurnRateInDegreesPerSecond) {
   const std::string message =
@@ -229,13 +218,22 @@ TEST(RangeWarnings, SayByHowMuchAndWhen) {
   Scenario scenario = parse_scenario_toml(scenario_text(kFirst, kSecond), "user.toml");
   scenario.time.steps = 50;
   Trajectory trajectory = simulate(scenario);
-  EXPECT_TRUE(range_warnings(trajectory, 300.0).empty());  // Fig. 3 dips < 1 m inside
-  trajectory.range_m(7, 1) = 290.0;                        // pretend aircraft 2 dipped at k = 7
+  // Inside by any amount is inside (comes_inside_standoff): a 0.3 m dip warns, exactly 300 m
+  // does not. The ranges are set by hand so that the reference is the test's own numbers.
+  trajectory.range_m.setConstant(300.0);
+  EXPECT_TRUE(range_warnings(trajectory, 300.0).empty());
+  trajectory.range_m(4, 0) = 299.7;  // aircraft 1 dips 0.3 m at k = 4
+  trajectory.range_m(7, 1) = 290.0;  // aircraft 2 dips 10 m at k = 7
   const std::vector<std::string> warnings = range_warnings(trajectory, 300.0);
-  ASSERT_EQ(warnings.size(), 1U);
-  EXPECT_THAT(warnings[0], AllOf(HasSubstr("aircraft[2] came 10.0 m inside policy.standoff_m = "
-                                           "300"),
-                                 HasSubstr("min range 290.0 m at t = 7 s (k = 7)")));
+  ASSERT_EQ(warnings.size(), 2U);
+  EXPECT_THAT(warnings[0], AllOf(HasSubstr("aircraft[1] came 0.3 m inside the minimum standoff "
+                                           "300 m"),
+                                 HasSubstr("min range 299.70 m at t = 4 s (k = 4)")));
+  EXPECT_THAT(warnings[1], AllOf(HasSubstr("aircraft[2] came 10 m inside the minimum standoff "
+                                           "300 m"),
+                                 HasSubstr("min range 290.00 m at t = 7 s (k = 7)")));
+  // A tolerance, when a caller asks for one, allows that much.
+  EXPECT_EQ(range_warnings(trajectory, 300.0, 0.5).size(), 1U);
 }
 
 }  // namespace

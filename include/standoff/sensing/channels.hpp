@@ -7,7 +7,7 @@
 // (U_c = ∂h_cᵀ ∂h_c, checked against these Jacobians in tests/sensing/channels_test.cpp).
 //
 // A channel's definition lives in its own source file (src/sensing/channels/<name>.cpp) and is
-// listed once in src/sensing/channels/registry.cpp, in the order of h (the order of Channel).
+// listed once in src/sensing/channels/channel_registry.cpp, in the order of h (the order of Channel).
 #include <Eigen/Core>
 #include <cmath>
 #include <span>
