@@ -209,8 +209,15 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
       const Eigen::LLT<Matrix> factor(this->p_);
       if (factor.info() != Eigen::Success) continue;
       const Matrix l = factor.matrixL();
-      const PredictedChannels centre =
-          predict_channels(this->channels_, this->x_.template head<2>(), o);
+      // Only h (no Jacobian) at the centre and the sigma points, and only of the channels this
+      // observation carries.
+      const ChannelGeometry centre =
+          ChannelGeometry::between(o.aircraft_position_m, this->x_.template head<2>(), o.height_m);
+      std::array<double, channel_count> centre_value{};
+      for (int row = 0; row < m; ++row) {
+        centre_value[static_cast<std::size_t>(row)] =
+            channels[static_cast<std::size_t>(row)]->channel->value(centre);
+      }
       Eigen::Matrix<double, D, points> sigma_points;
       Eigen::Matrix<double, Eigen::Dynamic, points, 0, channel_count, points> z(m, points);
       for (int j = 0; j < D; ++j) {
@@ -218,13 +225,13 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
         sigma_points.col(j + D) = this->x_ - spread * l.col(j);
       }
       for (int i = 0; i < points; ++i) {
-        const PredictedChannels p =
-            predict_channels(this->channels_, sigma_points.col(i).template head<2>(), o);
+        const ChannelGeometry geometry = ChannelGeometry::between(
+            o.aircraft_position_m, sigma_points.col(i).template head<2>(), o.height_m);
         for (int row = 0; row < m; ++row) {
           const MeasuredChannels::Entry& entry = *channels[static_cast<std::size_t>(row)];
-          const double value = p.channel[static_cast<std::size_t>(entry.index)].value;
-          const double centre_value = centre.channel[static_cast<std::size_t>(entry.index)].value;
-          z(row, i) = entry.angular ? centre_value + wrap_angle_rad(value - centre_value) : value;
+          const double value = entry.channel->value(geometry);
+          const double at_centre = centre_value[static_cast<std::size_t>(row)];
+          z(row, i) = entry.angular ? at_centre + wrap_angle_rad(value - at_centre) : value;
         }
       }
       if (!z.allFinite()) continue;

@@ -7,7 +7,8 @@
 // (U_c = ∂h_cᵀ ∂h_c, checked against these Jacobians in tests/sensing/channels_test.cpp).
 //
 // A channel's definition lives in its own source file (src/sensing/channels/<name>.cpp) and is
-// listed once in src/sensing/channels/channel_registry.cpp, in the order of h (the order of Channel).
+// listed once in src/sensing/channels/channel_registry.cpp, in the order of h (the order of
+// Channel).
 #include <Eigen/Core>
 #include <cmath>
 #include <span>
@@ -85,6 +86,9 @@ class MeasurementChannel {
   // h_c and ∂h_c/∂[p_t, v_t] at the geometry. No checks (the estimators' inner loop): the caller
   // guarantees ρ > 0.
   virtual ChannelPrediction predict(const ChannelGeometry& geometry) const = 0;
+  // h_c alone (the unscented filter's sigma points need no Jacobian); the same number as
+  // predict(geometry).value. Default: that.
+  virtual double value(const ChannelGeometry& geometry) const { return predict(geometry).value; }
 };
 
 // The registered channels, in the order of h (index i is Channel(i)).

@@ -20,12 +20,14 @@ class BearingChannel final : public MeasurementChannel {
   bool angular() const override { return true; }
   double SensorModel::*sigma_field() const override { return &SensorModel::bearing_sigma_rad; }
   std::string_view noise_name() const override { return "bearing noise"; }
+  double value(const ChannelGeometry& geometry) const override {
+    return std::atan2(geometry.offset_m.y(), geometry.offset_m.x());
+  }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
-    const Eigen::Vector2d& d = geometry.offset_m;
     const Eigen::Vector2d& u = geometry.direction;
     const double rho = geometry.horizontal_m;
     ChannelPrediction out;
-    out.value = std::atan2(d.y(), d.x());
+    out.value = value(geometry);
     out.jacobian.head<2>() << u.y() / rho, -u.x() / rho;
     return out;
   }

@@ -19,11 +19,14 @@ class ElevationChannel final : public MeasurementChannel {
   bool angular() const override { return false; }
   double SensorModel::*sigma_field() const override { return &SensorModel::elevation_sigma_rad; }
   std::string_view noise_name() const override { return "elevation noise"; }
+  double value(const ChannelGeometry& geometry) const override {
+    return geometry.height_m == 0.0 ? 0.0 : std::atan2(geometry.height_m, geometry.horizontal_m);
+  }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     const double dh = geometry.height_m;
     const double slant = geometry.slant_m;
     ChannelPrediction out;
-    out.value = dh == 0.0 ? 0.0 : std::atan2(dh, geometry.horizontal_m);
+    out.value = value(geometry);
     const double elevation_rate = dh / (slant * slant);
     out.jacobian.head<2>() << elevation_rate * geometry.direction.x(),
         elevation_rate * geometry.direction.y();

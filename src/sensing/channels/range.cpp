@@ -26,9 +26,10 @@ class RangeChannel final : public MeasurementChannel {
   bool noise_depends_on_slant(const SensorLimits& limits) const override {
     return limits.range_sigma_exponent != 0.0;
   }
+  double value(const ChannelGeometry& geometry) const override { return geometry.slant_m; }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     ChannelPrediction out;
-    out.value = geometry.slant_m;
+    out.value = value(geometry);
     const double cosine = geometry.horizontal_m / geometry.slant_m;  // ∂s/∂ρ = ρ/s
     out.jacobian.head<2>() << -cosine * geometry.direction.x(), -cosine * geometry.direction.y();
     return out;
