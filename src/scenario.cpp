@@ -206,11 +206,13 @@ void Scenario::validate() const {
   require_sigma(sensor.range_sigma_m, "sensor.range_sigma_m");
   require_sigma(sensor.bearing_sigma_rad, "sensor.bearing_sigma_rad");
   require_sigma(sensor.elevation_sigma_rad, "sensor.elevation_sigma_rad");
+  require_sigma(sensor.range_rate_sigma_mps, "sensor.range_rate_sigma_mps");
   // What the channels can observe (docs/design.md, measurement model): range and bearing need
   // nothing else; the elevation ε = atan2(Δh, r) carries information only where Δh ≠ 0, so an
   // elevation-only sensor locates the target from aircraft above (or below) it, and measures
   // nothing when every aircraft flies at the target's altitude.
-  if (std::isinf(sensor.range_sigma_m) && std::isinf(sensor.bearing_sigma_rad)) {
+  if (std::isinf(sensor.range_sigma_m) && std::isinf(sensor.bearing_sigma_rad) &&
+      std::isinf(sensor.range_rate_sigma_mps)) {
     if (std::isinf(sensor.elevation_sigma_rad)) {
       throw InputError("sensor.range_sigma_m", "inf",
                        "every channel's noise is inf (sensor.range_sigma_m, bearing_sigma_deg, "
@@ -241,6 +243,15 @@ void Scenario::validate() const {
                      fmt::format("assumes a stationary target, but target.velocity_mps = {}; use "
                                  "\"constant_velocity\" or set target.velocity_mps = [0, 0]",
                                  format_vector(target.velocity_mps)));
+  }
+  // A channel on the target velocity (range rate) needs a model that estimates it.
+  check_velocity_channels(sensor, estimation.target_model);
+  if (sensor.measures_velocity() && find_policy(policy.name).depends_on_sensor) {
+    throw NotYetError(fmt::format(
+        "sensor.range_rate_sigma_mps with policy.name = \"{}\": this policy plans on the "
+        "information of the position channels only, and planning on the range rate's velocity "
+        "information is not built yet; fly gvf, rad, gvf_rad or ideal with the range rate",
+        policy.name));
   }
 
   // --- feasibility: the vector field (Eq. 7) has no solution once |v_m| ≥ u, and the commanded
@@ -341,10 +352,8 @@ std::vector<std::string> Scenario::warnings() const {
                         fmt::format("aircraft[{}].nominal_speed_mps", index + 1), 50.0,
                         "a nominal airspeed of");
   }
-  kilometres_per_hour(target.velocity_mps.norm(), "target.speed_mps", 40.0,
-                      "a target moving at");
-  kilometres_per_hour(wind_velocity_mps.norm(), "wind.speed_mps", 30.0,
-                      "a wind of");
+  kilometres_per_hour(target.velocity_mps.norm(), "target.speed_mps", 40.0, "a target moving at");
+  kilometres_per_hour(wind_velocity_mps.norm(), "wind.speed_mps", 30.0, "a wind of");
   if (!find_policy(policy.name).flies_vector_field) return messages;
   const double relative_speed = (target.velocity_mps - wind_velocity_mps).norm();
   for (std::size_t index = 0; index < aircraft.size(); ++index) {

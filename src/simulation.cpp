@@ -41,6 +41,12 @@ SensingGeometry Trajectory::sensing_geometry() const {
   geometry.range_m = range_m.bottomRows(epochs);
   geometry.bearing_rad = theta_rad.bottomRows(epochs);
   geometry.heading_rad = heading_rad.bottomRows(epochs);
+  if (ground_vx_mps.rows() == range_m.rows() && target_vx_mps.size() == range_m.rows()) {
+    geometry.relative_velocity_x_mps =
+        ground_vx_mps.bottomRows(epochs).colwise() - target_vx_mps.tail(epochs);
+    geometry.relative_velocity_y_mps =
+        ground_vy_mps.bottomRows(epochs).colwise() - target_vy_mps.tail(epochs);
+  }
   bool any_height = false;
   for (int i = 0; i < aircraft(); ++i) any_height = any_height || height_m(i) != 0.0;
   if (any_height) {
@@ -74,9 +80,11 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
     filter_ = std::make_unique<InformationFilter>(scenario_.information_options());
   }
   states_.resize(static_cast<std::size_t>(count));
+  arrival_speed_mps_.resize(static_cast<std::size_t>(count));
   for (int i = 0; i < count; ++i) {
     states_[i].position_m = scenario_.aircraft[i].position_m;
     states_[i].heading_rad = wrap_angle_rad(scenario_.aircraft[i].heading_rad);
+    arrival_speed_mps_[static_cast<std::size_t>(i)] = scenario_.aircraft[i].nominal_speed_mps;
   }
   commands_.resize(states_.size());
   poses_.resize(states_.size());
@@ -104,7 +112,15 @@ SensingPose Simulation::pose(int aircraft) const {
   pose.height_m = scenario_.aircraft[static_cast<std::size_t>(aircraft)].altitude_m -
                   scenario_.target.altitude_m;
   pose.heading_rad = state.heading_rad;
+  pose.relative_velocity_mps = ground_velocity_mps(aircraft) - context_.target_velocity_mps;
   return pose;
+}
+
+Eigen::Vector2d Simulation::ground_velocity_mps(int aircraft) const {
+  const AircraftState& state = states_[static_cast<std::size_t>(aircraft)];
+  return arrival_speed_mps_[static_cast<std::size_t>(aircraft)] *
+             Eigen::Vector2d(std::cos(state.heading_rad), std::sin(state.heading_rad)) +
+         context_.wind_velocity_mps;
 }
 
 void Simulation::compute_row() {
@@ -156,6 +172,7 @@ bool Simulation::advance() {
   for (std::size_t i = 0; i < states_.size(); ++i) {
     states_[i] =
         propagate(states_[i], commands_[i], scenario_.wind_velocity_mps, scenario_.time.step_s);
+    arrival_speed_mps_[i] = commands_[i].speed_mps;
   }
   ++step_;
   compute_row();
@@ -202,12 +219,15 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
   trajectory.time_s.resize(rows);
   for (Eigen::MatrixXd* matrix :
        {&trajectory.x_m, &trajectory.y_m, &trajectory.heading_rad, &trajectory.speed_mps,
-        &trajectory.turn_rate_radps, &trajectory.range_m, &trajectory.theta_rad}) {
+        &trajectory.turn_rate_radps, &trajectory.range_m, &trajectory.theta_rad,
+        &trajectory.ground_vx_mps, &trajectory.ground_vy_mps}) {
     matrix->resize(rows, count);
   }
   trajectory.placed.setConstant(rows, count, false);
   trajectory.target_x_m.resize(rows);
   trajectory.target_y_m.resize(rows);
+  trajectory.target_vx_mps.resize(rows);
+  trajectory.target_vy_mps.resize(rows);
   if (count == 2) trajectory.gamma_rad.resize(rows);
   trajectory.aircraft_altitude_m.resize(count);
   for (int i = 0; i < count; ++i)
@@ -219,6 +239,8 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
     trajectory.time_s(k) = run.time_s();
     trajectory.target_x_m(k) = run.target_position_m().x();
     trajectory.target_y_m(k) = run.target_position_m().y();
+    trajectory.target_vx_mps(k) = run.target_velocity_mps().x();
+    trajectory.target_vy_mps(k) = run.target_velocity_mps().y();
     const std::span<const AircraftState> states = run.states();
     const std::span<const AircraftCommand> commands = run.commands();
     const std::span<const bool> placed = run.placed();
@@ -233,6 +255,9 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
       const Eigen::Vector2d relative = state.position_m - run.target_position_m();
       trajectory.range_m(k, i) = relative.norm();
       trajectory.theta_rad(k, i) = std::atan2(relative.y(), relative.x());
+      const Eigen::Vector2d ground_velocity = run.ground_velocity_mps(i);
+      trajectory.ground_vx_mps(k, i) = ground_velocity.x();
+      trajectory.ground_vy_mps(k, i) = ground_velocity.y();
     }
     if (count == 2) {
       trajectory.gamma_rad(k) =

@@ -118,7 +118,10 @@ std::string eta_hat_reference(const Scenario& scenario, double eta_hat) {
       "in view, with this sensor's range and bearing noise",
       scenario.aircraft.size() == 1 ? std::string("one") : std::to_string(scenario.aircraft.size()),
       format_value(scenario.policy.minimum_range_m()));
-  if (eta_hat > 1.0) {
+  if (scenario.sensor.measures_velocity()) {
+    // The ideal has no range rate: its information counts as the team's gain over the ideal.
+    text += "; the ideal has no range rate, so eta_hat also counts the range rate's information";
+  } else if (eta_hat > 1.0) {
     text += std::isinf(scenario.sensor.elevation_sigma_rad) || !elevated
                 ? "; above 1: the team measures from closer than r_min"
                 : "; above 1: the team also measures elevation from above, which the planar ideal "
@@ -166,9 +169,9 @@ nlohmann::json print_headline(const Scenario& scenario, const Trajectory& trajec
       "target in view, fraction of {} epochs: aircraft {}{}\n",
       format_value(horizon_s), rho, root_trace, cep, eta, eta_hat_reference(scenario, eta),
       format_value(minimum), ranges, in_view.rows() - 1, views,
-      detection < 1.0 ? fmt::format(" (each measurement arrives with P_d = {})",
-                                    format_value(detection))
-                      : std::string());
+      detection < 1.0
+          ? fmt::format(" (each measurement arrives with P_d = {})", format_value(detection))
+          : std::string());
   headline["final_sqrt_trace_m"] = finite_or_text(root_trace);
   headline["final_cep_m"] = finite_or_text(cep);
   headline["measured_fraction"] = fractions;

@@ -28,6 +28,10 @@ struct Trajectory {
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> placed;         // placed by the policy
   Eigen::VectorXd target_x_m, target_y_m;
   Eigen::MatrixXd range_m, theta_rad;  // horizontal polar position of each aircraft from the target
+  // Ground velocity of each aircraft at each row (Simulation::ground_velocity_mps()) and the
+  // target's, m/s: what the range rate sees (v_a − v_t).
+  Eigen::MatrixXd ground_vx_mps, ground_vy_mps;
+  Eigen::VectorXd target_vx_mps, target_vy_mps;
   Eigen::VectorXd gamma_rad;  // wrap(θ₂ − θ₁) in (−π, π]; empty unless 2 aircraft
   Eigen::VectorXd aircraft_altitude_m;  // per aircraft (constant)
   double target_altitude_m = 0.0;
@@ -67,8 +71,14 @@ class Simulation {
   std::span<const AircraftCommand> commands() const { return commands_; }
   std::span<const bool> placed() const { return {placed_.get(), states_.size()}; }
   const Eigen::Vector2d& target_position_m() const { return context_.target_position_m; }
-  // The pose of aircraft i seen from the target at the current row.
+  // The pose of aircraft i seen from the target at the current row. Its relative velocity
+  // v_a − v_t uses the aircraft's ground velocity at the epoch: the airspeed it flew into the row
+  // (the previous row's command; row 0: its nominal speed) along its heading at the row, plus the
+  // wind.
   SensingPose pose(int aircraft) const;
+  // That ground velocity of aircraft i at the current row, m/s.
+  Eigen::Vector2d ground_velocity_mps(int aircraft) const;
+  const Eigen::Vector2d& target_velocity_mps() const { return context_.target_velocity_mps; }
   // The information filter inside the loop (J_k of rows 1..k), or nullptr when the policy does
   // not depend on the sensor.
   const InformationFilter* information() const { return filter_.get(); }
@@ -102,6 +112,7 @@ class Simulation {
   std::unique_ptr<InformationFilter> filter_;
   std::vector<AircraftState> states_;
   std::vector<AircraftCommand> commands_;
+  std::vector<double> arrival_speed_mps_;  // the airspeed flown into the current row
   std::vector<SensingPose> poses_;
   std::unique_ptr<bool[]> placed_;
   PolicyContext context_;

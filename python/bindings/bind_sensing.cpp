@@ -25,9 +25,11 @@ void bind_sensing(py::module_& module) {
 
   py::class_<SensorModel>(module, "SensorModel",
                           "Measurement model: slant range (range_sigma_m, m), bearing "
-                          "(azimuth, bearing_sigma_rad) and elevation (elevation_sigma_rad; "
-                          "inf = not measured) with Gaussian noise, and SensorLimits. Any sigma "
-                          "may be inf: that channel carries no information.")
+                          "(azimuth, bearing_sigma_rad), elevation (elevation_sigma_rad; "
+                          "inf = not measured) and range rate (range_rate_sigma_mps, m/s; inf = "
+                          "not measured; needs the constant-velocity model) with Gaussian noise, "
+                          "and SensorLimits. Any sigma may be inf: that channel carries no "
+                          "information.")
       .def(py::init([](double range_sigma_m, double bearing_sigma_rad, double elevation_sigma_rad,
                        const SensorLimits& limits) {
              SensorModel sensor{range_sigma_m, bearing_sigma_rad, elevation_sigma_rad, limits};
@@ -42,7 +44,11 @@ void bind_sensing(py::module_& module) {
       .def_readwrite("bearing_sigma_rad", &SensorModel::bearing_sigma_rad, "sigma_theta (rad)")
       .def_readwrite("elevation_sigma_rad", &SensorModel::elevation_sigma_rad,
                      "sigma_epsilon (rad), inf = not measured")
+      .def_readwrite("range_rate_sigma_mps", &SensorModel::range_rate_sigma_mps,
+                     "sigma of the range rate (Doppler), m/s; inf = not measured")
       .def_readwrite("limits", &SensorModel::limits)
+      .def("measures_velocity", &SensorModel::measures_velocity,
+           "True when a measured channel depends on the target velocity (range rate).")
       .def("validate", &SensorModel::validate, "Raise ValueError unless the sigmas are valid.")
       .def("range_weight", &SensorModel::range_weight, "1/sigma_R^2 (1/m^2), 0 when inf")
       .def("bearing_weight", &SensorModel::bearing_weight, "1/sigma_theta^2 (1/rad^2), 0 when inf")
@@ -71,21 +77,29 @@ void bind_sensing(py::module_& module) {
 
   py::class_<SensingPose>(module, "SensingPose",
                           "One aircraft seen from the target: range_m (horizontal, m), "
-                          "bearing_rad, height_m (aircraft above target, m), heading_rad.")
-      .def(py::init([](double range_m, double bearing_rad, double height_m, double heading_rad) {
-             return SensingPose{range_m, bearing_rad, height_m, heading_rad};
+                          "bearing_rad, height_m (aircraft above target, m), heading_rad, "
+                          "relative_velocity_mps (v_aircraft - v_target, ground plane, m/s; "
+                          "used by the range rate).")
+      .def(py::init([](double range_m, double bearing_rad, double height_m, double heading_rad,
+                       const Eigen::Vector2d& relative_velocity_mps) {
+             SensingPose pose{range_m, bearing_rad, height_m, heading_rad};
+             pose.relative_velocity_mps = relative_velocity_mps;
+             return pose;
            }),
            py::arg("range_m"), py::arg("bearing_rad"), py::arg("height_m") = 0.0,
-           py::arg("heading_rad") = 0.0)
+           py::arg("heading_rad") = 0.0,
+           py::arg("relative_velocity_mps") = Eigen::Vector2d::Zero().eval())
       .def_readwrite("range_m", &SensingPose::range_m)
       .def_readwrite("bearing_rad", &SensingPose::bearing_rad)
       .def_readwrite("height_m", &SensingPose::height_m)
-      .def_readwrite("heading_rad", &SensingPose::heading_rad);
+      .def_readwrite("heading_rad", &SensingPose::heading_rad)
+      .def_readwrite("relative_velocity_mps", &SensingPose::relative_velocity_mps);
   module.def("measure", &measure, py::arg("pose"),
-             "h = [slant range (m), bearing (rad), elevation (rad)] of one aircraft.");
+             "h = [slant range (m), bearing (rad), elevation (rad), range rate (m/s)] of one "
+             "aircraft: one entry per measurement_channels() entry, in that order.");
   module.def("measurement_jacobian", &measurement_jacobian, py::arg("pose"),
-             "3x2 Jacobian of [slant range, bearing, elevation] with respect to the target's "
-             "ground position.");
+             "Jacobian of h (one row per channel, as measure()) with respect to the target state "
+             "[x, y, vx, vy]; the position channels' velocity columns are zero.");
   module.def("pose_information",
              py::overload_cast<const SensorModel&, const SensingPose&>(&measurement_information),
              py::arg("sensor"), py::arg("pose"),

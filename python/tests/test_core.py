@@ -160,16 +160,26 @@ def test_help_is_worth_reading():
 def test_measurement_channels_come_from_the_registry():
     # The registry's channels in the order of h; measure() evaluates exactly these.
     channels = standoff.measurement_channels()
-    assert [c["name"] for c in channels] == ["range", "bearing", "elevation"]
+    assert [c["name"] for c in channels] == ["range", "bearing", "elevation", "range_rate"]
     assert [c["sigma_key"] for c in channels] == ["range_sigma_m", "bearing_sigma_deg",
-                                                  "elevation_sigma_deg"]
-    assert [c["angular"] for c in channels] == [False, True, False]
-    pose = standoff.SensingPose(range_m=300.0, bearing_rad=0.4, height_m=400.0)
+                                                  "elevation_sigma_deg", "range_rate_sigma_mps"]
+    assert [c["angular"] for c in channels] == [False, True, False, False]
+    assert [c["uses_velocity"] for c in channels] == [False, False, False, True]
+    pose = standoff.SensingPose(range_m=300.0, bearing_rad=0.4, height_m=400.0,
+                                relative_velocity_mps=[10.0, -5.0])
     value = standoff.measure(pose)
-    # Closed form: s = 500 (3-4-5), theta, atan2(400, 300).
+    # Closed form: s = 500 (3-4-5), theta, atan2(400, 300), and the range rate d.w/s with
+    # d = 300 [cos 0.4, sin 0.4] (horizontal) and w = [10, -5].
     assert value[0] == pytest.approx(500.0, rel=1e-15)
     assert value[1] == pytest.approx(0.4, abs=1e-15)
     assert value[2] == pytest.approx(math.atan2(400.0, 300.0), abs=1e-15)
+    rate = 300.0 * (10.0 * math.cos(0.4) - 5.0 * math.sin(0.4)) / 500.0
+    assert value[3] == pytest.approx(rate, rel=1e-14)
+    jacobian = standoff.measurement_jacobian(pose)
+    assert jacobian.shape == (4, 4)
+    # d(range rate)/d(target velocity) = -d/s; the position channels ignore the velocity.
+    assert jacobian[3, 2] == pytest.approx(-300.0 * math.cos(0.4) / 500.0, rel=1e-14)
+    assert not jacobian[:3, 2:].any()
 
 
 @pytest.mark.parametrize("type_name, python_error", [

@@ -63,7 +63,7 @@ inline double innovation(const MeasuredChannels::Entry& entry, double measured, 
   return entry.angular ? wrap_angle_rad(difference) : difference;
 }
 
-// h_c and ∂h_c/∂x of every measured channel of one observation at the target position (the
+// h_c and ∂h_c/∂x of every measured channel of one observation at the target state (the
 // channels' own implementation; sensing/channels.hpp). `finite` is false when one of them is
 // not (the target on the aircraft's vertical).
 struct PredictedChannels {
@@ -71,11 +71,21 @@ struct PredictedChannels {
   double slant_m = 0.0;
   bool finite = true;
 };
-inline PredictedChannels predict_channels(const MeasuredChannels& channels,
-                                          const Eigen::Vector2d& target_position_m,
-                                          const Observation& observation) {
-  const ChannelGeometry geometry = ChannelGeometry::between(
-      observation.aircraft_position_m, target_position_m, observation.height_m);
+// The geometry of one observation at a target state x = [p_t] or [p_t, v_t] (the static model:
+// v_t = 0).
+template <typename State>
+ChannelGeometry observation_geometry(const Observation& observation, const State& state) {
+  Eigen::Vector2d target_velocity = Eigen::Vector2d::Zero();
+  if constexpr (State::RowsAtCompileTime == 4) target_velocity = state.template tail<2>();
+  return ChannelGeometry::between(observation.aircraft_position_m, state.template head<2>(),
+                                  observation.height_m,
+                                  observation.aircraft_velocity_mps - target_velocity);
+}
+
+template <typename State>
+PredictedChannels predict_channels(const MeasuredChannels& channels, const State& state,
+                                   const Observation& observation) {
+  const ChannelGeometry geometry = observation_geometry(observation, state);
   PredictedChannels out;
   out.slant_m = geometry.slant_m;
   for (const MeasuredChannels::Entry& entry : channels.entries()) {

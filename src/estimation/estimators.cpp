@@ -132,6 +132,9 @@ std::optional<PositionFix> position_fix(const EstimationProblem& problem,
     for (const Observation& o : observations) {
       const detail::PredictedChannels predicted = detail::predict_channels(channels, position, o);
       for (const detail::MeasuredChannels::Entry& entry : channels.entries()) {
+        // A fix of the position alone: a channel on the velocity (range rate) needs the
+        // velocity this epoch cannot give.
+        if (entry.uses_velocity) continue;
         const double measured = o.value(entry.index);
         if (!std::isfinite(measured)) continue;
         const ChannelPrediction& h = predicted.channel[static_cast<std::size_t>(entry.index)];

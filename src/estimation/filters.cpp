@@ -128,8 +128,7 @@ class ExtendedKalmanFilter final : public KalmanFilterBase<D> {
   void update(std::span<const Observation> observations) override {
     const Vector predicted_state = this->x_;
     for (const Observation& o : observations) {
-      const PredictedChannels predicted =
-          predict_channels(this->channels_, predicted_state.template head<2>(), o);
+      const PredictedChannels predicted = predict_channels(this->channels_, predicted_state, o);
       if (!predicted.finite) continue;
       for (const MeasuredChannels::Entry& entry : this->channels_.entries()) {
         const double measured = o.value(entry.index);
@@ -211,8 +210,7 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
       const Matrix l = factor.matrixL();
       // Only h (no Jacobian) at the centre and the sigma points, and only of the channels this
       // observation carries.
-      const ChannelGeometry centre =
-          ChannelGeometry::between(o.aircraft_position_m, this->x_.template head<2>(), o.height_m);
+      const ChannelGeometry centre = observation_geometry(o, this->x_);
       std::array<double, channel_count> centre_value{};
       for (int row = 0; row < m; ++row) {
         centre_value[static_cast<std::size_t>(row)] =
@@ -225,8 +223,7 @@ class UnscentedKalmanFilter final : public KalmanFilterBase<D> {
         sigma_points.col(j + D) = this->x_ - spread * l.col(j);
       }
       for (int i = 0; i < points; ++i) {
-        const ChannelGeometry geometry = ChannelGeometry::between(
-            o.aircraft_position_m, sigma_points.col(i).template head<2>(), o.height_m);
+        const ChannelGeometry geometry = observation_geometry(o, Vector(sigma_points.col(i)));
         for (int row = 0; row < m; ++row) {
           const MeasuredChannels::Entry& entry = *channels[static_cast<std::size_t>(row)];
           const double value = entry.channel->value(geometry);

@@ -10,6 +10,7 @@
 #include "standoff/estimation/random.hpp"
 #include "standoff/kinematics.hpp"
 #include "standoff/policies/registry.hpp"
+#include "standoff/sensing/channels.hpp"
 
 namespace standoff {
 
@@ -24,6 +25,22 @@ namespace {
 // Everything of the problem but the nominal path (epochs, aircraft and altitudes set by the
 // caller first).
 void fill_problem(const Scenario& scenario, EstimationProblem& problem);
+
+// The three built-in channels (range, bearing, elevation) keep the simulator's own formulas of
+// the truth; the channels after them are evaluated by their plug-ins (sensing/channels.hpp).
+constexpr int kFirstPluginChannel = 3;
+
+void fill_plugin_channels(const SensorModel& sensor, const ChannelGeometry& geometry,
+                          std::array<double, channel_count>& value,
+                          std::array<double, channel_count>& sigma) {
+  for (int c = kFirstPluginChannel; c < channel_count; ++c) {
+    const MeasurementChannel& channel = measurement_channel(static_cast<Channel>(c));
+    const double nominal = channel.sigma(sensor);
+    if (!std::isfinite(nominal)) continue;
+    value[static_cast<std::size_t>(c)] = channel.value(geometry);
+    sigma[static_cast<std::size_t>(c)] = channel.sigma_at(nominal, sensor.limits, geometry.slant_m);
+  }
+}
 
 }  // namespace
 
@@ -53,6 +70,13 @@ EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
   problem.aircraft_x_m = trajectory.x_m.bottomRows(epochs);
   problem.aircraft_y_m = trajectory.y_m.bottomRows(epochs);
   problem.aircraft_heading_rad = trajectory.heading_rad.bottomRows(epochs);
+  if (trajectory.ground_vx_mps.rows() == trajectory.rows()) {
+    problem.aircraft_vx_mps = trajectory.ground_vx_mps.bottomRows(epochs);
+    problem.aircraft_vy_mps = trajectory.ground_vy_mps.bottomRows(epochs);
+  } else {
+    problem.aircraft_vx_mps.setZero(epochs, problem.aircraft);
+    problem.aircraft_vy_mps.setZero(epochs, problem.aircraft);
+  }
   problem.aircraft_altitude_m = trajectory.aircraft_altitude_m;
   problem.target_altitude_m = trajectory.target_altitude_m;
   fill_problem(scenario, problem);
@@ -87,6 +111,12 @@ void fill_problem(const Scenario& scenario, EstimationProblem& problem) {
   } else {
     problem.process_noise_sigma = estimation.process_noise_position_sigma_m.value_or(0.0);
   }
+  if (problem.closed_loop() && problem.sensor.measures_velocity()) {
+    throw NotYetError(
+        "sensor.range_rate_sigma_mps with process noise: the posterior CRLB of the Monte Carlo "
+        "study averages the position channels' information only; the range rate with a random "
+        "target is not built yet (leave the process noise out, or the range rate)");
+  }
   if (!problem.closed_loop()) {
     // The deterministic truth, propagated exactly as MeasurementSimulator::advance() does.
     const SensorLimits& limits = problem.sensor.limits;
@@ -116,6 +146,14 @@ void fill_problem(const Scenario& scenario, EstimationProblem& problem) {
                                          limits.range_sigma_exponent);
         }
         view.visible = pose.range_m > 0.0 && in_view(limits, pose);
+        if (pose.range_m > 0.0) {
+          const Eigen::Vector2d velocity(problem.aircraft_vx_mps(k - 1, i),
+                                         problem.aircraft_vy_mps(k - 1, i));
+          fill_plugin_channels(problem.sensor,
+                               ChannelGeometry::between(aircraft, truth.head<2>(), pose.height_m,
+                                                        velocity - truth.tail<2>()),
+                               view.channel_value, view.channel_sigma);
+        }
       }
     }
   }
@@ -125,7 +163,10 @@ void fill_problem(const Scenario& scenario, EstimationProblem& problem) {
 
 MeasurementSimulator::MeasurementSimulator(const EstimationProblem& problem) : problem_(problem) {
   const SensorModel& sensor = problem.sensor;
-  sigma_ = {sensor.range_sigma_m, sensor.bearing_sigma_rad, sensor.elevation_sigma_rad};
+  for (int c = 0; c < channel_count; ++c) {
+    sigma_[static_cast<std::size_t>(c)] =
+        measurement_channel(static_cast<Channel>(c)).sigma(sensor);
+  }
   for (int c = 0; c < channel_count; ++c) measured_[c] = std::isfinite(sigma_[c]);
   if (problem.has_prior) {
     const int d = problem.dimension;
@@ -147,6 +188,11 @@ void MeasurementSimulator::reset(std::uint64_t seed, std::uint64_t run) {
 Eigen::Vector2d MeasurementSimulator::aircraft_position_m(int k, int i) const {
   if (loop_) return loop_->states()[static_cast<std::size_t>(i)].position_m;
   return {problem_.aircraft_x_m(k - 1, i), problem_.aircraft_y_m(k - 1, i)};
+}
+
+Eigen::Vector2d MeasurementSimulator::aircraft_velocity_mps(int k, int i) const {
+  if (loop_) return loop_->ground_velocity_mps(i);
+  return {problem_.aircraft_vx_mps(k - 1, i), problem_.aircraft_vy_mps(k - 1, i)};
 }
 
 double MeasurementSimulator::aircraft_heading_rad(int k, int i) const {
@@ -217,10 +263,18 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
       observation.aircraft_position_m << problem_.aircraft_x_m(k - 1, i),
           problem_.aircraft_y_m(k - 1, i);
       observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
-      observation.value << (measured_[0] ? view->slant_range_m + view->range_sigma_m * noise[0]
-                                         : nan),
-          (measured_[1] ? wrap_angle_rad(view->bearing_rad + sigma_[1] * noise[1]) : nan),
-          (measured_[2] ? view->elevation_rad + sigma_[2] * noise[2] : nan);
+      observation.aircraft_velocity_mps << problem_.aircraft_vx_mps(k - 1, i),
+          problem_.aircraft_vy_mps(k - 1, i);
+      observation.value(0) =
+          measured_[0] ? view->slant_range_m + view->range_sigma_m * noise[0] : nan;
+      observation.value(1) =
+          measured_[1] ? wrap_angle_rad(view->bearing_rad + sigma_[1] * noise[1]) : nan;
+      observation.value(2) = measured_[2] ? view->elevation_rad + sigma_[2] * noise[2] : nan;
+      for (int c = kFirstPluginChannel; c < channel_count; ++c) {
+        const auto n = static_cast<std::size_t>(c);
+        observation.value(c) =
+            measured_[n] ? view->channel_value[n] + view->channel_sigma[n] * noise[n] : nan;
+      }
     }
     return;
   }
@@ -243,6 +297,7 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     Observation observation;
     observation.aircraft_position_m = aircraft_position_m(k, i);
     observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
+    observation.aircraft_velocity_mps = aircraft_velocity_mps(k, i);
     const Eigen::Vector2d d = observation.aircraft_position_m - truth_.head<2>();
     SensingPose pose;
     pose.range_m = d.norm();
@@ -262,9 +317,22 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     if (limits.range_sigma_exponent != 0.0) {
       range_sigma *= std::pow(slant / limits.range_sigma_reference_m, limits.range_sigma_exponent);
     }
-    observation.value << (measured_[0] ? slant + range_sigma * noise[0] : nan),
-        (measured_[1] ? wrap_angle_rad(pose.bearing_rad + sigma_[1] * noise[1]) : nan),
-        (measured_[2] ? std::atan2(pose.height_m, pose.range_m) + sigma_[2] * noise[2] : nan);
+    observation.value(0) = measured_[0] ? slant + range_sigma * noise[0] : nan;
+    observation.value(1) =
+        measured_[1] ? wrap_angle_rad(pose.bearing_rad + sigma_[1] * noise[1]) : nan;
+    observation.value(2) =
+        measured_[2] ? std::atan2(pose.height_m, pose.range_m) + sigma_[2] * noise[2] : nan;
+    std::array<double, channel_count> value{}, sigma{};
+    fill_plugin_channels(
+        problem_.sensor,
+        ChannelGeometry::between(observation.aircraft_position_m, truth_.head<2>(),
+                                 observation.height_m,
+                                 observation.aircraft_velocity_mps - truth_.tail<2>()),
+        value, sigma);
+    for (int c = kFirstPluginChannel; c < channel_count; ++c) {
+      const auto n = static_cast<std::size_t>(c);
+      observation.value(c) = measured_[n] ? value[n] + sigma[n] * noise[n] : nan;
+    }
     out.push_back(observation);
   }
 }

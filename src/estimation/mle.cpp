@@ -124,8 +124,10 @@ class BatchMle final : public Estimator {
           predicted = std::atan2(dh, rho);
           jacobian.head<2>() = (dh / (slant2 * rho)) * d.transpose();
         } else {
-          const ChannelPrediction h = entry.channel->predict(
-              ChannelGeometry::between(o.aircraft_position_m, position, o.height_m));
+          Eigen::Vector2d velocity = Eigen::Vector2d::Zero();
+          if constexpr (D == 4) velocity = theta.template tail<2>();
+          const ChannelPrediction h = entry.channel->predict(ChannelGeometry::between(
+              o.aircraft_position_m, position, o.height_m, o.aircraft_velocity_mps - velocity));
           predicted = h.value;
           jacobian = h.jacobian;
         }

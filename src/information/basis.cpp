@@ -29,7 +29,10 @@ bool has_process_noise(const InformationOptions& options) {
 //   A_{c,k} = Φ⁻ᵀ A_{c,k-1} Φ⁻¹ + Σ_i U_c,  A_{c,0} = 0  (channel c, per 1/σ_c²)
 //   D_k = Φ⁻ᵀ D_{k-1} Φ⁻¹ + (N/2) I₂ (pos), D_0 = 0   (the ideal team of N aircraft, per w)
 // and J_k = C_k + Σ_c A_{c,k}/σ_c², J_k^ideal = C_k + w D_k.
-constexpr int kParts = 2 + channel_count;  // C, A_range, A_bearing, A_elevation, D
+// The basis holds the channels on the target position (range, bearing, elevation: Channel 0..2);
+// a sensor that measures a channel on the velocity (range rate) is refused (NotYetError).
+constexpr int kBasisChannels = 3;
+constexpr int kParts = 2 + kBasisChannels;  // C, A_range, A_bearing, A_elevation, D
 
 template <int N>
 void build(const SensingGeometry& geometry, const InformationOptions& options,
@@ -38,7 +41,7 @@ void build(const SensingGeometry& geometry, const InformationOptions& options,
   const int epochs = geometry.epochs();
   const bool planar = detail::is_planar_unlimited(geometry, limits);
   Matrix c = Matrix(options.prior_information());
-  std::array<Matrix, channel_count> a;
+  std::array<Matrix, kBasisChannels> a;
   for (Matrix& part : a) part.setZero();
   Matrix d = Matrix::Zero();
   const std::size_t count = static_cast<std::size_t>(epochs);
@@ -153,9 +156,9 @@ int InformationBasis::epochs() const { return epochs_; }
 Eigen::MatrixXd InformationBasis::part(int k, int index) const {
   check_epoch(k);
   const int n = dimension_;
-  const double* start =
-      packed_.data() + (static_cast<std::size_t>(k - 1) * kParts + static_cast<std::size_t>(index)) *
-                           static_cast<std::size_t>(n * n);
+  const double* start = packed_.data() + (static_cast<std::size_t>(k - 1) * kParts +
+                                          static_cast<std::size_t>(index)) *
+                                             static_cast<std::size_t>(n * n);
   return Eigen::Map<const Eigen::MatrixXd>(start, n, n);
 }
 
@@ -176,9 +179,15 @@ Eigen::MatrixXd InformationBasis::information(int k, const SensorModel& sensor) 
                      "must equal the limits the basis was built with (they are part of its "
                      "channel parts); build a basis for these limits");
   }
+  if (sensor.measures_velocity()) {
+    throw NotYetError(
+        "sensor.range_rate_sigma_mps: the information basis (sweeps over the sensor noise, the "
+        "explorer) holds the position channels only; the range rate's bound is computed by "
+        "fisher_information() and standoff simulate");
+  }
   Eigen::MatrixXd information = part(k, 0);
   const std::array<double, channel_count> weights = sensor.weights();
-  for (int c = 0; c < channel_count; ++c) {
+  for (int c = 0; c < kBasisChannels; ++c) {
     if (weights[static_cast<std::size_t>(c)] != 0.0) {
       information += weights[static_cast<std::size_t>(c)] * part(k, 1 + c);
     }
@@ -189,6 +198,12 @@ Eigen::MatrixXd InformationBasis::information(int k, const SensorModel& sensor) 
 Eigen::MatrixXd InformationBasis::prior_part(int k) const { return part(k, 0); }
 
 Eigen::MatrixXd InformationBasis::channel_part(Channel channel, int k) const {
+  if (static_cast<int>(channel) >= kBasisChannels) {
+    throw NotYetError(
+        fmt::format("InformationBasis::channel_part({}): the basis holds the "
+                    "position channels only (range, bearing, elevation)",
+                    channel_name(channel)));
+  }
   return part(k, 1 + static_cast<int>(channel));
 }
 

@@ -52,6 +52,12 @@ void InformationFilter::add_position_information(const Eigen::Matrix2d& informat
 void InformationFilter::update(const SensorModel& sensor, std::span<const SensingPose> poses) {
   information_.topLeftCorner<2, 2>() +=
       detail::epoch_information(detail::pose_channels(sensor.limits, poses), sensor.weights());
+  if (sensor.measures_velocity()) {
+    check_velocity_channels(sensor, options_.model);
+    for (const SensingPose& pose : poses) {
+      information_ += velocity_channel_information(sensor, pose);
+    }
+  }
 }
 
 void InformationFilter::set_information(const Eigen::MatrixXd& information) {

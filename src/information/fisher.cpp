@@ -51,18 +51,26 @@ detail::Square<N> prior_information_fixed(const InformationOptions& options) {
 //   J_k = (Φ J_{k-1}⁻¹ Φᵀ + Q)⁻¹ + M_k,
 // computed as Ĵ = Φ⁻ᵀ J_{k-1} Φ⁻¹ followed (only when Q ≠ 0) by the positive semidefinite
 // process-noise step of recursion.hpp — the kernels InformationFilter runs; no inverse of J.
-template <int N, typename Measurement, typename Visit>
+// `velocity(row, J)` adds the information of the channels on the full state (range rate).
+template <int N, typename Measurement, typename Visit, typename Velocity>
 detail::Square<N> run_recursion(int epochs, const InformationOptions& options,
-                                Measurement&& measurement, Visit&& visit) {
+                                Measurement&& measurement, Visit&& visit, Velocity&& velocity) {
   detail::Square<N> information = prior_information_fixed<N>(options);
   detail::ProcessNoiseFactor<N> noise;
   if (options.process_noise) noise = detail::factor_process_noise<N>(*options.process_noise);
   for (int row = 0; row < epochs; ++row) {
     information = detail::predict<N>(information, options.step_s, noise);
     detail::add_to_position<N>(information, measurement(row));
+    velocity(row, information);
     visit(information);
   }
   return information;
+}
+
+template <int N, typename Measurement, typename Visit>
+detail::Square<N> run_recursion(int epochs, const InformationOptions& options,
+                                Measurement&& measurement, Visit&& visit) {
+  return run_recursion<N>(epochs, options, measurement, visit, [](int, detail::Square<N>&) {});
 }
 
 template <int N>
@@ -74,6 +82,7 @@ std::vector<Eigen::MatrixXd> fisher_information_fixed(const SensingGeometry& geo
   const bool planar = detail::is_planar_unlimited(geometry, sensor.limits);
   std::vector<Eigen::MatrixXd> history;
   if (keep_all) history.reserve(static_cast<std::size_t>(geometry.epochs()));
+  const bool velocity_channels = sensor.measures_velocity();
   const detail::Square<N> last = run_recursion<N>(
       geometry.epochs(), options,
       [&](int row) {
@@ -82,12 +91,29 @@ std::vector<Eigen::MatrixXd> fisher_information_fixed(const SensingGeometry& geo
       },
       [&](const detail::Square<N>& information) {
         if (keep_all) history.emplace_back(information);
+      },
+      [&](int row, detail::Square<N>& information) {
+        if (!velocity_channels) return;
+        if constexpr (N == 4) {
+          for (int i = 0; i < geometry.aircraft(); ++i) {
+            information += velocity_channel_information(sensor, geometry.pose(row, i));
+          }
+        }
       });
   if (!keep_all) history.emplace_back(last);
   return history;
 }
 
 }  // namespace
+
+void check_velocity_channels(const SensorModel& sensor, TargetModel model) {
+  if (model == TargetModel::static_position && sensor.measures_velocity()) {
+    throw InputError("sensor.range_rate_sigma_mps", format_value(sensor.range_rate_sigma_mps),
+                     "the range rate depends on the target's velocity, which the static target "
+                     "model does not estimate: set estimation.target_model = "
+                     "\"constant_velocity\" or leave range_rate_sigma_mps out");
+  }
+}
 
 int state_dimension(TargetModel model) {
   switch (model) {
@@ -106,6 +132,10 @@ SensingPose SensingGeometry::pose(int row, int aircraft) const {
   pose.bearing_rad = bearing_rad(row, aircraft);
   if (has_heights()) pose.height_m = height_m(row, aircraft);
   if (has_headings()) pose.heading_rad = heading_rad(row, aircraft);
+  if (has_velocities()) {
+    pose.relative_velocity_mps << relative_velocity_x_mps(row, aircraft),
+        relative_velocity_y_mps(row, aircraft);
+  }
   return pose;
 }
 
@@ -120,6 +150,13 @@ void SensingGeometry::validate() const {
   same_shape(bearing_rad, "geometry.bearing_rad");
   if (has_heights()) same_shape(height_m, "geometry.height_m");
   if (has_headings()) same_shape(heading_rad, "geometry.heading_rad");
+  if (has_velocities() || relative_velocity_y_mps.size() != 0) {
+    same_shape(relative_velocity_x_mps, "geometry.relative_velocity_x_mps");
+    same_shape(relative_velocity_y_mps, "geometry.relative_velocity_y_mps");
+    if (!relative_velocity_x_mps.allFinite() || !relative_velocity_y_mps.allFinite()) {
+      throw InputError("geometry.relative_velocity_x_mps", "a non-finite entry", "must be finite");
+    }
+  }
   for (Eigen::Index j = 0; j < range_m.rows(); ++j) {
     for (Eigen::Index i = 0; i < range_m.cols(); ++i) {
       const double range = range_m(j, i);
@@ -148,6 +185,11 @@ void SensingGeometry::validate_for(const SensorModel& sensor) const {
   if (sensor.limits.field_of_regard_rad && !has_headings()) {
     throw InputError("geometry.heading_rad", "empty",
                      "the sensor has a field of regard, which needs the aircraft headings");
+  }
+  if (sensor.measures_velocity() && !has_velocities()) {
+    throw InputError("geometry.relative_velocity_x_mps", "empty",
+                     "the sensor measures the range rate, which needs the aircraft's velocity "
+                     "relative to the target");
   }
 }
 
@@ -234,6 +276,7 @@ std::vector<Eigen::MatrixXd> fisher_information(const SensingGeometry& geometry,
   sensor.validate();
   geometry.validate_for(sensor);
   options.validate();
+  check_velocity_channels(sensor, options.model);
   if (state_dimension(options.model) == 2) {
     return fisher_information_fixed<2>(geometry, sensor, options, true);
   }
@@ -245,6 +288,7 @@ Eigen::MatrixXd final_fisher_information(const SensingGeometry& geometry, const 
   sensor.validate();
   geometry.validate_for(sensor);
   options.validate();
+  check_velocity_channels(sensor, options.model);
   if (state_dimension(options.model) == 2) {
     return fisher_information_fixed<2>(geometry, sensor, options, false).front();
   }

@@ -44,6 +44,9 @@ void check_pose(const SensingPose& pose) {
   if (!std::isfinite(pose.heading_rad)) {
     throw InputError("heading_rad", format_value(pose.heading_rad), "must be finite");
   }
+  if (!pose.relative_velocity_mps.allFinite()) {
+    throw InputError("relative_velocity_mps", "a non-finite entry", "must be finite");
+  }
 }
 
 // Angle reduced to [0, 2π).
@@ -109,12 +112,20 @@ void SensorModel::validate() const {
   check_sigma("sensor.range_sigma_m", range_sigma_m);
   check_sigma("sensor.bearing_sigma_rad", bearing_sigma_rad);
   check_sigma("sensor.elevation_sigma_rad", elevation_sigma_rad);
+  check_sigma("sensor.range_rate_sigma_mps", range_rate_sigma_mps);
   if (std::isinf(range_sigma_m) && std::isinf(bearing_sigma_rad) &&
-      std::isinf(elevation_sigma_rad)) {
+      std::isinf(elevation_sigma_rad) && std::isinf(range_rate_sigma_mps)) {
     throw InputError("sensor", "range_sigma_m = inf, bearing_sigma_rad = inf",
                      "at least one channel must have a finite sigma");
   }
   limits.validate();
+}
+
+bool SensorModel::measures_velocity() const {
+  for (const MeasurementChannel* channel : measurement_channels()) {
+    if (channel->uses_velocity() && std::isfinite(channel->sigma(*this))) return true;
+  }
+  return false;
 }
 
 double SensorModel::weight(Channel channel) const {
@@ -123,7 +134,7 @@ double SensorModel::weight(Channel channel) const {
 }
 
 std::array<double, channel_count> SensorModel::weights() const {
-  return {range_weight(), bearing_weight(), elevation_weight()};
+  return {range_weight(), bearing_weight(), elevation_weight(), weight(Channel::range_rate)};
 }
 
 double SensorModel::sigma_hat(double standoff_m) const {
@@ -180,34 +191,34 @@ bool in_view(const SensorLimits& limits, const SensingPose& pose) {
 
 namespace {
 
-// The pose as the channels see it: d = ρ [cos θ, sin θ], Δh.
+// The pose as the channels see it: d = ρ [cos θ, sin θ], Δh, v_a − v_t.
 ChannelGeometry channel_geometry(const SensingPose& pose) {
   const Eigen::Vector2d offset =
       pose.range_m * Eigen::Vector2d(std::cos(pose.bearing_rad), std::sin(pose.bearing_rad));
-  return ChannelGeometry::between(offset, Eigen::Vector2d::Zero(), pose.height_m);
+  return ChannelGeometry::between(offset, Eigen::Vector2d::Zero(), pose.height_m,
+                                  pose.relative_velocity_mps);
 }
 
 }  // namespace
 
 // h and ∂h/∂p_t are the channels' own (channels.hpp; src/sensing/channels/), evaluated at the
 // pose: the estimators evaluate the same functions.
-Eigen::Vector3d measure(const SensingPose& pose) {
+ChannelVector measure(const SensingPose& pose) {
   check_pose(pose);
   const ChannelGeometry geometry = channel_geometry(pose);
-  Eigen::Vector3d value;
+  ChannelVector value;
   for (const MeasurementChannel* channel : measurement_channels()) {
     value(static_cast<int>(channel->channel())) = channel->predict(geometry).value;
   }
   return value;
 }
 
-Eigen::Matrix<double, 3, 2> measurement_jacobian(const SensingPose& pose) {
+Eigen::Matrix<double, channel_count, 4> measurement_jacobian(const SensingPose& pose) {
   check_pose(pose);
   const ChannelGeometry geometry = channel_geometry(pose);
-  Eigen::Matrix<double, 3, 2> jacobian;
+  Eigen::Matrix<double, channel_count, 4> jacobian;
   for (const MeasurementChannel* channel : measurement_channels()) {
-    jacobian.row(static_cast<int>(channel->channel())) =
-        channel->predict(geometry).jacobian.head<2>();
+    jacobian.row(static_cast<int>(channel->channel())) = channel->predict(geometry).jacobian;
   }
   return jacobian;
 }
@@ -249,6 +260,7 @@ ChannelInformation channel_information(const SensorLimits& limits, const Sensing
   channels.unit[0] = range_factor * radial;
   channels.unit[1] = (probability / (rho * rho)) * tangential;
   channels.unit[2] = elevation_factor * radial;
+  channels.unit[3].setZero();  // the range rate: velocity_channel_information()
   return channels;
 }
 
@@ -259,6 +271,23 @@ Eigen::Matrix2d measurement_information(const SensorModel& sensor, const Sensing
   const std::array<double, channel_count> weights = sensor.weights();
   for (int c = 0; c < channel_count; ++c) {
     if (weights[c] != 0.0) information += weights[c] * channels.unit[c];
+  }
+  return information;
+}
+
+Eigen::Matrix4d velocity_channel_information(const SensorModel& sensor, const SensingPose& pose) {
+  check_pose(pose);
+  Eigen::Matrix4d information = Eigen::Matrix4d::Zero();
+  if (!in_view(sensor.limits, pose)) return information;
+  const ChannelGeometry geometry = channel_geometry(pose);
+  for (const MeasurementChannel* channel : measurement_channels()) {
+    if (!channel->uses_velocity()) continue;
+    const double sigma = channel->sigma(sensor);
+    if (!std::isfinite(sigma)) continue;
+    const double noise = channel->sigma_at(sigma, sensor.limits, geometry.slant_m);
+    const Eigen::RowVector4d jacobian = channel->predict(geometry).jacobian;
+    information.noalias() +=
+        (sensor.limits.detection_probability / (noise * noise)) * jacobian.transpose() * jacobian;
   }
   return information;
 }
@@ -295,6 +324,7 @@ ChannelInformation channel_information(double range_m, double theta_rad) {
   channels.unit[1] << s * s, -c * s, -c * s, c * c;  // v vᵀ / r², v = [sin θ, −cos θ]
   channels.unit[1] *= inverse_range_squared;
   channels.unit[2].setZero();  // Δh = 0: the elevation carries no information
+  channels.unit[3].setZero();  // the range rate: velocity_channel_information()
   return channels;
 }
 

@@ -144,7 +144,32 @@ INSTANTIATE_TEST_SUITE_P(
                "",
                "range_sigma_exponent = 2\nrange_sigma_reference_m = -3",
                {"sensor.range_sigma_reference_m = -3"}},
-        BadKey{"sensor_key_typo", "", "", "max_rang_m = 100", {"did you mean \"max_range_m\""}}),
+        BadKey{"sensor_key_typo", "", "", "max_rang_m = 100", {"did you mean \"max_range_m\""}},
+        BadKey{"range_rate_negative",
+               "",
+               "",
+               "range_rate_sigma_mps = -0.5",
+               {"sensor.range_rate_sigma_mps = -0.5", "> 0"}},
+        BadKey{"range_rate_zero",
+               "",
+               "",
+               "range_rate_sigma_mps = 0",
+               {"sensor.range_rate_sigma_mps = 0"}},
+        BadKey{"range_rate_nan",
+               "",
+               "",
+               "range_rate_sigma_mps = nan",
+               {"sensor.range_rate_sigma_mps = nan"}},
+        BadKey{"range_rate_text",
+               "",
+               "",
+               "range_rate_sigma_mps = \"fast\"",
+               {"sensor.range_rate_sigma_mps = \"fast\""}},
+        BadKey{"range_rate_typo",
+               "",
+               "",
+               "range_rate_sigma_ms = 1",
+               {"did you mean \"range_rate_sigma_mps\""}}),
     [](const ::testing::TestParamInfo<BadKey>& param_info) { return param_info.param.name; });
 
 TEST(NewKeys, ValidKeysRoundTripThroughJson) {
@@ -162,6 +187,37 @@ TEST(NewKeys, ValidKeysRoundTripThroughJson) {
   EXPECT_EQ(scenario_to_json(again), scenario_to_json(read));
   EXPECT_EQ(again.sensor.elevation_sigma_rad, read.sensor.elevation_sigma_rad);
   EXPECT_EQ(*again.sensor.limits.field_of_regard_rad, *read.sensor.limits.field_of_regard_rad);
+}
+
+TEST(NewKeys, RangeRateReadsRoundTripsAndSaysWhatToChange) {
+  const Scenario read =
+      parse_scenario_toml(scenario("", "", "range_rate_sigma_mps = 0.25"), "s.toml");
+  EXPECT_EQ(read.sensor.range_rate_sigma_mps, 0.25);
+  const Scenario again = parse_scenario_json(scenario_to_json(read), "");
+  EXPECT_EQ(again.sensor.range_rate_sigma_mps, 0.25);
+  EXPECT_EQ(scenario_to_json(again), scenario_to_json(read));
+  // Absent: not measured, and not written.
+  const Scenario plain = parse_scenario_toml(scenario("", "", ""), "s.toml");
+  EXPECT_TRUE(std::isinf(plain.sensor.range_rate_sigma_mps));
+  EXPECT_FALSE(scenario_to_json(plain)["sensor"].contains("range_rate_sigma_mps"));
+  // A static target model has no velocity for the range rate to inform: what to change.
+  std::string fixed = scenario("", "", "range_rate_sigma_mps = 0.25");
+  fixed.replace(fixed.find("velocity_mps = [10, 0]"), 22, "velocity_mps = [0, 0]");
+  fixed += "[estimation]\ntarget_model = \"static\"\n";
+  const std::string message = message_of(fixed);
+  EXPECT_THAT(message, HasSubstr("sensor.range_rate_sigma_mps = 0.25"));
+  EXPECT_THAT(message, HasSubstr("target_model = \"constant_velocity\""));
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  // The info policy plans on the position channels only: not yet, said so.
+  std::string info = scenario("", "", "range_rate_sigma_mps = 0.25");
+  info.replace(info.find("name = \"gvf\""), 12, "name = \"info\"");
+  try {
+    parse_scenario_toml(info, "s.toml");
+    FAIL() << "info with the range rate was accepted";
+  } catch (const NotYetError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("range_rate_sigma_mps"));
+    EXPECT_THAT(error.what(), HasSubstr("info"));
+  }
 }
 
 TEST(NewKeys, ExamplesRunAndUseTheirFeatures) {

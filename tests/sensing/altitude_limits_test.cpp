@@ -30,7 +30,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 Eigen::Vector3d measure_from(const Eigen::Vector2d& aircraft, double height,
                              const Eigen::Vector2d& target) {
   const Eigen::Vector2d d = aircraft - target;
-  return measure(SensingPose{d.norm(), std::atan2(d.y(), d.x()), height, 0.0});
+  return measure(SensingPose{d.norm(), std::atan2(d.y(), d.x()), height, 0.0}).head<3>();
 }
 
 struct PoseCase {
@@ -59,7 +59,8 @@ TEST(MeasurementJacobian, MatchesCentralDifferencesAtOrdinaryDegenerateAndRandom
     const Eigen::Vector2d aircraft =
         target + c.range_m * Eigen::Vector2d(std::cos(c.bearing_rad), std::sin(c.bearing_rad));
     const Eigen::Matrix<double, 3, 2> analytic =
-        measurement_jacobian(SensingPose{c.range_m, c.bearing_rad, c.height_m, 0.0});
+        measurement_jacobian(SensingPose{c.range_m, c.bearing_rad, c.height_m, 0.0})
+            .topLeftCorner<3, 2>();
     const double delta = 1e-4 * c.range_m;
     Eigen::Matrix<double, 3, 2> numeric;
     for (int axis = 0; axis < 2; ++axis) {
@@ -89,7 +90,7 @@ TEST(ChannelInformation, EqualsJacobianAssembledInLongDouble) {
   for (int trial = 0; trial < 200; ++trial) {
     const SensingPose pose{20.0 + 2000.0 * unit(random), 2 * kPi * unit(random) - kPi,
                            1500.0 * unit(random), 0.0};
-    const Eigen::Matrix<double, 3, 2> jacobian = measurement_jacobian(pose);
+    const Eigen::Matrix<double, 3, 2> jacobian = measurement_jacobian(pose).topLeftCorner<3, 2>();
     const long double slant =
         std::hypot(static_cast<long double>(pose.range_m), static_cast<long double>(pose.height_m));
     const long double range_sigma = 30.0L * std::pow(slant / 500.0L, 1.5L);  // σ_R(s)
@@ -224,7 +225,7 @@ TEST(ElevatedRuns, InformationEqualsALongDoubleBatchOverTheTrajectory) {
     for (int i = 0; i < geometry.aircraft(); ++i) {
       const SensingPose pose = geometry.pose(row, i);
       if (!in_view(scenario.sensor.limits, pose)) continue;
-      const Eigen::Matrix<double, 3, 2> h = measurement_jacobian(pose);
+      const Eigen::Matrix<double, 3, 2> h = measurement_jacobian(pose).topLeftCorner<3, 2>();
       const double sigmas[3] = {scenario.sensor.range_sigma_m, scenario.sensor.bearing_sigma_rad,
                                 scenario.sensor.elevation_sigma_rad};
       Long4 m = Long4::Zero();
@@ -243,6 +244,93 @@ TEST(ElevatedRuns, InformationEqualsALongDoubleBatchOverTheTrajectory) {
   const auto measured = trajectory.measured(scenario.sensor.limits);
   EXPECT_GT(measured.count(), 0);
   EXPECT_LT(measured.count(), 2 * epochs);
+}
+
+TEST(ElevatedRuns, RangeRateInformationEqualsALongDoubleBatchOnTheFullState) {
+  // The range rate informs the velocity: the same batch sum as above with each channel's full
+  // 1×4 Jacobian row ∂h_c/∂[p_t, v_t] (range rate included, σ_ṙ = 0.3 m/s). The relative
+  // velocity is recomputed here from its definition (the airspeed flown into the epoch, the
+  // previous row's command, along the heading at the epoch, plus the wind, minus the target's
+  // velocity) rather than taken from the geometry. Tolerance as above.
+  Scenario scenario = elevated_pair(1000.0);
+  scenario.sensor.range_rate_sigma_mps = 0.3;
+  const Trajectory trajectory = simulate(scenario);
+  const SensingGeometry geometry = trajectory.sensing_geometry();
+  const InformationOptions options = scenario.information_options();
+  const Eigen::MatrixXd actual = final_fisher_information(geometry, scenario.sensor, options);
+  using Long4 = Eigen::Matrix<long double, 4, 4>;
+  const int epochs = geometry.epochs();
+  auto inverse_transition = [&](int n) {
+    Long4 phi = Long4::Identity();
+    phi(0, 2) = phi(1, 3) = -static_cast<long double>(n) * options.step_s;
+    return phi;
+  };
+  Long4 reference = inverse_transition(epochs).transpose() *
+                    options.prior_information().cast<long double>() * inverse_transition(epochs);
+  const double sigmas[4] = {scenario.sensor.range_sigma_m, scenario.sensor.bearing_sigma_rad,
+                            scenario.sensor.elevation_sigma_rad, 0.3};
+  for (int row = 0; row < epochs; ++row) {
+    const Long4 phi = inverse_transition(epochs - (row + 1));
+    for (int i = 0; i < geometry.aircraft(); ++i) {
+      SensingPose pose = geometry.pose(row, i);
+      const int k = row + 1;  // trajectory row of epoch k
+      const double heading = trajectory.heading_rad(k, i);
+      const Eigen::Vector2d expected_velocity =
+          trajectory.speed_mps(k - 1, i) * Eigen::Vector2d(std::cos(heading), std::sin(heading)) +
+          scenario.wind_velocity_mps - scenario.target.velocity_mps;
+      ASSERT_LT((pose.relative_velocity_mps - expected_velocity).norm(), 1e-12);
+      pose.relative_velocity_mps = expected_velocity;
+      if (!in_view(scenario.sensor.limits, pose)) continue;
+      const Eigen::Matrix<double, channel_count, 4> h = measurement_jacobian(pose);
+      Long4 m = Long4::Zero();
+      for (int c = 0; c < 4; ++c) {
+        const Eigen::Matrix<long double, 1, 4> r = h.row(c).cast<long double>();
+        m += 0.9L / (static_cast<long double>(sigmas[c]) * sigmas[c]) * r.transpose() * r;
+      }
+      reference += phi.transpose() * m * phi;
+    }
+  }
+  const Eigen::Matrix4d expected = reference.cast<double>();
+  EXPECT_TRUE(MatricesNear(testing::unit_diagonal(actual, expected),
+                           testing::unit_diagonal(expected, expected), 1e-11, Compare::absolute));
+  // The range rate changes the bound, and most on the velocity: the velocity information grows
+  // by more than the position information does (relative to the bound without it).
+  Scenario without = scenario;
+  without.sensor.range_rate_sigma_mps = kInf;
+  const Eigen::MatrixXd before = final_fisher_information(geometry, without.sensor, options);
+  const Eigen::Matrix4d gain = actual - before;
+  const double velocity_gain =
+      gain.bottomRightCorner<2, 2>().trace() / before.bottomRightCorner<2, 2>().trace();
+  const double position_gain =
+      gain.topLeftCorner<2, 2>().trace() / before.topLeftCorner<2, 2>().trace();
+  EXPECT_GT(velocity_gain, position_gain);
+}
+
+TEST(ElevatedRuns, TheInformationFilterAddsTheRangeRateAsTheRecursionDoes) {
+  // simulate_summary() streams InformationFilter::step() over Simulation::pose(): the same J_K as
+  // the recursion over the stored trajectory (same operations: 1e-12 relative).
+  Scenario scenario = elevated_pair(700.0);
+  scenario.sensor.range_rate_sigma_mps = 0.5;
+  const RunSummary summary = simulate_summary(scenario);
+  const Trajectory trajectory = simulate(scenario);
+  const Criteria stored = evaluate_criteria(final_fisher_information(
+      trajectory.sensing_geometry(), scenario.sensor, scenario.information_options()));
+  EXPECT_NEAR(summary.final_criteria.log_det, stored.log_det, 1e-12 * std::abs(stored.log_det));
+  EXPECT_NEAR(summary.final_criteria.rho_max_m, stored.rho_max_m, 1e-10 * stored.rho_max_m);
+}
+
+TEST(ElevatedRuns, TheRangeRateNeedsTheConstantVelocityModel) {
+  Scenario scenario = elevated_pair(700.0);
+  scenario.target.velocity_mps.setZero();
+  scenario.estimation.target_model = TargetModel::static_position;
+  scenario.sensor.range_rate_sigma_mps = 0.5;
+  try {
+    scenario.validate();
+    FAIL() << "a static model with the range rate was accepted";
+  } catch (const InputError& error) {
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("sensor.range_rate_sigma_mps"));
+    EXPECT_THAT(error.what(), ::testing::HasSubstr("constant_velocity"));
+  }
 }
 
 TEST(ElevatedRuns, RotatingAndTranslatingTheSceneChangesNoCriterion) {

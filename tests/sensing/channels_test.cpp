@@ -21,6 +21,12 @@ constexpr double kPi = std::numbers::pi;
 struct GeometryCase {
   Eigen::Vector2d aircraft_m, target_m;
   double height_m;
+  Eigen::Vector2d relative_velocity_mps{0.0, 0.0};  // w = v_a − v_t
+
+  ChannelGeometry at(const Eigen::Vector2d& target, const Eigen::Vector2d& w) const {
+    return ChannelGeometry::between(aircraft_m, target, height_m, w);
+  }
+  ChannelGeometry geometry() const { return at(target_m, relative_velocity_mps); }
 };
 
 // Ordinary, near-degenerate (almost overhead: ρ ≪ Δh; almost planar; near the bearing's ±π cut)
@@ -32,11 +38,15 @@ std::vector<GeometryCase> geometry_cases() {
       {{3000.0, 10.0}, {0.0, 0.0}, 1e-3},    {{-500.0, 1e-3}, {0.0, 0.0}, 200.0},
   };
   std::mt19937_64 random(19);
-  std::uniform_real_distribution<double> coordinate(-3000.0, 3000.0), height(-500.0, 2000.0);
+  std::uniform_real_distribution<double> coordinate(-3000.0, 3000.0), height(-500.0, 2000.0),
+      speed(-40.0, 40.0);
+  cases[1].relative_velocity_mps = {20.0, -3.0};
+  cases[3].relative_velocity_mps = {-7.0, 25.0};
   for (int i = 0; i < 60; ++i) {
     cases.push_back({{coordinate(random), coordinate(random)},
                      {coordinate(random), coordinate(random)},
-                     height(random)});
+                     height(random),
+                     {speed(random), speed(random)}});
   }
   return cases;
 }
@@ -44,10 +54,12 @@ std::vector<GeometryCase> geometry_cases() {
 TEST(MeasurementChannels, RegistryListsTheChannelsInTheOrderOfH) {
   const auto channels = measurement_channels();
   ASSERT_EQ(static_cast<int>(channels.size()), channel_count);
-  const char* const names[] = {"range", "bearing", "elevation"};
-  const char* const keys[] = {"range_sigma_m", "bearing_sigma_deg", "elevation_sigma_deg"};
-  const SensorModel sensor(11.0, 0.02, 0.03);
-  const double sigmas[] = {11.0, 0.02, 0.03};
+  const char* const names[] = {"range", "bearing", "elevation", "range_rate"};
+  const char* const keys[] = {"range_sigma_m", "bearing_sigma_deg", "elevation_sigma_deg",
+                              "range_rate_sigma_mps"};
+  SensorModel sensor(11.0, 0.02, 0.03);
+  sensor.range_rate_sigma_mps = 0.4;
+  const double sigmas[] = {11.0, 0.02, 0.03, 0.4};
   for (int i = 0; i < channel_count; ++i) {
     const MeasurementChannel& channel = *channels[static_cast<std::size_t>(i)];
     EXPECT_EQ(static_cast<int>(channel.channel()), i);
@@ -64,6 +76,14 @@ TEST(MeasurementChannels, RegistryListsTheChannelsInTheOrderOfH) {
   EXPECT_TRUE(measurement_channel(Channel::bearing).angular());
   EXPECT_FALSE(measurement_channel(Channel::range).angular());
   EXPECT_FALSE(measurement_channel(Channel::elevation).angular());
+  EXPECT_FALSE(measurement_channel(Channel::range_rate).angular());
+  // Only the range rate depends on the target velocity.
+  for (const MeasurementChannel* channel : channels) {
+    EXPECT_EQ(channel->uses_velocity(), channel->channel() == Channel::range_rate);
+  }
+  EXPECT_EQ(measurement_channel(Channel::range_rate).unit(), "m/s");
+  EXPECT_TRUE(sensor.measures_velocity());
+  EXPECT_FALSE(SensorModel{}.measures_velocity());
 }
 
 TEST(MeasurementChannels, ValuesMatchAnIndependentClosedFormInLongDouble) {
@@ -71,7 +91,7 @@ TEST(MeasurementChannels, ValuesMatchAnIndependentClosedFormInLongDouble) {
   // The double evaluation is a handful of correctly rounded operations: 1e-14 relative (angles
   // absolute, in radians).
   for (const GeometryCase& c : geometry_cases()) {
-    const ChannelGeometry geometry = ChannelGeometry::between(c.aircraft_m, c.target_m, c.height_m);
+    const ChannelGeometry geometry = c.geometry();
     const long double dx = static_cast<long double>(c.aircraft_m.x()) - c.target_m.x();
     const long double dy = static_cast<long double>(c.aircraft_m.y()) - c.target_m.y();
     const long double dh = c.height_m;
@@ -91,34 +111,83 @@ TEST(MeasurementChannels, JacobiansMatchCentralDifferencesOfTheirOwnH) {
   // δ = 1e-4·min(ρ, s) gives ~1e-8, plus round-off ~ε|h|/δ ≈ 1e-12 relative: tolerance 1e-6
   // relative to the row's scale. The velocity columns are zero for channels that do not use it.
   for (const GeometryCase& c : geometry_cases()) {
-    const ChannelGeometry geometry = ChannelGeometry::between(c.aircraft_m, c.target_m, c.height_m);
+    const ChannelGeometry geometry = c.geometry();
     const double delta = 1e-4 * geometry.horizontal_m;
+    // A velocity step scaled to the relative speed (at least 1e-3 m/s).
+    const double velocity_delta = 1e-4 * std::max(c.relative_velocity_mps.norm(), 10.0);
     for (const MeasurementChannel* channel : measurement_channels()) {
       SCOPED_TRACE(std::string(channel->name()) + " at aircraft (" +
                    std::to_string(c.aircraft_m.x()) + ", " + std::to_string(c.aircraft_m.y()) +
                    "), dh " + std::to_string(c.height_m));
       const ChannelPrediction analytic = channel->predict(geometry);
-      Eigen::RowVector2d numeric;
-      for (int axis = 0; axis < 2; ++axis) {
+      Eigen::RowVector4d numeric;
+      for (int axis = 0; axis < 4; ++axis) {
+        // Columns 0, 1: the target position; 2, 3: the target velocity (w = v_a − v_t moves by
+        // −step).
         Eigen::Vector2d step = Eigen::Vector2d::Zero();
-        step(axis) = delta;
-        const double plus =
-            channel->predict(ChannelGeometry::between(c.aircraft_m, c.target_m + step, c.height_m))
-                .value;
-        const double minus =
-            channel->predict(ChannelGeometry::between(c.aircraft_m, c.target_m - step, c.height_m))
-                .value;
-        double difference = plus - minus;
+        step(axis % 2) = axis < 2 ? delta : velocity_delta;
+        const auto at = [&](double sign) {
+          if (axis < 2) return c.at(c.target_m + sign * step, c.relative_velocity_mps);
+          return c.at(c.target_m, c.relative_velocity_mps - sign * step);
+        };
+        double difference = channel->value(at(1.0)) - channel->value(at(-1.0));
         if (channel->angular()) difference = std::remainder(difference, 2 * kPi);  // ±π cut
-        numeric(axis) = difference / (2 * delta);
+        numeric(axis) = difference / (2 * (axis < 2 ? delta : velocity_delta));
       }
-      const double scale = std::max(analytic.jacobian.head<2>().norm(), 1e-12);
-      EXPECT_LT((analytic.jacobian.head<2>() - numeric).norm(), 1e-6 * scale);
+      const double scale = std::max(analytic.jacobian.norm(), 1e-12);
+      EXPECT_LT((analytic.jacobian - numeric).norm(), 1e-6 * scale);
+      // value() is predict()'s number exactly.
+      EXPECT_EQ(channel->value(geometry), analytic.value);
       if (!channel->uses_velocity()) {
         EXPECT_EQ(analytic.jacobian.tail<2>(), Eigen::RowVector2d::Zero());
       }
     }
   }
+}
+
+TEST(MeasurementChannels, RangeRateIsTheTimeDerivativeOfTheSlantRange) {
+  // An independent calculation: ṙ = ds/dt of s(t) = ‖(p_a − p_t) + t w, Δh‖ (3-D, constant
+  // altitudes) by a central difference in time, in long double: truncation (δt)²|s‴|/6 with
+  // δt = 1e-4 s and |s‴| ≲ 3|w|³/s² < 60 m/s³ for these cases (|w| < 57 m/s, s > 100 m), so
+  // < 1e-7; round-off ~1e-19·s/δt < 1e-11: tolerance 1e-6 m/s, far below any radar's σ_ṙ.
+  const MeasurementChannel& range_rate = measurement_channel(Channel::range_rate);
+  for (const GeometryCase& c : geometry_cases()) {
+    const long double dx = static_cast<long double>(c.aircraft_m.x()) - c.target_m.x();
+    const long double dy = static_cast<long double>(c.aircraft_m.y()) - c.target_m.y();
+    const long double dh = c.height_m;
+    const long double wx = c.relative_velocity_mps.x(), wy = c.relative_velocity_mps.y();
+    const auto slant = [&](long double t) {
+      const long double x = dx + t * wx, y = dy + t * wy;
+      return std::sqrt(x * x + y * y + dh * dh);
+    };
+    const long double dt = 1e-4L;
+    const double reference = static_cast<double>((slant(dt) - slant(-dt)) / (2 * dt));
+    EXPECT_NEAR(range_rate.value(c.geometry()), reference, 1e-6);
+  }
+}
+
+TEST(MeasurementChannels, RangeRateTendsToItsPlanarFormAsTheAltitudeGoesToZero) {
+  // Δh → 0: ṙ → uᵀw, ∂ṙ/∂v_t → −uᵀ, ∂ṙ/∂p_t → −(vᵀw) vᵀ/ρ (v = [u_y, −u_x]); the difference is
+  // O((Δh/ρ)²) ≈ 1e-11 relative at Δh = 1e-3 m, ρ ≈ 300 m, and exact at Δh = 0 up to round-off:
+  // tolerance 1e-10 relative.
+  const MeasurementChannel& range_rate = measurement_channel(Channel::range_rate);
+  const Eigen::Vector2d aircraft(280.0, -110.0), target(5.0, 7.0), w(13.0, -21.0);
+  const Eigen::Vector2d d = aircraft - target;
+  const Eigen::Vector2d u = d / d.norm(), v(u.y(), -u.x());
+  for (const double height : {1e-3, 0.0}) {
+    const ChannelPrediction h =
+        range_rate.predict(ChannelGeometry::between(aircraft, target, height, w));
+    const double scale = w.norm();
+    EXPECT_NEAR(h.value, u.dot(w), 1e-10 * scale);
+    EXPECT_NEAR((h.jacobian.tail<2>() + u.transpose()).norm(), 0.0, 1e-10);
+    const Eigen::RowVector2d position = -(v.dot(w) / d.norm()) * v.transpose();
+    EXPECT_NEAR((h.jacobian.head<2>() - position).norm(), 0.0, 1e-10 * scale / d.norm());
+  }
+  // A purely radial relative velocity does not turn the line of sight: no position information.
+  const ChannelPrediction radial =
+      range_rate.predict(ChannelGeometry::between(aircraft, target, 0.0, 9.0 * u));
+  EXPECT_NEAR(radial.value, 9.0, 1e-12);
+  EXPECT_LT(radial.jacobian.head<2>().norm(), 1e-15);
 }
 
 TEST(MeasurementChannels, RangeNoiseGrowsWithSlantRangeOnlyForTheRange) {

@@ -19,7 +19,7 @@
 //    uniform per aircraft and epoch; all channels of a measurement arrive together). Each
 //    measured channel (finite σ) gets independent Gaussian noise: range σ_R(s) = σ_R (s/r_ref)^p
 //    at the true slant range s, bearing σ_θ (the measured bearing is wrapped to (−π, π]),
-//    elevation σ_ε.
+//    elevation σ_ε, range rate σ_ṙ (with the aircraft's ground velocity at the epoch).
 //  - Stream order per run, fixed so that every estimator sees the same measurements for the same
 //    (seed, run): the initial-estimate draw (d normals), then per epoch the process noise (2
 //    normals when active), then per aircraft one uniform and one normal per measured channel,
@@ -46,8 +46,11 @@ struct Estimate;  // estimators.hpp
 struct Observation {
   Eigen::Vector2d aircraft_position_m{0.0, 0.0};
   double height_m = 0.0;  // Δh = h_aircraft − h_target (known)
-  // [slant range m, bearing rad, elevation rad]; a channel that is not measured is NaN.
-  Eigen::Vector3d value{0.0, 0.0, 0.0};
+  // The aircraft's ground velocity at the epoch (known; Simulation::ground_velocity_mps()), m/s.
+  Eigen::Vector2d aircraft_velocity_mps{0.0, 0.0};
+  // One entry per channel in the order of h: [slant range m, bearing rad, elevation rad, range
+  // rate m/s]; a channel that is not measured is NaN.
+  ChannelVector value = ChannelVector::Zero();
 };
 
 // The estimation problem of a scenario, built once and shared (read-only) by every run.
@@ -60,6 +63,7 @@ struct EstimationProblem {
   // Rows: epochs 1..K (row j is epoch j + 1); columns: aircraft. The nominal path: every run's
   // without process noise; with it, each run flies its own (closed_loop).
   Eigen::MatrixXd aircraft_x_m, aircraft_y_m, aircraft_heading_rad;
+  Eigen::MatrixXd aircraft_vx_mps, aircraft_vy_mps;  // ground velocity (Trajectory's)
   Eigen::VectorXd aircraft_altitude_m;
   double target_altitude_m = 0.0;
   Eigen::Vector4d initial_state = Eigen::Vector4d::Zero();  // [x, y, ẋ, ẏ] (velocity 0: static)
@@ -79,6 +83,10 @@ struct EstimationProblem {
     double elevation_rad = 0.0;
     double range_sigma_m = 0.0;  // σ_R at the true slant range
     bool visible = false;        // range > 0 and in_view()
+    // h_c and σ_c(s) of the channels after the three built-in ones (range rate), from their
+    // plug-ins at the truth; entries 0..2 unused.
+    std::array<double, channel_count> channel_value{};
+    std::array<double, channel_count> channel_sigma{};
   };
   std::vector<NominalView> nominal_view;  // empty with process noise
   // The policy plans on the estimator's estimate (info with knowledge = "estimate"): each run
@@ -139,6 +147,7 @@ class MeasurementSimulator {
   double normal() { return normal_(engine_); }
   // Position and heading of aircraft i at epoch k (the run's loop, else the nominal path).
   Eigen::Vector2d aircraft_position_m(int k, int i) const;
+  Eigen::Vector2d aircraft_velocity_mps(int k, int i) const;  // ground velocity
   double aircraft_heading_rad(int k, int i) const;
   double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
   const EstimationProblem& problem_;

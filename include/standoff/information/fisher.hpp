@@ -38,15 +38,19 @@ struct SensingGeometry {
   Eigen::MatrixXd bearing_rad;
   Eigen::MatrixXd height_m;     // empty or the shape of range_m
   Eigen::MatrixXd heading_rad;  // empty or the shape of range_m
+  // v_a − v_t per epoch and aircraft (x and y components, m/s): empty or the shape of range_m;
+  // only the channels that depend on the velocity (range rate) use them.
+  Eigen::MatrixXd relative_velocity_x_mps, relative_velocity_y_mps;
   int epochs() const { return static_cast<int>(range_m.rows()); }
   int aircraft() const { return static_cast<int>(range_m.cols()); }
   bool has_heights() const { return height_m.size() != 0; }
   bool has_headings() const { return heading_rad.size() != 0; }
+  bool has_velocities() const { return relative_velocity_x_mps.size() != 0; }
   // The pose of aircraft i at row j (Δh = 0 and ψ = 0 where the geometry has none).
   SensingPose pose(int row, int aircraft) const;
   void validate() const;  // same shapes, finite, range > 0
-  // validate(), and InputError when the sensor's field of regard needs headings the geometry
-  // does not have.
+  // validate(), and InputError when the sensor's field of regard needs headings (or its range
+  // rate the relative velocities) the geometry does not have.
   void validate_for(const SensorModel& sensor) const;
 };
 
@@ -64,6 +68,10 @@ struct InformationOptions {
   Eigen::MatrixXd transition() const;         // Φ
   Eigen::MatrixXd prior_information() const;  // J_0 (zero matrix when there is no prior)
 };
+
+// InputError when the sensor measures a channel on the target velocity (range rate) and the
+// model is the static one (which has no velocity to inform).
+void check_velocity_channels(const SensorModel& sensor, TargetModel model);
 
 // Φ of Eq. 34 (identity for the static model).
 Eigen::MatrixXd transition_matrix(TargetModel model, double step_s);

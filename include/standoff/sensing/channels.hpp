@@ -21,17 +21,21 @@ namespace standoff {
 // The relative geometry of one aircraft and the target at one epoch, the quantities every
 // channel's h and Jacobian are written in (sensor_model.hpp's notation): d = p_a − p_t
 // (horizontal), ρ = ‖d‖, u = d/ρ = [cos θ, sin θ], Δh = h_a − h_t, s = √(ρ² + Δh²) (exactly ρ
-// when Δh = 0). Domain of every channel: ρ > 0, finite.
+// when Δh = 0), w = v_a − v_t (horizontal ground velocities: altitudes are constant). Domain of
+// every channel: ρ > 0, finite.
 struct ChannelGeometry {
-  Eigen::Vector2d offset_m{0.0, 0.0};   // d = p_a − p_t, m
-  Eigen::Vector2d direction{0.0, 0.0};  // u = d/ρ
-  double height_m = 0.0;                // Δh, m (any sign)
-  double horizontal_m = 0.0;            // ρ
-  double slant_m = 0.0;                 // s
+  Eigen::Vector2d offset_m{0.0, 0.0};               // d = p_a − p_t, m
+  Eigen::Vector2d direction{0.0, 0.0};              // u = d/ρ
+  double height_m = 0.0;                            // Δh, m (any sign)
+  double horizontal_m = 0.0;                        // ρ
+  double slant_m = 0.0;                             // s
+  Eigen::Vector2d relative_velocity_mps{0.0, 0.0};  // w = v_a − v_t, m/s
 
   static ChannelGeometry between(const Eigen::Vector2d& aircraft_position_m,
-                                 const Eigen::Vector2d& target_position_m, double height_m) {
+                                 const Eigen::Vector2d& target_position_m, double height_m,
+                                 const Eigen::Vector2d& relative_velocity_mps = {0.0, 0.0}) {
     ChannelGeometry geometry;
+    geometry.relative_velocity_mps = relative_velocity_mps;
     geometry.offset_m = aircraft_position_m - target_position_m;
     const double rho = geometry.offset_m.norm();
     geometry.horizontal_m = rho;

@@ -22,9 +22,9 @@
 namespace standoff {
 
 // The measurement channels, in the order of h and of every per-channel array.
-enum class Channel : int { range = 0, bearing = 1, elevation = 2 };
-inline constexpr int channel_count = 3;
-// "range", "bearing", "elevation".
+enum class Channel : int { range = 0, bearing = 1, elevation = 2, range_rate = 3 };
+inline constexpr int channel_count = 4;
+// "range", "bearing", "elevation", "range_rate".
 std::string_view channel_name(Channel channel);
 
 // What the sensor can see. Defaults: everything, always (the paper).
@@ -61,6 +61,8 @@ struct SensorModel {
   double range_sigma_m = 52.35;                     // σ_R (inf: not measured)
   double bearing_sigma_rad = 0.017453292519943295;  // σ_θ = 1° (inf: not measured)
   double elevation_sigma_rad = std::numeric_limits<double>::infinity();  // σ_ε (inf: not measured)
+  // σ_ṙ of the range rate (Doppler), m/s (inf: not measured); needs the constant-velocity model.
+  double range_rate_sigma_mps = std::numeric_limits<double>::infinity();
   SensorLimits limits;
 
   // Throws InputError unless every sigma is > 0 (inf allowed) with 1/σ² finite and at least one
@@ -68,6 +70,8 @@ struct SensorModel {
   void validate() const;
   // w_c = 1/σ_c² (0 for an infinite sigma).
   double weight(Channel channel) const;
+  // Whether a measured channel (finite σ) depends on the target velocity (range rate).
+  bool measures_velocity() const;
   double range_weight() const { return weight(Channel::range); }
   double bearing_weight() const { return weight(Channel::bearing); }
   double elevation_weight() const { return weight(Channel::elevation); }
@@ -87,6 +91,9 @@ struct SensingPose {
   double bearing_rad = 0.0;  // θ = atan2(y_a − y_t, x_a − x_t)
   double height_m = 0.0;     // Δh = h_aircraft − h_target (any sign)
   double heading_rad = 0.0;  // aircraft heading ψ (used only by the field of regard)
+  // v_a − v_t: the aircraft's ground velocity at the epoch minus the target's, horizontal
+  // (altitudes are constant), m/s. Used only by the channels that depend on the velocity.
+  Eigen::Vector2d relative_velocity_mps{0.0, 0.0};
 };
 
 // s = √(ρ² + Δh²) (exactly ρ when Δh = 0).
@@ -97,13 +104,17 @@ double target_azimuth_relative_rad(const SensingPose& pose);
 // Whether the sensor sees the target from this pose (max range and field of regard; P_d aside).
 bool in_view(const SensorLimits& limits, const SensingPose& pose);
 
-// h: the noise-free measurement [s, θ, ε] of one aircraft.
-Eigen::Vector3d measure(const SensingPose& pose);
-// ∂h/∂p_t (rows: range, bearing, elevation; columns: target x, y). Domain: ρ > 0, finite.
-Eigen::Matrix<double, 3, 2> measurement_jacobian(const SensingPose& pose);
+// h: the noise-free measurement [s, θ, ε, ṙ] of one aircraft (one entry per channel, in order).
+using ChannelVector = Eigen::Matrix<double, channel_count, 1>;
+ChannelVector measure(const SensingPose& pose);
+// ∂h/∂[p_t, v_t] (rows: the channels in order; columns: target x, y, ẋ, ẏ). Domain: ρ > 0,
+// finite. The position channels' velocity columns are zero.
+Eigen::Matrix<double, channel_count, 4> measurement_jacobian(const SensingPose& pose);
 
 // Per-channel information of one measurement per unit weight (see the header comment): visibility,
-// P_d and the range-dependent factor included; zero matrices when out of view.
+// P_d and the range-dependent factor included; zero matrices when out of view. Only the channels
+// on the target position: a channel that depends on the velocity (range rate) has a zero entry
+// here, its information is velocity_channel_information()'s.
 struct ChannelInformation {
   std::array<Eigen::Matrix2d, channel_count> unit;
   const Eigen::Matrix2d& range() const { return unit[0]; }
@@ -114,6 +125,10 @@ ChannelInformation channel_information(const SensorLimits& limits, const Sensing
 // Σ_c w_c U_c: Hᵀ R⁻¹ H on the target position for one measurement, with R the noise of the
 // measured channels at this pose (and P_d).
 Eigen::Matrix2d measurement_information(const SensorModel& sensor, const SensingPose& pose);
+// Σ_c w_c P_d ∂h_cᵀ ∂h_c on the full state [x, y, ẋ, ẏ] over the measured channels that depend on
+// the velocity (zero when none is measured or the target is out of view): the constant-velocity
+// bound adds it to the position information above.
+Eigen::Matrix4d velocity_channel_information(const SensorModel& sensor, const SensingPose& pose);
 
 // ---- the paper's 2-D range–bearing forms (Δh = 0, no limits) ---------------------------------
 

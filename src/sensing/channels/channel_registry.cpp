@@ -11,6 +11,7 @@ namespace standoff {
 const MeasurementChannel& range_channel();
 const MeasurementChannel& bearing_channel();
 const MeasurementChannel& elevation_channel();
+const MeasurementChannel& range_rate_channel();
 
 namespace {
 
@@ -19,6 +20,7 @@ const std::array<const MeasurementChannel*, channel_count>& registered() {
       &range_channel(),
       &bearing_channel(),
       &elevation_channel(),
+      &range_rate_channel(),
   };
   return channels;
 }
