@@ -1,7 +1,8 @@
 // Monte Carlo estimators: time per run-epoch (examples/fig3_gvf.toml: 2 aircraft, constant-
-// velocity target, 450 epochs). Target (issue 14): EKF <= 0.5 µs per run-epoch on one core and
-// >= 1.8x that throughput on 2 threads. The "run_epochs/s" counter is the throughput; the time
-// per iteration covers whole studies (simulation and bound included, a fixed ~ms overhead).
+// velocity target, 450 epochs; the PF with 1000 particles from the prior). Target (issue 14):
+// EKF <= 0.5 µs per run-epoch on one core and >= 1.8x that throughput on 2 threads. The
+// "run_epochs/s" counter is the throughput; the time per iteration covers whole studies
+// (simulation and bound included, a fixed ~ms overhead).
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
@@ -13,7 +14,8 @@ namespace {
 
 using namespace standoff;
 
-void monte_carlo(benchmark::State& state, const char* kind, Initialisation init, int steps) {
+void monte_carlo(benchmark::State& state, const char* kind, Initialisation init, int steps,
+                 long long particles = 1000) {
   // The example file is the one copy of the set-up; found beside this source (CMake passes
   // absolute paths, so __FILE__ is absolute).
   Scenario scenario = load_scenario(std::filesystem::path(__FILE__).parent_path().parent_path() /
@@ -25,6 +27,7 @@ void monte_carlo(benchmark::State& state, const char* kind, Initialisation init,
   options.seed = 1;
   options.estimator.name = kind;
   options.estimator.init = init;
+  options.estimator.particles = particles;
   for (auto _ : state) {
     MonteCarloResult result = run_monte_carlo(scenario, options);
     benchmark::DoNotOptimize(result.rmse_position_m.data());
@@ -46,11 +49,14 @@ void BM_Ukf(benchmark::State& state) {
 void BM_Mle(benchmark::State& state) {
   monte_carlo(state, "mle", Initialisation::measurements, 450);
 }
+// The particle filter at its default 1000 particles from the paper's prior (its showcase).
+void BM_Pf(benchmark::State& state) { monte_carlo(state, "pf", Initialisation::prior, 450, 1000); }
 
 // Args: runs, threads. 1 thread is the per-core figure; 2 threads the scaling.
 BENCHMARK(BM_Ekf)->Args({2000, 1})->Args({2000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_EkfPrior)->Args({2000, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Ukf)->Args({1000, 1})->Args({1000, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Mle)->Args({100, 1})->Args({100, 2})->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Pf)->Args({20, 1})->Unit(benchmark::kMillisecond)->UseRealTime();
 
 }  // namespace

@@ -27,6 +27,8 @@ struct MonteCarloArguments {
   long long seed = 0;
   std::string estimator = "ekf";
   std::string init = "prior";
+  long long particles = 1000;
+  bool particles_given = false;
   int threads = 1;
   bool progress = false;
   bool plot = false;
@@ -112,8 +114,10 @@ Runner add_montecarlo_command(CLI::App& app) {
       "      --init measurements --threads 2 --out out/mc_info\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --estimator mle \\\n"
       "      --init measurements --threads 2 --out out/mc-mle\n"
+      "  standoff montecarlo examples/fig3_gvf.toml --runs 200 --seed 1 --estimator pf \\\n"
+      "      --particles 1000 --threads 2 --out out/mc-pf\n"
       "Exit status: 0 done, 2 bad input (e.g. --runs 0, a negative --seed, --estimator mle with\n"
-      "process noise), 4 plotting failed (tables complete).");
+      "process noise, --particles 0), 4 plotting failed (tables complete).");
   app.add_option("scenario", arguments->scenario_path, "scenario file (TOML)")
       ->required()
       ->type_name("SCENARIO.toml");
@@ -131,6 +135,11 @@ Runner add_montecarlo_command(CLI::App& app) {
                  "prior (default: initial estimate drawn from P0) or measurements (the first "
                  "epochs' fixes)")
       ->type_name("HOW");
+  CLI::Option* particles =
+      app.add_option(
+             "--particles", arguments->particles,
+             fmt::format("particles of --estimator pf (default 1000, at most {})", kMaxParticles))
+          ->type_name("N");
   app.add_option("--threads", arguments->threads, "worker threads (results do not depend on it)")
       ->type_name("T");
   app.add_flag("--progress", arguments->progress,
@@ -143,7 +152,8 @@ Runner add_montecarlo_command(CLI::App& app) {
       ->required()
       ->type_name("DIR");
 
-  return [arguments]() {
+  return [arguments, particles]() {
+    arguments->particles_given = particles->count() > 0;
     const MonteCarloArguments& a = *arguments;
     const Scenario scenario = load_scenario(a.scenario_path);
     if (a.runs < 1) {
@@ -162,6 +172,13 @@ Runner add_montecarlo_command(CLI::App& app) {
     options.threads = a.threads;
     options.estimator.name = parse_estimator(a.estimator, "--estimator");
     options.estimator.init = parse_initialisation(a.init, "--init");
+    if (a.particles_given && options.estimator.name != "pf") {
+      throw InputError("--particles", std::to_string(a.particles),
+                       fmt::format("applies to --estimator pf only (this study runs {})",
+                                   options.estimator.name));
+    }
+    check_particle_count(a.particles, "--particles");
+    options.estimator.particles = a.particles;
     options.validate();
     // A misfit (mle with process noise) is refused before anything is written.
     {

@@ -9,7 +9,8 @@ void bind_estimation(py::module_& module) {
   module.def(
       "monte_carlo",
       [](const Scenario& scenario, long long runs, long long seed, const std::string& estimator,
-         const std::string& init, int threads, double covariance_scale) {
+         const std::string& init, int threads, double covariance_scale,
+         const py::object& particles) {
         if (seed < 0) {
           throw InputError("seed", std::to_string(seed),
                            "must be an integer in [0, 9223372036854775807]");
@@ -21,6 +22,14 @@ void bind_estimation(py::module_& module) {
         options.estimator.name = parse_estimator(estimator, "estimator");
         options.estimator.init = parse_initialisation(init, "init");
         options.estimator.covariance_scale = covariance_scale;
+        if (!particles.is_none()) {  // None: the default, 1000
+          const long long count = particles.cast<long long>();
+          if (options.estimator.name != "pf") {
+            throw InputError("particles", std::to_string(count), "applies to estimator='pf' only");
+          }
+          check_particle_count(count, "particles");
+          options.estimator.particles = count;
+        }
         MonteCarloResult result;
         {
           py::gil_scoped_release release;
@@ -30,15 +39,17 @@ void bind_estimation(py::module_& module) {
       },
       py::arg("scenario"), py::arg("runs"), py::arg("seed"), py::arg("estimator") = "ekf",
       py::arg("init") = "prior", py::arg("threads") = 1, py::arg("covariance_scale") = 1.0,
-      "Runs `estimator` ('ekf', 'ukf' or 'mle'; estimators() lists them) `runs` times on "
+      py::arg("particles") = py::none(),
+      "Runs `estimator` ('ekf', 'ukf', 'mle' or 'pf'; estimators() lists them) `runs` times on "
       "simulated measurements of the "
       "scenario and returns the columns of montecarlo.csv as a dict of NumPy arrays: k, t_s, "
       "rmse_position_m, crlb_position_m, rmse_velocity_mps, crlb_velocity_mps, anees, "
       "anees_lower_95, anees_upper_95, runs_diverged, runs_estimated, rmse_position_se_m, "
       "rmse_velocity_se_mps. init: 'prior' (initial estimate drawn from P0) or 'measurements' "
       "(the first epochs' fixes). Bit-identical for any `threads`. covariance_scale scales the "
-      "reported covariances (tests of the ANEES check only). ValueError on bad input, e.g. "
-      "estimator='mle' with process noise.");
+      "reported covariances (tests of the ANEES check only). particles: the particle "
+      "filter's N (estimator='pf' only; default 1000, at most 10000000). ValueError on bad input, "
+      "e.g. estimator='mle' with process noise, particles=0.");
   module.def(
       "estimators",
       [] {

@@ -11,6 +11,7 @@ namespace standoff {
 EstimatorDefinition ekf_estimator_definition();  // filters.cpp
 EstimatorDefinition ukf_estimator_definition();  // filters.cpp
 EstimatorDefinition mle_estimator_definition();  // mle.cpp
+EstimatorDefinition pf_estimator_definition();   // particle_filter.cpp
 
 namespace {
 
@@ -20,8 +21,8 @@ struct Registry {
   std::vector<std::unique_ptr<const EstimatorDefinition>> definitions;
   std::vector<const EstimatorDefinition*> pointers;
   Registry() {
-    for (EstimatorDefinition (*make)() :
-         {ekf_estimator_definition, ukf_estimator_definition, mle_estimator_definition}) {
+    for (EstimatorDefinition (*make)() : {ekf_estimator_definition, ukf_estimator_definition,
+                                          mle_estimator_definition, pf_estimator_definition}) {
       definitions.push_back(std::make_unique<const EstimatorDefinition>(make()));
       pointers.push_back(definitions.back().get());
     }

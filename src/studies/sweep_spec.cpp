@@ -23,7 +23,8 @@ constexpr std::array<std::string_view, 6> kSpecKeys{"base",    "axis",       "zi
                                                     "metrics", "montecarlo", "description"};
 constexpr std::array<std::string_view, 4> kAxisKeys{"key", "values", "linspace", "logspace"};
 constexpr std::array<std::string_view, 1> kZipKeys{"axis"};
-constexpr std::array<std::string_view, 4> kMonteCarloKeys{"runs", "seed", "estimator", "init"};
+constexpr std::array<std::string_view, 5> kMonteCarloKeys{"runs", "seed", "estimator", "init",
+                                                          "particles"};
 // Upper bounds on the number of cases and on the values of one linspace/logspace axis, so that a
 // typo (linspace = [0, 1, 1e9], or axes whose product is 1e12) is refused before memory is spent
 // on the expansion: each axis is checked against the product of the axes before it, so a spec
@@ -439,6 +440,21 @@ class SpecReader {
         throw InputError(prefix("montecarlo.init") + error.what());
       }
     }
+    if (const json* particles = find(table, "particles")) {
+      if (!particles->is_number_integer()) {
+        fail("montecarlo.particles", describe(*particles),
+             fmt::format("must be an integer in [1, {}]", kMaxParticles));
+      }
+      if (montecarlo.estimator.name != "pf") {
+        fail("montecarlo.particles", describe(*particles), "applies to estimator = \"pf\" only");
+      }
+      try {
+        check_particle_count(particles->get<long long>(), "montecarlo.particles");
+      } catch (const InputError& error) {
+        throw InputError(prefix("montecarlo.particles") + error.what());
+      }
+      montecarlo.estimator.particles = particles->get<long long>();
+    }
     spec.montecarlo = montecarlo;
   }
 
@@ -579,6 +595,10 @@ nlohmann::json SweepSpec::canonical() const {
                           {"seed", montecarlo->seed},
                           {"estimator", montecarlo->estimator.name},
                           {"init", std::string(initialisation_name(montecarlo->estimator.init))}};
+    // Only a particle filter has a particle count (other specs' trees are unchanged).
+    if (montecarlo->estimator.name == "pf") {
+      tree["montecarlo"]["particles"] = montecarlo->estimator.particles;
+    }
   }
   return tree;
 }

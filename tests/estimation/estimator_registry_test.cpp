@@ -12,8 +12,8 @@ namespace {
 
 TEST(EstimatorRegistry, ListsTheEstimatorsByName) {
   const auto definitions = estimator_definitions();
-  ASSERT_EQ(definitions.size(), 3u);
-  const char* const names[] = {"ekf", "ukf", "mle"};
+  ASSERT_EQ(definitions.size(), 4u);
+  const char* const names[] = {"ekf", "ukf", "mle", "pf"};
   for (std::size_t i = 0; i < definitions.size(); ++i) {
     EXPECT_EQ(definitions[i]->name, names[i]);
     EXPECT_EQ(&estimator_definition(names[i]), definitions[i]);
@@ -23,19 +23,23 @@ TEST(EstimatorRegistry, ListsTheEstimatorsByName) {
   }
   EXPECT_FALSE(estimator_definition("mle").supports_process_noise);
   EXPECT_TRUE(estimator_definition("ekf").supports_process_noise);
-  EXPECT_EQ(estimator_names_text(), "ekf, ukf or mle");
-  EXPECT_EQ(estimator_names_text(true), "ekf or ukf");
+  EXPECT_EQ(estimator_names_text(), "ekf, ukf, mle or pf");
+  EXPECT_EQ(estimator_names_text(true), "ekf, ukf or pf");
+  EXPECT_TRUE(estimator_definition("pf").supports_process_noise);
   // What run.json records of each (monte_carlo's CLI merges it into run.json's "estimator").
   EXPECT_TRUE(estimator_definition("ekf").record({}, true).contains("form"));
   EXPECT_TRUE(estimator_definition("ukf").record({}, true).contains("sigma_points"));
   const nlohmann::json mle = estimator_definition("mle").record({}, false);
   EXPECT_EQ(mle["prior_term"], false);
   EXPECT_EQ(mle["max_iterations"], 50);
+  EstimatorSettings particles;
+  particles.particles = 250;
+  EXPECT_EQ(estimator_definition("pf").record(particles, true)["particles"], 250);
   try {
     estimator_definition("kalman", "--estimator");
     ADD_FAILURE() << "no throw";
   } catch (const InputError& error) {
-    EXPECT_STREQ(error.what(), "--estimator = kalman: must be ekf, ukf or mle");
+    EXPECT_STREQ(error.what(), "--estimator = kalman: must be ekf, ukf, mle or pf");
   }
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Estimators of the target state from simulated measurements (docs/estimation.md), as plug-ins
-// chosen by name from a registry: an extended Kalman filter, an unscented (cubature) Kalman filter
-// and a batch maximum-likelihood estimator, each with a prior or a measurement initialisation.
+// chosen by name from a registry: an extended Kalman filter, an unscented (cubature) Kalman filter,
+// a batch maximum-likelihood estimator and a regularised particle filter, each with a prior or a
+// measurement initialisation.
 // Adding an estimator: a source file defining the Estimator subclass and a function returning its
 // EstimatorDefinition, plus one line in src/estimation/estimator_registry.cpp. The CLI
 // (--estimator), sweeps (montecarlo.estimator), Python and the report read the registry.
@@ -30,6 +31,8 @@ struct EstimatorSettings {
   // twice the negative log-likelihood) falls below this, or after max_iterations per epoch.
   double mle_decrement_tolerance = 1e-2;
   int mle_max_iterations = 50;
+  // Particle filter (pf): the number of particles N, in [1, kMaxParticles].
+  long long particles = 1000;
   // Scales every covariance the estimator reports (1: as computed). Only for tests of the
   // consistency check: 0.1 makes a deliberately over-confident filter.
   double covariance_scale = 1.0;
@@ -69,11 +72,18 @@ struct EstimatorDefinition {
       make;
 };
 
-// The registered estimators, in the order of the registry (ekf, ukf, mle).
+// The largest particle count of the particle filter: its memory is N · 88 bytes per worker
+// thread (0.88 GB at the cap), allocated when the estimator is built.
+inline constexpr long long kMaxParticles = 10'000'000;
+// InputError(field, particles, "must be an integer in [1, 10000000] ...") outside
+// [1, kMaxParticles] (particle_filter.cpp).
+void check_particle_count(long long particles, std::string_view field = "particles");
+
+// The registered estimators, in the order of the registry (ekf, ukf, mle, pf).
 std::span<const EstimatorDefinition* const> estimator_definitions();
-// "ekf, ukf or mle" (of those with supports_process_noise when `with_process_noise`).
+// "ekf, ukf, mle or pf" (of those with supports_process_noise when `with_process_noise`).
 std::string estimator_names_text(bool with_process_noise = false);
-// The definition called `name`; InputError(field, name, "must be ekf, ukf or mle") otherwise.
+// The definition called `name`; InputError(field, name, "must be ekf, ukf, mle or pf") otherwise.
 const EstimatorDefinition& estimator_definition(std::string_view name,
                                                 std::string_view field = "estimator");
 // The registered name `name` (InputError as estimator_definition() otherwise).
