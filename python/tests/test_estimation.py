@@ -78,6 +78,20 @@ def test_bad_input_raises_value_error_with_the_message():
         standoff.monte_carlo(noisy, runs=1, seed=1, estimator="mle")
 
 
+def test_particle_filter_takes_its_particle_count():
+    scenario = short_fig3(10)
+    few = standoff.monte_carlo(scenario, runs=4, seed=2, estimator="pf", particles=200)
+    again = standoff.monte_carlo(scenario, runs=4, seed=2, estimator="pf", particles=200)
+    more = standoff.monte_carlo(scenario, runs=4, seed=2, estimator="pf", particles=400)
+    assert np.all(np.isfinite(few["rmse_position_m"]))
+    np.testing.assert_array_equal(few["rmse_position_m"], again["rmse_position_m"])
+    assert not np.array_equal(few["rmse_position_m"], more["rmse_position_m"])
+    with pytest.raises(ValueError, match=r"^particles = 0: must be an integer in \[1, 10000000\]"):
+        standoff.monte_carlo(scenario, runs=1, seed=1, estimator="pf", particles=0)
+    with pytest.raises(ValueError, match=r"^particles = 50: applies to estimator='pf' only"):
+        standoff.monte_carlo(scenario, runs=1, seed=1, estimator="ekf", particles=50)
+
+
 # -- the Monte Carlo plot ---------------------------------------------------------------------
 def _cli_env():
     import os

@@ -9,22 +9,23 @@
 //    likelihood of range-dependent noise).
 //  - Weights are kept as logarithms and normalised by log-sum-exp (the largest weight is
 //    exp(0) = 1 before division, so the sum is ≥ 1: no underflow to 0/0). A particle whose
-//    likelihood is not finite (on an aircraft's vertical) gets weight 0; an epoch that no
+//    likelihood is not finite (on an aircraft's vertical) gets weight 0; an observation that no
 //    particle of positive weight explains finitely is skipped, the weights kept (never NaN).
 //  - Progressive correction (Musso, Oudjane & Le Gland 2001, "Improving regularised particle
-//    filters", §4). When the full likelihood would leave an effective sample size
-//    ESS = 1/Σw_j² below N/2, only the power p(z|x)^φ is applied, φ the largest exponent that
-//    keeps ESS ≥ N/2 (geometric bisection), then the cloud is resampled and regularised, and the
-//    rest p(z|x)^(1−φ) is applied to the moved particles, in as many stages as it takes (at most
-//    kMaxStages; the last stage applies whatever remains). Without it the first update from the
-//    paper's 1000 m prior, with a likelihood a few metres wide, leaves one particle of 1000
-//    (ESS ≈ 1): its weighted covariance is ~0, the jitter with it, and the cloud stays a single
-//    point — the earlier attempt's frozen velocity error.
+//    filters", in Doucet, de Freitas & Gordon, Sequential Monte Carlo Methods in Practice).
+//    When the full likelihood would leave an effective sample size ESS = 1/Σw_j² below N/2,
+//    only the power p(z|x)^φ is applied, φ the largest exponent that keeps ESS ≥ N/2
+//    (geometric bisection), then the cloud is resampled and regularised, and the rest
+//    p(z|x)^(1−φ) is applied to the moved particles, in as many stages as it takes (at most
+//    kMaxStages; the last stage applies whatever remains). Without it the first update from
+//    the paper's 1000 m prior, with a likelihood a few metres wide, would leave an ESS of order
+//    1 of 1000: the weighted covariance is then ~0, the jitter with it, and the cloud stays a
+//    single point — the earlier attempt's frozen velocity error.
 //  - Resampling: systematic (one uniform), only when ESS < N/2 (i.e. inside a correction
 //    stage), followed by the regularisation: every resampled particle moves to
 //    a x + (1 − a) x̄ + h L ε, ε ~ N(0, I_d), over the FULL state (position and velocity), with
 //    x̄ and Σ = L Lᵀ (Cholesky) the weighted mean and covariance before resampling, the Gaussian
-//    kernel's optimal bandwidth h = (4/(N(d + 2)))^(1/(d+4)) (Musso et al. 2001, eq. 2.4) and
+//    kernel's optimal bandwidth h = (4/(N(d + 2)))^(1/(d+4)) (Musso et al. 2001) and
 //    the shrinkage a = √(1 − h²) of Liu & West (2001), so that the cloud keeps its mean and
 //    covariance (a plain kernel adds h²Σ at every resampling: artificial process noise, which
 //    the deterministic target does not have). Without process noise this jitter is what keeps

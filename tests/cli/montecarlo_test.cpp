@@ -80,6 +80,12 @@ TEST(MonteCarloCli, BadInputExitsTwoWithOneLine) {
        "--estimator = mle: needs a deterministic target"},
       {"zero threads", fig3() + " --runs 5 --seed 1 --threads 0",
        "--threads = 0: must be an integer in [1, 256]"},
+      {"zero particles", fig3() + " --runs 5 --seed 1 --estimator pf --particles 0",
+       "--particles = 0: must be an integer in [1, 10000000] (each particle costs 88 bytes"},
+      {"too many particles", fig3() + " --runs 5 --seed 1 --estimator pf --particles 20000000",
+       "--particles = 20000000: must be an integer in [1, 10000000]"},
+      {"particles without pf", fig3() + " --runs 5 --seed 1 --particles 500",
+       "--particles = 500: applies to --estimator pf only"},
   };
   for (const BadArguments& c : cases) {
     const auto result = run_cli("montecarlo " + c.arguments + " --out " + dir.string());

@@ -192,6 +192,24 @@ TEST(SweepSpec, SpecMistakesAreLocatedAndNamed) {
   EXPECT_THAT(error_of(kBase + "[[axis]\n"), HasSubstr("sweep.toml:2:"));
 }
 
+// [montecarlo].particles: the particle filter's N, for estimator = "pf" only; recorded in the
+// canonical form (what --resume compares) only for the PF, so other specs' forms are unchanged.
+TEST(SweepSpec, MonteCarloParticlesForTheParticleFilterOnly) {
+  const std::string table = "[montecarlo]\nruns = 10\nseed = 1\n";
+  const SweepSpec pf = parse(kBase + table + "estimator = \"pf\"\nparticles = 250\n");
+  ASSERT_TRUE(pf.montecarlo);
+  EXPECT_EQ(pf.montecarlo->estimator.particles, 250);
+  EXPECT_EQ(pf.canonical()["montecarlo"]["particles"], 250);
+  const SweepSpec ekf = parse(kBase + table);
+  EXPECT_FALSE(ekf.canonical()["montecarlo"].contains("particles"));
+  EXPECT_THAT(error_of(kBase + table + "estimator = \"pf\"\nparticles = 0\n"),
+              HasSubstr("montecarlo.particles = 0: must be an integer in [1, 10000000]"));
+  EXPECT_THAT(error_of(kBase + table + "estimator = \"pf\"\nparticles = 1.5\n"),
+              HasSubstr("montecarlo.particles = 1.5: must be an integer in [1, 10000000]"));
+  EXPECT_THAT(error_of(kBase + table + "particles = 100\n"),
+              HasSubstr("montecarlo.particles = 100: applies to estimator = \"pf\" only"));
+}
+
 // The limits (docs/sweeps.md): at most 100 000 values per linspace/logspace axis and 10 000 000
 // cases, each axis checked against the product of those before it, before its values are made
 // (the fuzz harness's contract: a spec of many long axes once expanded them all before counting
