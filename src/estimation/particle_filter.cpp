@@ -179,7 +179,9 @@ class ParticleFilter final : public Estimator {
     };
     for (int i = 0; i < 4; ++i) mix(prior_mean_(i));
     for (const Observation& o : observations) {
-      for (int c = 0; c < o.value.size(); ++c) mix(o.value(c));
+      for (int c = 0; c < o.value.size(); ++c) {
+        if (std::isfinite(o.value(c))) mix(o.value(c));
+      }
     }
     engine_.seed(seed);
     normal_.reset();
@@ -203,16 +205,13 @@ class ParticleFilter final : public Estimator {
   bool evaluate(const Observation& o) {
     bool any = false;
     for (int j = 0; j < count_; ++j) {
-      const Eigen::Vector2d position = particles_.col(j).template head<2>();
-      const ChannelGeometry geometry =
-          ChannelGeometry::between(o.aircraft_position_m, position, o.height_m);
+      const ChannelGeometry geometry = observation_geometry(o, Vector(particles_.col(j)));
       double sum = 0.0;
       for (const MeasuredChannels::Entry& entry : channels_.entries()) {
         const double measured = o.value(entry.index);
         if (!std::isfinite(measured)) continue;
         const double sigma = channels_.sigma_at(entry, geometry.slant_m);
-        const double r =
-            innovation(entry, measured, entry.channel->predict(geometry).value) / sigma;
+        const double r = innovation(entry, measured, entry.channel->value(geometry)) / sigma;
         sum -= 0.5 * r * r + (entry.slant_dependent_noise
                                   ? std::log(sigma)
                                   : log_sigma_[static_cast<std::size_t>(entry.index)]);
