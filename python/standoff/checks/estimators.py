@@ -70,17 +70,6 @@ WHY: dict[tuple[str, str], str] = {
 }
 
 
-def _estimator_title(name: str) -> str:
-    """The estimator's title from the C++ registry (``standoff.estimators()``) when the compiled
-    core is there, else its name."""
-    try:
-        from standoff import _core
-    except ImportError:
-        return name
-    titles = {e["name"]: e["title"] for e in _core.estimators()}
-    return titles.get(name, name)
-
-
 def policy_text(p: str) -> str:
     """μ_gvf, ..., μ_ideal."""
     return {**POLICY_TEXT, "ideal": "μ_ideal"}.get(p, p)
@@ -111,9 +100,8 @@ def attainment_rows(table: Table) -> list[dict[str, Any]]:
                for name, values in table.items()}
         row["verdict"] = verdict(row["position_ratio"], row["position_ratio_se"])
         row["consistent"] = bool(row["anees_lower_95"] <= row["anees"] <= row["anees_upper_95"])
-        row["label"] = _ESTIMATOR_TEXT.get(
-            (row["estimator"], row["init"]),
-            f"{_estimator_title(row['estimator'])}, {row['init']} init")
+        row["label"] = _ESTIMATOR_TEXT.get((row["estimator"], row["init"]),
+                                           f"{row['estimator']}, {row['init']} init")
         rows.append(row)
     return rows
 
