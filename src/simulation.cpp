@@ -81,6 +81,7 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   }
   states_.resize(static_cast<std::size_t>(count));
   arrival_speed_mps_.resize(static_cast<std::size_t>(count));
+  velocity_needed_ = scenario_.sensor.measures_velocity();
   for (int i = 0; i < count; ++i) {
     states_[i].position_m = scenario_.aircraft[i].position_m;
     states_[i].heading_rad = wrap_angle_rad(scenario_.aircraft[i].heading_rad);
@@ -112,7 +113,10 @@ SensingPose Simulation::pose(int aircraft) const {
   pose.height_m = scenario_.aircraft[static_cast<std::size_t>(aircraft)].altitude_m -
                   scenario_.target.altitude_m;
   pose.heading_rad = state.heading_rad;
-  pose.relative_velocity_mps = ground_velocity_mps(aircraft) - context_.target_velocity_mps;
+  // Only a channel on the velocity (range rate) reads it: no trigonometry for the others.
+  if (velocity_needed_) {
+    pose.relative_velocity_mps = ground_velocity_mps(aircraft) - context_.target_velocity_mps;
+  }
   return pose;
 }
 
@@ -219,15 +223,21 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
   trajectory.time_s.resize(rows);
   for (Eigen::MatrixXd* matrix :
        {&trajectory.x_m, &trajectory.y_m, &trajectory.heading_rad, &trajectory.speed_mps,
-        &trajectory.turn_rate_radps, &trajectory.range_m, &trajectory.theta_rad,
-        &trajectory.ground_vx_mps, &trajectory.ground_vy_mps}) {
+        &trajectory.turn_rate_radps, &trajectory.range_m, &trajectory.theta_rad}) {
     matrix->resize(rows, count);
+  }
+  // The velocities only for a sensor that measures the range rate (they cost a sine and a
+  // cosine per row and aircraft).
+  const bool velocities = scenario.sensor.measures_velocity();
+  if (velocities) {
+    trajectory.ground_vx_mps.resize(rows, count);
+    trajectory.ground_vy_mps.resize(rows, count);
+    trajectory.target_vx_mps.resize(rows);
+    trajectory.target_vy_mps.resize(rows);
   }
   trajectory.placed.setConstant(rows, count, false);
   trajectory.target_x_m.resize(rows);
   trajectory.target_y_m.resize(rows);
-  trajectory.target_vx_mps.resize(rows);
-  trajectory.target_vy_mps.resize(rows);
   if (count == 2) trajectory.gamma_rad.resize(rows);
   trajectory.aircraft_altitude_m.resize(count);
   for (int i = 0; i < count; ++i)
@@ -239,8 +249,10 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
     trajectory.time_s(k) = run.time_s();
     trajectory.target_x_m(k) = run.target_position_m().x();
     trajectory.target_y_m(k) = run.target_position_m().y();
-    trajectory.target_vx_mps(k) = run.target_velocity_mps().x();
-    trajectory.target_vy_mps(k) = run.target_velocity_mps().y();
+    if (velocities) {
+      trajectory.target_vx_mps(k) = run.target_velocity_mps().x();
+      trajectory.target_vy_mps(k) = run.target_velocity_mps().y();
+    }
     const std::span<const AircraftState> states = run.states();
     const std::span<const AircraftCommand> commands = run.commands();
     const std::span<const bool> placed = run.placed();
@@ -255,9 +267,11 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
       const Eigen::Vector2d relative = state.position_m - run.target_position_m();
       trajectory.range_m(k, i) = relative.norm();
       trajectory.theta_rad(k, i) = std::atan2(relative.y(), relative.x());
-      const Eigen::Vector2d ground_velocity = run.ground_velocity_mps(i);
-      trajectory.ground_vx_mps(k, i) = ground_velocity.x();
-      trajectory.ground_vy_mps(k, i) = ground_velocity.y();
+      if (velocities) {
+        const Eigen::Vector2d ground_velocity = run.ground_velocity_mps(i);
+        trajectory.ground_vx_mps(k, i) = ground_velocity.x();
+        trajectory.ground_vy_mps(k, i) = ground_velocity.y();
+      }
     }
     if (count == 2) {
       trajectory.gamma_rad(k) =

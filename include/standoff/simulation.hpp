@@ -29,7 +29,8 @@ struct Trajectory {
   Eigen::VectorXd target_x_m, target_y_m;
   Eigen::MatrixXd range_m, theta_rad;  // horizontal polar position of each aircraft from the target
   // Ground velocity of each aircraft at each row (Simulation::ground_velocity_mps()) and the
-  // target's, m/s: what the range rate sees (v_a − v_t).
+  // target's, m/s: what the range rate sees (v_a − v_t). Empty unless the scenario's sensor
+  // measures the range rate.
   Eigen::MatrixXd ground_vx_mps, ground_vy_mps;
   Eigen::VectorXd target_vx_mps, target_vy_mps;
   Eigen::VectorXd gamma_rad;  // wrap(θ₂ − θ₁) in (−π, π]; empty unless 2 aircraft
@@ -72,9 +73,9 @@ class Simulation {
   std::span<const bool> placed() const { return {placed_.get(), states_.size()}; }
   const Eigen::Vector2d& target_position_m() const { return context_.target_position_m; }
   // The pose of aircraft i seen from the target at the current row. Its relative velocity
-  // v_a − v_t uses the aircraft's ground velocity at the epoch: the airspeed it flew into the row
-  // (the previous row's command; row 0: its nominal speed) along its heading at the row, plus the
-  // wind.
+  // v_a − v_t (set only when the sensor measures the range rate, else 0) uses the aircraft's ground
+  // velocity at the epoch: the airspeed it flew into the row (the previous row's command; row 0:
+  // its nominal speed) along its heading at the row, plus the wind.
   SensingPose pose(int aircraft) const;
   // That ground velocity of aircraft i at the current row, m/s.
   Eigen::Vector2d ground_velocity_mps(int aircraft) const;
@@ -113,6 +114,7 @@ class Simulation {
   std::vector<AircraftState> states_;
   std::vector<AircraftCommand> commands_;
   std::vector<double> arrival_speed_mps_;  // the airspeed flown into the current row
+  bool velocity_needed_ = false;           // the sensor measures the range rate
   std::vector<SensingPose> poses_;
   std::unique_ptr<bool[]> placed_;
   PolicyContext context_;

@@ -67,7 +67,7 @@ inline double innovation(const MeasuredChannels::Entry& entry, double measured, 
 // channels' own implementation; sensing/channels.hpp). `finite` is false when one of them is
 // not (the target on the aircraft's vertical).
 struct PredictedChannels {
-  std::array<ChannelPrediction, channel_count> channel{};
+  std::array<ChannelPrediction, channel_count> channel;  // entries of the measured channels
   double slant_m = 0.0;
   bool finite = true;
 };

@@ -168,6 +168,9 @@ MeasurementSimulator::MeasurementSimulator(const EstimationProblem& problem) : p
         measurement_channel(static_cast<Channel>(c)).sigma(sensor);
   }
   for (int c = 0; c < channel_count; ++c) measured_[c] = std::isfinite(sigma_[c]);
+  for (int c = kFirstPluginChannel; c < channel_count; ++c) {
+    plugin_channels_ = plugin_channels_ || measured_[static_cast<std::size_t>(c)];
+  }
   if (problem.has_prior) {
     const int d = problem.dimension;
     prior_factor_.topLeftCorner(d, d) =
@@ -263,8 +266,10 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
       observation.aircraft_position_m << problem_.aircraft_x_m(k - 1, i),
           problem_.aircraft_y_m(k - 1, i);
       observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
-      observation.aircraft_velocity_mps << problem_.aircraft_vx_mps(k - 1, i),
-          problem_.aircraft_vy_mps(k - 1, i);
+      if (plugin_channels_) {
+        observation.aircraft_velocity_mps << problem_.aircraft_vx_mps(k - 1, i),
+            problem_.aircraft_vy_mps(k - 1, i);
+      }
       observation.value(0) =
           measured_[0] ? view->slant_range_m + view->range_sigma_m * noise[0] : nan;
       observation.value(1) =
@@ -272,8 +277,9 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
       observation.value(2) = measured_[2] ? view->elevation_rad + sigma_[2] * noise[2] : nan;
       for (int c = kFirstPluginChannel; c < channel_count; ++c) {
         const auto n = static_cast<std::size_t>(c);
-        observation.value(c) =
-            measured_[n] ? view->channel_value[n] + view->channel_sigma[n] * noise[n] : nan;
+        observation.value(c) = plugin_channels_ && measured_[n]
+                                   ? view->channel_value[n] + view->channel_sigma[n] * noise[n]
+                                   : nan;
       }
     }
     return;
@@ -297,7 +303,7 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     Observation observation;
     observation.aircraft_position_m = aircraft_position_m(k, i);
     observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
-    observation.aircraft_velocity_mps = aircraft_velocity_mps(k, i);
+    if (plugin_channels_) observation.aircraft_velocity_mps = aircraft_velocity_mps(k, i);
     const Eigen::Vector2d d = observation.aircraft_position_m - truth_.head<2>();
     SensingPose pose;
     pose.range_m = d.norm();
@@ -322,16 +328,19 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
         measured_[1] ? wrap_angle_rad(pose.bearing_rad + sigma_[1] * noise[1]) : nan;
     observation.value(2) =
         measured_[2] ? std::atan2(pose.height_m, pose.range_m) + sigma_[2] * noise[2] : nan;
-    std::array<double, channel_count> value{}, sigma{};
-    fill_plugin_channels(
-        problem_.sensor,
-        ChannelGeometry::between(observation.aircraft_position_m, truth_.head<2>(),
-                                 observation.height_m,
-                                 observation.aircraft_velocity_mps - truth_.tail<2>()),
-        value, sigma);
-    for (int c = kFirstPluginChannel; c < channel_count; ++c) {
-      const auto n = static_cast<std::size_t>(c);
-      observation.value(c) = measured_[n] ? value[n] + sigma[n] * noise[n] : nan;
+    for (int c = kFirstPluginChannel; c < channel_count; ++c) observation.value(c) = nan;
+    if (plugin_channels_) {
+      std::array<double, channel_count> value{}, sigma{};
+      fill_plugin_channels(
+          problem_.sensor,
+          ChannelGeometry::between(observation.aircraft_position_m, truth_.head<2>(),
+                                   observation.height_m,
+                                   observation.aircraft_velocity_mps - truth_.tail<2>()),
+          value, sigma);
+      for (int c = kFirstPluginChannel; c < channel_count; ++c) {
+        const auto n = static_cast<std::size_t>(c);
+        if (measured_[n]) observation.value(c) = value[n] + sigma[n] * noise[n];
+      }
     }
     out.push_back(observation);
   }

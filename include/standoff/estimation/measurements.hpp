@@ -159,6 +159,7 @@ class MeasurementSimulator {
   Eigen::Matrix4d prior_factor_ = Eigen::Matrix4d::Zero();
   std::array<bool, channel_count> measured_{};
   std::array<double, channel_count> sigma_{};
+  bool plugin_channels_ = false;      // a channel after the three built-in ones is measured
   std::unique_ptr<Simulation> loop_;  // closed loop only
   std::uint64_t run_ = 0;
 };
