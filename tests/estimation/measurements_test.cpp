@@ -190,8 +190,9 @@ TEST(Measurements, PositionFixInvertsRangeAndBearing) {
   o.aircraft_position_m << 250.0, 120.0;
   const Eigen::Vector2d target(10.0, -30.0);
   const Eigen::Vector2d offset = o.aircraft_position_m - target;
+  // Range and bearing measured; elevation and range rate not.
   o.value << offset.norm(), std::atan2(offset.y(), offset.x()),
-      std::numeric_limits<double>::quiet_NaN();
+      std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::quiet_NaN();
   const std::optional<PositionFix> fix = position_fix(problem, std::span(&o, 1));
   ASSERT_TRUE(fix);
   EXPECT_TRUE(MatricesNear(fix->position_m, target, 1e-9, Compare::absolute));
