@@ -284,15 +284,22 @@ class ParticleFilter final : public Estimator {
     }
   }
 
-  // Systematic resampling, then the regularisation a x + (1 − a) x̄ + h L ε over the full state.
-  void resample() {
-    Vector mean = Vector::Zero();
+  // The weighted mean and covariance of the cloud.
+  void weighted_moments(Vector& mean, Matrix& covariance) const {
+    mean.setZero();
     for (int j = 0; j < count_; ++j) mean += weights_(j) * particles_.col(j);
-    Matrix covariance = Matrix::Zero();
+    covariance.setZero();
     for (int j = 0; j < count_; ++j) {
       const Vector centred = particles_.col(j) - mean;
       covariance.noalias() += weights_(j) * centred * centred.transpose();
     }
+  }
+
+  // Systematic resampling, then the regularisation a x + (1 − a) x̄ + h L ε over the full state.
+  void resample() {
+    Vector mean;
+    Matrix covariance;
+    weighted_moments(mean, covariance);
     const Matrix jitter = bandwidth_ * root(covariance);
     const Vector centre = (1.0 - shrink_) * mean;
     const double step = 1.0 / count_;
@@ -310,13 +317,9 @@ class ParticleFilter final : public Estimator {
   }
 
   void summarise() {
-    Vector mean = Vector::Zero();
-    for (int j = 0; j < count_; ++j) mean += weights_(j) * particles_.col(j);
-    Matrix covariance = Matrix::Zero();
-    for (int j = 0; j < count_; ++j) {
-      const Vector centred = particles_.col(j) - mean;
-      covariance.noalias() += weights_(j) * centred * centred.transpose();
-    }
+    Vector mean;
+    Matrix covariance;
+    weighted_moments(mean, covariance);
     mean_ = mean;
     covariance_ = 0.5 * (covariance + covariance.transpose());
   }
