@@ -201,96 +201,82 @@ Scenario elevated_pair(double altitude_m) {
   return scenario;
 }
 
+// The constant-velocity information written as a batch sum, in long double:
+// J_K = Φ^{-ᵀK} J_0 Φ^{-K} + Σ_k Φ^{-ᵀ(K−k)} Hᵀ_k R⁻¹ H_k Φ^{-(K−k)}, with each measured channel's
+// full 1×4 row of measurement_jacobian() at each pose (the position channels' velocity columns
+// are zero), P_d, and visibility from in_view.
+Eigen::Matrix4d long_double_batch(const SensingGeometry& geometry, const SensorModel& sensor,
+                                  const InformationOptions& options) {
+  using Long4 = Eigen::Matrix<long double, 4, 4>;
+  const int epochs = geometry.epochs();
+  auto inverse_transition = [&](int n) {
+    Long4 phi = Long4::Identity();
+    phi(0, 2) = phi(1, 3) = -static_cast<long double>(n) * options.step_s;
+    return phi;
+  };
+  Long4 reference = inverse_transition(epochs).transpose() *
+                    options.prior_information().cast<long double>() * inverse_transition(epochs);
+  const double sigmas[channel_count] = {sensor.range_sigma_m, sensor.bearing_sigma_rad,
+                                        sensor.elevation_sigma_rad, sensor.range_rate_sigma_mps};
+  const long double detection = sensor.limits.detection_probability;
+  for (int row = 0; row < epochs; ++row) {
+    const Long4 phi = inverse_transition(epochs - (row + 1));
+    for (int i = 0; i < geometry.aircraft(); ++i) {
+      const SensingPose pose = geometry.pose(row, i);
+      if (!in_view(sensor.limits, pose)) continue;
+      const Eigen::Matrix<double, channel_count, 4> h = measurement_jacobian(pose);
+      Long4 m = Long4::Zero();
+      for (int c = 0; c < channel_count; ++c) {
+        if (std::isinf(sigmas[c])) continue;
+        const Eigen::Matrix<long double, 1, 4> r = h.row(c).cast<long double>();
+        m += detection / (static_cast<long double>(sigmas[c]) * sigmas[c]) * r.transpose() * r;
+      }
+      reference += phi.transpose() * m * phi;
+    }
+  }
+  return reference.cast<double>();
+}
+
 TEST(ElevatedRuns, InformationEqualsALongDoubleBatchOverTheTrajectory) {
-  // Reference: the constant-velocity information written as a batch sum,
-  // J_K = Φ^{-ᵀK} J_0 Φ^{-K} + Σ_k Φ^{-ᵀ(K−k)} Hᵀ_k R⁻¹ H_k Φ^{-(K−k)}, in long double, with H
-  // from measurement_jacobian at each pose and visibility from in_view. The recursion and the
-  // batch agree to the conditioning of J (≲1e4 here) times ε: 1e-11 relative (unit diagonal).
+  // Reference: long_double_batch(). The recursion and the batch agree to the conditioning of J
+  // (≲1e4 here) times ε: 1e-11 relative (unit diagonal).
   const Scenario scenario = elevated_pair(1000.0);
   const Trajectory trajectory = simulate(scenario);
   const SensingGeometry geometry = trajectory.sensing_geometry();
   const InformationOptions options = scenario.information_options();
   const Eigen::MatrixXd actual = final_fisher_information(geometry, scenario.sensor, options);
-  using Long4 = Eigen::Matrix<long double, 4, 4>;
-  const int epochs = geometry.epochs();
-  auto inverse_transition = [&](int n) {
-    Long4 phi = Long4::Identity();
-    phi(0, 2) = phi(1, 3) = -static_cast<long double>(n) * options.step_s;
-    return phi;
-  };
-  Long4 reference = inverse_transition(epochs).transpose() *
-                    options.prior_information().cast<long double>() * inverse_transition(epochs);
-  for (int row = 0; row < epochs; ++row) {
-    const Long4 phi = inverse_transition(epochs - (row + 1));
-    for (int i = 0; i < geometry.aircraft(); ++i) {
-      const SensingPose pose = geometry.pose(row, i);
-      if (!in_view(scenario.sensor.limits, pose)) continue;
-      const Eigen::Matrix<double, 3, 2> h = measurement_jacobian(pose).topLeftCorner<3, 2>();
-      const double sigmas[3] = {scenario.sensor.range_sigma_m, scenario.sensor.bearing_sigma_rad,
-                                scenario.sensor.elevation_sigma_rad};
-      Long4 m = Long4::Zero();
-      for (int c = 0; c < 3; ++c) {
-        const Eigen::Matrix<long double, 1, 2> r = h.row(c).cast<long double>();
-        m.topLeftCorner<2, 2>() +=
-            0.9L / (static_cast<long double>(sigmas[c]) * sigmas[c]) * r.transpose() * r;
-      }
-      reference += phi.transpose() * m * phi;
-    }
-  }
-  const Eigen::Matrix4d expected = reference.cast<double>();
+  const Eigen::Matrix4d expected = long_double_batch(geometry, scenario.sensor, options);
   EXPECT_TRUE(MatricesNear(testing::unit_diagonal(actual, expected),
                            testing::unit_diagonal(expected, expected), 1e-11, Compare::absolute));
   // Some epochs are out of view (the left-looking sector), some in: the limits act.
   const auto measured = trajectory.measured(scenario.sensor.limits);
   EXPECT_GT(measured.count(), 0);
-  EXPECT_LT(measured.count(), 2 * epochs);
+  EXPECT_LT(measured.count(), 2 * geometry.epochs());
 }
 
 TEST(ElevatedRuns, RangeRateInformationEqualsALongDoubleBatchOnTheFullState) {
-  // The range rate informs the velocity: the same batch sum as above with each channel's full
-  // 1×4 Jacobian row ∂h_c/∂[p_t, v_t] (range rate included, σ_ṙ = 0.3 m/s). The relative
-  // velocity is recomputed here from its definition (the airspeed flown into the epoch, the
-  // previous row's command, along the heading at the epoch, plus the wind, minus the target's
-  // velocity) rather than taken from the geometry. Tolerance as above.
+  // The range rate informs the velocity: the same batch sum (long_double_batch(), range rate
+  // included, σ_ṙ = 0.3 m/s). The geometry's relative velocity is first checked against its
+  // definition, recomputed here (the airspeed flown into the epoch, the previous row's command,
+  // along the heading at the epoch, plus the wind, minus the target's velocity). Tolerance as
+  // above.
   Scenario scenario = elevated_pair(1000.0);
   scenario.sensor.range_rate_sigma_mps = 0.3;
   const Trajectory trajectory = simulate(scenario);
   const SensingGeometry geometry = trajectory.sensing_geometry();
   const InformationOptions options = scenario.information_options();
-  const Eigen::MatrixXd actual = final_fisher_information(geometry, scenario.sensor, options);
-  using Long4 = Eigen::Matrix<long double, 4, 4>;
-  const int epochs = geometry.epochs();
-  auto inverse_transition = [&](int n) {
-    Long4 phi = Long4::Identity();
-    phi(0, 2) = phi(1, 3) = -static_cast<long double>(n) * options.step_s;
-    return phi;
-  };
-  Long4 reference = inverse_transition(epochs).transpose() *
-                    options.prior_information().cast<long double>() * inverse_transition(epochs);
-  const double sigmas[4] = {scenario.sensor.range_sigma_m, scenario.sensor.bearing_sigma_rad,
-                            scenario.sensor.elevation_sigma_rad, 0.3};
-  for (int row = 0; row < epochs; ++row) {
-    const Long4 phi = inverse_transition(epochs - (row + 1));
+  for (int row = 0; row < geometry.epochs(); ++row) {
     for (int i = 0; i < geometry.aircraft(); ++i) {
-      SensingPose pose = geometry.pose(row, i);
       const int k = row + 1;  // trajectory row of epoch k
       const double heading = trajectory.heading_rad(k, i);
       const Eigen::Vector2d expected_velocity =
           trajectory.speed_mps(k - 1, i) * Eigen::Vector2d(std::cos(heading), std::sin(heading)) +
           scenario.wind_velocity_mps - scenario.target.velocity_mps;
-      ASSERT_LT((pose.relative_velocity_mps - expected_velocity).norm(), 1e-12);
-      pose.relative_velocity_mps = expected_velocity;
-      if (!in_view(scenario.sensor.limits, pose)) continue;
-      const Eigen::Matrix<double, channel_count, 4> h = measurement_jacobian(pose);
-      Long4 m = Long4::Zero();
-      for (int c = 0; c < 4; ++c) {
-        const Eigen::Matrix<long double, 1, 4> r = h.row(c).cast<long double>();
-        m += 0.9L / (static_cast<long double>(sigmas[c]) * sigmas[c]) * r.transpose() * r;
-      }
-      reference += phi.transpose() * m * phi;
+      ASSERT_LT((geometry.pose(row, i).relative_velocity_mps - expected_velocity).norm(), 1e-12);
     }
   }
-  const Eigen::Matrix4d expected = reference.cast<double>();
+  const Eigen::MatrixXd actual = final_fisher_information(geometry, scenario.sensor, options);
+  const Eigen::Matrix4d expected = long_double_batch(geometry, scenario.sensor, options);
   EXPECT_TRUE(MatricesNear(testing::unit_diagonal(actual, expected),
                            testing::unit_diagonal(expected, expected), 1e-11, Compare::absolute));
   // The range rate changes the bound, and most on the velocity: the velocity information grows
