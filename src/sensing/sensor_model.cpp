@@ -134,7 +134,11 @@ double SensorModel::weight(Channel channel) const {
 }
 
 std::array<double, channel_count> SensorModel::weights() const {
-  return {range_weight(), bearing_weight(), elevation_weight(), weight(Channel::range_rate)};
+  std::array<double, channel_count> weights{};
+  for (int c = 0; c < channel_count; ++c) {
+    weights[static_cast<std::size_t>(c)] = weight(static_cast<Channel>(c));
+  }
+  return weights;
 }
 
 double SensorModel::sigma_hat(double standoff_m) const {
