@@ -193,8 +193,6 @@ bool in_view(const SensorLimits& limits, const SensingPose& pose) {
   return true;
 }
 
-namespace {
-
 // The pose as the channels see it: d = ρ [cos θ, sin θ], Δh, v_a − v_t.
 ChannelGeometry channel_geometry(const SensingPose& pose) {
   const Eigen::Vector2d offset =
@@ -202,8 +200,6 @@ ChannelGeometry channel_geometry(const SensingPose& pose) {
   return ChannelGeometry::between(offset, Eigen::Vector2d::Zero(), pose.height_m,
                                   pose.relative_velocity_mps);
 }
-
-}  // namespace
 
 // h and ∂h/∂p_t are the channels' own (channels.hpp; src/sensing/channels/), evaluated at the
 // pose: the estimators evaluate the same functions.

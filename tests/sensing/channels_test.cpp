@@ -145,6 +145,37 @@ TEST(MeasurementChannels, JacobiansMatchCentralDifferencesOfTheirOwnH) {
   }
 }
 
+TEST(MeasurementChannels, HeightDerivativesMatchCentralDifferencesOfTheirOwnH) {
+  // ∂h_c/∂Δh (what a vertical navigation error moves) against a central difference in Δh with
+  // δ = 1e-4·s: truncation (δ/s)² ≈ 1e-8 relative, round-off ε|h|/δ ≈ 1e-12: tolerance 1e-6 of
+  // the larger of the derivative and |h_c|/s (a derivative that is zero, the bearing's, must come
+  // out below 1e-6 of that scale too, so a wrong non-zero value fails).
+  for (const GeometryCase& c : geometry_cases()) {
+    const ChannelGeometry geometry = c.geometry();
+    const double delta = 1e-4 * geometry.slant_m;
+    const auto at = [&](double sign) {
+      return ChannelGeometry::between(c.aircraft_m, c.target_m, c.height_m + sign * delta,
+                                      c.relative_velocity_mps);
+    };
+    for (const MeasurementChannel* channel : measurement_channels()) {
+      SCOPED_TRACE(std::string(channel->name()) + " at dh " + std::to_string(c.height_m));
+      double difference = channel->value(at(1.0)) - channel->value(at(-1.0));
+      if (channel->angular()) difference = std::remainder(difference, 2 * kPi);
+      const double numeric = difference / (2 * delta);
+      const double analytic = channel->height_derivative(geometry);
+      const double scale = std::max(
+          {std::abs(analytic), std::abs(channel->value(geometry)) / geometry.slant_m, 1e-12});
+      EXPECT_NEAR(analytic, numeric, 1e-6 * scale);
+    }
+  }
+  // Closed forms at one geometry (ρ = 400 m, Δh = 300 m, s = 500 m): ∂s/∂Δh = 0.6,
+  // ∂ε/∂Δh = ρ/s² = 1.6e-3 /m, the bearing 0.
+  const ChannelGeometry g = ChannelGeometry::between({400.0, 0.0}, {0.0, 0.0}, 300.0);
+  EXPECT_DOUBLE_EQ(measurement_channel(Channel::range).height_derivative(g), 0.6);
+  EXPECT_DOUBLE_EQ(measurement_channel(Channel::elevation).height_derivative(g), 1.6e-3);
+  EXPECT_EQ(measurement_channel(Channel::bearing).height_derivative(g), 0.0);
+}
+
 TEST(MeasurementChannels, RangeRateIsTheTimeDerivativeOfTheSlantRange) {
   // An independent calculation: ṙ = ds/dt of s(t) = ‖(p_a − p_t) + t w, Δh‖ (3-D, constant
   // altitudes) by a central difference in time, in long double: truncation (δt)²|s‴|/6 with

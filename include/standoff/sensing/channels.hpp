@@ -46,6 +46,10 @@ struct ChannelGeometry {
   }
 };
 
+// The geometry of a pose (sensor_model.hpp): d = ρ [cos θ, sin θ], Δh, w. Domain: ρ > 0 (not
+// checked).
+ChannelGeometry channel_geometry(const SensingPose& pose);
+
 // One channel's noise-free measurement and its Jacobian with respect to the target's
 // ground-plane state [x, y, ẋ, ẏ] (the static model uses the first two columns).
 struct ChannelPrediction {
@@ -93,6 +97,10 @@ class MeasurementChannel {
   // h_c alone (the unscented filter's sigma points need no Jacobian); the same number as
   // predict(geometry).value. Default: that.
   virtual double value(const ChannelGeometry& geometry) const { return predict(geometry).value; }
+  // ∂h_c/∂Δh at the geometry, the derivative with respect to the aircraft's height above the
+  // target (altitudes are constant, so no vertical rate enters): what a vertical navigation error
+  // moves (information/nuisance.hpp). Same domain as predict().
+  virtual double height_derivative(const ChannelGeometry& geometry) const = 0;
 };
 
 // The registered channels, in the order of h (index i is Channel(i)).

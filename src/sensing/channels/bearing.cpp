@@ -23,6 +23,11 @@ class BearingChannel final : public MeasurementChannel {
   double value(const ChannelGeometry& geometry) const override {
     return std::atan2(geometry.offset_m.y(), geometry.offset_m.x());
   }
+  double height_derivative(const ChannelGeometry& geometry) const override {
+    // The azimuth does not depend on the height.
+    (void)geometry;
+    return 0.0;
+  }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     const Eigen::Vector2d& u = geometry.direction;
     const double rho = geometry.horizontal_m;

@@ -22,6 +22,10 @@ class ElevationChannel final : public MeasurementChannel {
   double value(const ChannelGeometry& geometry) const override {
     return geometry.height_m == 0.0 ? 0.0 : std::atan2(geometry.height_m, geometry.horizontal_m);
   }
+  double height_derivative(const ChannelGeometry& geometry) const override {
+    // ∂ atan2(Δh, ρ)/∂Δh = ρ/s².
+    return geometry.horizontal_m / (geometry.slant_m * geometry.slant_m);
+  }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     const double dh = geometry.height_m;
     const double slant = geometry.slant_m;

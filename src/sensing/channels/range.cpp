@@ -27,6 +27,10 @@ class RangeChannel final : public MeasurementChannel {
     return limits.range_sigma_exponent != 0.0;
   }
   double value(const ChannelGeometry& geometry) const override { return geometry.slant_m; }
+  double height_derivative(const ChannelGeometry& geometry) const override {
+    // ∂s/∂Δh = Δh/s.
+    return geometry.height_m / geometry.slant_m;
+  }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     ChannelPrediction out;
     out.value = value(geometry);

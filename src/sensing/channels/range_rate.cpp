@@ -30,6 +30,11 @@ class RangeRateChannel final : public MeasurementChannel {
   double value(const ChannelGeometry& geometry) const override {
     return geometry.offset_m.dot(geometry.relative_velocity_mps) / geometry.slant_m;
   }
+  double height_derivative(const ChannelGeometry& geometry) const override {
+    // ṙ = dᵀw/s with ∂s/∂Δh = Δh/s: ∂ṙ/∂Δh = −ṙ Δh/s².
+    const double slant = geometry.slant_m;
+    return -value(geometry) * geometry.height_m / (slant * slant);
+  }
   ChannelPrediction predict(const ChannelGeometry& geometry) const override {
     const double slant = geometry.slant_m;
     const Eigen::Vector2d& d = geometry.offset_m;
