@@ -8,6 +8,8 @@
 #include "standoff/information/basis.hpp"
 #include "standoff/information/criteria.hpp"
 #include "standoff/information/fisher.hpp"
+#include "standoff/information/history.hpp"
+#include "standoff/information/nuisance.hpp"
 
 namespace {
 
@@ -69,6 +71,28 @@ void BM_FisherHistory(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * kEpochs);
 }
 BENCHMARK(BM_FisherHistory)->ArgName("states")->Arg(2)->Arg(4);
+
+// The history simulate writes (information.csv), without and with the error budget's nuisance
+// parameters: range, bearing and elevation with a bias each and a 3-axis navigation error per
+// aircraft (16 parameters for the constant-velocity pair), constant (0) or Gauss–Markov (1);
+// items = epochs. Without nuisance parameters this is the noise-only path (arg nuisance = -1).
+void BM_HistoryWithNuisance(benchmark::State& state) {
+  const int mode = static_cast<int>(state.range(0));
+  SensingGeometry geometry = orbit(kEpochs);
+  geometry.height_m = Eigen::MatrixXd::Constant(kEpochs, 2, 600.0);
+  const InformationOptions options = options_for(4, false);
+  const SensorModel sensor{20.0, 0.5 * kDegree, 0.5 * kDegree};
+  NuisanceModel nuisance;
+  if (mode >= 0) {
+    nuisance.bias_sigma = {2.0, 0.5 * kDegree, 0.5 * kDegree, 0.0};
+    nuisance.navigation.assign(2, NavigationError{3.0, 5.0, mode == 1 ? 60.0 : INFINITY});
+  }
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(information_history(geometry, sensor, options, kStandoff, nuisance));
+  }
+  state.SetItemsProcessed(state.iterations() * kEpochs);
+}
+BENCHMARK(BM_HistoryWithNuisance)->ArgName("nuisance")->Arg(-1)->Arg(0)->Arg(1);
 
 // Building C, A, B, D for 450 epochs; items = epochs.
 void BM_BasisBuild(benchmark::State& state) {

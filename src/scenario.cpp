@@ -234,6 +234,7 @@ void Scenario::validate() const {
     }
   }
   sensor.validate();  // 1/σ² representable, and the limits
+  nuisance.validate(static_cast<int>(aircraft.size()));  // biases and navigation errors
 
   // --- estimation
   estimation.validate();

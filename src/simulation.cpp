@@ -9,6 +9,7 @@
 #include <functional>
 #include <limits>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <vector>
 
@@ -283,7 +284,8 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
 
 InformationHistory scenario_information(const Scenario& scenario, const Trajectory& trajectory) {
   return information_history(trajectory.sensing_geometry(), scenario.sensor,
-                             scenario.information_options(), scenario.policy.standoff_m);
+                             scenario.information_options(), scenario.policy.standoff_m,
+                             scenario.nuisance);
 }
 
 RunSummary simulate_summary(const Scenario& scenario) {
@@ -293,6 +295,9 @@ RunSummary simulate_summary(const Scenario& scenario) {
   const InformationOptions options = scenario.information_options();
   InformationFilter team(options);
   InformationFilter ideal(options);
+  // The bound of the scenario as given when it has nuisance parameters (η̂ stays noise-only).
+  std::optional<HybridInformationFilter> hybrid;
+  if (!scenario.nuisance.empty()) hybrid.emplace(options, scenario.sensor, scenario.nuisance, count);
   const Eigen::Matrix2d ideal_measurement =
       ideal_measurement_information(scenario.sensor, scenario.policy.standoff_m, count);
   RunSummary summary;
@@ -327,6 +332,7 @@ RunSummary simulate_summary(const Scenario& scenario) {
         }
       }
       team.step(scenario.sensor, poses);
+      if (hybrid) hybrid->step(scenario.sensor, poses);
       ideal.predict();
       ideal.add_position_information(ideal_measurement);
     }
@@ -334,6 +340,14 @@ RunSummary simulate_summary(const Scenario& scenario) {
   if (count != 2) summary.min_gamma_rad = summary.max_gamma_rad = 0.0;
   summary.final_criteria = team.criteria();
   summary.final_log_det = summary.final_criteria.log_det;
+  summary.final_noise_only_criteria = summary.final_criteria;
+  summary.hybrid = hybrid.has_value();
+  if (hybrid) {
+    summary.final_criteria = hybrid->criteria();
+    summary.final_target_information = hybrid->target_information();
+  } else {
+    summary.final_target_information = team.information();
+  }
   summary.final_eta_hat =
       summary.final_criteria.singular
           ? 0.0

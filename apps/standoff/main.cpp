@@ -38,7 +38,8 @@ int main(int argc, char** argv) {
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc\n"
       "  standoff explore                              the browser explorer on 127.0.0.1\n\n"
       "  standoff sweep examples/sweep_fig11.toml --out out/fig11 --threads 2\n"
-      "  standoff recommend examples/recommend_survey_pair.toml --out out/rec --horizon-s 300\n\n"
+      "  standoff recommend examples/recommend_survey_pair.toml --out out/rec --horizon-s 300\n"
+      "  standoff budget examples/camera_pair_budget.toml --out out/budget --plot\n\n"
       "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
       "stderr names the field, the value and what is allowed); 3 capability not built yet;\n"
       "4 a file could not be written or read, or rendering failed (the CSV and JSON tables\n"
@@ -71,6 +72,8 @@ int main(int argc, char** argv) {
        cli::add_sweep_command},
       {"recommend", "which policy, gamma_des and standoff to fly for your scenario (a sweep)",
        cli::add_recommend_command},
+      {"budget", "the error budget: the bound with each bias and navigation error, and all",
+       cli::add_budget_command},
   };
   std::map<CLI::App*, cli::Runner> runners;
   for (const Subcommand& subcommand : subcommands) {

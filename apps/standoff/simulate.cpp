@@ -102,7 +102,11 @@ nlohmann::json streamed_summary(const RunSummary& summary) {
     json["final_a_velocity_m2ps2"] = finite_or_text(criteria.a_velocity_m2ps2);
     json["final_e_velocity_mps"] = finite_or_text(criteria.e_velocity_mps);
   }
-  json["final_log_det_J"] = finite_or_text(criteria.log_det);
+  if (summary.hybrid) {
+    json["final_rho_max_noise_only_m"] =
+        finite_or_text(summary.final_noise_only_criteria.rho_max_m);
+  }
+  json["final_log_det_J"] = finite_or_text(summary.final_log_det);
   json["final_singular"] = criteria.singular;
   return json;
 }
@@ -144,6 +148,7 @@ nlohmann::json print_headline(const Scenario& scenario, const Trajectory& trajec
   const double rho = history.rho_max_m(last);
   const double root_trace = std::sqrt(history.a_position_m2(last));
   const double cep = circular_error_probable_m(covariance);
+  const double cep95 = circular_error_radius_m(covariance, 0.95);
   const double eta = history.eta_hat(last);
   const double horizon_s = history.epoch(last) * scenario.time.step_s;
   const auto in_view = trajectory.measured(scenario.sensor.limits);
@@ -162,18 +167,28 @@ nlohmann::json print_headline(const Scenario& scenario, const Trajectory& trajec
   }
   const double detection = scenario.sensor.limits.detection_probability;
   fmt::print(
-      "after {} s: rho_max {:.3g} m, sqrt(trace) {:.3g} m, CEP {:.3g} m (position CRLB, 1 sigma "
-      "semi-major axis / RMS radius / 50 % circle)\n"
+      "after {} s: rho_max {:.3g} m, sqrt(trace) {:.3g} m, CEP {:.3g} m, CEP95 {:.3g} m (position "
+      "CRLB, 1 sigma semi-major axis / RMS radius / 50 % and 95 % circles)\n"
       "eta_hat {:.3g} ({})\n"
       "closest range (minimum standoff {} m): aircraft {}\n"
       "target in view, fraction of {} epochs: aircraft {}{}\n",
-      format_value(horizon_s), rho, root_trace, cep, eta, eta_hat_reference(scenario, eta),
+      format_value(horizon_s), rho, root_trace, cep, cep95, eta, eta_hat_reference(scenario, eta),
       format_value(minimum), ranges, in_view.rows() - 1, views,
       detection < 1.0
           ? fmt::format(" (each measurement arrives with P_d = {})", format_value(detection))
           : std::string());
+  if (history.hybrid) {
+    const double noise_only = history.rho_max_noise_only_m(last);
+    fmt::print(
+        "with the measurement noise only: rho_max {:.3g} m; the bound above includes the "
+        "scenario's sensor biases and navigation errors ({:.2f}x; `standoff budget` splits it)\n",
+        noise_only, rho / noise_only);
+    headline["final_rho_max_noise_only_m"] = finite_or_text(noise_only);
+    headline["bound"] = "hybrid: measurement noise, sensor biases and navigation errors";
+  }
   headline["final_sqrt_trace_m"] = finite_or_text(root_trace);
   headline["final_cep_m"] = finite_or_text(cep);
+  headline["final_cep95_m"] = finite_or_text(cep95);
   headline["measured_fraction"] = fractions;
   headline["minimum_standoff_m"] = minimum;
   headline["eta_hat_reference"] = eta_hat_reference(scenario, eta);
@@ -221,7 +236,9 @@ Runner add_simulate_command(CLI::App& app) {
       "                       eigenvalue of the position CRLB), a_position_m2 (its trace); with "
       "the\n"
       "                       constant-velocity model a_velocity_m2ps2, e_velocity_mps; then\n"
-      "                       p_xx_m2, p_xy_m2, p_yy_m2 (the 2x2 position CRLB)\n"
+      "                       p_xx_m2, p_xy_m2, p_yy_m2 (the 2x2 position CRLB); with sensor\n"
+      "                       biases or navigation errors these are the hybrid bound and\n"
+      "                       rho_max_noise_only_m stands beside them (docs/error-budget.md)\n"
       "  DIR/run.json         the scenario as resolved, sigma_hat, standoff's version, a summary\n"
       "                       (min/max range per aircraft, ...), and the warnings printed\n"
       "  DIR/run.png, .svg    with --plot: ground tracks with CRLB ellipses, ranges, gamma,\n"
@@ -379,13 +396,14 @@ Runner add_simulate_command(CLI::App& app) {
 Runner add_plot_command(CLI::App& app) {
   auto directory = std::make_shared<std::string>();
   app.footer(
-      "Draw the plot of a folder written by `standoff simulate` or `standoff montecarlo` (the\n"
+      "Draw the plot of a folder written by `standoff simulate`, `montecarlo` or `budget` (the\n"
       "same as their --plot):\n"
       "  simulate folder    RUN_DIR/run.png, .svg: ground tracks with the target path and CRLB\n"
       "                     error ellipses, the range of each aircraft against the standoff,\n"
       "                     gamma, eta_hat and rho_max against time\n"
       "  montecarlo folder  RUN_DIR/montecarlo.png, .svg: RMSE against sqrt(CRLB) (position,\n"
       "                     velocity), RMSE/sqrt(CRLB), ANEES with its chi^2 95 % band\n"
+      "  budget folder      RUN_DIR/budget.png, .svg: the error budget as a bar chart\n"
       "Examples:\n"
       "  standoff plot out/gvf\n"
       "  standoff plot out/mc\n"
@@ -396,17 +414,19 @@ Runner add_plot_command(CLI::App& app) {
   return [directory]() {
     const std::filesystem::path path(*directory);
     std::error_code error;
-    if (std::filesystem::exists(path / "run.json", error) &&
-        std::filesystem::exists(path / "montecarlo.csv", error)) {
-      const int status = render_folder_plot(*directory, "plot the CSV tables yourself");
-      if (status == 0) print_progress(fmt::format("plot: {}/montecarlo.png", *directory));
-      return status;
+    for (const char* kind : {"montecarlo", "budget"}) {
+      if (std::filesystem::exists(path / "run.json", error) &&
+          std::filesystem::exists(path / fmt::format("{}.csv", kind), error)) {
+        const int status = render_folder_plot(*directory, "plot the CSV tables yourself");
+        if (status == 0) print_progress(fmt::format("plot: {}/{}.png", *directory, kind));
+        return status;
+      }
     }
     for (const char* file : {"run.json", "trajectory.csv", "information.csv"}) {
       if (!std::filesystem::exists(path / file, error)) {
         throw InputError("run_dir", *directory,
                          fmt::format("has no {}; give a folder written by standoff simulate "
-                                     "(without --summary-only) or by standoff montecarlo",
+                                     "(without --summary-only), montecarlo or budget",
                                      file));
       }
     }

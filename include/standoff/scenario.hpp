@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "standoff/information/fisher.hpp"
+#include "standoff/information/nuisance.hpp"
 #include "standoff/kinematics.hpp"
 #include "standoff/policies/policy.hpp"
 #include "standoff/sensing/sensor_model.hpp"
@@ -74,6 +75,10 @@ struct Scenario {
   PolicyParameters policy;
   SensorModel sensor;
   EstimationOptions estimation;
+  // The errors of a real team beside the measurement noise: sensor biases ([sensor]
+  // <channel>_bias_sigma_*) and navigation errors ([[aircraft]] navigation_sigma_m). Empty (the
+  // default): the paper's ideal team, and every output is the noise-only bound.
+  NuisanceModel nuisance;
 
   // Throws InputError naming the field ("aircraft[2].speed_limits_mps", "policy.standoff_m", ...),
   // or InfeasibleError when the target (relative to the wind) outruns an aircraft.

@@ -144,9 +144,12 @@ InformationHistory scenario_information(const Scenario& scenario, const Trajecto
 // in O(aircraft + state²) memory whatever the number of steps.
 struct RunSummary {
   int steps = 0;
-  Criteria final_criteria;     // of J_K
-  double final_eta_hat = 0.0;  // η̂_K
-  double final_log_det = 0.0;
+  Criteria final_criteria;     // of J_K (with nuisance parameters: of the hybrid J_eff)
+  double final_eta_hat = 0.0;  // η̂_K (noise only, the paper's definition)
+  double final_log_det = 0.0;  // log det J_K (noise only)
+  Criteria final_noise_only_criteria;       // of the noise-only J_K (= final_criteria without)
+  bool hybrid = false;                       // the scenario has nuisance parameters
+  Eigen::MatrixXd final_target_information;  // the J whose criteria are final_criteria
   Eigen::VectorXd min_range_m, max_range_m;         // per aircraft, horizontal, over rows 0..K
   Eigen::VectorXd min_range_t_s;                    // per aircraft: first time of min_range_m
   Eigen::VectorXd measured_epochs;                  // per aircraft: epochs in view

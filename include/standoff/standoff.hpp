@@ -28,6 +28,7 @@
 #include "standoff/sensing/channels.hpp"
 #include "standoff/sensing/sensor_model.hpp"
 #include "standoff/simulation.hpp"
+#include "standoff/studies/budget.hpp"
 #include "standoff/studies/recommend.hpp"
 #include "standoff/studies/sweep.hpp"
 #include "standoff/studies/sweep_spec.hpp"

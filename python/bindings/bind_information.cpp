@@ -8,6 +8,7 @@
 #include "standoff/information/filter.hpp"
 #include "standoff/information/fisher.hpp"
 #include "standoff/information/history.hpp"
+#include "standoff/information/nuisance.hpp"
 
 namespace standoff::python {
 namespace {
@@ -164,6 +165,8 @@ void bind_information(py::module_& module) {
                     "epochs x 3: xx, xy, yy of the 2x2 position CRLB (m^2)")
       .def_readonly("has_velocity", &InformationHistory::has_velocity)
       .def_readonly("singular", &InformationHistory::singular)
+      .def_readonly("hybrid", &InformationHistory::hybrid)
+      .def_readonly("rho_max_noise_only_m", &InformationHistory::rho_max_noise_only_m)
       .def_property_readonly("epochs", &InformationHistory::epochs);
   py::class_<InformationFilter>(module, "InformationFilter",
                                 "The step-wise information filter: predict() (Phi, Q), then "
@@ -187,11 +190,71 @@ void bind_information(py::module_& module) {
           py::arg("sensor"), py::arg("poses"))
       .def("information", &InformationFilter::information)
       .def("criteria", &InformationFilter::criteria);
-  module.def("information_history", &information_history, py::arg("geometry"), py::arg("sensor"),
-             py::arg("options"), py::arg("standoff_m"),
-             "Criteria and eta_hat (normalised by the ideal team at r_min = standoff_m) at every "
-             "epoch.",
-             py::call_guard<py::gil_scoped_release>());
+  py::class_<NavigationError>(module, "NavigationError",
+                              "One aircraft's own position error: horizontal and vertical sigma "
+                              "(m), constant or Gauss-Markov with correlation_time_s.")
+      .def(py::init([](double horizontal, double vertical, double correlation_time_s) {
+             return NavigationError{horizontal, vertical, correlation_time_s};
+           }),
+           py::arg("horizontal_sigma_m") = 0.0, py::arg("vertical_sigma_m") = 0.0,
+           py::arg("correlation_time_s") = std::numeric_limits<double>::infinity())
+      .def_readwrite("horizontal_sigma_m", &NavigationError::horizontal_sigma_m)
+      .def_readwrite("vertical_sigma_m", &NavigationError::vertical_sigma_m)
+      .def_readwrite("correlation_time_s", &NavigationError::correlation_time_s);
+  py::class_<NuisanceModel>(module, "NuisanceModel",
+                            "Sensor biases per channel (bias_sigma, in the channel's unit, "
+                            "radians for angles) and navigation errors per aircraft: the error "
+                            "budget of docs/error-budget.md.")
+      .def(py::init<>())
+      .def_property(
+          "bias_sigma",
+          [](const NuisanceModel& model) {
+            return std::vector<double>(model.bias_sigma.begin(), model.bias_sigma.end());
+          },
+          [](NuisanceModel& model, const std::vector<double>& values) {
+            if (values.size() != model.bias_sigma.size()) {
+              throw InputError("bias_sigma", std::to_string(values.size()) + " values",
+                               "must be one per channel (" +
+                                   std::to_string(model.bias_sigma.size()) + ")");
+            }
+            std::copy(values.begin(), values.end(), model.bias_sigma.begin());
+          })
+      .def_readwrite("navigation", &NuisanceModel::navigation)
+      .def("empty", &NuisanceModel::empty)
+      .def("validate", &NuisanceModel::validate, py::arg("aircraft"));
+  py::class_<HybridInformationFilter>(module, "HybridInformationFilter",
+                                      "The information of the target and every nuisance "
+                                      "parameter; criteria() is the hybrid bound on the target.")
+      .def(py::init<const InformationOptions&, const SensorModel&, const NuisanceModel&, int>(),
+           py::arg("options"), py::arg("sensor"), py::arg("nuisance"), py::arg("aircraft"))
+      .def_property_readonly("dimension", &HybridInformationFilter::dimension)
+      .def_property_readonly("parameter_names", &HybridInformationFilter::parameter_names)
+      .def("predict", &HybridInformationFilter::predict)
+      .def(
+          "update",
+          [](HybridInformationFilter& filter, const SensorModel& sensor,
+             const std::vector<SensingPose>& poses) { filter.update(sensor, poses); },
+          py::arg("sensor"), py::arg("poses"))
+      .def(
+          "step",
+          [](HybridInformationFilter& filter, const SensorModel& sensor,
+             const std::vector<SensingPose>& poses) { filter.step(sensor, poses); },
+          py::arg("sensor"), py::arg("poses"))
+      .def("information", &HybridInformationFilter::information)
+      .def("target_information", &HybridInformationFilter::target_information)
+      .def("criteria", &HybridInformationFilter::criteria);
+  module.def(
+      "information_history",
+      [](const SensingGeometry& geometry, const SensorModel& sensor,
+         const InformationOptions& options, double standoff_m, const NuisanceModel& nuisance) {
+        return information_history(geometry, sensor, options, standoff_m, nuisance);
+      },
+      py::arg("geometry"), py::arg("sensor"), py::arg("options"), py::arg("standoff_m"),
+      py::arg("nuisance") = NuisanceModel{},
+      "Criteria and eta_hat (normalised by the ideal team at r_min = standoff_m) at every "
+      "epoch; with a nuisance model the criteria are the hybrid bound (eta_hat stays "
+      "noise-only).",
+      py::call_guard<py::gil_scoped_release>());
 }
 
 }  // namespace standoff::python

@@ -308,6 +308,7 @@ void bind_simulation(py::module_& module) {
       .def_readonly("steps", &RunSummary::steps)
       .def_readonly("final_criteria", &RunSummary::final_criteria)
       .def_readonly("final_eta_hat", &RunSummary::final_eta_hat)
+      .def_readonly("final_noise_only_criteria", &RunSummary::final_noise_only_criteria)
       .def_readonly("min_range_m", &RunSummary::min_range_m)
       .def_readonly("min_range_t_s", &RunSummary::min_range_t_s)
       .def_readonly("max_range_m", &RunSummary::max_range_m)

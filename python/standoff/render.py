@@ -11,7 +11,9 @@ line on stderr) for a missing DIR or an unknown artifact name.
 On a folder written by ``standoff simulate`` (run.json, trajectory.csv, information.csv) it
 draws the run plot instead, DIR/run.png and DIR/run.svg (:mod:`standoff.run_plot`), and writes
 no paper report.  On a folder written by ``standoff montecarlo`` (run.json, montecarlo.csv) it
-draws the Monte Carlo plot, DIR/montecarlo.png and .svg (:mod:`standoff.montecarlo_plot`).
+draws the Monte Carlo plot, DIR/montecarlo.png and .svg (:mod:`standoff.montecarlo_plot`). On a
+folder written by ``standoff budget`` (run.json, budget.csv) it draws the error-budget bar chart,
+DIR/budget.png and .svg (:mod:`standoff.budget_plot`).
 """
 from __future__ import annotations
 
@@ -55,11 +57,13 @@ def main(argv: Sequence[str] | None = None) -> int:
 
     from .tables import ARTIFACTS, load_all, present_artifacts  # numpy only
     from . import figures, report  # matplotlib
-    from . import montecarlo_plot, run_plot
+    from . import budget_plot, montecarlo_plot, run_plot
 
     single = [(run_plot.is_run_directory, run_plot.save_run_plot, "run plot", "a simulate"),
               (montecarlo_plot.is_montecarlo_directory, montecarlo_plot.save_montecarlo_plot,
-               "montecarlo plot", "a montecarlo")]
+               "montecarlo plot", "a montecarlo"),
+              (budget_plot.is_budget_directory, budget_plot.save_budget_plot, "budget plot",
+               "a budget")]
     for recognise, save, what, folder in single:
         if not recognise(directory) or present_artifacts(directory):
             continue

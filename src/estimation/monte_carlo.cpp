@@ -249,9 +249,26 @@ void for_each_run(
 
 }  // namespace
 
+namespace {
+
+// The estimators do not yet draw or estimate biases and navigation errors: comparing them with the
+// hybrid bound of such a scenario would mislead, so it is refused (docs/error-budget.md).
+void refuse_nuisance(const Scenario& scenario) {
+  if (scenario.nuisance.empty()) return;
+  throw NotYetError(
+      "the scenario has sensor biases or navigation errors ([sensor] *_bias_sigma_*, "
+      "[[aircraft]] navigation_sigma_m): the Monte Carlo estimators do not yet draw and estimate "
+      "them (an augmented-state and a Schmidt EKF are planned); their bound is available now "
+      "from `standoff simulate` and `standoff budget`, and montecarlo runs on the scenario "
+      "without those keys");
+}
+
+}  // namespace
+
 MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options) {
   options.validate();
   scenario.validate();
+  refuse_nuisance(scenario);
   // An estimate-planning policy has no nominal path: every run flies its own closed loop.
   const bool steered = plans_on_estimate(scenario);
   const Trajectory trajectory = steered ? Trajectory{} : simulate(scenario);
@@ -409,6 +426,7 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
 Trajectory simulate_estimated(const Scenario& scenario, std::uint64_t seed,
                               const EstimatorSettings& settings) {
   scenario.validate();
+  refuse_nuisance(scenario);
   const EstimationProblem problem = EstimationProblem::from_scenario(scenario);
   MeasurementSimulator simulator(problem);
   const std::unique_ptr<Estimator> estimator = make_estimator(problem, settings);

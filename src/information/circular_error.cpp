@@ -6,6 +6,9 @@
 #include <cmath>
 #include <limits>
 #include <numbers>
+#include <utility>
+
+#include "standoff/error.hpp"
 
 namespace standoff {
 namespace {
@@ -43,7 +46,12 @@ double probability_within_radius(const Eigen::Matrix2d& covariance_m2, double ra
   return probability_for(principal_variances(covariance_m2), radius_m);
 }
 
-double circular_error_probable_m(const Eigen::Matrix2d& covariance_m2) {
+namespace {
+
+// The R in [low, high] with probability_for(R) = p, by bisection to a relative 1e-12, after the
+// conventions for nan, infinite and zero covariances. `bracket(σ₁)` gives [low, high].
+template <typename Bracket>
+double solve_radius(const Eigen::Matrix2d& covariance_m2, double probability, Bracket bracket) {
   if (covariance_m2.hasNaN()) return std::numeric_limits<double>::quiet_NaN();
   if (std::isinf(covariance_m2(0, 0)) || std::isinf(covariance_m2(1, 1))) {
     return std::numeric_limits<double>::infinity();
@@ -51,14 +59,33 @@ double circular_error_probable_m(const Eigen::Matrix2d& covariance_m2) {
   const Eigen::Vector2d variances = principal_variances(covariance_m2);
   const double sigma = std::sqrt(variances(0));
   if (sigma == 0.0) return 0.0;
-  // P(0.6744 σ₁) ≤ 1/2 (the 1-D median of |x| is 0.67449 σ₁) and P(1.1775 σ₁) ≥ 1/2 (the
-  // circular CEP is √(2 ln 2) σ₁ = 1.17741 σ₁); a smaller σ₂ only raises P at a given R.
-  double low = 0.6744 * sigma, high = 1.1775 * sigma;
+  auto [low, high] = bracket(sigma);
   while (high - low > 1e-12 * high) {
     const double middle = 0.5 * (low + high);
-    (probability_for(variances, middle) < 0.5 ? low : high) = middle;
+    (probability_for(variances, middle) < probability ? low : high) = middle;
   }
   return 0.5 * (low + high);
+}
+
+}  // namespace
+
+double circular_error_probable_m(const Eigen::Matrix2d& covariance_m2) {
+  // P(0.6744 σ₁) ≤ 1/2 (the 1-D median of |x| is 0.67449 σ₁) and P(1.1775 σ₁) ≥ 1/2 (the
+  // circular CEP is √(2 ln 2) σ₁ = 1.17741 σ₁); a smaller σ₂ only raises P at a given R.
+  return solve_radius(covariance_m2, 0.5, [](double sigma) {
+    return std::pair<double, double>{0.6744 * sigma, 1.1775 * sigma};
+  });
+}
+
+double circular_error_radius_m(const Eigen::Matrix2d& covariance_m2, double probability) {
+  if (!(probability > 0.0 && probability < 1.0)) {
+    throw InputError("probability", format_value(probability), "must be in (0, 1)");
+  }
+  // The circular case σ₂ = σ₁ has P(R) = 1 − exp(−R²/2σ₁²), the smallest P at any R.
+  return solve_radius(covariance_m2, probability, [probability](double sigma) {
+    return std::pair<double, double>{
+        0.0, sigma * std::sqrt(-2.0 * std::log1p(-probability)) * (1.0 + 1e-9)};
+  });
 }
 
 }  // namespace standoff

@@ -16,13 +16,6 @@ namespace standoff {
 
 namespace {
 
-// "range_sigma_m" → "range_bias_sigma_m": the scenario key of a channel's bias.
-std::string bias_key(const MeasurementChannel& channel) {
-  std::string key(channel.sigma_key());
-  const std::size_t at = key.find("_sigma_");
-  return at == std::string::npos ? key + "_bias" : key.insert(at, "_bias");
-}
-
 void require_sigma(double sigma, const std::string& field, std::string_view what) {
   if (!std::isfinite(sigma) || sigma < 0.0 || sigma > max_plausible_magnitude) {
     throw InputError(field, format_value(sigma),
@@ -48,7 +41,7 @@ void NuisanceModel::validate(int aircraft) const {
   for (const MeasurementChannel* channel : measurement_channels()) {
     const int c = static_cast<int>(channel->channel());
     // The deg key is the one users write; the value is held in radians for angles.
-    require_sigma(bias_sigma[static_cast<std::size_t>(c)], "sensor." + bias_key(*channel),
+    require_sigma(bias_sigma[static_cast<std::size_t>(c)], "sensor." + bias_sigma_key(*channel),
                   fmt::format("the standard deviation of the constant {} bias, in {}",
                               channel->name(), channel->unit()));
   }

@@ -59,6 +59,10 @@ Table information_table(const InformationHistory& history, double step_s, double
       .add("eta_hat", to_number_column(history.eta_hat))
       .add("rho_max_m", to_number_column(history.rho_max_m))
       .add("a_position_m2", to_number_column(history.a_position_m2));
+  if (history.hybrid) {
+    // The noise-only ρ_max beside the bound of the scenario as given (docs/error-budget.md).
+    table.add("rho_max_noise_only_m", to_number_column(history.rho_max_noise_only_m));
+  }
   if (history.has_velocity) {
     table.add("a_velocity_m2ps2", to_number_column(history.a_velocity_m2ps2))
         .add("e_velocity_mps", to_number_column(history.e_velocity_mps));

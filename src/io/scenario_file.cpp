@@ -178,9 +178,10 @@ constexpr std::array<std::string_view, 2> time_keys{"step_s", "steps"};
 constexpr std::array<std::string_view, 5> target_keys{"position_m", "velocity_mps", "speed_mps",
                                                       "course_deg", "altitude_m"};
 constexpr std::array<std::string_view, 3> wind_keys{"velocity_mps", "speed_mps", "from_deg"};
-constexpr std::array<std::string_view, 7> aircraft_keys{
-    "position_m", "heading_rad", "speed_limits_mps", "nominal_speed_mps", "turn_rate_limit_radps",
-    "altitude_m", "start"};
+constexpr std::array<std::string_view, 9> aircraft_keys{
+    "position_m",   "heading_rad", "speed_limits_mps",   "nominal_speed_mps",
+    "turn_rate_limit_radps", "altitude_m", "start", "navigation_sigma_m",
+    "navigation_correlation_time_s"};
 constexpr std::array<std::string_view, 2> start_keys{"on_orbit", "polar_angle_deg"};
 // The keys every policy shares; a policy's own keys are its definition's (policies/registry.hpp).
 constexpr std::array<std::string_view, 5> shared_policy_keys{
@@ -197,12 +198,23 @@ std::string radians_key(const MeasurementChannel& channel) {
   return fmt::format("{}_sigma_rad", channel.name());
 }
 
+// The keys of a channel's constant bias (information/nuisance.hpp): bias_sigma_key()
+// ("range_bias_sigma_m"; angles: "bearing_bias_sigma_deg"), and for angles the _rad key.
+std::string bias_key(const MeasurementChannel& channel) { return bias_sigma_key(channel); }
+std::string bias_radians_key(const MeasurementChannel& channel) {
+  return fmt::format("{}_bias_sigma_rad", channel.name());
+}
+
 const std::vector<std::string_view>& sensor_keys() {
   static const std::vector<std::string> channel_keys = [] {
     std::vector<std::string> keys;
     for (const MeasurementChannel* channel : measurement_channels()) {
       keys.emplace_back(channel->sigma_key());
       if (in_radians(*channel)) keys.push_back(radians_key(*channel));
+    }
+    for (const MeasurementChannel* channel : measurement_channels()) {
+      keys.push_back(bias_key(*channel));
+      if (in_radians(*channel)) keys.push_back(bias_radians_key(*channel));
     }
     return keys;
   }();
@@ -224,6 +236,10 @@ const char* const sigma_allowed = "must be > 0, or inf for a channel that carrie
 // and no gimballed sensor we know of is specified finer than 0.05° or coarser than 17°.
 constexpr double kSmallestLikelySigmaDeg = 0.05;
 constexpr double kLargestLikelySigmaRad = 0.3;
+// A constant bias above 10° (a boresight misalignment) or a navigation error above 1 km is legal
+// but most likely a unit slip (degrees under _rad, kilometres under _m): warned, not refused.
+constexpr double kLargestLikelyBiasRad = 10.0 * 3.14159265358979323846 / 180.0;
+constexpr double kLargestLikelyNavigationSigmaM = 1000.0;
 
 class Reader {
  public:
@@ -249,11 +265,11 @@ class Reader {
     if (const json* wind = optional_section(root, "wind")) {
       scenario.wind_velocity_mps = read_wind(*wind);
     }
-    read_aircraft(root, scenario.aircraft);
+    read_aircraft(root, scenario.aircraft, scenario.nuisance.navigation);
     read_policy(require_section(root, "policy", "name, standoff_m, separation_deg"),
                 scenario.policy);
     if (const json* sensor = optional_section(root, "sensor"))
-      read_sensor(*sensor, scenario.sensor);
+      read_sensor(*sensor, scenario.sensor, scenario.nuisance);
     if (const json* estimation = optional_section(root, "estimation")) {
       read_estimation(*estimation, scenario.estimation);
     }
@@ -515,7 +531,8 @@ class Reader {
     return {std::sin(degrees * radians_per_degree), std::cos(degrees * radians_per_degree)};
   }
 
-  void read_aircraft(const json& root, std::vector<AircraftSpec>& aircraft) const {
+  void read_aircraft(const json& root, std::vector<AircraftSpec>& aircraft,
+                     std::vector<NavigationError>& navigation) const {
     const json* list = find(root, "aircraft");
     if (list == nullptr) {
       throw InputError(prefix("") +
@@ -580,7 +597,57 @@ class Reader {
                                  "flight altitude in metres above the reference plane, >= 0");
       }
       aircraft.push_back(spec);
+      read_navigation(table, path, index, navigation);
     }
+    // Every aircraft gets an entry (zero for those without the keys) once one has one.
+    if (!navigation.empty()) navigation.resize(aircraft.size());
+  }
+
+  // [[aircraft]] navigation_sigma_m = [horizontal, vertical] and navigation_correlation_time_s
+  // (information/nuisance.hpp): the aircraft's own position error.
+  void read_navigation(const json& table, const std::string& path, std::size_t index,
+                       std::vector<NavigationError>& navigation) const {
+    const json* sigmas = find(table, "navigation_sigma_m");
+    const json* time = find(table, "navigation_correlation_time_s");
+    if (sigmas == nullptr && time == nullptr) return;
+    if (sigmas == nullptr) {
+      missing(join(path, "navigation_sigma_m"),
+              "[horizontal, vertical] standard deviations of the aircraft's navigation error in "
+              "metres; required with navigation_correlation_time_s");
+    }
+    const std::string field = join(path, "navigation_sigma_m");
+    const Eigen::Vector2d pair =
+        vector2(*sigmas, field,
+                "[horizontal, vertical] standard deviations of the aircraft's own position "
+                "error in metres (horizontal: of each of east and north)");
+    if (!(pair.x() >= 0.0 && pair.y() >= 0.0 && pair.x() <= max_plausible_magnitude &&
+          pair.y() <= max_plausible_magnitude)) {
+      fail(field, describe(*sigmas), "must be two numbers >= 0 and <= 1e9 (metres; 0: none)");
+    }
+    NavigationError error;
+    error.horizontal_sigma_m = pair.x();
+    error.vertical_sigma_m = pair.y();
+    if (time != nullptr) {
+      const std::string time_field = join(path, "navigation_correlation_time_s");
+      error.correlation_time_s = number(
+          *time, time_field,
+          "correlation time of a Gauss-Markov navigation error in seconds; omit it for an error "
+          "constant over the run");
+      if (!(error.correlation_time_s > 0.0) || std::isinf(error.correlation_time_s)) {
+        fail(time_field, describe(*time),
+             "must be finite and > 0 s (omit it for an error constant over the run)");
+      }
+    }
+    if (std::max(pair.x(), pair.y()) > kLargestLikelyNavigationSigmaM) {
+      warnings_.push_back(prefix(field) +
+                          fmt::format("{} = [{}, {}]: a navigation error of {} m is more than "
+                                      "any GNSS or inertial solution we know of; kilometres "
+                                      "typed as metres?",
+                                      field, format_value(pair.x()), format_value(pair.y()),
+                                      format_value(std::max(pair.x(), pair.y()))));
+    }
+    navigation.resize(index + 1);
+    navigation[index] = error;
   }
 
   void read_policy(const json& section, PolicyParameters& policy) const {
@@ -715,8 +782,49 @@ class Reader {
     return degrees * radians_per_degree;
   }
 
-  void read_sensor(const json& section, SensorModel& sensor) const {
+  // A channel's bias σ (0 allowed: none); angles in degrees or radians (two exclusive keys),
+  // returned in the channel's unit. nullopt if absent.
+  std::optional<double> bias_sigma(const json& section, const MeasurementChannel& channel) const {
+    const std::string degrees_key = bias_key(channel);
+    std::optional<std::pair<std::string_view, const json*>> given;
+    if (in_radians(channel)) {
+      given = exclusive(section, "sensor", degrees_key, bias_radians_key(channel));
+    } else if (const json* value = find(section, degrees_key)) {
+      given = std::pair<std::string_view, const json*>{degrees_key, value};
+    }
+    if (!given) return std::nullopt;
+    const std::string field = join("sensor", given->first);
+    const bool degrees = in_radians(channel) && given->first == degrees_key;
+    const std::string unit = in_radians(channel) ? (degrees ? "degrees" : "radians")
+                                                 : unit_words(channel.unit());
+    const double value = number(*given->second, field,
+                                fmt::format("standard deviation of the constant {} bias per "
+                                            "aircraft, in {}",
+                                            channel.name(), unit));
+    if (!(value >= 0.0) || value > max_plausible_magnitude) {
+      fail(field, describe(*given->second),
+           fmt::format("must be >= 0 and <= 1e9 ({}; 0: no bias)", unit));
+    }
+    const double in_unit = degrees ? value * radians_per_degree : value;
+    if (in_radians(channel) && in_unit > kLargestLikelyBiasRad) {
+      warnings_.push_back(prefix(field) +
+                          fmt::format("{} = {}: a constant {} bias of {:.3g}° is more than any "
+                                      "boresight misalignment we know of; {}?",
+                                      field, format_value(value), channel.name(),
+                                      in_unit * degrees_per_radian,
+                                      degrees ? "radians typed under the _deg key, or a typo"
+                                              : "degrees typed under the _rad key"));
+    }
+    return in_unit;
+  }
+
+  void read_sensor(const json& section, SensorModel& sensor, NuisanceModel& nuisance) const {
     check_keys(section, "sensor", sensor_keys());
+    for (const MeasurementChannel* channel : measurement_channels()) {
+      if (const std::optional<double> bias = bias_sigma(section, *channel)) {
+        nuisance.bias_sigma[static_cast<std::size_t>(channel->channel())] = *bias;
+      }
+    }
     // Each measurement channel's noise, from the channel registry (sensing/channels.hpp). Which
     // channels together can locate the target is Scenario::validate()'s to judge (it knows the
     // altitudes the elevation channel needs).
@@ -1075,7 +1183,9 @@ TomlTree parse_toml_tree(std::string_view text, std::string_view source_name) {
 
 nlohmann::json scenario_to_json(const Scenario& scenario) {
   json aircraft = json::array();
-  for (const AircraftSpec& spec : scenario.aircraft) {
+  const std::vector<NavigationError>& navigation = scenario.nuisance.navigation;
+  for (std::size_t i = 0; i < scenario.aircraft.size(); ++i) {
+    const AircraftSpec& spec = scenario.aircraft[i];
     aircraft.push_back({
         {"position_m", vector_json(spec.position_m)},
         {"heading_rad", spec.heading_rad},
@@ -1084,6 +1194,14 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
         {"turn_rate_limit_radps", spec.limits.turn_rate_limit_radps},
         {"altitude_m", spec.altitude_m},
     });
+    // The navigation error only when the scenario has one (absent = none = the paper's team).
+    if (i < navigation.size() && navigation[i].active()) {
+      aircraft.back()["navigation_sigma_m"] =
+          json::array({navigation[i].horizontal_sigma_m, navigation[i].vertical_sigma_m});
+      if (std::isfinite(navigation[i].correlation_time_s)) {
+        aircraft.back()["navigation_correlation_time_s"] = navigation[i].correlation_time_s;
+      }
+    }
   }
   const EstimationOptions& estimation = scenario.estimation;
   json estimation_json = json::object();
@@ -1121,6 +1239,11 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
     if (std::isinf(value) && std::isinf(channel->sigma(SensorModel{}))) continue;
     sensor_json[std::string(channel->sigma_key())] =
         sigma_json(in_radians(*channel) ? angle_degrees(value) : value);
+  }
+  // Each channel's bias σ, when there is one (angles in degrees).
+  for (const MeasurementChannel* channel : measurement_channels()) {
+    const double bias = scenario.nuisance.bias_sigma[static_cast<std::size_t>(channel->channel())];
+    if (bias > 0.0) sensor_json[bias_key(*channel)] = in_radians(*channel) ? degrees_for(bias) : bias;
   }
   const SensorLimits& limits = sensor.limits;
   if (!std::isinf(limits.max_range_m)) sensor_json["max_range_m"] = limits.max_range_m;

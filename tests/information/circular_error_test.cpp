@@ -10,6 +10,8 @@
 #include <limits>
 #include <numbers>
 
+#include "standoff/error.hpp"
+
 namespace standoff {
 namespace {
 
@@ -85,6 +87,32 @@ TEST(CircularErrorProbable, DegenerateCovariances) {
   Eigen::Matrix2d unknown = Eigen::Matrix2d::Identity();
   unknown(0, 1) = std::numeric_limits<double>::quiet_NaN();
   EXPECT_TRUE(std::isnan(circular_error_probable_m(unknown)));
+}
+
+TEST(CircularErrorRadius, MatchesTheClosedFormsAtAnyProbability) {
+  // Circular σ₁ = σ₂ = σ: P(R) = 1 − exp(−R²/2σ²), R = σ √(−2 ln(1 − p)) (exact; bisection to
+  // 1e-12 relative, the trapezoid rule exact to round-off for a constant integrand). One-
+  // dimensional σ₂ = 0: P(R) = erf(R/(√2 σ)), R₀.₉₅ = 1.959963984540054 σ (the normal
+  // quantile z₀.₉₇₅); the trapezoid error there is ~2e-14 in P (2048 points, circular_error.cpp):
+  // 1e-9 relative in R. p = 1/2 is the CEP exactly (the same bisection on a wider bracket: 1e-11).
+  const double sigma = 3.0;
+  for (const double p : {0.1, 0.5, 0.9, 0.95, 0.99}) {
+    const double circular = sigma * std::sqrt(-2.0 * std::log1p(-p));
+    EXPECT_NEAR(circular_error_radius_m(sigma * sigma * Eigen::Matrix2d::Identity(), p), circular,
+                1e-11 * circular);
+  }
+  Eigen::Matrix2d line = Eigen::Matrix2d::Zero();
+  line(0, 0) = sigma * sigma;
+  EXPECT_NEAR(circular_error_radius_m(line, 0.95), 1.959963984540054 * sigma, 1e-9 * sigma);
+  Eigen::Matrix2d ellipse;
+  ellipse << 4.0, 1.0, 1.0, 2.0;
+  EXPECT_NEAR(circular_error_radius_m(ellipse, 0.5), circular_error_probable_m(ellipse),
+              1e-11 * circular_error_probable_m(ellipse));
+  EXPECT_NEAR(probability_within_radius(ellipse, circular_error_radius_m(ellipse, 0.95)), 0.95,
+              1e-10);
+  EXPECT_THROW(circular_error_radius_m(ellipse, 1.0), InputError);
+  EXPECT_THROW(circular_error_radius_m(ellipse, std::numeric_limits<double>::quiet_NaN()),
+               InputError);
 }
 
 }  // namespace

@@ -21,4 +21,10 @@ double probability_within_radius(const Eigen::Matrix2d& covariance_m2, double ra
 // information matrix); nan for a covariance with nan entries.
 double circular_error_probable_m(const Eigen::Matrix2d& covariance_m2);
 
+// The radius R with probability_within_radius = p, p in (0, 1) (CEP95: p = 0.95), by bisection on
+// [0, σ₁ √(−2 ln(1 − p))] (the circular case bounds it from above) to a relative 1e-12. The same
+// conventions as circular_error_probable_m for zero, infinite and nan covariances; InputError for
+// p outside (0, 1).
+double circular_error_radius_m(const Eigen::Matrix2d& covariance_m2, double probability);
+
 }  // namespace standoff

@@ -6,6 +6,7 @@
 
 #include "standoff/information/criteria.hpp"
 #include "standoff/information/fisher.hpp"
+#include "standoff/information/nuisance.hpp"
 
 namespace standoff {
 
@@ -22,6 +23,13 @@ struct InformationHistory {
   Eigen::Matrix<double, Eigen::Dynamic, 3> position_covariance_m2;
   Eigen::Matrix<bool, Eigen::Dynamic, 1> singular;
   bool has_velocity = false;  // constant-velocity model: the velocity columns mean something
+  // With nuisance parameters (nuisance.hpp): ρ_max, the A and E criteria, the covariance and
+  // `singular` are the hybrid bound of the scenario as given; log det J and η̂ keep the paper's
+  // definition, the noise-only information (so η̂ still compares with the ideal team of Eq. 37),
+  // and rho_max_noise_only_m holds the noise-only ρ_max beside the hybrid one. Without nuisance
+  // parameters `hybrid` is false and rho_max_noise_only_m is empty.
+  bool hybrid = false;
+  Eigen::VectorXd rho_max_noise_only_m;
   int epochs() const { return static_cast<int>(epoch.size()); }
 };
 
@@ -29,5 +37,10 @@ struct InformationHistory {
 // team's and the ideal's) epoch by epoch: no per-epoch matrices are stored.
 InformationHistory information_history(const SensingGeometry& geometry, const SensorModel& sensor,
                                        const InformationOptions& options, double standoff_m);
+// The same with nuisance parameters: a third filter, the hybrid one, gives the bound (see
+// InformationHistory::hybrid). An empty nuisance model is the function above exactly.
+InformationHistory information_history(const SensingGeometry& geometry, const SensorModel& sensor,
+                                       const InformationOptions& options, double standoff_m,
+                                       const NuisanceModel& nuisance);
 
 }  // namespace standoff

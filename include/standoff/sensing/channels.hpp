@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 #include <cmath>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "standoff/sensing/sensor_model.hpp"
@@ -102,6 +103,10 @@ class MeasurementChannel {
   // moves (information/nuisance.hpp). Same domain as predict().
   virtual double height_derivative(const ChannelGeometry& geometry) const = 0;
 };
+
+// The scenario key of a channel's constant bias (information/nuisance.hpp): its noise key with
+// "_bias" before "_sigma" ("range_bias_sigma_m", "bearing_bias_sigma_deg").
+std::string bias_sigma_key(const MeasurementChannel& channel);
 
 // The registered channels, in the order of h (index i is Channel(i)).
 std::span<const MeasurementChannel* const> measurement_channels();

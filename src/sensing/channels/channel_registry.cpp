@@ -40,4 +40,10 @@ const MeasurementChannel* find_measurement_channel(std::string_view name) {
   return nullptr;
 }
 
+std::string bias_sigma_key(const MeasurementChannel& channel) {
+  std::string key(channel.sigma_key());
+  const std::size_t at = key.find("_sigma_");
+  return at == std::string::npos ? key + "_bias" : key.insert(at, "_bias");
+}
+
 }  // namespace standoff
