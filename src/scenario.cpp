@@ -319,6 +319,14 @@ double tightest_orbit_radius_m(double speed_mps, double relative_speed_mps,
 
 std::vector<std::string> Scenario::warnings() const {
   std::vector<std::string> messages;
+  // A policy that plans on the information scores its candidates with the noise-only filter:
+  // the bound it reports includes the nuisance parameters, its plan does not (error-budget.md).
+  if (!nuisance.empty() && find_policy(policy.name).depends_on_sensor) {
+    messages.push_back(fmt::format(
+        "policy.name = \"{}\": this policy plans on the noise-only information; the sensor "
+        "biases and navigation errors enter the reported bound, not its plan",
+        policy.name));
+  }
   // Two aircraft at one point: legal (Sec. V.B starts both at θ = 0 for γ_des = 0 on purpose),
   // but in a user's file usually a copy-paste slip.
   for (std::size_t second = 1; second < aircraft.size(); ++second) {

@@ -160,6 +160,18 @@ TEST(ErrorBudgetKeys, ValuesThatLookLikeTheWrongUnitWarn) {
   EXPECT_TRUE(warnings.empty());
 }
 
+TEST(ErrorBudgetKeys, APolicyThatPlansOnTheInformationSaysItPlansWithoutThem) {
+  std::string text = scenario("bearing_bias_sigma_deg = 0.5");
+  text.replace(text.find("name = \"gvf\""), 12, "name = \"info\"");
+  std::vector<std::string> warnings;
+  parse_scenario_toml(text, "s.toml", warnings);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_THAT(warnings[0], HasSubstr("plans on the noise-only information"));
+  warnings.clear();
+  parse_scenario_toml(scenario("bearing_bias_sigma_deg = 0.5"), "s.toml", warnings);
+  EXPECT_TRUE(warnings.empty());  // gvf does not plan on the information
+}
+
 TEST(ErrorBudgetKeys, TheResolvedScenarioWritesThemBack) {
   const Scenario s = parse_scenario_toml(
       scenario("bearing_bias_sigma_deg = 0.5\nrange_bias_sigma_m = 2",
