@@ -110,12 +110,8 @@ HybridInformationFilter::HybridInformationFilter(const InformationOptions& optio
   const int n = next;
   information_ = Eigen::MatrixXd::Zero(n, n);
   information_.topLeftCorner(target_dimension_, target_dimension_) = options.prior_information();
-  inverse_transition_ = Eigen::MatrixXd::Identity(n, n);
-  if (target_dimension_ == 4) {
-    // Φ⁻¹ of Eq. 34: T_s → −T_s.
-    inverse_transition_(0, 2) = inverse_transition_(1, 3) = -step_s_;
-    moves_ = true;
-  }
+  inverse_decay_ = Eigen::VectorXd::Ones(n);
+  moves_ = target_dimension_ == 4;  // Φ of Eq. 34
   // Q = G Gᵀ: the target's (its eigen-factor, exact for a PSD Q up to round-off), then
   // √(σ²(1 − a²)) per Gauss–Markov parameter.
   std::vector<Eigen::VectorXd> columns;
@@ -134,7 +130,7 @@ HybridInformationFilter::HybridInformationFilter(const InformationOptions& optio
     information_(p, p) = 1.0 / (sigma[q] * sigma[q]);
     if (std::isfinite(correlation[q])) {
       const double decay = std::exp(-step_s_ / correlation[q]);
-      inverse_transition_(p, p) = 1.0 / decay;
+      inverse_decay_(p) = 1.0 / decay;
       moves_ = true;
       Eigen::VectorXd column = Eigen::VectorXd::Zero(n);
       column(p) = sigma[q] * std::sqrt(-std::expm1(-2.0 * step_s_ / correlation[q]));
@@ -150,8 +146,23 @@ HybridInformationFilter::HybridInformationFilter(const InformationOptions& optio
 void HybridInformationFilter::predict() {
   ++epoch_;
   if (moves_) {
-    // Ĵ = F⁻ᵀ J F⁻¹ (F invertible: Φ and a = exp(−T/τ) > 0).
-    information_ = inverse_transition_.transpose() * information_ * inverse_transition_;
+    // Ĵ = F⁻ᵀ J F⁻¹ (F invertible: Φ and a = exp(−T/τ) > 0), by its structure in O(n²) instead
+    // of two dense products: F⁻¹ = I − T E on the target (E: ones at (x, ẋ) and (y, ẏ)), so
+    // J F⁻¹ subtracts T × the position columns from the velocity columns and F⁻ᵀ(·) does the
+    // same on the rows; a Gauss–Markov parameter's row and column scale by 1/a.
+    if (target_dimension_ == 4) {
+      const double t = step_s_;
+      information_.col(2) -= t * information_.col(0);
+      information_.col(3) -= t * information_.col(1);
+      information_.row(2) -= t * information_.row(0);
+      information_.row(3) -= t * information_.row(1);
+    }
+    for (int p = target_dimension_; p < dimension(); ++p) {
+      const double scale = inverse_decay_(p);
+      if (scale == 1.0) continue;
+      information_.row(p) *= scale;
+      information_.col(p) *= scale;
+    }
   }
   if (noise_factor_.cols() > 0) {
     // (Ĵ⁻¹ + G Gᵀ)⁻¹ = Ĵ − Ĵ G (I + Gᵀ Ĵ G)⁻¹ Gᵀ Ĵ (Woodbury), valid for a singular Ĵ; the

@@ -107,8 +107,8 @@ class HybridInformationFilter {
   std::vector<Slot> slots_;
   std::vector<std::string> names_;
   Eigen::MatrixXd information_;
-  Eigen::MatrixXd inverse_transition_;  // F⁻¹ (n × n): Φ⁻¹, then 1 or 1/a on the diagonal
-  bool moves_ = false;                  // F ≠ I
+  Eigen::VectorXd inverse_decay_;  // 1/a per parameter (1: constant; the target's entries 1)
+  bool moves_ = false;             // F ≠ I (a moving target or a Gauss–Markov parameter)
   Eigen::MatrixXd noise_factor_;        // G with Q = G Gᵀ (n × r); r = 0 without noise
 };
 
