@@ -3,13 +3,17 @@
 // scenario.cpp.
 #include "standoff/simulation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cassert>
 #include <cmath>
 #include <functional>
 #include <limits>
 #include <memory>
+#include <numbers>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "standoff/error.hpp"
@@ -54,6 +58,106 @@ SensingGeometry Trajectory::sensing_geometry() const {
     for (int i = 0; i < aircraft(); ++i) geometry.height_m.col(i).setConstant(height_m(i));
   }
   return geometry;
+}
+
+double Visibility::measured_fraction(int aircraft) const {
+  return epochs > 0 ? double(in_view(aircraft)) / double(epochs) : 0.0;
+}
+
+double Visibility::expected_measured_epochs(int aircraft) const {
+  return detection_probability * double(in_view(aircraft));
+}
+
+double Visibility::team_measured_fraction() const {
+  double fraction = aircraft() > 0 ? 1.0 : 0.0;
+  for (int i = 0; i < aircraft(); ++i) fraction = std::min(fraction, measured_fraction(i));
+  return fraction;
+}
+
+void Visibility::count(int aircraft, ViewLoss loss) {
+  switch (loss) {
+    case ViewLoss::none:
+      ++in_view(aircraft);
+      break;
+    case ViewLoss::max_range:
+      ++beyond_max_range(aircraft);
+      break;
+    case ViewLoss::field_of_regard:
+      ++outside_field_of_regard(aircraft);
+      break;
+  }
+}
+
+Visibility Visibility::empty(int aircraft, double detection_probability) {
+  Visibility visibility;
+  visibility.in_view.setZero(aircraft);
+  visibility.beyond_max_range.setZero(aircraft);
+  visibility.outside_field_of_regard.setZero(aircraft);
+  visibility.detection_probability = detection_probability;
+  return visibility;
+}
+
+Visibility Trajectory::visibility(const SensorLimits& limits) const {
+  Visibility visibility = Visibility::empty(aircraft(), limits.detection_probability);
+  visibility.epochs = std::max(0, rows() - 1);
+  for (int i = 0; i < aircraft(); ++i) {
+    for (int k = 1; k < rows(); ++k) {  // row 0 is not sensed
+      const SensingPose pose{range_m(k, i), theta_rad(k, i), height_m(i), heading_rad(k, i)};
+      visibility.count(i, view_loss(limits, pose));
+    }
+  }
+  return visibility;
+}
+
+std::vector<std::string> visibility_warnings(const Visibility& visibility,
+                                             const SensorLimits& limits) {
+  std::vector<std::string> messages;
+  if (visibility.epochs <= 0) return messages;
+  const double probability = visibility.detection_probability;
+  const auto count = [](double epochs) { return format_value(std::round(epochs * 1000) / 1000); };
+  for (int i = 0; i < visibility.aircraft(); ++i) {
+    // P_d alone does not warn: the user set it, the headline states it, and the bound counts its
+    // expected loss; a limit that hides the target is what goes unnoticed.
+    if (visibility.in_view(i) >= visibility.epochs) continue;
+    const double expected = visibility.expected_measured_epochs(i);
+    std::vector<std::string> causes;
+    if (visibility.beyond_max_range(i) > 0) {
+      causes.push_back(fmt::format("{} to the max range (slant range > sensor.max_range_m = {} m)",
+                                   visibility.beyond_max_range(i),
+                                   format_value(limits.max_range_m)));
+    }
+    if (visibility.outside_field_of_regard(i) > 0 && limits.field_of_regard_rad) {
+      constexpr double kDegree = 180.0 / std::numbers::pi;
+      causes.push_back(fmt::format(
+          "{} to the field of regard (sensor.field_of_regard_deg = [{}, {}])",
+          visibility.outside_field_of_regard(i),
+          format_value((*limits.field_of_regard_rad)[0] * kDegree),
+          format_value((*limits.field_of_regard_rad)[1] * kDegree)));
+    }
+    if (probability < 1.0 && visibility.in_view(i) > 0) {
+      causes.push_back(fmt::format(
+          "an expected {} of the {} in view to the detection probability "
+          "(sensor.detection_probability = {})",
+          count((1.0 - probability) * visibility.in_view(i)), visibility.in_view(i),
+          format_value(probability)));
+    }
+    std::string why;
+    for (const std::string& cause : causes) why += (why.empty() ? "" : ", ") + cause;
+    messages.push_back(fmt::format(
+        "aircraft[{}] {} the target at {:.3g} % of the {} epochs ({} of {}): lost {}; the bound "
+        "has no information from it while the target is out of view",
+        i + 1, probability < 1.0 ? "is expected to measure" : "measured",
+        100.0 * expected / visibility.epochs, visibility.epochs, count(expected),
+        visibility.epochs, why));
+  }
+  if (visibility.aircraft() > 0 && visibility.in_view.sum() == 0) {
+    messages.push_back(fmt::format(
+        "no aircraft had the target in view at any of the {} epochs: the team measured nothing "
+        "and the bound is the prior alone (a blind sensor; check sensor.max_range_m and "
+        "sensor.field_of_regard_deg against the geometry)",
+        visibility.epochs));
+  }
+  return messages;
 }
 
 Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> Trajectory::measured(
@@ -301,6 +405,8 @@ RunSummary simulate_summary(const Scenario& scenario) {
   summary.max_range_m.setConstant(count, 0.0);
   summary.min_range_t_s.setZero(count);
   summary.measured_epochs.setZero(count);
+  summary.visibility = Visibility::empty(count, scenario.sensor.limits.detection_probability);
+  summary.visibility.epochs = scenario.time.steps;
   summary.min_gamma_rad = std::numeric_limits<double>::infinity();
   summary.max_gamma_rad = -std::numeric_limits<double>::infinity();
   std::vector<SensingPose> poses(static_cast<std::size_t>(count));
@@ -322,9 +428,9 @@ RunSummary simulate_summary(const Scenario& scenario) {
     }
     if (run.step() > 0) {
       for (int i = 0; i < count; ++i) {
-        if (in_view(scenario.sensor.limits, poses[static_cast<std::size_t>(i)])) {
-          summary.measured_epochs(i) += 1.0;
-        }
+        const ViewLoss loss = view_loss(scenario.sensor.limits, poses[static_cast<std::size_t>(i)]);
+        summary.visibility.count(i, loss);
+        if (loss == ViewLoss::none) summary.measured_epochs(i) += 1.0;
       }
       team.step(scenario.sensor, poses);
       ideal.predict();

@@ -13,8 +13,10 @@
 #include "commands.hpp"
 #include "standoff/error.hpp"
 #include "standoff/estimation/monte_carlo.hpp"
+#include "standoff/io/run_tables.hpp"
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/io/table.hpp"
+#include "standoff/simulation.hpp"
 #include "standoff/version.hpp"
 
 namespace standoff::cli {
@@ -26,7 +28,9 @@ struct MonteCarloArguments {
   long long runs = 0;
   long long seed = 0;
   std::string estimator = "ekf";
-  std::string init = "prior";
+  // The first fixes: the prior-drawn start diverges in most runs of an ordinary scenario
+  // (docs/estimation.md, "The start"); --init prior keeps the paper's study.
+  std::string init = "measurements";
   long long particles = 1000;
   bool particles_given = false;
   int threads = 1;
@@ -107,13 +111,20 @@ Runner add_montecarlo_command(CLI::App& app) {
       "Run r draws from mt19937_64 seeded by splitmix64(splitmix64(seed) xor r): the outputs are\n"
       "bit-identical for any --threads. Progress (runs, runs/s, ETA) goes to stderr when it is a\n"
       "terminal, or with --progress. See docs/estimation.md.\n"
+      "The estimator starts from the first fixes (--init measurements) unless --init prior.\n"
+      "Warnings (one 'warning:' line each on stderr, and in run.json's warnings): an aircraft\n"
+      "that has the target in view at fewer than all epochs (why: max range, field of regard,\n"
+      "P_d), a team that sees nothing (the bound is the prior alone), more than 10 % of runs\n"
+      "diverged at the last epoch (how many, and what to try).\n"
       "An --out folder holding files montecarlo did not write is refused unless --force.\n"
       "Examples:\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc --plot\n"
       "  standoff montecarlo examples/fig3_info_estimate.toml --runs 64 --seed 1 \\\n"
-      "      --init measurements --threads 2 --out out/mc_info\n"
+      "      --threads 2 --out out/mc_info\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --estimator mle \\\n"
-      "      --init measurements --threads 2 --out out/mc-mle\n"
+      "      --threads 2 --out out/mc-mle\n"
+      "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --init prior \\\n"
+      "      --out out/mc-prior   (the report's prior-initialised EKF)\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 200 --seed 1 --estimator pf \\\n"
       "      --particles 1000 --threads 2 --out out/mc-pf\n"
       "Exit status: 0 done, 2 bad input (e.g. --runs 0, a negative --seed, --estimator mle with\n"
@@ -132,8 +143,8 @@ Runner add_montecarlo_command(CLI::App& app) {
       ->type_name("NAME");
 
   app.add_option("--init", arguments->init,
-                 "prior (default: initial estimate drawn from P0) or measurements (the first "
-                 "epochs' fixes)")
+                 "measurements (default: the first epochs' fixes) or prior (initial estimate "
+                 "drawn from P0, which diverges in most runs of an ordinary scenario)")
       ->type_name("HOW");
   CLI::Option* particles =
       app.add_option(
@@ -199,6 +210,16 @@ Runner add_montecarlo_command(CLI::App& app) {
     claim_output_directory(out, kMonteCarloFiles, "montecarlo", a.force);
     prepare_output_directory(a.out);
 
+    // What the sensor sees along the study's path, warned before the runs: the scenario's own
+    // trajectory (every run's when there is no process noise; with process noise the nominal
+    // target's), or run 0's closed loop for a policy that plans on an estimate.
+    const bool steered = plans_on_estimate(scenario);
+    const Trajectory path = steered ? simulate_estimated(scenario, options.seed, options.estimator)
+                                    : simulate(scenario);
+    const Visibility visibility = path.visibility(scenario.sensor.limits);
+    std::vector<std::string> warnings = visibility_warnings(visibility, scenario.sensor.limits);
+    for (const std::string& warning : warnings) print_progress("warning: " + warning);
+
     const bool show_progress = a.progress || ::isatty(::fileno(stderr)) != 0;
     const auto start = std::chrono::steady_clock::now();
     auto last_print = start;
@@ -225,6 +246,29 @@ Runner add_montecarlo_command(CLI::App& app) {
     runs_file.commit();
 
     const Eigen::Index last = result.epoch.size() - 1;
+    // More than 10 % of the runs ending diverged is not an estimator near its bound: say how
+    // many and what to try (the start first, then an estimator that linearises less).
+    if (10 * result.runs_diverged_final > result.runs) {
+      const bool has_prior_start =
+          options.estimator.init == Initialisation::prior &&
+          scenario.information_options().prior_information().cwiseAbs().maxCoeff() > 0.0;
+      const std::string advice =
+          has_prior_start ? "try --init measurements (start from the first fixes)"
+          : options.estimator.name == "mle" || options.estimator.name == "pf"
+              ? "try more epochs (time.steps), a closer standoff or a less noisy sensor; the "
+                "geometry may not observe the target"
+              : "try --estimator ukf or pf (or mle without process noise), more epochs "
+                "(time.steps), or a less noisy sensor";
+      const std::string warning = fmt::format(
+          "{} of {} runs ({:.3g} %) diverged (position error > {} sqrt(trace CRLB) at the last "
+          "epoch; {} at some epoch) with --estimator {} --init {}: {}",
+          result.runs_diverged_final, result.runs, 100.0 * double(result.runs_diverged_final) /
+                                                      double(result.runs),
+          format_value(options.divergence_factor), result.runs_ever_diverged, a.estimator, a.init,
+          advice);
+      print_progress("warning: " + warning);
+      warnings.push_back(warning);
+    }
     nlohmann::json run;
     run["standoff_version"] = kVersion;
     run["scenario_file"] = a.scenario_path;
@@ -296,6 +340,19 @@ Runner add_montecarlo_command(CLI::App& app) {
         {"epochs", result.epoch.size()},
         {"elapsed_s", elapsed},
         {"run_epochs_per_s", elapsed > 0.0 ? a.runs * result.epoch.size() / elapsed : 0.0}};
+    run["visibility"] = visibility_json(visibility);
+    run["visibility"]["trajectory"] =
+        steered ? "run 0's closed loop (the policy plans on its estimate)"
+        : scenario.estimation.process_noise_acceleration_sigma_mps2.value_or(0.0) > 0.0 ||
+                scenario.estimation.process_noise_position_sigma_m.value_or(0.0) > 0.0
+            ? "the nominal target's (each run flies its own drawn target)"
+            : "the scenario's (every run's)";
+    std::vector<double> fractions;
+    for (int i = 0; i < visibility.aircraft(); ++i) {
+      fractions.push_back(visibility.measured_fraction(i));
+    }
+    run["measured_fraction"] = fractions;
+    run["warnings"] = warnings;
     run["files"] = {"montecarlo.csv", "runs.csv"};
     run["columns"] = table.names();
     write_file_atomically(out / "run.json", run.dump(2) + "\n");  // last

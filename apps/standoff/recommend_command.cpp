@@ -31,6 +31,7 @@ struct RecommendArguments {
   int vary_points = 3;
   std::string aggregate = "worst";
   double tolerance = 0.02;
+  double min_measured_fraction = 0.95;
   std::vector<std::string> policies;
   std::vector<double> separations_deg;
   std::vector<double> standoff_factors;
@@ -49,9 +50,13 @@ Runner add_recommend_command(CLI::App& app) {
       "MINIMUM standoff) and sweeps policy x gamma_des x standoff (the minimum x 1, 1.0125,\n"
       "1.025, 1.05, 1.1, 1.2) x the uncertain parameters (--vary), both aircraft starting on the\n"
       "orbit gamma_des apart. Ranks the candidates by the criterion at the horizon, worst case\n"
-      "(or mean) over the uncertainty; a candidate is admissible when its policy is flyable and\n"
-      "no aircraft comes inside the minimum in any case. rad and ideal place aircraft (break\n"
-      "the limits): they are shown as references, never recommended.\n"
+      "(or mean) over the uncertainty; a candidate is admissible when its policy is flyable,\n"
+      "no aircraft comes inside the minimum in any case, and every aircraft has the target in\n"
+      "view (max range, field of regard; P_d aside) at --min-measured-fraction (default 0.95)\n"
+      "of the epochs or more in every case: the aircraft that saw the least counts, so a team\n"
+      "with one blind sensor is never recommended; when no candidate sees the target, one line\n"
+      "says so and the exit status is 2. rad and ideal place aircraft (break the limits): they\n"
+      "are shown as references, never recommended.\n"
       "info finds its own separation: it is tried once per standoff (aircraft 90 deg apart).\n"
       "Criteria: rho_max (smallest final rho_max, m; default), eta_hat (largest final\n"
       "det J / det J_ideal with the ideal pair at the minimum standoff), time_to_m (shortest\n"
@@ -69,7 +74,8 @@ Runner add_recommend_command(CLI::App& app) {
       "  standoff recommend examples/recommend_survey_pair.toml --out out/rec --horizon-s 300\n"
       "  standoff recommend my.toml --out out/rec --vary target.speed_mps=0:12 \\\n"
       "      --vary wind.from_deg=0:360 --criterion time_to_m --target-m 5\n"
-      "Exit status: 0 done, 2 bad scenario or arguments (or no case ran), 4 plotting failed\n"
+      "Exit status: 0 done, 2 bad scenario or arguments (or no case ran, or no candidate sees\n"
+      "the target), 4 plotting failed\n"
       "(tables complete).");
   app.add_option("scenario", arguments->scenario_path, "your scenario (TOML), two aircraft")
       ->required()
@@ -97,6 +103,11 @@ Runner add_recommend_command(CLI::App& app) {
   app.add_option("--tolerance", arguments->tolerance,
                  "fraction of the best value within which candidates count as equally good "
                  "(default 0.02 = 2 %)")
+      ->type_name("F");
+  app.add_option("--min-measured-fraction", arguments->min_measured_fraction,
+                 "a candidate is admissible only when every aircraft has the target in view "
+                 "(max range, field of regard) at this fraction of the epochs or more, in every "
+                 "case (default 0.95; 0 turns the check off)")
       ->type_name("F");
   app.add_option("--policies", arguments->policies,
                  "policies to try (default gvf gvf_rad rad ideal info)")
@@ -137,6 +148,7 @@ Runner add_recommend_command(CLI::App& app) {
     }
     request.use_mean = a.aggregate == "mean";
     request.tolerance = a.tolerance;
+    request.min_measured_fraction = a.min_measured_fraction;
     if (!a.policies.empty()) request.policies = a.policies;
     if (!a.separations_deg.empty()) request.separations_deg = a.separations_deg;
     if (!a.standoff_factors.empty()) request.standoff_factors = a.standoff_factors;
@@ -160,6 +172,10 @@ Runner add_recommend_command(CLI::App& app) {
       // Nothing ran: one line with the first reason (the CSV has every case's), exit 2.
       throw InputError(fmt::format("recommend: {}", recommendation.answer));
     }
+    if (recommendation.nothing_sees_target) {
+      // A blind sensor: one line, exit 2 (recommendation.csv has every candidate's fraction).
+      throw InputError(fmt::format("recommend: {}", recommendation.answer));
+    }
 
     // The ranked table, top ten admissible candidates and the references.
     const Table& table = recommendation.table;
@@ -172,6 +188,7 @@ Runner add_recommend_command(CLI::App& app) {
     for (std::size_t r = 0; r < table.rows(); ++r) {
       const bool reference = table.text("flyable")[r] != "yes";
       const bool admissible = !reference && table.numbers("respects_minimum")[r] == 1.0 &&
+                              table.numbers("sees_target")[r] == 1.0 &&
                               table.text("status")[r] == "ok";
       const std::string& policy = table.text("policy")[r];
       // The ten best admissible candidates, and the best row of each reference policy.

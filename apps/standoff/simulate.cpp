@@ -93,6 +93,13 @@ nlohmann::json streamed_summary(const RunSummary& summary) {
   json["max_range_m"] = std::vector<double>(summary.max_range_m.begin(), summary.max_range_m.end());
   json["measured_epochs"] =
       std::vector<double>(summary.measured_epochs.begin(), summary.measured_epochs.end());
+  // The same per-aircraft fractions as a stored run's headline (Visibility::measured_fraction).
+  std::vector<double> fractions;
+  for (int i = 0; i < summary.visibility.aircraft(); ++i) {
+    fractions.push_back(summary.visibility.measured_fraction(i));
+  }
+  json["measured_fraction"] = fractions;
+  json["visibility"] = visibility_json(summary.visibility);
   json["placed_steps"] = summary.placed_steps;
   const Criteria& criteria = summary.final_criteria;
   json["final_eta_hat"] = summary.final_eta_hat;
@@ -146,15 +153,13 @@ nlohmann::json print_headline(const Scenario& scenario, const Trajectory& trajec
   const double cep = circular_error_probable_m(covariance);
   const double eta = history.eta_hat(last);
   const double horizon_s = history.epoch(last) * scenario.time.step_s;
-  const auto in_view = trajectory.measured(scenario.sensor.limits);
+  const Visibility visibility = trajectory.visibility(scenario.sensor.limits);
   const double minimum = scenario.policy.minimum_range_m();
   std::string ranges, views;
   std::vector<double> fractions;
   for (int i = 0; i < trajectory.aircraft(); ++i) {
     const double closest = trajectory.range_m.col(i).minCoeff();
-    int seen = 0;
-    for (Eigen::Index k = 1; k < in_view.rows(); ++k) seen += in_view(k, i) ? 1 : 0;
-    const double fraction = in_view.rows() > 1 ? double(seen) / double(in_view.rows() - 1) : 0.0;
+    const double fraction = visibility.measured_fraction(i);
     fractions.push_back(fraction);
     ranges += fmt::format("{}{} {:.1f} m{}", ranges.empty() ? "" : ", ", i + 1, closest,
                           comes_inside_standoff(closest, minimum) ? " (inside)" : "");
@@ -168,7 +173,7 @@ nlohmann::json print_headline(const Scenario& scenario, const Trajectory& trajec
       "closest range (minimum standoff {} m): aircraft {}\n"
       "target in view, fraction of {} epochs: aircraft {}{}\n",
       format_value(horizon_s), rho, root_trace, cep, eta, eta_hat_reference(scenario, eta),
-      format_value(minimum), ranges, in_view.rows() - 1, views,
+      format_value(minimum), ranges, visibility.epochs, views,
       detection < 1.0
           ? fmt::format(" (each measurement arrives with P_d = {})", format_value(detection))
           : std::string());
@@ -313,6 +318,10 @@ Runner add_simulate_command(CLI::App& app) {
               summary.min_range_m(i), format_value(summary.min_range_t_s(i))));
         }
       }
+      for (std::string& warning :
+           visibility_warnings(summary.visibility, scenario.sensor.limits)) {
+        run_warnings.push_back(std::move(warning));
+      }
       print_warnings(run_warnings);
       warnings.insert(warnings.end(), run_warnings.begin(), run_warnings.end());
       nlohmann::json run;
@@ -333,8 +342,12 @@ Runner add_simulate_command(CLI::App& app) {
             ? simulate_estimated(scenario, static_cast<std::uint64_t>(arguments->seed), estimator)
             : simulate(scenario);
     const InformationHistory history = scenario_information(scenario, trajectory);
-    const std::vector<std::string> run_warnings =
+    std::vector<std::string> run_warnings =
         range_warnings(trajectory, scenario.policy.minimum_range_m());
+    const Visibility visibility = trajectory.visibility(scenario.sensor.limits);
+    for (std::string& warning : visibility_warnings(visibility, scenario.sensor.limits)) {
+      run_warnings.push_back(std::move(warning));
+    }
     print_warnings(run_warnings);
     warnings.insert(warnings.end(), run_warnings.begin(), run_warnings.end());
 
@@ -346,6 +359,7 @@ Runner add_simulate_command(CLI::App& app) {
     run["sigma_hat"] = std::isfinite(sigma_hat) ? nlohmann::json(sigma_hat) : nlohmann::json("inf");
     run["summary"] = run_summary(trajectory, history);
     run["summary"].update(print_headline(scenario, trajectory, history));
+    run["summary"]["visibility"] = visibility_json(visibility);
     if (steered) {
       run["closed_loop"] = {{"seed", arguments->seed},
                             {"estimator", estimator.name},

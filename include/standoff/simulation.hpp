@@ -19,6 +19,41 @@
 
 namespace standoff {
 
+// Per aircraft, how many of the run's epochs k = 1..K the sensor saw the target and why it did
+// not at the others (docs/tables.md, "Visibility"). The geometric losses partition the epochs:
+// an epoch is counted beyond max range when the slant range exceeds sensor.max_range_m, else
+// outside the field of regard when the target's azimuth is outside it (view_loss()). The
+// detection probability P_d loses no epoch for certain; of the epochs in view it drops an
+// expected (1 − P_d) share, which the bound counts as expected information P_d·HᵀR⁻¹H.
+struct Visibility {
+  int epochs = 0;                               // K (row 0 is not sensed)
+  Eigen::VectorXi in_view;                      // per aircraft: epochs in view (range and FoR)
+  Eigen::VectorXi beyond_max_range;             // per aircraft: epochs lost to sensor.max_range_m
+  Eigen::VectorXi outside_field_of_regard;      // per aircraft: epochs lost to the field of regard
+  double detection_probability = 1.0;           // the sensor's P_d
+
+  int aircraft() const { return static_cast<int>(in_view.size()); }
+  // in_view / K: the fraction of epochs the target was in view (0 when K = 0).
+  double measured_fraction(int aircraft) const;
+  // P_d · in_view: the expected number of epochs with a measurement.
+  double expected_measured_epochs(int aircraft) const;
+  // min over aircraft of measured_fraction(): what `recommend --min-measured-fraction` compares
+  // (the aircraft that saw the least; a team with one blind aircraft counts as blind).
+  double team_measured_fraction() const;
+  // Counts one epoch of aircraft `aircraft` (resized by the caller to the team).
+  void count(int aircraft, ViewLoss loss);
+  // A visibility of `aircraft` aircraft and no epochs, for the given P_d.
+  static Visibility empty(int aircraft, double detection_probability);
+};
+
+// One warning per aircraft that had the target out of view at some epochs, saying how many it is
+// expected to measure and why not the others: lost to the max range, to the field of regard, and
+// (P_d < 1) the expected loss of the epochs in view to P_d; P_d alone does not warn. When no
+// aircraft had the target in view at any epoch, one more says the bound is the prior alone.
+// `limits` gives the values named in the words.
+std::vector<std::string> visibility_warnings(const Visibility& visibility,
+                                             const SensorLimits& limits);
+
 // One row per step k = 0..steps. Commands in row k are those applied over [k, k+1]; the last
 // row holds what the policy would command next (not applied). Every range is horizontal.
 struct Trajectory {
@@ -48,6 +83,8 @@ struct Trajectory {
   SensingGeometry sensing_geometry() const;
   // Whether aircraft i sees the target at row k (max range and field of regard; P_d aside).
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> measured(const SensorLimits& limits) const;
+  // The epochs k = 1..K each aircraft saw the target, and why not at the others.
+  Visibility visibility(const SensorLimits& limits) const;
 };
 
 // The closed loop, one step at a time, keeping only the current states (O(aircraft) memory).
@@ -150,6 +187,7 @@ struct RunSummary {
   Eigen::VectorXd min_range_m, max_range_m;         // per aircraft, horizontal, over rows 0..K
   Eigen::VectorXd min_range_t_s;                    // per aircraft: first time of min_range_m
   Eigen::VectorXd measured_epochs;                  // per aircraft: epochs in view
+  Visibility visibility;                            // the same epochs, and why not at the others
   double min_gamma_rad = 0.0, max_gamma_rad = 0.0;  // 2 aircraft only (else 0)
   int placed_steps = 0;                             // rows in which the policy placed an aircraft
 };

@@ -38,15 +38,15 @@ void bind_estimation(py::module_& module) {
         return table_to_dict(monte_carlo_table(result));
       },
       py::arg("scenario"), py::arg("runs"), py::arg("seed"), py::arg("estimator") = "ekf",
-      py::arg("init") = "prior", py::arg("threads") = 1, py::arg("covariance_scale") = 1.0,
+      py::arg("init") = "measurements", py::arg("threads") = 1, py::arg("covariance_scale") = 1.0,
       py::arg("particles") = py::none(),
       "Runs `estimator` ('ekf', 'ukf', 'mle' or 'pf'; estimators() lists them) `runs` times on "
       "simulated measurements of the "
       "scenario and returns the columns of montecarlo.csv as a dict of NumPy arrays: k, t_s, "
       "rmse_position_m, crlb_position_m, rmse_velocity_mps, crlb_velocity_mps, anees, "
       "anees_lower_95, anees_upper_95, runs_diverged, runs_estimated, rmse_position_se_m, "
-      "rmse_velocity_se_mps. init: 'prior' (initial estimate drawn from P0) or 'measurements' "
-      "(the first epochs' fixes). Bit-identical for any `threads`. covariance_scale scales the "
+      "rmse_velocity_se_mps. init: 'measurements' (default, as the CLI: the first epochs' "
+      "fixes) or 'prior' (initial estimate drawn from P0). Bit-identical for any `threads`. covariance_scale scales the "
       "reported covariances (tests of the ANEES check only). particles: the particle "
       "filter's N (estimator='pf' only; default 1000, at most 10000000). ValueError on bad input, "
       "e.g. estimator='mle' with process noise, particles=0.");

@@ -57,7 +57,7 @@ void bind_studies(py::module_& module) {
          std::optional<double> target_m, const std::vector<std::string>& vary, int vary_points,
          const std::string& aggregate, double tolerance, std::vector<std::string> policies,
          std::vector<double> separations_deg, std::vector<double> standoff_factors,
-         int threads) {
+         int threads, double min_measured_fraction) {
         // The scenario: a TOML file's path (as the CLI takes it) or a dict of its sections.
         nlohmann::json tree;
         std::string source = "scenario";
@@ -90,6 +90,7 @@ void bind_studies(py::module_& module) {
         }
         request.use_mean = aggregate == "mean";
         request.tolerance = tolerance;
+        request.min_measured_fraction = min_measured_fraction;
         if (!policies.empty()) request.policies = std::move(policies);
         if (!separations_deg.empty()) request.separations_deg = std::move(separations_deg);
         if (!standoff_factors.empty()) request.standoff_factors = std::move(standoff_factors);
@@ -119,6 +120,7 @@ void bind_studies(py::module_& module) {
       py::arg("policies") = std::vector<std::string>{},
       py::arg("separations_deg") = std::vector<double>{},
       py::arg("standoff_factors") = std::vector<double>{}, py::arg("threads") = 1,
+      py::arg("min_measured_fraction") = 0.95,
       "standoff recommend in memory; use standoff.recommend().");
 }
 

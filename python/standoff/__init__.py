@@ -15,7 +15,7 @@ Closed forms of Sec. III-IV: ``eta_d``, ``eta_d_star``, ``eta_hat_d``, ``j_r``, 
 ``fisher_information``, ``InformationBasis`` (fast sweeps over sigma_hat), ``evaluate_criteria``,
 ``information_history``. Paper artifacts as tables: ``compute_artifact(name)``,
 ``artifact_catalog()``. Estimators against the bound: ``monte_carlo(scenario, runs=, seed=,
-estimator='ekf'|'ukf'|'mle', init='prior'|'measurements', threads=)`` returns the columns of
+estimator='ekf'|'ukf'|'mle', init='measurements'|'prior', threads=)`` returns the columns of
 ``standoff montecarlo``'s montecarlo.csv as NumPy arrays (docs/estimation.md). Bad input raises
 ``ValueError`` with the CLI's message.
 
@@ -94,7 +94,8 @@ __all__ += ["sweep"]
 
 def recommend(scenario, *, horizon_s=None, criterion: str = "rho_max", target_m=None,
               vary=(), vary_points: int = 3, aggregate: str = "worst", tolerance: float = 0.02,
-              policies=(), separations_deg=(), standoff_factors=(), threads: int = 1):
+              policies=(), separations_deg=(), standoff_factors=(), threads: int = 1,
+              min_measured_fraction: float = 0.95):
     """``standoff recommend`` in memory: which policy, gamma_des and standoff to fly.
 
     ``scenario`` is a scenario file's path or a dict of its sections (two aircraft; its
@@ -103,7 +104,8 @@ def recommend(scenario, *, horizon_s=None, criterion: str = "rho_max", target_m=
     "eta_hat" or "time_to_m" with ``target_m`` in metres), ``vary`` (a list of "KEY=LOW:HIGH"),
     ``vary_points``, ``aggregate`` ("worst" or "mean"), ``tolerance`` (a fraction, 0.02 = 2 %),
     ``policies``, ``separations_deg`` (deg), ``standoff_factors`` (multiples >= 1 of the
-    minimum), ``threads``. Returns a dict: ``table`` (the columns of recommendation.csv, ranked,
+    minimum), ``threads``, ``min_measured_fraction`` (every aircraft must have the target in
+    view at this fraction of the epochs or more, default 0.95). Returns a dict: ``table`` (the columns of recommendation.csv, ranked,
     NumPy arrays; a pandas DataFrame when pandas is installed), ``answer``, ``binding`` and
     ``flatness`` (the sentences the CLI prints), ``record`` (recommendation.json's content) and
     ``recommended_scenario`` (the dict of recommended.toml, for ``Scenario.from_dict``; None when
@@ -118,7 +120,8 @@ def recommend(scenario, *, horizon_s=None, criterion: str = "rho_max", target_m=
     result = _core_module._recommend(
         scenario if isinstance(scenario, dict) else str(scenario), horizon_s, criterion,
         target_m, list(vary), vary_points, aggregate, tolerance, list(policies),
-        [float(v) for v in separations_deg], [float(v) for v in standoff_factors], threads)
+        [float(v) for v in separations_deg], [float(v) for v in standoff_factors], threads,
+        float(min_measured_fraction))
     columns = {name: (value if isinstance(value, np.ndarray) else np.asarray(value, dtype=str))
                for name, value in result["table"].items()}
     try:

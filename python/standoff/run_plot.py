@@ -180,9 +180,23 @@ def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, An
                                             " — no finite CRLB to draw"))
     ax_map.legend(loc="upper left", fontsize=7, bbox_to_anchor=(1.0, 1.0) if wide else None)
 
-    # (b) range against the standoff
+    # (b) range against the standoff; with trajectory.csv's measured{i}, the fraction of epochs
+    # k >= 1 each aircraft had the target in view (run.json's measured_fraction) in the legend,
+    # and the rows out of view greyed, so that a sensor that loses the target shows here
+    blind = []
     for i in range(aircraft):
-        ax_range.plot(t, traj[f"r{i + 1}_m"], color=colours[i], lw=1.0, label=f"$r_{i + 1}$")
+        label = f"$r_{i + 1}$"
+        column = f"measured{i + 1}"
+        if column in traj and len(t) > 1:
+            seen = np.asarray(traj[column], dtype=float)[1:] > 0.5
+            fraction = float(np.mean(seen))
+            label += f", in view {100.0 * fraction:.3g} %"
+            if fraction < 1.0:
+                blind.append(f"{i + 1}: {100.0 * fraction:.3g} %")
+                hidden = np.concatenate(([False], ~seen))
+                ax_range.plot(t[hidden], np.asarray(traj[f"r{i + 1}_m"])[hidden], ".",
+                              color="#AAAAAA", ms=2.0, zorder=3)
+        ax_range.plot(t, traj[f"r{i + 1}_m"], color=colours[i], lw=1.0, label=label)
     ax_range.axhline(standoff_m, color="#777777", ls="--", lw=0.8, label="$r_{des}$")
     minimum = standoff_m if minimum_standoff_m is None else float(minimum_standoff_m)
     if minimum != standoff_m:
@@ -197,7 +211,9 @@ def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, An
     ax_range.set_ylabel("range [m]")
     ax_range.set_title("(b) horizontal range of each aircraft"
                        + (f" — inside the minimum {minimum:g} m (aircraft " + ", ".join(inside)
-                          + ")" if inside else ""))
+                          + ")" if inside else "")
+                       + (" — target in view only (aircraft " + ", ".join(blind)
+                          + " of the epochs; grey: out of view)" if blind else ""))
     ax_range.legend(loc="upper right", fontsize=7, ncol=aircraft + 1)
 
     # (c) gamma

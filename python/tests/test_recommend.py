@@ -87,3 +87,44 @@ def test_the_run_plot_marks_a_range_just_inside_the_minimum():
     fig = run_plot.plot_run_columns(trajectory, information, standoff_m=399.0)
     assert not any("inside the minimum" in ax.get_title(loc="left") for ax in fig.axes)
     assert run_plot.came_inside(399.7, 400.0) and not run_plot.came_inside(400.0, 400.0)
+
+
+def test_the_run_plot_says_how_much_of_the_time_each_aircraft_had_the_target_in_view():
+    # trajectory.csv's measured{i}: aircraft 1 sees the target at 2 of the 4 epochs k >= 1
+    # (row 0 is never sensed and does not count), aircraft 2 at all of them.
+    from standoff import run_plot
+    t = np.arange(5.0)
+    trajectory = {"k": t, "t_s": t, "x1_m": 400 + t, "y1_m": t, "r1_m": 400 + 0 * t,
+                  "x2_m": -400 - t, "y2_m": t, "r2_m": 400 + 0 * t,
+                  "target_x_m": 0 * t, "target_y_m": 0 * t,
+                  "measured1": np.array([0, 1, 0, 0, 1]), "measured2": np.array([0, 1, 1, 1, 1])}
+    information = {"k": t[1:], "t_s": t[1:], "eta_hat": np.ones(4), "rho_max_m": np.ones(4)}
+    fig = run_plot.plot_run_columns(trajectory, information, standoff_m=400.0)
+    labels = [text.get_text() for ax in fig.axes if ax.get_legend() is not None
+              for text in ax.get_legend().get_texts()]
+    assert "$r_1$, in view 50 %" in labels and "$r_2$, in view 100 %" in labels
+    titles = [ax.get_title(loc="left") for ax in fig.axes]
+    assert any("target in view only (aircraft 1: 50 % of the epochs" in title for title in titles)
+    trajectory["measured1"] = np.ones(5)
+    fig = run_plot.plot_run_columns(trajectory, information, standoff_m=400.0)
+    assert not any("in view only" in ax.get_title(loc="left") for ax in fig.axes)
+
+
+@core
+def test_a_blind_camera_pair_is_never_recommended_and_the_fraction_is_checked(tmp_path):
+    # examples/camera_pair.toml with its max range below the slant range (600 m up, 400 m out):
+    # no aircraft ever has the target in view.
+    text = (EXAMPLES / "camera_pair.toml").read_text()
+    assert "max_range_m = 1500" in text
+    blind = tmp_path / "blind.toml"
+    blind.write_text(text.replace("max_range_m = 1500", "max_range_m = 400"))
+    grid = dict(horizon_s=60, policies=["gvf"], separations_deg=[90], standoff_factors=[1.0125])
+    result = standoff.recommend(blind, **grid)
+    assert result["recommended_scenario"] is None
+    assert result["answer"].startswith("No candidate sees the target")
+    assert list(_columns(result["table"])["sees_target"]) == [0]
+    seeing = standoff.recommend(EXAMPLES / "camera_pair.toml", **grid)
+    assert seeing["recommended_scenario"] is not None
+    assert list(_columns(seeing["table"])["min_measured_fraction"]) == [1.0]
+    with pytest.raises(ValueError, match=r"--min-measured-fraction = 1\.5: must be a fraction"):
+        standoff.recommend(blind, min_measured_fraction=1.5, **grid)

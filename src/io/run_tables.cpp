@@ -89,6 +89,21 @@ std::vector<std::string> range_warnings(const Trajectory& trajectory, double sta
   return messages;
 }
 
+nlohmann::json visibility_json(const Visibility& visibility) {
+  nlohmann::json aircraft = nlohmann::json::array();
+  for (int i = 0; i < visibility.aircraft(); ++i) {
+    aircraft.push_back({{"measured_fraction", visibility.measured_fraction(i)},
+                        {"in_view_epochs", visibility.in_view(i)},
+                        {"beyond_max_range_epochs", visibility.beyond_max_range(i)},
+                        {"outside_field_of_regard_epochs", visibility.outside_field_of_regard(i)},
+                        {"expected_measured_epochs", visibility.expected_measured_epochs(i)}});
+  }
+  return {{"epochs", visibility.epochs},
+          {"detection_probability", visibility.detection_probability},
+          {"team_measured_fraction", visibility.team_measured_fraction()},
+          {"aircraft", aircraft}};
+}
+
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history) {
   nlohmann::json summary;
   constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;

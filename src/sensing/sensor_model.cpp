@@ -180,17 +180,21 @@ double target_azimuth_relative_rad(const SensingPose& pose) {
   return wrap_angle_rad(pose.bearing_rad + M_PI - pose.heading_rad);
 }
 
-bool in_view(const SensorLimits& limits, const SensingPose& pose) {
-  if (slant_range_m(pose) > limits.max_range_m) return false;
+ViewLoss view_loss(const SensorLimits& limits, const SensingPose& pose) {
+  if (slant_range_m(pose) > limits.max_range_m) return ViewLoss::max_range;
   if (limits.field_of_regard_rad) {
     const double from = (*limits.field_of_regard_rad)[0], to = (*limits.field_of_regard_rad)[1];
     const double width = to - from;
     if (width < kTwoPi) {
       const double offset = positive_angle(target_azimuth_relative_rad(pose) - from);
-      if (offset > width) return false;
+      if (offset > width) return ViewLoss::field_of_regard;
     }
   }
-  return true;
+  return ViewLoss::none;
+}
+
+bool in_view(const SensorLimits& limits, const SensingPose& pose) {
+  return view_loss(limits, pose) == ViewLoss::none;
 }
 
 namespace {

@@ -99,6 +99,11 @@ void RecommendRequest::validate() const {
     throw InputError("--tolerance", format_value(tolerance),
                      "must be a fraction in [0, 1), e.g. 0.02 for 2 %");
   }
+  if (!(min_measured_fraction >= 0.0 && min_measured_fraction <= 1.0)) {  // NaN fails too
+    throw InputError("--min-measured-fraction", format_value(min_measured_fraction),
+                     "must be a fraction in [0, 1], e.g. 0.95 (every aircraft has the target in "
+                     "view at 95 % of the epochs or more); 0 turns the check off");
+  }
   if (separations_deg.empty() || standoff_factors.empty()) {
     throw InputError("--separations-deg", "", "give at least one separation and one standoff");
   }
@@ -277,7 +282,7 @@ SweepSpec recommend_spec(const nlohmann::json& scenario_tree, const std::string&
   json spec = json::object();
   spec["base"] = base.tree;
   json metrics = {"final_rho_max_m", "final_eta_hat:" + format_value(base.minimum_m),
-                  "min_range_m"};
+                  "min_range_m", "measured_fraction"};
   if (request.criterion == RecommendCriterion::time_to_m) {
     metrics.push_back("time_to_rho_max_s:" + format_value(*request.target_m));
   }
@@ -369,6 +374,8 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   const std::size_t value_metric = metric_index(column);
   const std::size_t range1 = metric_index("min_range1_m");
   const std::size_t range2 = metric_index("min_range2_m");
+  const std::size_t seen1 = metric_index("measured_fraction1");
+  const std::size_t seen2 = metric_index("measured_fraction2");
   const bool lower_is_better = minimise(request.criterion);
   const double horizon_s =
       plan.cases.front().scenario
@@ -412,18 +419,24 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
     ++samples[key];
     candidate.closest_range_m =
         std::min({candidate.closest_range_m, result.metrics[range1], result.metrics[range2]});
+    candidate.measured_fraction =
+        std::min({candidate.measured_fraction, result.metrics[seen1], result.metrics[seen2]});
   }
   std::vector<Candidate> all;
   for (auto& [key, candidate] : candidates) {
     if (request.use_mean && samples[key] > 0) candidate.value /= samples[key];
     candidate.respects_minimum =
         candidate.ok && !comes_inside_standoff(candidate.closest_range_m, minimum_standoff_m);
+    candidate.sees_target =
+        candidate.ok && candidate.measured_fraction >= request.min_measured_fraction;
     all.push_back(candidate);
   }
   const auto better = [&](double a, double b) { return lower_is_better ? a < b : a > b; };
   const auto admissible = [](const Candidate& c) {
-    return c.flyable && c.ok && c.respects_minimum;
+    return c.flyable && c.ok && c.respects_minimum && c.sees_target;
   };
+  const std::string visibility_limit =
+      fmt::format("--min-measured-fraction {}", format_value(request.min_measured_fraction));
   std::stable_sort(all.begin(), all.end(), [&](const Candidate& a, const Candidate& b) {
     if (admissible(a) != admissible(b)) return admissible(a);
     if (a.ok != b.ok) return a.ok;
@@ -452,7 +465,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   std::map<std::string, const Candidate*> best_of;
   for (const Candidate& candidate : all) {
     if (!candidate.ok) continue;
-    if (candidate.flyable && !candidate.respects_minimum) continue;
+    if (candidate.flyable && !(candidate.respects_minimum && candidate.sees_target)) continue;
     auto& slot = best_of[candidate.policy];
     if (slot == nullptr || better(candidate.value, slot->value)) slot = &candidate;
   }
@@ -498,7 +511,27 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
     }
     const double smallest = minimum_standoff_m * *std::min_element(request.standoff_factors.begin(),
                                                                    request.standoff_factors.end());
-    if (blocked != nullptr && !blocked->ok) {
+    // Visibility binds when a flyable candidate outside the minimum would be better but an
+    // aircraft of it loses the target too often: the best of those, named.
+    const Candidate* hidden = nullptr;
+    for (const Candidate& candidate : all) {
+      if (!(candidate.flyable && candidate.ok && candidate.respects_minimum) ||
+          candidate.sees_target || !better(candidate.value, best.value))
+        continue;
+      if (hidden == nullptr || better(candidate.value, hidden->value)) hidden = &candidate;
+    }
+    if (hidden != nullptr) {
+      recommendation.binding = fmt::format(
+          "Visibility binds: {}{} at {} m would give {}, but an aircraft has the target in view "
+          "at only {:.3g} % of the epochs (below {}: the sensor's max range or field of regard "
+          "hides it), so it is not recommended.",
+          hidden->policy,
+          hidden->uses_separation
+              ? fmt::format(" with gamma_des = {} deg", format_value(hidden->separation_deg))
+              : std::string(),
+          format_value(hidden->standoff_m), short_value(request.criterion, hidden->value),
+          100.0 * hidden->measured_fraction, visibility_limit);
+    } else if (blocked != nullptr && !blocked->ok) {
       recommendation.binding = fmt::format(
           "The aircraft's limits bind: at {} m the case failed ({}), so {} m is the smallest "
           "standoff that runs.",
@@ -550,6 +583,23 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
                           "there, so pick among them by other concerns (--tolerance sets the "
                           "band).",
                           within, percent, groups);
+  } else if (const bool any_ran = std::any_of(all.begin(), all.end(),
+                                               [](const Candidate& c) { return c.ok; });
+             any_ran && std::none_of(all.begin(), all.end(), [](const Candidate& c) {
+               return c.ok && c.sees_target;  // references too: they fly the same sensor
+             })) {
+    // A blind sensor: nothing else about the ranking matters, one line says so.
+    double best_seen = 0.0;
+    for (const Candidate& candidate : all) {
+      if (candidate.ok) best_seen = std::max(best_seen, candidate.measured_fraction);
+    }
+    recommendation.nothing_sees_target = true;
+    recommendation.answer = fmt::format(
+        "No candidate sees the target: in the best of them an aircraft has it in view at only "
+        "{:.3g} % of the epochs (below {}); check sensor.max_range_m (slant range) and "
+        "sensor.field_of_regard_deg against the standoffs tried, or lower {}.",
+        100.0 * best_seen, visibility_limit, "--min-measured-fraction");
+    recommendation.binding = "Visibility binds for every candidate tried.";
   } else if (failed_cases == results.size() && !results.empty()) {
     // Nothing ran: the reason, not advice about standoffs.
     const Candidate* first = nullptr;
@@ -576,7 +626,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   }
 
   Table::TextColumn policy, flyable, status, error;
-  Table::NumberColumn rank, separation, standoff, value, closest, respects, within;
+  Table::NumberColumn rank, separation, standoff, value, closest, respects, within, seen, sees;
   for (std::size_t i = 0; i < all.size(); ++i) {
     const Candidate& c = all[i];
     rank.push_back(static_cast<double>(i + 1));
@@ -590,6 +640,8 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
     value.push_back(c.ok ? c.value : std::numeric_limits<double>::quiet_NaN());
     closest.push_back(c.ok ? c.closest_range_m : std::numeric_limits<double>::quiet_NaN());
     respects.push_back(c.respects_minimum ? 1.0 : 0.0);
+    seen.push_back(c.ok ? c.measured_fraction : std::numeric_limits<double>::quiet_NaN());
+    sees.push_back(c.sees_target ? 1.0 : 0.0);
     within.push_back(c.within_tolerance ? 1.0 : 0.0);
     error.push_back(c.error);
   }
@@ -603,6 +655,8 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
       .add(value_name, value)
       .add("closest_range_m", closest)
       .add("respects_minimum", respects)
+      .add("min_measured_fraction", seen)
+      .add("sees_target", sees)
       .add("within_tolerance", within)
       .add("error", error);
 
@@ -611,6 +665,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   record["binding"] = recommendation.binding;
   record["flatness"] = recommendation.flatness;
   record["tolerance"] = request.tolerance;
+  record["min_measured_fraction"] = request.min_measured_fraction;
   record["cases"] = recommendation.cases;
   record["failed_cases"] = recommendation.failed_cases;
   record["criterion"] = {{"name", column},
@@ -632,7 +687,8 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
                 {"standoff_m", c.standoff_m},
                 {"flyable", c.flyable},
                 {"value", std::isfinite(c.value) ? json(c.value) : json(format_value(c.value))},
-                {"closest_range_m", c.closest_range_m}};
+                {"closest_range_m", c.closest_range_m},
+                {"measured_fraction", c.measured_fraction}};
   };
   record["recommended"] = recommendation.best ? candidate_json(*recommendation.best) : json();
   record["best_per_policy"] = json::object();

@@ -53,8 +53,13 @@ std::vector<std::string> metric_column_names(const MetricRequest& request, int a
   const std::string stem = request.name.substr(0, unit_at);
   const std::string unit = request.name.substr(unit_at);  // "_m", "_s", "_deg"
   if (info.per_aircraft) {
+    // A fraction has no unit to keep last: measured_fraction → measured_fraction1.
+    const bool unitless = info.unit == "-";
     std::vector<std::string> names;
-    for (int i = 1; i <= aircraft; ++i) names.push_back(fmt::format("{}{}{}", stem, i, unit));
+    for (int i = 1; i <= aircraft; ++i) {
+      names.push_back(unitless ? fmt::format("{}{}", request.name, i)
+                               : fmt::format("{}{}{}", stem, i, unit));
+    }
     return names;
   }
   if (request.name == "final_eta_hat" && request.threshold) {
@@ -118,6 +123,13 @@ std::size_t fill_metric(const MetricRequest& request, const Scenario& scenario,
           i >= team ? kNaN
                     : (name == "min_range_m" ? trajectory.range_m.col(i).minCoeff()
                                              : trajectory.range_m.col(i).maxCoeff());
+    }
+    return column + static_cast<std::size_t>(aircraft_columns);
+  } else if (name == "measured_fraction") {
+    const Visibility visibility = trajectory.visibility(scenario.sensor.limits);
+    for (int i = 0; i < aircraft_columns; ++i) {
+      metrics[column + static_cast<std::size_t>(i)] =
+          i >= team ? kNaN : visibility.measured_fraction(i);
     }
     return column + static_cast<std::size_t>(aircraft_columns);
   } else if (name == "max_standoff_violation_m") {
@@ -209,6 +221,10 @@ const std::vector<MetricInfo>& metric_catalog() {
        false},
       {"max_range_m", "m", "largest horizontal range of aircraft i over rows 0..K", true, false,
        false},
+      {"measured_fraction", "-",
+       "fraction of the epochs 1..K at which aircraft i had the target in view (max range and "
+       "field of regard; P_d aside, docs/tables.md \"Visibility\")",
+       true, false, false},
       {"max_standoff_violation_m", "m",
        "largest depth inside policy.standoff_m reached by any aircraft, max(0, r_des - min r)",
        false, false, false},

@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "standoff/error.hpp"
 #include "standoff/io/scenario_file.hpp"
@@ -16,6 +17,7 @@
 namespace standoff::studies {
 namespace {
 
+using ::testing::AllOf;
 using ::testing::ElementsAre;
 using ::testing::HasSubstr;
 using ::testing::Not;
@@ -157,6 +159,103 @@ TEST(Recommend, WhenNoCaseRanTheAnswerSaysWhy) {
   EXPECT_EQ(recommendation.failed_cases, results.size());
   EXPECT_THAT(recommendation.answer, HasSubstr("No case ran: all 2 cases failed; the first: "));
   EXPECT_THAT(recommendation.answer, Not(HasSubstr("try larger standoffs")));
+}
+
+
+// Visibility (--min-measured-fraction): results filled in by hand, so that which candidate is
+// admissible is known. gvf at 400 m is the better value but aircraft 2 sees the target at only
+// half the epochs; at 440 m both see it always.
+std::vector<CaseResult> visibility_results(const SweepPlan& plan, double fraction_at_400) {
+  const auto metric = [&](const std::string& name) {
+    return static_cast<std::size_t>(
+        std::find(plan.metric_columns.begin(), plan.metric_columns.end(), name) -
+        plan.metric_columns.begin());
+  };
+  const auto standoff_axis = static_cast<std::size_t>(
+      std::find(plan.axis_columns.begin(), plan.axis_columns.end(), "policy.standoff_m") -
+      plan.axis_columns.begin());
+  std::vector<CaseResult> results(plan.cases.size());
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    const bool near = plan.cases[i].values[standoff_axis].get<double>() == 400.0;
+    results[i].index = i;
+    results[i].metrics.assign(plan.metric_columns.size(), 0.0);
+    results[i].metrics[metric("final_rho_max_m")] = near ? 1.0 : 2.0;
+    results[i].metrics[metric("min_range1_m")] = near ? 400.0 : 440.0;
+    results[i].metrics[metric("min_range2_m")] = near ? 400.0 : 440.0;
+    results[i].metrics[metric("measured_fraction1")] = 1.0;
+    results[i].metrics[metric("measured_fraction2")] = near ? fraction_at_400 : 1.0;
+  }
+  return results;
+}
+
+SweepPlan visibility_plan(RecommendRequest& request) {
+  request.separations_deg = {90};
+  request.standoff_factors = {1.0, 1.1};
+  request.policies = {"gvf"};
+  return plan_sweep(recommend_spec(example_tree("camera_pair.toml"), "c", request));
+}
+
+TEST(RecommendVisibility, ACandidateThatLosesTheTargetIsNotRecommendedAndTheBindingSaysSo) {
+  RecommendRequest request;
+  const SweepPlan plan = visibility_plan(request);
+  ASSERT_EQ(plan.cases.size(), 2U);
+  const Recommendation recommendation =
+      recommend(plan, visibility_results(plan, 0.5), 400.0, request);
+  ASSERT_TRUE(recommendation.best.has_value());
+  EXPECT_EQ(recommendation.best->standoff_m, 440.0);
+  EXPECT_THAT(recommendation.binding,
+              AllOf(HasSubstr("Visibility binds: gvf with gamma_des = 90 deg at 400 m would give "
+                              "1 m"),
+                    HasSubstr("at only 50 % of the epochs"),
+                    HasSubstr("below --min-measured-fraction 0.95")));
+  EXPECT_EQ(recommendation.record["min_measured_fraction"], 0.95);
+  EXPECT_EQ(recommendation.record["recommended"]["measured_fraction"], 1.0);
+  // recommendation.csv says which candidate sees the target.
+  const auto& sees = recommendation.table.numbers("sees_target");
+  const auto& standoff = recommendation.table.numbers("standoff_m");
+  for (std::size_t r = 0; r < sees.size(); ++r) EXPECT_EQ(sees[r], standoff[r] == 440.0 ? 1 : 0);
+
+  // A lower threshold admits it, and then it is the better one.
+  request.min_measured_fraction = 0.5;
+  const Recommendation relaxed = recommend(plan, visibility_results(plan, 0.5), 400.0, request);
+  ASSERT_TRUE(relaxed.best.has_value());
+  EXPECT_EQ(relaxed.best->standoff_m, 400.0);
+  EXPECT_THAT(relaxed.binding, Not(HasSubstr("Visibility")));
+}
+
+TEST(RecommendVisibility, WhenNoCandidateSeesTheTargetTheAnswerIsOneLine) {
+  RecommendRequest request;
+  const SweepPlan plan = visibility_plan(request);
+  std::vector<CaseResult> results = visibility_results(plan, 0.0);
+  for (CaseResult& result : results) {
+    for (double& value : result.metrics) value = value == 1.0 ? 0.0 : value;  // nobody sees
+  }
+  const Recommendation recommendation = recommend(plan, results, 400.0, request);
+  EXPECT_FALSE(recommendation.best.has_value());
+  EXPECT_TRUE(recommendation.nothing_sees_target);
+  EXPECT_THAT(recommendation.answer,
+              AllOf(HasSubstr("No candidate sees the target"), HasSubstr("at only 0 %"),
+                    HasSubstr("sensor.max_range_m")));
+  EXPECT_EQ(recommendation.answer.find('\n'), std::string::npos);
+}
+
+TEST(RecommendVisibility, AFractionOutsideZeroToOneIsRefusedNamingTheOption) {
+  for (const double bad : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
+    RecommendRequest request;
+    request.min_measured_fraction = bad;
+    try {
+      request.validate();
+      ADD_FAILURE() << "accepted " << bad;
+    } catch (const InputError& error) {
+      EXPECT_THAT(error.what(), AllOf(HasSubstr("--min-measured-fraction"),
+                                      HasSubstr("must be a fraction in [0, 1]")));
+    }
+  }
+  RecommendRequest edge;
+  edge.min_measured_fraction = 0.0;
+  EXPECT_NO_THROW(edge.validate());
+  edge.min_measured_fraction = 1.0;
+  EXPECT_NO_THROW(edge.validate());
 }
 
 }  // namespace

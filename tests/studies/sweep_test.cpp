@@ -118,6 +118,33 @@ TEST(SweepMetrics, TimeToRhoMaxAndSettlingTime) {
   }
 }
 
+// Reference: the streamed run's own count (simulate_summary(), no stored trajectory) of the
+// epochs in view, over a max range that hides the target at part of the side-looking orbit.
+TEST(SweepMetrics, MeasuredFractionIsTheStreamedRunsEpochsInViewPerAircraft) {
+  const SweepPlan plan = plan_of(std::string("base = \"") + STANDOFF_SOURCE_DIR +
+                                 "/examples/side_looking_gvf.toml\"\n" + R"(
+metrics = ["measured_fraction", "final_rho_max_m"]
+[[axis]]
+key = "sensor.max_range_m"
+values = [700, 780, 2000]
+)");
+  ASSERT_EQ(plan.metric_columns, (std::vector<std::string>{"measured_fraction1",
+                                                           "measured_fraction2",
+                                                           "final_rho_max_m"}));
+  bool partial = false;
+  for (std::size_t i = 0; i < plan.cases.size(); ++i) {
+    const CaseResult result = run_case(plan, i);
+    ASSERT_EQ(result.status, CaseStatus::ok) << result.error;
+    const RunSummary summary = simulate_summary(*plan.cases[i].scenario);
+    for (int a = 0; a < 2; ++a) {
+      const double expected = summary.measured_epochs(a) / summary.steps;
+      EXPECT_EQ(metric(plan, result, fmt::format("measured_fraction{}", a + 1)), expected);
+      partial = partial || (expected > 0.0 && expected < 1.0);
+    }
+  }
+  EXPECT_TRUE(partial);  // some case loses the target at some epochs, so the metric is tested
+}
+
 // Reference: paper::fig11's route, the information basis over one trajectory (a different
 // computation from the case's filter): η̂_450 agrees to 1e-9 relative.
 TEST(SweepMetrics, SigmaHatAxisMatchesTheInformationBasis) {

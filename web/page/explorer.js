@@ -335,6 +335,9 @@ function showNumbers(meta, computeMs) {
   document.getElementById("final-eta-hat").textContent = format(meta.final_eta_hat);
   document.getElementById("final-rho-max").textContent = format(meta.final_rho_max_m);
   document.getElementById("sigma-hat").textContent = format(meta.sigma_hat, 6);
+  // Per aircraft, as run.json's measured_fraction of `standoff simulate`.
+  document.getElementById("measured-fraction").textContent = (meta.measured_fraction || [])
+    .map((f, i) => `${i + 1}: ${(100 * f).toFixed(0)} %`).join(", ");
   document.getElementById("sigma_hat_shown").textContent =
     "σ̂ = r_min σ_θ / σ_R = " + format(meta.sigma_hat, 6) +
     (numberOf(meta.sigma_hat) < 1 ? " (bearing-dominated)" : " (range-dominated)");

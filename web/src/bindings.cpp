@@ -141,6 +141,15 @@ val run(const std::string& scenario_json, int curve_points) {
     const double simulate_ms = elapsed_ms(start) - parse_ms;
     const InformationHistory history = scenario_information(scenario, trajectory);
     const double information_ms = elapsed_ms(start) - parse_ms - simulate_ms;
+    // The same visibility warnings and fractions as `standoff simulate` (docs/tables.md).
+    const Visibility visibility = trajectory.visibility(scenario.sensor.limits);
+    for (std::string& warning : visibility_warnings(visibility, scenario.sensor.limits)) {
+      warnings.push_back(std::move(warning));
+    }
+    std::vector<double> measured_fraction;
+    for (int i = 0; i < visibility.aircraft(); ++i) {
+      measured_fraction.push_back(visibility.measured_fraction(i));
+    }
 
     val out = val::object();
     out.set("ok", true);
@@ -149,7 +158,8 @@ val run(const std::string& scenario_json, int curve_points) {
         {"warnings", warnings},
         {"sigma_hat", number_or_text(scenario.sensor.sigma_hat(scenario.policy.standoff_m))},
         {"has_velocity", history.has_velocity},
-        {"aircraft", trajectory.aircraft()}};
+        {"aircraft", trajectory.aircraft()},
+        {"measured_fraction", measured_fraction}};
     const int last = history.epochs() - 1;
     meta["final_eta_hat"] = number_or_text(history.eta_hat[last]);
     meta["final_rho_max_m"] = number_or_text(history.rho_max_m[last]);

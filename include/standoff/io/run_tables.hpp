@@ -33,6 +33,11 @@ Table information_table(const InformationHistory& history, double step_s, double
 std::vector<std::string> range_warnings(const Trajectory& trajectory, double standoff_m,
                                         double tolerance_m = 0.0);
 
+// run.json's "visibility": epochs, P_d, team_measured_fraction and per aircraft
+// measured_fraction, in_view_epochs, beyond_max_range_epochs, outside_field_of_regard_epochs,
+// expected_measured_epochs (docs/tables.md, "Visibility").
+nlohmann::json visibility_json(const Visibility& visibility);
+
 // Summary for run.json: min/max γ (deg), min/max r_i (m), placed steps, final η̂, final ρ_max.
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history);
 

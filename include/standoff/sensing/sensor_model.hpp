@@ -103,6 +103,11 @@ double slant_range_m(const SensingPose& pose);
 double target_azimuth_relative_rad(const SensingPose& pose);
 // Whether the sensor sees the target from this pose (max range and field of regard; P_d aside).
 bool in_view(const SensorLimits& limits, const SensingPose& pose);
+// Why the sensor does not see the target from this pose: the first limit it fails, max range
+// before field of regard (a target beyond the range is not seen however the sensor points), or
+// none when in view. in_view() is view_loss() == ViewLoss::none.
+enum class ViewLoss { none, max_range, field_of_regard };
+ViewLoss view_loss(const SensorLimits& limits, const SensingPose& pose);
 
 // h: the noise-free measurement [s, θ, ε, ṙ] of one aircraft (one entry per channel, in order).
 using ChannelVector = Eigen::Matrix<double, channel_count, 1>;

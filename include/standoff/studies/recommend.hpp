@@ -37,6 +37,10 @@ struct RecommendRequest {
   // Candidates whose value is within this fraction of the best admissible one are reported as
   // equally good (the ranking is flat there; a designer picks among them by other concerns).
   double tolerance = 0.02;
+  // A candidate is admissible only when, in every uncertain case, every aircraft had the target
+  // in view at this fraction of the epochs or more (Visibility::team_measured_fraction(): the
+  // aircraft that saw the least, so a team with one blind aircraft is never recommended).
+  double min_measured_fraction = 0.95;
   // A policy that does not keep a separation (info) is tried once per standoff, its aircraft
   // starting 90° apart.
   std::vector<std::string> policies{"gvf", "gvf_rad", "rad", "ideal", "info"};
@@ -73,6 +77,10 @@ struct Candidate {
   double value = 0.0;            // the criterion, worst or mean over the uncertainty
   double closest_range_m = 0.0;  // smallest range of any aircraft in any case
   bool respects_minimum = true;  // never comes_inside_standoff() the user's minimum
+  // The smallest measured fraction of any aircraft in any case (measured_fraction{i}), and
+  // whether it reaches request.min_measured_fraction.
+  double measured_fraction = 1.0;
+  bool sees_target = true;
   bool within_tolerance = false; // admissible and within request.tolerance of the best
   std::string error;             // of the first failed case
 };
@@ -83,6 +91,8 @@ struct Recommendation {
   std::string answer;             // the plain sentence
   std::string binding;            // which constraint binds, one sentence
   std::string flatness;           // which candidates are within the tolerance of the best
+  // No candidate that ran reaches request.min_measured_fraction: the CLI exits 2 with `answer`.
+  bool nothing_sees_target = false;
   std::size_t failed_cases = 0;   // cases that did not run (their messages are in the table)
   std::size_t cases = 0;
   nlohmann::json record;          // recommendation.json
