@@ -124,7 +124,7 @@ Runner add_montecarlo_command(CLI::App& app) {
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --estimator mle \\\n"
       "      --threads 2 --out out/mc-mle\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --init prior \\\n"
-      "      --out out/mc-prior   (the report's prior-initialised EKF)\n"
+      "      --out out/mc-prior   (the paper's naive start, drawn from P0)\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 200 --seed 1 --estimator pf \\\n"
       "      --particles 1000 --threads 2 --out out/mc-pf\n"
       "Exit status: 0 done, 2 bad input (e.g. --runs 0, a negative --seed, --estimator mle with\n"

@@ -614,15 +614,28 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
                     first != nullptr ? first->error : std::string("(no message)"));
     recommendation.binding = "No constraint can be judged: nothing ran.";
   } else {
+    // Those that stay outside may all lose the target: then both constraints bind, and the
+    // answer must not send the designer to larger standoffs alone.
+    const auto hidden = std::count_if(all.begin(), all.end(), [](const Candidate& c) {
+      return c.flyable && c.ok && c.respects_minimum && !c.sees_target;
+    });
     recommendation.answer = fmt::format(
-        "No flyable candidate stays outside {} m in every case{}; try larger standoffs "
+        "No flyable candidate stays outside {} m in every case{}{}; try larger standoffs "
         "(--standoff-factors) or another policy{}{}.",
-        format_value(minimum_standoff_m), uncertainty, others,
+        format_value(minimum_standoff_m),
+        hidden > 0 ? fmt::format(" and sees the target ({} that stay outside have it in view at "
+                                 "fewer than {})",
+                                 hidden, visibility_limit)
+                   : std::string(),
+        uncertainty, others,
         failed_cases > 0 ? fmt::format(" ({} of {} cases failed; see the error column of "
                                        "recommendation.csv)",
                                        failed_cases, results.size())
                          : std::string());
-    recommendation.binding = "The standoff minimum binds for every candidate tried.";
+    recommendation.binding = hidden > 0
+                                 ? "The standoff minimum and visibility bind for every candidate "
+                                   "tried."
+                                 : "The standoff minimum binds for every candidate tried.";
   }
 
   Table::TextColumn policy, flyable, status, error;

@@ -239,6 +239,32 @@ TEST(RecommendVisibility, WhenNoCandidateSeesTheTargetTheAnswerIsOneLine) {
   EXPECT_EQ(recommendation.answer.find('\n'), std::string::npos);
 }
 
+// The one that stays outside the minimum loses the target, the one that sees it comes inside:
+// the answer names both constraints, not only the standoff.
+TEST(RecommendVisibility, WhenTheMinimumAndVisibilityTogetherExcludeAllBothAreNamed) {
+  RecommendRequest request;
+  const SweepPlan plan = visibility_plan(request);
+  std::vector<CaseResult> results = visibility_results(plan, 1.0);
+  const auto metric = [&](const std::string& name) {
+    return static_cast<std::size_t>(
+        std::find(plan.metric_columns.begin(), plan.metric_columns.end(), name) -
+        plan.metric_columns.begin());
+  };
+  for (CaseResult& result : results) {
+    const bool near = result.metrics[metric("min_range1_m")] == 400.0;
+    if (near) result.metrics[metric("min_range1_m")] = 399.0;        // inside the minimum
+    if (!near) result.metrics[metric("measured_fraction2")] = 0.5;  // outside, half blind
+  }
+  const Recommendation recommendation = recommend(plan, results, 400.0, request);
+  EXPECT_FALSE(recommendation.best.has_value());
+  EXPECT_FALSE(recommendation.nothing_sees_target);
+  EXPECT_THAT(recommendation.answer,
+              HasSubstr("No flyable candidate stays outside 400 m in every case and sees the "
+                        "target (1 that stay outside have it in view at fewer than "
+                        "--min-measured-fraction 0.95)"));
+  EXPECT_THAT(recommendation.binding, HasSubstr("visibility bind"));
+}
+
 TEST(RecommendVisibility, AFractionOutsideZeroToOneIsRefusedNamingTheOption) {
   for (const double bad : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
     RecommendRequest request;
