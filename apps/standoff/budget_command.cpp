@@ -9,6 +9,7 @@
 #include "commands.hpp"
 #include "standoff/error.hpp"
 #include "standoff/io/scenario_file.hpp"
+#include "standoff/simulation.hpp"
 #include "standoff/studies/budget.hpp"
 #include "standoff/version.hpp"
 
@@ -78,8 +79,14 @@ Runner add_budget_command(CLI::App& app) {
           "[sensor] *_bias_sigma_* and no [[aircraft]] navigation_sigma_m): the budget is the "
           "noise-only bound alone, the floor of an ideal team");
     }
+    const Trajectory trajectory = simulate(scenario);
+    // The budget assumes the target in view: say how much of the run it was not (simulate's
+    // words), and when never, that every row is the prior alone.
+    const std::vector<std::string> seen =
+        visibility_warnings(trajectory.visibility(scenario.sensor.limits), scenario.sensor.limits);
+    warnings.insert(warnings.end(), seen.begin(), seen.end());
     for (const std::string& warning : warnings) print_progress("warning: " + warning);
-    const ErrorBudget budget = error_budget(scenario);
+    const ErrorBudget budget = error_budget(scenario, trajectory);
     const Table table = budget_table(budget);
     nlohmann::json rows = nlohmann::json::array();
     for (const BudgetEntry& entry : budget.entries) {

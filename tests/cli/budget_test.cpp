@@ -2,6 +2,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "run_cli.hpp"
@@ -40,6 +41,25 @@ TEST(BudgetCli, AScenarioWithoutErrorSourcesWarns) {
   ASSERT_EQ(result.status, 0) << result.output;
   EXPECT_THAT(result.output, HasSubstr("warning: the scenario gives no error source"));
   EXPECT_EQ(count_lines(read_text_file(dir / "budget.csv")), 1 + 1);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(BudgetCli, ABlindSensorIsWarned) {
+  // The camera pair with a 400 m maximum slant range: 600 m up, it never sees the target.
+  const auto dir = scratch_directory("budget-blind");
+  std::filesystem::create_directories(dir);
+  std::string text = read_text_file(kExamples / "camera_pair_budget.toml");
+  text.replace(text.find("max_range_m = 1500"), 18, "max_range_m = 400");
+  {
+    std::ofstream file(dir / "blind.toml");
+    file << text;
+  }
+  const auto result = run_cli("budget " + (dir / "blind.toml").string() + " --out " +
+                              (dir / "out").string());
+  ASSERT_EQ(result.status, 0) << result.output;
+  EXPECT_THAT(result.output, HasSubstr("prior alone"));
+  const auto run = nlohmann::json::parse(read_text_file(dir / "out" / "run.json"));
+  EXPECT_FALSE(run["warnings"].empty());
   std::filesystem::remove_all(dir);
 }
 
