@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
        cli::add_simulate_command},
       {"policies", "the coordination policies, what each does, and the keys each accepts",
        cli::add_policies_command},
-      {"montecarlo", "an estimator (ekf, ukf, mle, pf) in Monte Carlo against the Cramer-Rao bound",
+      {"montecarlo", "an estimator (ekf, ukf, mle, pf, ekf_augmented, ekf_schmidt) in Monte Carlo against the Cramer-Rao bound",
        cli::add_montecarlo_command},
       {"plot", "draw run.png/run.svg of a simulate folder (tracks, ellipses, criteria)",
        cli::add_plot_command},

@@ -257,6 +257,10 @@ Runner add_montecarlo_command(CLI::App& app) {
                 scenario.estimation.process_noise_position_sigma_m.value_or(0.0) > 0.0
             ? "posterior CRLB with E[H^T R^-1 H] averaged over the runs' true targets and "
               "their closed loops (each run's aircraft steer on its drawn target)"
+        : !scenario.nuisance.empty()
+            ? "hybrid CRLB (target block of the augmented information with every aircraft's "
+              "biases and navigation errors, docs/error-budget.md) along the scenario's "
+              "(deterministic) target path, as standoff simulate"
             : "CRLB along the scenario's (deterministic) target path, as standoff simulate";
     run["divergence"] = {
         {"factor", options.divergence_factor},
@@ -296,6 +300,7 @@ Runner add_montecarlo_command(CLI::App& app) {
         {"epochs", result.epoch.size()},
         {"elapsed_s", elapsed},
         {"run_epochs_per_s", elapsed > 0.0 ? a.runs * result.epoch.size() / elapsed : 0.0}};
+    if (!result.warnings.empty()) run["warnings"] = result.warnings;
     run["files"] = {"montecarlo.csv", "runs.csv"};
     run["columns"] = table.names();
     write_file_atomically(out / "run.json", run.dump(2) + "\n");  // last
@@ -305,6 +310,9 @@ Runner add_montecarlo_command(CLI::App& app) {
         a.runs, a.estimator, init_used, result.epoch.size(), elapsed,
         result.rmse_position_m(last) / result.crlb_position_m(last),
         result.rmse_position_se_m(last) / result.crlb_position_m(last), out.string()));
+    for (const std::string& warning : result.warnings) {
+      print_progress(fmt::format("montecarlo: warning: {}", warning));
+    }
     if (a.plot) {
       const int status = render_folder_plot(a.out, "leave out --plot");
       if (status != 0) return status;

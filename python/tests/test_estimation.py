@@ -70,7 +70,7 @@ def test_bad_input_raises_value_error_with_the_message():
         standoff.monte_carlo(scenario, runs=0, seed=1)
     with pytest.raises(ValueError, match=r"^seed = -1: "):
         standoff.monte_carlo(scenario, runs=1, seed=-1)
-    with pytest.raises(ValueError, match=r"^estimator = kalman: must be ekf, ukf, mle or pf"):
+    with pytest.raises(ValueError, match=r"^estimator = kalman: must be ekf, ukf, mle, pf, ekf_augmented or ekf_schmidt"):
         standoff.monte_carlo(scenario, runs=1, seed=1, estimator="kalman")
     noisy = standoff.load_scenario(str(REPO / "examples" / "process_noise_gvf.toml"))
     noisy.steps = 5

@@ -97,6 +97,7 @@ void fill_problem(const Scenario& scenario, EstimationProblem& problem) {
   if (problem.model == TargetModel::static_position) problem.initial_state.tail<2>().setZero();
   problem.sensor = scenario.sensor;
   problem.scenario = scenario;
+  problem.nuisance = scenario.nuisance;
   const int d = problem.dimension;
   const Eigen::MatrixXd prior_information = problem.information.prior_information();
   problem.has_prior = prior_information.cwiseAbs().maxCoeff() > 0.0;
@@ -176,6 +177,46 @@ MeasurementSimulator::MeasurementSimulator(const EstimationProblem& problem) : p
     prior_factor_.topLeftCorner(d, d) =
         Eigen::MatrixXd(problem.prior_covariance.topLeftCorner(d, d)).llt().matrixL();
   }
+  const auto aircraft = static_cast<std::size_t>(problem.aircraft);
+  bias_.assign(aircraft, std::array<double, channel_count>{});
+  navigation_.assign(aircraft, Eigen::Vector3d::Zero());
+  navigation_sigma_.assign(aircraft, Eigen::Vector3d::Zero());
+  navigation_decay_.assign(aircraft, 1.0);
+  for (std::size_t i = 0; i < aircraft && !problem.nuisance.navigation.empty(); ++i) {
+    const NavigationError& error = problem.nuisance.navigation[i];
+    navigation_sigma_[i] << error.horizontal_sigma_m, error.horizontal_sigma_m,
+        error.vertical_sigma_m;
+    if (std::isfinite(error.correlation_time_s)) {
+      navigation_decay_[i] = std::exp(-problem.step_s / error.correlation_time_s);
+    }
+  }
+}
+
+void MeasurementSimulator::draw_nuisance() {
+  for (std::size_t i = 0; i < bias_.size(); ++i) {
+    for (int c = 0; c < channel_count; ++c) {
+      const double sigma = problem_.nuisance.bias_sigma[static_cast<std::size_t>(c)];
+      bias_[i][static_cast<std::size_t>(c)] =
+          sigma > 0.0 && measured_[static_cast<std::size_t>(c)] ? sigma * normal() : 0.0;
+    }
+    for (int axis = 0; axis < 3; ++axis) {
+      const double sigma = navigation_sigma_[i](axis);
+      navigation_[i](axis) = sigma > 0.0 ? sigma * normal() : 0.0;  // stationary: N(0, σ²)
+    }
+  }
+}
+
+void MeasurementSimulator::propagate_navigation() {
+  for (std::size_t i = 0; i < navigation_.size(); ++i) {
+    const double a = navigation_decay_[i];
+    if (a == 1.0) continue;
+    for (int axis = 0; axis < 3; ++axis) {
+      const double sigma = navigation_sigma_[i](axis);
+      if (!(sigma > 0.0)) continue;
+      // Var w = σ²(1 − a²) = −σ² expm1(−2T/τ), as the hybrid bound's Q.
+      navigation_[i](axis) = a * navigation_[i](axis) + sigma * std::sqrt(1.0 - a * a) * normal();
+    }
+  }
 }
 
 MeasurementSimulator::~MeasurementSimulator() = default;
@@ -207,6 +248,7 @@ Eigen::Vector4d MeasurementSimulator::draw_initial_estimate() {
   Eigen::Vector4d w = Eigen::Vector4d::Zero();
   for (int i = 0; i < problem_.dimension; ++i) w(i) = normal();
   initial_estimate_ = problem_.has_prior ? Eigen::Vector4d(truth_ + prior_factor_ * w) : truth_;
+  if (problem_.has_nuisance()) draw_nuisance();
   return initial_estimate_;
 }
 
@@ -251,7 +293,8 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     truth_.x() += problem_.process_noise_sigma * normal();
     truth_.y() += problem_.process_noise_sigma * normal();
   }
-  if (!problem_.nominal_view.empty()) {
+  if (problem_.has_nuisance()) propagate_navigation();
+  if (!problem_.nominal_view.empty() && !problem_.has_nuisance()) {
     // The shared truth: only the draws are per run (same stream order as below).
     const double nan = std::numeric_limits<double>::quiet_NaN();
     const double detection_probability = problem_.sensor.limits.detection_probability;
@@ -263,6 +306,7 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
       for (int c = 0; c < channel_count; ++c) noise[c] = measured_[c] ? normal() : 0.0;
       if (!view->visible || !(detection < detection_probability)) continue;
       Observation& observation = out.emplace_back();
+      observation.aircraft = i;
       observation.aircraft_position_m << problem_.aircraft_x_m(k - 1, i),
           problem_.aircraft_y_m(k - 1, i);
       observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
@@ -301,14 +345,20 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
   const SensorLimits& limits = problem_.sensor.limits;
   for (int i = 0; i < problem_.aircraft; ++i) {
     Observation observation;
+    observation.aircraft = i;
     observation.aircraft_position_m = aircraft_position_m(k, i);
     observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
     if (plugin_channels_) observation.aircraft_velocity_mps = aircraft_velocity_mps(k, i);
-    const Eigen::Vector2d d = observation.aircraft_position_m - truth_.head<2>();
+    // The sensor measures from the true position p = p̂ − e (e = 0 without nuisance).
+    const Eigen::Vector3d& error = navigation_[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d true_position = observation.aircraft_position_m - error.head<2>();
+    const double true_height = observation.height_m - error.z();
+    const std::array<double, channel_count>& bias = bias_[static_cast<std::size_t>(i)];
+    const Eigen::Vector2d d = true_position - truth_.head<2>();
     SensingPose pose;
     pose.range_m = d.norm();
     pose.bearing_rad = std::atan2(d.y(), d.x());
-    pose.height_m = observation.height_m;
+    pose.height_m = true_height;
     pose.heading_rad = aircraft_heading_rad(k, i);
     const double slant = slant_range_m(pose);
     const double detection = uniform();
@@ -323,23 +373,31 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     if (limits.range_sigma_exponent != 0.0) {
       range_sigma *= std::pow(slant / limits.range_sigma_reference_m, limits.range_sigma_exponent);
     }
-    observation.value(0) = measured_[0] ? slant + range_sigma * noise[0] : nan;
-    observation.value(1) =
-        measured_[1] ? wrap_angle_rad(pose.bearing_rad + sigma_[1] * noise[1]) : nan;
-    observation.value(2) =
-        measured_[2] ? std::atan2(pose.height_m, pose.range_m) + sigma_[2] * noise[2] : nan;
+    if (!problem_.has_nuisance()) {
+      observation.value(0) = measured_[0] ? slant + range_sigma * noise[0] : nan;
+      observation.value(1) =
+          measured_[1] ? wrap_angle_rad(pose.bearing_rad + sigma_[1] * noise[1]) : nan;
+      observation.value(2) =
+          measured_[2] ? std::atan2(pose.height_m, pose.range_m) + sigma_[2] * noise[2] : nan;
+    } else {
+      observation.value(0) = measured_[0] ? slant + bias[0] + range_sigma * noise[0] : nan;
+      observation.value(1) =
+          measured_[1] ? wrap_angle_rad(pose.bearing_rad + bias[1] + sigma_[1] * noise[1]) : nan;
+      observation.value(2) =
+          measured_[2] ? std::atan2(pose.height_m, pose.range_m) + bias[2] + sigma_[2] * noise[2]
+                       : nan;
+    }
     for (int c = kFirstPluginChannel; c < channel_count; ++c) observation.value(c) = nan;
     if (plugin_channels_) {
       std::array<double, channel_count> value{}, sigma{};
       fill_plugin_channels(
           problem_.sensor,
-          ChannelGeometry::between(observation.aircraft_position_m, truth_.head<2>(),
-                                   observation.height_m,
+          ChannelGeometry::between(true_position, truth_.head<2>(), true_height,
                                    observation.aircraft_velocity_mps - truth_.tail<2>()),
           value, sigma);
       for (int c = kFirstPluginChannel; c < channel_count; ++c) {
         const auto n = static_cast<std::size_t>(c);
-        if (measured_[n]) observation.value(c) = value[n] + sigma[n] * noise[n];
+        if (measured_[n]) observation.value(c) = value[n] + bias[n] + sigma[n] * noise[n];
       }
     }
     out.push_back(observation);

@@ -9,6 +9,7 @@
 #include <limits>
 #include <mutex>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <type_traits>
 
@@ -251,16 +252,18 @@ void for_each_run(
 
 namespace {
 
-// The estimators do not yet draw or estimate biases and navigation errors: comparing them with the
-// hybrid bound of such a scenario would mislead, so it is refused (docs/error-budget.md).
-void refuse_nuisance(const Scenario& scenario) {
+// The Monte Carlo study draws every bias and navigation error per run (measurements.hpp) and
+// compares the estimators with the hybrid bound (docs/error-budget.md). Not yet: with process
+// noise or an estimate-planning policy (the posterior CRLB averaged over the runs' truths is the
+// noise-only one), and simulate_estimated (the closed loop).
+void refuse_closed_loop_nuisance(const Scenario& scenario, std::string_view what) {
   if (scenario.nuisance.empty()) return;
-  throw NotYetError(
+  throw NotYetError(fmt::format(
       "the scenario has sensor biases or navigation errors ([sensor] *_bias_sigma_*, "
-      "[[aircraft]] navigation_sigma_m): the Monte Carlo estimators do not yet draw and estimate "
-      "them (an augmented-state and a Schmidt EKF are planned); their bound is available now "
-      "from `standoff simulate` and `standoff budget`, and montecarlo runs on the scenario "
-      "without those keys");
+      "[[aircraft]] navigation_sigma_m) and {}: the hybrid bound averaged over random truths is "
+      "not built yet; montecarlo runs such a scenario with a deterministic target and a policy "
+      "on the true state, and `standoff simulate` / `standoff budget` give its bound",
+      what));
 }
 
 }  // namespace
@@ -268,7 +271,6 @@ void refuse_nuisance(const Scenario& scenario) {
 MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptions& options) {
   options.validate();
   scenario.validate();
-  refuse_nuisance(scenario);
   // An estimate-planning policy has no nominal path: every run flies its own closed loop.
   const bool steered = plans_on_estimate(scenario);
   const Trajectory trajectory = steered ? Trajectory{} : simulate(scenario);
@@ -276,6 +278,18 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
                                         ? EstimationProblem::from_scenario(scenario)
                                         : EstimationProblem::from_scenario(scenario, trajectory);
   make_estimator(problem, options.estimator);  // refuses a misfit before any run
+  if (problem.has_nuisance() && problem.closed_loop()) {
+    refuse_closed_loop_nuisance(scenario,
+                                steered ? "an estimate-planning policy" : "process noise");
+  }
+  std::vector<std::string> warnings;
+  if (problem.has_nuisance() && !estimator_definition(options.estimator.name).estimates_nuisance) {
+    warnings.push_back(fmt::format(
+        "estimator {} ignores the scenario's sensor biases and navigation errors (the Monte "
+        "Carlo draws them per run): its covariance leaves them out, so expect its ANEES far "
+        "above the chi-square band and its RMSE above the hybrid bound; {} estimates them",
+        options.estimator.name, "ekf_augmented"));
+  }
   const int epochs = problem.epochs;
   Eigen::VectorXi epoch_numbers;
   Eigen::VectorXd a_position, a_velocity;
@@ -351,6 +365,7 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
       true);
 
   MonteCarloResult result;
+  result.warnings = warnings;
   result.runs = options.runs;
   result.dimension = problem.dimension;
   result.has_velocity = problem.dimension == 4;
@@ -426,7 +441,7 @@ MonteCarloResult run_monte_carlo(const Scenario& scenario, const MonteCarloOptio
 Trajectory simulate_estimated(const Scenario& scenario, std::uint64_t seed,
                               const EstimatorSettings& settings) {
   scenario.validate();
-  refuse_nuisance(scenario);
+  refuse_closed_loop_nuisance(scenario, "a closed loop flown on an estimator");
   const EstimationProblem problem = EstimationProblem::from_scenario(scenario);
   MeasurementSimulator simulator(problem);
   const std::unique_ptr<Estimator> estimator = make_estimator(problem, settings);

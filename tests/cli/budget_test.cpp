@@ -68,14 +68,26 @@ TEST(BudgetCli, SimulateReportsTheHybridBoundBesideTheNoiseOnlyOne) {
   std::filesystem::remove_all(streamed);
 }
 
-TEST(BudgetCli, MontecarloSaysItDoesNotYetDrawTheErrors) {
+TEST(BudgetCli, MontecarloWarnsThatTheEkfIgnoresTheErrors) {
   const auto dir = scratch_directory("budget-mc");
   const auto result = run_cli("montecarlo " + (kExamples / "camera_pair_budget.toml").string() +
-                              " --runs 4 --seed 1 --out " + dir.string());
-  EXPECT_EQ(result.status, 3) << result.output;
-  EXPECT_THAT(result.output, HasSubstr("do not yet draw and estimate"));
+                              " --runs 4 --seed 1 --init measurements --out " + dir.string());
+  EXPECT_EQ(result.status, 0) << result.output;
+  EXPECT_THAT(result.output,
+              HasSubstr("warning: estimator ekf ignores the scenario's sensor biases and "
+                        "navigation errors"));
+  const auto run = nlohmann::json::parse(read_text_file(dir / "run.json"));
+  ASSERT_TRUE(run.contains("warnings"));
+  EXPECT_THAT(run["warnings"][0].get<std::string>(), HasSubstr("ekf_augmented estimates them"));
+  EXPECT_THAT(run["bound"].get<std::string>(), HasSubstr("hybrid CRLB"));
+  const auto augmented =
+      run_cli("montecarlo " + (kExamples / "camera_pair_budget.toml").string() +
+              " --runs 4 --seed 1 --init measurements --estimator ekf_augmented --force --out " +
+              dir.string());
+  EXPECT_EQ(augmented.status, 0) << augmented.output;
+  EXPECT_THAT(augmented.output, ::testing::Not(HasSubstr("warning")));
   std::filesystem::remove_all(dir);
 }
 
 }  // namespace
-}  // namespace standoff
+}  // namespace standoff::testing

@@ -73,7 +73,7 @@ TEST(MonteCarloCli, BadInputExitsTwoWithOneLine) {
       {"zero runs", fig3() + " --runs 0 --seed 1", "--runs = 0: must be an integer >= 1"},
       {"negative seed", fig3() + " --runs 5 --seed -3", "--seed = -3: must be an integer in"},
       {"unknown estimator", fig3() + " --runs 5 --seed 1 --estimator kalman",
-       "--estimator = kalman: must be ekf, ukf, mle or pf"},
+       "--estimator = kalman: must be ekf, ukf, mle, pf, ekf_augmented or ekf_schmidt"},
       {"unknown init", fig3() + " --runs 5 --seed 1 --init guess",
        "--init = guess: must be prior or measurements"},
       {"mle with process noise", noisy + " --runs 5 --seed 1 --estimator mle",

@@ -12,8 +12,8 @@ namespace {
 
 TEST(EstimatorRegistry, ListsTheEstimatorsByName) {
   const auto definitions = estimator_definitions();
-  ASSERT_EQ(definitions.size(), 4u);
-  const char* const names[] = {"ekf", "ukf", "mle", "pf"};
+  ASSERT_EQ(definitions.size(), 6u);
+  const char* const names[] = {"ekf", "ukf", "mle", "pf", "ekf_augmented", "ekf_schmidt"};
   for (std::size_t i = 0; i < definitions.size(); ++i) {
     EXPECT_EQ(definitions[i]->name, names[i]);
     EXPECT_EQ(&estimator_definition(names[i]), definitions[i]);
@@ -23,8 +23,11 @@ TEST(EstimatorRegistry, ListsTheEstimatorsByName) {
   }
   EXPECT_FALSE(estimator_definition("mle").supports_process_noise);
   EXPECT_TRUE(estimator_definition("ekf").supports_process_noise);
-  EXPECT_EQ(estimator_names_text(), "ekf, ukf, mle or pf");
-  EXPECT_EQ(estimator_names_text(true), "ekf, ukf or pf");
+  EXPECT_EQ(estimator_names_text(), "ekf, ukf, mle, pf, ekf_augmented or ekf_schmidt");
+  EXPECT_EQ(estimator_names_text(true), "ekf, ukf, pf, ekf_augmented or ekf_schmidt");
+  EXPECT_FALSE(estimator_definition("ekf").estimates_nuisance);
+  EXPECT_TRUE(estimator_definition("ekf_augmented").estimates_nuisance);
+  EXPECT_TRUE(estimator_definition("ekf_schmidt").estimates_nuisance);
   EXPECT_TRUE(estimator_definition("pf").supports_process_noise);
   // What run.json records of each (monte_carlo's CLI merges it into run.json's "estimator").
   EXPECT_TRUE(estimator_definition("ekf").record({}, true).contains("form"));
@@ -39,7 +42,8 @@ TEST(EstimatorRegistry, ListsTheEstimatorsByName) {
     estimator_definition("kalman", "--estimator");
     ADD_FAILURE() << "no throw";
   } catch (const InputError& error) {
-    EXPECT_STREQ(error.what(), "--estimator = kalman: must be ekf, ukf, mle or pf");
+    EXPECT_STREQ(error.what(),
+                 "--estimator = kalman: must be ekf, ukf, mle, pf, ekf_augmented or ekf_schmidt");
   }
 }
 

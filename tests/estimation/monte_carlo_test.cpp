@@ -293,7 +293,7 @@ TEST(BadInput, OptionsAndMisfits) {
     parse_estimator("kalman", "--estimator");
     ADD_FAILURE() << "no throw";
   } catch (const InputError& error) {
-    EXPECT_STREQ(error.what(), "--estimator = kalman: must be ekf, ukf, mle or pf");
+    EXPECT_STREQ(error.what(), "--estimator = kalman: must be ekf, ukf, mle, pf, ekf_augmented or ekf_schmidt");
   }
   EXPECT_THROW(parse_initialisation("guess"), InputError);
   // The batch MLE with process noise: refused, naming the estimator.

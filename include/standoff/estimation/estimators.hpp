@@ -2,7 +2,8 @@
 // Estimators of the target state from simulated measurements (docs/estimation.md), as plug-ins
 // chosen by name from a registry: an extended Kalman filter, an unscented (cubature) Kalman filter,
 // a batch maximum-likelihood estimator and a regularised particle filter, each with a prior or a
-// measurement initialisation.
+// measurement initialisation; for a scenario with sensor biases and navigation errors an
+// augmented-state EKF and a Schmidt (consider) EKF (augmented_filters.cpp).
 // Adding an estimator: a source file defining the Estimator subclass and a function returning its
 // EstimatorDefinition, plus one line in src/estimation/estimator_registry.cpp. The CLI
 // (--estimator), sweeps (montecarlo.estimator), Python and the report read the registry.
@@ -64,6 +65,9 @@ struct EstimatorDefinition {
   std::string description;  // one line: what it is (docs, --help)
   // False: it needs a deterministic target (refused with estimation.process_noise_*).
   bool supports_process_noise = true;
+  // True: it estimates the scenario's sensor biases and navigation errors (docs/error-budget.md);
+  // false: it ignores them (montecarlo then warns).
+  bool estimates_nuisance = false;
   // What run.json records of its form and settings (beside name and init), given the settings
   // and whether the scenario has a prior.
   std::function<nlohmann::json(const EstimatorSettings&, bool has_prior)> record;
@@ -79,11 +83,13 @@ inline constexpr long long kMaxParticles = 10'000'000;
 // [1, kMaxParticles] (particle_filter.cpp).
 void check_particle_count(long long particles, std::string_view field = "particles");
 
-// The registered estimators, in the order of the registry (ekf, ukf, mle, pf).
+// The registered estimators, in the order of the registry (ekf, ukf, mle, pf, ekf_augmented,
+// ekf_schmidt).
 std::span<const EstimatorDefinition* const> estimator_definitions();
-// "ekf, ukf, mle or pf" (of those with supports_process_noise when `with_process_noise`).
+// "ekf, ukf, mle, pf, ekf_augmented or ekf_schmidt" (of those with supports_process_noise when
+// `with_process_noise`).
 std::string estimator_names_text(bool with_process_noise = false);
-// The definition called `name`; InputError(field, name, "must be ekf, ukf, mle or pf") otherwise.
+// The definition called `name`; InputError(field, name, "must be ekf, ukf, ...") otherwise.
 const EstimatorDefinition& estimator_definition(std::string_view name,
                                                 std::string_view field = "estimator");
 // The registered name `name` (InputError as estimator_definition() otherwise).

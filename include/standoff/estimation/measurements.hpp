@@ -20,10 +20,21 @@
 //    measured channel (finite σ) gets independent Gaussian noise: range σ_R(s) = σ_R (s/r_ref)^p
 //    at the true slant range s, bearing σ_θ (the measured bearing is wrapped to (−π, π]),
 //    elevation σ_ε, range rate σ_ṙ (with the aircraft's ground velocity at the epoch).
+//  - Nuisance parameters (a scenario with sensor biases or navigation errors,
+//    docs/error-budget.md): per run each aircraft's bias per measured channel b ~ N(0, σ_b²) and
+//    its navigation error e ~ N(0, diag(σ_h², σ_h², σ_v²)) (e = p̂ − p: navigated minus true),
+//    Gauss–Markov when a correlation time is given (e_k = a e_{k−1} + w, a = exp(−T/τ),
+//    Var w = σ²(1 − a²), e_0 from the stationary distribution). The sensor measures from the true
+//    position p = p̂ − e and height ĥ − e_up and adds the bias; the Observation carries the
+//    navigated p̂ and ĥ. Such a scenario never uses the shared nominal truth.
 //  - Stream order per run, fixed so that every estimator sees the same measurements for the same
 //    (seed, run): the initial-estimate draw (d normals), then per epoch the process noise (2
 //    normals when active), then per aircraft one uniform and one normal per measured channel,
-//    drawn whether or not the measurement arrives.
+//    drawn whether or not the measurement arrives. With nuisance parameters: after the initial
+//    estimate, per aircraft one normal per bias (measured channels with σ_b > 0, in channel
+//    order) and one per navigation axis with σ > 0 (east, north, up); per epoch, before the
+//    measurements, one normal per Gauss–Markov axis (aircraft order). Without them nothing is
+//    drawn, so such scenarios keep their streams bit for bit.
 #include <Eigen/Core>
 #include <array>
 #include <cstdint>
@@ -51,6 +62,7 @@ struct Observation {
   // One entry per channel in the order of h: [slant range m, bearing rad, elevation rad, range
   // rate m/s]; a channel that is not measured is NaN.
   ChannelVector value = ChannelVector::Zero();
+  int aircraft = 0;  // which aircraft (0-based): the augmented estimators' nuisance slots
 };
 
 // The estimation problem of a scenario, built once and shared (read-only) by every run.
@@ -96,6 +108,10 @@ struct EstimationProblem {
   // closed loop (around its drawn target, on its own estimate).
   bool closed_loop() const { return has_process_noise() || plans_on_estimate; }
   Scenario scenario;  // the validated scenario (for the per-run closed loop)
+  // Sensor biases and navigation errors (docs/error-budget.md): drawn per run by the simulator;
+  // the estimators that do not estimate them ignore them.
+  NuisanceModel nuisance;
+  bool has_nuisance() const { return !nuisance.empty(); }
 
   // From a validated scenario and its simulated trajectory (the nominal path).
   static EstimationProblem from_scenario(const Scenario& scenario, const Trajectory& trajectory);
@@ -142,9 +158,19 @@ class MeasurementSimulator {
   void steer(const Estimate& estimate, int k);
   // The run's closed loop at its current row (nullptr without a closed loop).
   const Simulation* loop() const { return loop_.get(); }
+  // The run's drawn nuisance (zero without it): bias of aircraft i on channel c, in the
+  // channel's unit; navigation error e_i = p̂_i − p_i [east, north, up] at the current epoch, m.
+  double bias(int i, int c) const {
+    return bias_[static_cast<std::size_t>(i)][static_cast<std::size_t>(c)];
+  }
+  const Eigen::Vector3d& navigation_error(int i) const {
+    return navigation_[static_cast<std::size_t>(i)];
+  }
 
  private:
   double normal() { return normal_(engine_); }
+  void draw_nuisance();         // the run's biases and e_0 (after the initial estimate)
+  void propagate_navigation();  // e_k = a e_{k−1} + w for the Gauss–Markov axes
   // Position and heading of aircraft i at epoch k (the run's loop, else the nominal path).
   Eigen::Vector2d aircraft_position_m(int k, int i) const;
   Eigen::Vector2d aircraft_velocity_mps(int k, int i) const;  // ground velocity
@@ -162,6 +188,11 @@ class MeasurementSimulator {
   bool plugin_channels_ = false;      // a channel after the three built-in ones is measured
   std::unique_ptr<Simulation> loop_;  // closed loop only
   std::uint64_t run_ = 0;
+  // Nuisance (problem.has_nuisance()): per aircraft.
+  std::vector<std::array<double, channel_count>> bias_;
+  std::vector<Eigen::Vector3d> navigation_;
+  std::vector<Eigen::Vector3d> navigation_sigma_;  // σ per axis (0: none)
+  std::vector<double> navigation_decay_;           // a = exp(−T/τ) (1: constant)
 };
 
 }  // namespace standoff

@@ -14,6 +14,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <functional>
+#include <string>
 #include <vector>
 
 #include "standoff/estimation/estimators.hpp"
@@ -73,6 +74,9 @@ struct MonteCarloResult {
   Eigen::VectorXd runs_estimated;                  // runs with an estimate at epoch k
   long long runs_ever_diverged = 0;                // runs diverged at some epoch
   long long runs_diverged_final = 0;               // runs diverged at k = K
+  // One line each, for stderr and run.json (empty: none): e.g. an estimator that ignores the
+  // scenario's biases and navigation errors.
+  std::vector<std::string> warnings;
 };
 
 // Runs the study. Throws InputError for bad options or an estimator that does not fit the
