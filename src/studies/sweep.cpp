@@ -352,6 +352,17 @@ CaseResult run_case(const SweepPlan& plan, std::size_t index) {
       options.seed = plan.spec.montecarlo->seed;
       options.estimator = plan.spec.montecarlo->estimator;
       options.threads = 1;  // cases run in parallel instead
+      if (!scenario.nuisance.empty() &&
+          !estimator_definition(options.estimator.name).estimates_nuisance) {
+        // montecarlo warns that such an estimator ignores the errors; a sweep's table has no
+        // place for that warning yet, so its metrics would read as the estimator's verdict.
+        throw NotYetError(fmt::format(
+            "case {}: montecarlo.estimator = \"{}\" ignores the scenario's sensor biases and "
+            "navigation errors, and a sweep cannot carry that warning yet: use "
+            "montecarlo.estimator = \"ekf_augmented\" or \"ekf_schmidt\", or `standoff "
+            "montecarlo` on the case's scenario",
+            index, options.estimator.name));
+      }
       montecarlo = run_monte_carlo(scenario, options);
     }
     std::size_t column = 0;

@@ -165,6 +165,31 @@ values = [30]
   EXPECT_EQ(result.metrics[3], reference.rmse_position_m(last) / reference.crlb_position_m(last));
 }
 
+// A scenario with biases and navigation errors: the estimators that model them run; one that
+// ignores them is refused (montecarlo's warning has no place in a sweep's table yet).
+TEST(SweepMetrics, MonteCarloWithNuisanceNeedsAnEstimatorThatModelsIt) {
+  const std::string base =
+      std::string("base = \"") + STANDOFF_SOURCE_DIR + "/examples/camera_pair_budget.toml\"\n";
+  const std::string metrics = "metrics = [\"montecarlo_rmse_position_m\", \"montecarlo_anees\"]\n";
+  const std::string rest = R"(
+[[axis]]
+key = "time.steps"
+values = [20]
+)";
+  const SweepPlan naive = plan_of(base + metrics + "[montecarlo]\nruns = 4\nseed = 7\n" + rest);
+  try {
+    run_case(naive, 0);
+    ADD_FAILURE() << "no throw";
+  } catch (const NotYetError& error) {
+    EXPECT_THAT(error.what(), HasSubstr("ignores the scenario's sensor biases"));
+  }
+  const SweepPlan augmented = plan_of(
+      base + metrics + "[montecarlo]\nruns = 4\nseed = 7\nestimator = \"ekf_augmented\"\n" + rest);
+  const CaseResult result = run_case(augmented, 0);
+  ASSERT_EQ(result.status, CaseStatus::ok) << result.error;
+  EXPECT_TRUE(std::isfinite(result.metrics[0]));
+}
+
 TEST(SweepMetrics, InfeasibleCasesAreRecorded) {
   // A wind as fast as the aircraft can fly makes the run infeasible (or the case invalid).
   const SweepPlan plan = plan_of(kBase + R"(
