@@ -35,12 +35,20 @@ void bind_estimation(py::module_& module) {
           py::gil_scoped_release release;
           result = run_monte_carlo(scenario, options);
         }
+        // E.g. an estimator that ignores the scenario's biases and navigation errors: the CLI's
+        // stderr line and run.json "warnings" as a Python RuntimeWarning.
+        for (const std::string& warning : result.warnings) {
+          if (PyErr_WarnEx(PyExc_RuntimeWarning, warning.c_str(), 1) < 0) {
+            throw py::error_already_set();  // warnings filtered to errors
+          }
+        }
         return table_to_dict(monte_carlo_table(result));
       },
       py::arg("scenario"), py::arg("runs"), py::arg("seed"), py::arg("estimator") = "ekf",
       py::arg("init") = "prior", py::arg("threads") = 1, py::arg("covariance_scale") = 1.0,
       py::arg("particles") = py::none(),
-      "Runs `estimator` ('ekf', 'ukf', 'mle' or 'pf'; estimators() lists them) `runs` times on "
+      "Runs `estimator` ('ekf', 'ukf', 'mle', 'pf', 'ekf_augmented' or 'ekf_schmidt'; "
+      "estimators() lists them) `runs` times on "
       "simulated measurements of the "
       "scenario and returns the columns of montecarlo.csv as a dict of NumPy arrays: k, t_s, "
       "rmse_position_m, crlb_position_m, rmse_velocity_mps, crlb_velocity_mps, anees, "
@@ -49,7 +57,8 @@ void bind_estimation(py::module_& module) {
       "(the first epochs' fixes). Bit-identical for any `threads`. covariance_scale scales the "
       "reported covariances (tests of the ANEES check only). particles: the particle "
       "filter's N (estimator='pf' only; default 1000, at most 10000000). ValueError on bad input, "
-      "e.g. estimator='mle' with process noise, particles=0.");
+      "e.g. estimator='mle' with process noise, particles=0. A RuntimeWarning when the estimator "
+      "ignores the scenario's sensor biases and navigation errors.");
   module.def(
       "estimators",
       [] {
@@ -60,13 +69,15 @@ void bind_estimation(py::module_& module) {
           entry["title"] = definition->title;
           entry["description"] = definition->description;
           entry["supports_process_noise"] = definition->supports_process_noise;
+          entry["estimates_nuisance"] = definition->estimates_nuisance;
           estimators.append(entry);
         }
         return estimators;
       },
       "The registered estimators (the names monte_carlo() and simulate() accept), in the "
-      "registry's order: a list of dicts with name, title, description and "
-      "supports_process_noise.");
+      "registry's order: a list of dicts with name, title, description, "
+      "supports_process_noise and estimates_nuisance (it models sensor biases and navigation "
+      "errors).");
 }
 
 }  // namespace standoff::python

@@ -146,3 +146,20 @@ def test_montecarlo_plot_flag_and_standoff_plot_on_a_montecarlo_folder(tmp_path)
                              env=_cli_env(), timeout=300)
     assert plotted.returncode == 0, plotted.stderr
     assert (out / "montecarlo.png").exists() and not (out / "report.html").exists()
+
+
+def test_an_estimator_that_ignores_biases_and_navigation_errors_warns():
+    budget = standoff.load_scenario(str(REPO / "examples" / "camera_pair_budget.toml"))
+    budget.steps = 20
+    with pytest.warns(RuntimeWarning, match="ignores the scenario's sensor biases"):
+        standoff.monte_carlo(budget, runs=4, seed=1, estimator="ekf", init="measurements")
+    names = {e["name"]: e for e in standoff.estimators()}
+    assert names["ekf_augmented"]["estimates_nuisance"]
+    assert not names["ekf"]["estimates_nuisance"]
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        result = standoff.monte_carlo(budget, runs=4, seed=1, estimator="ekf_augmented",
+                                      init="measurements")
+    assert np.isfinite(result["rmse_position_m"][-1])
