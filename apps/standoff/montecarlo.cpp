@@ -116,11 +116,16 @@ Runner add_montecarlo_command(CLI::App& app) {
       "that has the target in view at fewer than all epochs (why: max range, field of regard,\n"
       "P_d), a team that sees nothing (the bound is the prior alone), more than 10 % of runs\n"
       "diverged at the last epoch (how many, and what to try).\n"
+      "A scenario with sensor biases or navigation errors: every run draws them, the bound is\n"
+      "the hybrid one, and an estimator other than ekf_augmented and ekf_schmidt ignores them\n"
+      "(a warning says so). See docs/error-budget.md.\n"
       "An --out folder holding files montecarlo did not write is refused unless --force.\n"
       "Examples:\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --out out/mc --plot\n"
       "  standoff montecarlo examples/fig3_info_estimate.toml --runs 64 --seed 1 \\\n"
       "      --threads 2 --out out/mc_info\n"
+      "  standoff montecarlo examples/camera_pair_budget.toml --runs 1000 --seed 1 \\\n"
+      "      --estimator ekf_augmented --out out/mc_budget\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --estimator mle \\\n"
       "      --threads 2 --out out/mc-mle\n"
       "  standoff montecarlo examples/fig3_gvf.toml --runs 2000 --seed 1 --init prior \\\n"
@@ -301,6 +306,10 @@ Runner add_montecarlo_command(CLI::App& app) {
                 scenario.estimation.process_noise_position_sigma_m.value_or(0.0) > 0.0
             ? "posterior CRLB with E[H^T R^-1 H] averaged over the runs' true targets and "
               "their closed loops (each run's aircraft steer on its drawn target)"
+        : !scenario.nuisance.empty()
+            ? "hybrid CRLB (target block of the augmented information with every aircraft's "
+              "biases and navigation errors, docs/error-budget.md) along the scenario's "
+              "(deterministic) target path, as standoff simulate"
             : "CRLB along the scenario's (deterministic) target path, as standoff simulate";
     run["divergence"] = {
         {"factor", options.divergence_factor},
@@ -352,6 +361,8 @@ Runner add_montecarlo_command(CLI::App& app) {
       fractions.push_back(visibility.measured_fraction(i));
     }
     run["measured_fraction"] = fractions;
+    // The estimator's own warnings (it ignores the scenario's biases and navigation errors).
+    warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
     run["warnings"] = warnings;
     run["files"] = {"montecarlo.csv", "runs.csv"};
     run["columns"] = table.names();
@@ -362,6 +373,9 @@ Runner add_montecarlo_command(CLI::App& app) {
         a.runs, a.estimator, init_used, result.epoch.size(), elapsed,
         result.rmse_position_m(last) / result.crlb_position_m(last),
         result.rmse_position_se_m(last) / result.crlb_position_m(last), out.string()));
+    for (const std::string& warning : result.warnings) {
+      print_progress("warning: " + warning);
+    }
     if (a.plot) {
       const int status = render_folder_plot(a.out, "leave out --plot");
       if (status != 0) return status;

@@ -70,7 +70,7 @@ def test_bad_input_raises_value_error_with_the_message():
         standoff.monte_carlo(scenario, runs=0, seed=1)
     with pytest.raises(ValueError, match=r"^seed = -1: "):
         standoff.monte_carlo(scenario, runs=1, seed=-1)
-    with pytest.raises(ValueError, match=r"^estimator = kalman: must be ekf, ukf, mle or pf"):
+    with pytest.raises(ValueError, match=r"^estimator = kalman: must be ekf, ukf, mle, pf, ekf_augmented or ekf_schmidt"):
         standoff.monte_carlo(scenario, runs=1, seed=1, estimator="kalman")
     noisy = standoff.load_scenario(str(REPO / "examples" / "process_noise_gvf.toml"))
     noisy.steps = 5
@@ -146,3 +146,20 @@ def test_montecarlo_plot_flag_and_standoff_plot_on_a_montecarlo_folder(tmp_path)
                              env=_cli_env(), timeout=300)
     assert plotted.returncode == 0, plotted.stderr
     assert (out / "montecarlo.png").exists() and not (out / "report.html").exists()
+
+
+def test_an_estimator_that_ignores_biases_and_navigation_errors_warns():
+    budget = standoff.load_scenario(str(REPO / "examples" / "camera_pair_budget.toml"))
+    budget.steps = 20
+    with pytest.warns(RuntimeWarning, match="ignores the scenario's sensor biases"):
+        standoff.monte_carlo(budget, runs=4, seed=1, estimator="ekf", init="measurements")
+    names = {e["name"]: e for e in standoff.estimators()}
+    assert names["ekf_augmented"]["estimates_nuisance"]
+    assert not names["ekf"]["estimates_nuisance"]
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        result = standoff.monte_carlo(budget, runs=4, seed=1, estimator="ekf_augmented",
+                                      init="measurements")
+    assert np.isfinite(result["rmse_position_m"][-1])
