@@ -785,10 +785,12 @@ class Reader {
   // A channel's bias σ (0 allowed: none); angles in degrees or radians (two exclusive keys),
   // returned in the channel's unit. nullopt if absent.
   std::optional<double> bias_sigma(const json& section, const MeasurementChannel& channel) const {
+    // Both keys live until the end of the function: `given` views one of them.
     const std::string degrees_key = bias_key(channel);
+    const std::string radians_key = bias_radians_key(channel);
     std::optional<std::pair<std::string_view, const json*>> given;
     if (in_radians(channel)) {
-      given = exclusive(section, "sensor", degrees_key, bias_radians_key(channel));
+      given = exclusive(section, "sensor", degrees_key, radians_key);
     } else if (const json* value = find(section, degrees_key)) {
       given = std::pair<std::string_view, const json*>{degrees_key, value};
     }
