@@ -26,11 +26,6 @@ struct BudgetArguments {
 constexpr std::array<std::string_view, 4> kBudgetFiles{"run.json", "budget.csv", "budget.png",
                                                        "budget.svg"};
 
-nlohmann::json finite_or_text(double value) {
-  if (std::isfinite(value)) return value;
-  return format_value(value);
-}
-
 }  // namespace
 
 Runner add_budget_command(CLI::App& app) {

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <span>
 #include <string>
 #include <string_view>
@@ -33,6 +34,10 @@ Runner add_budget_command(CLI::App& app);
 void claim_output_directory(const std::filesystem::path& out,
                             std::span<const std::string_view> own_files, std::string_view command,
                             bool force);
+
+// A number for run.json: itself when finite, else its text ("inf", "-inf", "nan"), which JSON
+// cannot hold as a number.
+nlohmann::json finite_or_text(double value);
 
 // One line on stderr, prefixed with "standoff: ".
 void print_error(const std::string& message);

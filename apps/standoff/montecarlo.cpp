@@ -43,10 +43,6 @@ struct MonteCarloArguments {
 constexpr std::array<std::string_view, 6> kMonteCarloFiles{
     "run.json", "montecarlo.csv", "runs.csv", ".runs.csv.part", "montecarlo.png", "montecarlo.svg"};
 
-nlohmann::json number(double value) {
-  if (std::isfinite(value)) return value;
-  return format_value(value);
-}
 
 // runs.csv, streamed: rows go to a hidden temporary file in DIR that is renamed when complete.
 class RunsFile {
@@ -278,7 +274,7 @@ Runner add_montecarlo_command(CLI::App& app) {
     run["standoff_version"] = kVersion;
     run["scenario_file"] = a.scenario_path;
     run["scenario"] = scenario_to_json(scenario);
-    run["sigma_hat"] = number(scenario.sensor.sigma_hat(scenario.policy.standoff_m));
+    run["sigma_hat"] = finite_or_text(scenario.sensor.sigma_hat(scenario.policy.standoff_m));
     run["runs"] = a.runs;
     run["seed"] = a.seed;
     run["threads"] = a.threads;
@@ -317,24 +313,24 @@ Runner add_montecarlo_command(CLI::App& app) {
          "position estimate not finite, or position error > factor * sqrt(trace CRLB_pos,k)"}};
     nlohmann::json final_epoch = {
         {"k", result.epoch(last)},
-        {"rmse_position_m", number(result.rmse_position_m(last))},
-        {"rmse_position_se_m", number(result.rmse_position_se_m(last))},
-        {"crlb_position_m", number(result.crlb_position_m(last))},
+        {"rmse_position_m", finite_or_text(result.rmse_position_m(last))},
+        {"rmse_position_se_m", finite_or_text(result.rmse_position_se_m(last))},
+        {"crlb_position_m", finite_or_text(result.crlb_position_m(last))},
         {"position_efficiency_ratio",
-         number(result.rmse_position_m(last) / result.crlb_position_m(last))},
+         finite_or_text(result.rmse_position_m(last) / result.crlb_position_m(last))},
         {"position_efficiency_ratio_se",
-         number(result.rmse_position_se_m(last) / result.crlb_position_m(last))},
-        {"anees", number(result.anees(last))},
-        {"anees_lower_95", number(result.anees_lower_95(last))},
-        {"anees_upper_95", number(result.anees_upper_95(last))},
+         finite_or_text(result.rmse_position_se_m(last) / result.crlb_position_m(last))},
+        {"anees", finite_or_text(result.anees(last))},
+        {"anees_lower_95", finite_or_text(result.anees_lower_95(last))},
+        {"anees_upper_95", finite_or_text(result.anees_upper_95(last))},
         {"runs_estimated", result.runs_estimated(last)},
     };
     if (result.has_velocity) {
-      final_epoch["rmse_velocity_mps"] = number(result.rmse_velocity_mps(last));
-      final_epoch["rmse_velocity_se_mps"] = number(result.rmse_velocity_se_mps(last));
-      final_epoch["crlb_velocity_mps"] = number(result.crlb_velocity_mps(last));
+      final_epoch["rmse_velocity_mps"] = finite_or_text(result.rmse_velocity_mps(last));
+      final_epoch["rmse_velocity_se_mps"] = finite_or_text(result.rmse_velocity_se_mps(last));
+      final_epoch["crlb_velocity_mps"] = finite_or_text(result.crlb_velocity_mps(last));
       final_epoch["velocity_efficiency_ratio"] =
-          number(result.rmse_velocity_mps(last) / result.crlb_velocity_mps(last));
+          finite_or_text(result.rmse_velocity_mps(last) / result.crlb_velocity_mps(last));
     }
     int epochs_outside_band = 0;
     for (Eigen::Index j = 0; j < result.anees.size(); ++j) {

@@ -38,6 +38,11 @@ constexpr std::array<std::string_view, 5> kRunFiles{"run.json", "trajectory.csv"
 
 }  // namespace
 
+nlohmann::json finite_or_text(double value) {
+  if (std::isfinite(value)) return value;
+  return format_value(value);
+}
+
 void claim_output_directory(const std::filesystem::path& out,
                             std::span<const std::string_view> own_files, std::string_view command,
                             bool force) {
@@ -74,10 +79,6 @@ void print_warnings(const std::vector<std::string>& warnings) {
   for (const std::string& warning : warnings) print_progress("warning: " + warning);
 }
 
-nlohmann::json finite_or_text(double value) {
-  if (std::isfinite(value)) return value;
-  return format_value(value);
-}
 
 // run.json's summary of a streamed run (simulate_summary()).
 nlohmann::json streamed_summary(const RunSummary& summary) {

@@ -198,9 +198,8 @@ std::string radians_key(const MeasurementChannel& channel) {
   return fmt::format("{}_sigma_rad", channel.name());
 }
 
-// The keys of a channel's constant bias (information/nuisance.hpp): bias_sigma_key()
-// ("range_bias_sigma_m"; angles: "bearing_bias_sigma_deg"), and for angles the _rad key.
-std::string bias_key(const MeasurementChannel& channel) { return bias_sigma_key(channel); }
+// The _rad key of an angle channel's constant bias (information/nuisance.hpp), beside
+// bias_sigma_key()'s ("bearing_bias_sigma_deg").
 std::string bias_radians_key(const MeasurementChannel& channel) {
   return fmt::format("{}_bias_sigma_rad", channel.name());
 }
@@ -213,7 +212,7 @@ const std::vector<std::string_view>& sensor_keys() {
       if (in_radians(*channel)) keys.push_back(radians_key(*channel));
     }
     for (const MeasurementChannel* channel : measurement_channels()) {
-      keys.push_back(bias_key(*channel));
+      keys.push_back(bias_sigma_key(*channel));
       if (in_radians(*channel)) keys.push_back(bias_radians_key(*channel));
     }
     return keys;
@@ -786,7 +785,7 @@ class Reader {
   // returned in the channel's unit. nullopt if absent.
   std::optional<double> bias_sigma(const json& section, const MeasurementChannel& channel) const {
     // Both keys live until the end of the function: `given` views one of them.
-    const std::string degrees_key = bias_key(channel);
+    const std::string degrees_key = bias_sigma_key(channel);
     const std::string radians_key = bias_radians_key(channel);
     std::optional<std::pair<std::string_view, const json*>> given;
     if (in_radians(channel)) {
@@ -1245,7 +1244,7 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
   // Each channel's bias σ, when there is one (angles in degrees).
   for (const MeasurementChannel* channel : measurement_channels()) {
     const double bias = scenario.nuisance.bias_sigma[static_cast<std::size_t>(channel->channel())];
-    if (bias > 0.0) sensor_json[bias_key(*channel)] = in_radians(*channel) ? degrees_for(bias) : bias;
+    if (bias > 0.0) sensor_json[bias_sigma_key(*channel)] = in_radians(*channel) ? degrees_for(bias) : bias;
   }
   const SensorLimits& limits = sensor.limits;
   if (!std::isinf(limits.max_range_m)) sensor_json["max_range_m"] = limits.max_range_m;
