@@ -17,6 +17,7 @@ import sys
 LAYERS = {
     "error": 0, "version": 0, "parallel": 0,
     "kinematics": 1, "sensing": 1,
+    "geodesy": 1,  # the site and its local east-north-up frame (GeographicLib)
     "information": 2,
     "guidance": 3,
     "policies": 4,
