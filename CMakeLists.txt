@@ -47,11 +47,25 @@ if(STANDOFF_SANITIZE)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# Unity build of the product (the library, the CLI, the Python module): each target's sources
+# compiled in batches of a few files, so that the heavy headers (Eigen, fmt, nlohmann_json, CLI11,
+# pybind11) are parsed once per batch instead of once per file. Measured: 652 -> ~440 CPU s for a
+# first build (docs/testing.md, "Where the build time goes"); the results are the same bits (no
+# floating-point flag changes). OFF rebuilds only the edited file, quicker while editing one.
+# (The test programs are not batched yet: their files share helper names.)
+option(STANDOFF_UNITY_BUILD "Compile the product's sources in batches (unity build)" ON)
+function(standoff_unity_build target batch_size)
+  if(STANDOFF_UNITY_BUILD)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${batch_size})
+  endif()
+endfunction()
+
 # ---- library ---------------------------------------------------------------
 file(GLOB_RECURSE STANDOFF_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/*.cpp)
 add_library(standoff ${STANDOFF_SOURCES})
 add_library(standoff::standoff ALIAS standoff)
 set_target_properties(standoff PROPERTIES POSITION_INDEPENDENT_CODE ON EXPORT_NAME standoff)
+standoff_unity_build(standoff 6)
 target_include_directories(standoff PUBLIC
   $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
   $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
@@ -84,6 +98,7 @@ if(STANDOFF_MPI)
 endif()
 add_executable(standoff_cli ${STANDOFF_APP_SOURCES})
 set_target_properties(standoff_cli PROPERTIES OUTPUT_NAME standoff)
+standoff_unity_build(standoff_cli 8)
 target_link_libraries(standoff_cli PRIVATE standoff fmt::fmt nlohmann_json::nlohmann_json CLI11::CLI11
                       standoff_warnings)
 # Where the installed Python package goes, relative to the install prefix. Debian's python3 looks

@@ -112,8 +112,12 @@ release_tests() {  # the integration tests, then pytest against the release modu
   local status=0
   ctest --test-dir build --output-on-failure -L integration \
     --output-junit "$results/release_tests-ctest.xml" || status=1
+  # The default tier leaves out the checks on the full-size reproduce (marker full_size,
+  # python/tests/test_verdicts.py); --full runs every test.
+  local selection=()
+  ((full)) || selection=(-m "not full_size")
   PYTHONPATH="$PWD/build/python" /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests \
-    --junitxml="$results/release_tests-pytest.xml" || status=1
+    "${selection[@]}" --junitxml="$results/release_tests-pytest.xml" || status=1
   return "$status"
 }
 web_test() {  # "web: N passed, M failed" -> web.counts

@@ -5,7 +5,8 @@
 Draws every figure whose table is in DIR (or only those listed; an artifact name such as
 ``fig9_settling`` selects the figure that draws it), saves DIR/<figure>.png and .svg, and writes
 DIR/report.html, DIR/report.md and DIR/checklist.csv from every table present.  Progress goes to
-stderr.  Exit status: 0 on success, 1 if a table could not be read or a figure failed, 2 (one
+stderr.  The figures are drawn by ``--jobs`` worker processes (default: one per available core;
+each figure is independent, so the files are the same whatever the count).  Exit status: 0 on success, 1 if a table could not be read or a figure failed, 2 (one
 line on stderr) for a missing DIR or an unknown artifact name.
 
 On a folder written by ``standoff simulate`` (run.json, trajectory.csv, information.csv) it
@@ -18,6 +19,8 @@ DIR/budget.png and .svg (:mod:`standoff.budget_plot`).
 from __future__ import annotations
 
 import argparse
+import multiprocessing
+import os
 import sys
 import time
 from pathlib import Path
@@ -48,7 +51,12 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("directory", metavar="DIR", help="folder written by standoff reproduce")
     parser.add_argument("--only", metavar="NAMES", default=None,
                         help="comma-separated figures/artifacts to render (default: all present)")
+    parser.add_argument("--jobs", metavar="N", type=int, default=None,
+                        help="worker processes drawing the figures (default: one per available "
+                             "core; 1: in this process)")
     args = parser.parse_args(argv)
+    if args.jobs is not None and args.jobs < 1:
+        return _fail(f"--jobs {args.jobs}: must be an integer >= 1")
 
     directory = Path(args.directory)
     if not directory.is_dir():
@@ -102,6 +110,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         _progress(f"cannot read {name}.csv: {message}")
     failures = len(errors)
 
+    work = []
     for name, (function, sources) in figures.FIGURES.items():
         if selected is not None and name not in selected:
             continue
@@ -110,17 +119,14 @@ def main(argv: Sequence[str] | None = None) -> int:
             if selected is not None:
                 _progress(f"{name}: skipped, {' / '.join(s + '.csv' for s in sources)} missing")
             continue
-        start = time.perf_counter()
-        try:
-            source = {s: tables[s] for s in present}
-            fig = function(source if len(sources) > 1 else tables[present[0]])
-            paths = figures.save_figure(fig, directory, name)
-        except Exception as error:  # keep going: one bad table must not lose the others
+        work.append(name)
+    for name, outcome in _draw_figures(work, tables, directory, args.jobs):
+        if isinstance(outcome, str):  # keep going: one bad table must not lose the others
             failures += 1
-            _progress(f"{name}: failed: {type(error).__name__}: {error}")
-            continue
-        _progress(f"{name}: wrote {', '.join(p.name for p in paths)} "
-                  f"({time.perf_counter() - start:.1f} s)")
+            _progress(f"{name}: failed: {outcome}")
+        else:
+            names, seconds = outcome
+            _progress(f"{name}: wrote {', '.join(names)} ({seconds:.1f} s)")
 
     result = report.write_report(directory, tables, errors)
     _progress(f"report: wrote {result['html'].name}, {result['markdown'].name}, "
@@ -129,6 +135,53 @@ def main(argv: Sequence[str] | None = None) -> int:
     if result["missing"]:
         _progress(f"missing artifacts: {', '.join(result['missing'])}")
     return 1 if failures else 0
+
+
+# The tables of the figure being drawn, set in the parent before the workers fork (so they are
+# not pickled) and read by _draw_one in each worker.
+_TABLES: dict = {}
+
+
+def _draw_one(job: tuple[str, str]):
+    """Draw and save one figure; (name, (file names, seconds)) or (name, "Kind: message")."""
+    from . import figures
+    name, directory = job
+    function, sources = figures.FIGURES[name]
+    present = [s for s in sources if s in _TABLES]
+    start = time.perf_counter()
+    try:
+        fig = function({s: _TABLES[s] for s in present} if len(sources) > 1
+                       else _TABLES[present[0]])
+        paths = figures.save_figure(fig, directory, name)
+    except Exception as error:
+        return name, f"{type(error).__name__}: {error}"
+    return name, ([p.name for p in paths], time.perf_counter() - start)
+
+
+def _available_cores() -> int:
+    try:
+        return max(1, len(os.sched_getaffinity(0)))
+    except AttributeError:  # not Linux
+        return max(1, os.cpu_count() or 1)
+
+
+def _draw_figures(names: list[str], tables: dict, directory: Path, jobs: int | None):
+    """Yield (name, outcome) for every figure in ``names``, drawn by ``jobs`` processes (forked,
+    so they share the loaded tables; the heaviest figures are not known in advance, so the
+    pool hands out one figure at a time)."""
+    global _TABLES
+    _TABLES = tables
+    workers = min(jobs or _available_cores(), len(names))
+    try:
+        if workers <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+            for name in names:
+                yield _draw_one((name, str(directory)))
+            return
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            yield from pool.imap_unordered(_draw_one, [(n, str(directory)) for n in names],
+                                           chunksize=1)
+    finally:
+        _TABLES = {}
 
 
 if __name__ == "__main__":

@@ -26,6 +26,12 @@ except ImportError:  # pragma: no cover - depends on how pytest is started
 from standoff.facts import PAPER_TABLE1, PHASE_RANGE_THRESHOLD, SEC4_CROSSINGS  # noqa: E402
 from standoff.tables import TEXT_COLUMNS  # noqa: E402
 
+def pytest_configure(config):
+    config.addinivalue_line(
+        "markers", "full_size: needs `standoff reproduce` at its default (full) sizes, about a "
+        "minute of CPU; scripts/test.sh deselects it, scripts/test.sh --full (CI) runs it")
+
+
 TEST_VERSION = "0.0.0-synthetic"
 SIGMAS = (0.01, 1.0, 100.0)
 POLICIES = ("gvf", "gvf_rad", "rad")

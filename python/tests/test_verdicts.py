@@ -9,6 +9,12 @@ by ``standoff reproduce`` itself, and checked against the library at reduced siz
 ``python/tests/data/expected_verdicts.json``.  A change in the science that moves a number or
 flips a verdict fails here, with a row-by-row diff.
 
+Two tiers (docs/testing.md): the paper's own rows are pinned on tables computed in memory
+(about a second), in every run of the suite; the rows of the two costly studies, and the checks
+that need every full-size table, are marked ``full_size`` and need `standoff reproduce` at its
+default sizes (about a minute of CPU): ``scripts/test.sh`` deselects them (``-m "not
+full_size"``), ``scripts/test.sh --full`` (CI) runs them.
+
 Regenerate the file (a person must then review its diff before it is committed)::
 
     STANDOFF_UPDATE_EXPECTATIONS=1 PYTHONPATH=build-py/python /usr/bin/python3 -m pytest -q python/tests/test_verdicts.py
@@ -95,6 +101,24 @@ def compute_tables(skip: Sequence[str] = ()) -> dict[str, Table]:
 
 
 @pytest.fixture(scope="module")
+def paper_tables() -> dict[str, Table]:
+    """The paper's own artifacts (every one but the costly studies), in memory."""
+    return compute_tables(skip=COSTLY)
+
+
+@pytest.fixture(scope="module")
+def paper_outcomes(paper_tables) -> list[Outcome]:
+    return run_checks(paper_tables)
+
+
+def paper_expectations() -> dict[str, Any]:
+    """The stored expectations restricted to the paper's checklist rows (CHECKS)."""
+    expected = load_expectations()
+    ids = {check.id for check in CHECKS}
+    return dict(expected, rows=[row for row in expected["rows"] if row["id"] in ids])
+
+
+@pytest.fixture(scope="module")
 def cli_tables(tmp_path_factory) -> dict[str, Table]:
     """Every table as `standoff reproduce --no-render` writes it (default options)."""
     out = tmp_path_factory.mktemp("reproduce")
@@ -106,8 +130,8 @@ def cli_tables(tmp_path_factory) -> dict[str, Table]:
 
 
 @pytest.fixture(scope="module")
-def real_tables(cli_tables) -> dict[str, Table]:
-    tables = compute_tables(skip=COSTLY)
+def real_tables(cli_tables, paper_tables) -> dict[str, Table]:
+    tables = dict(paper_tables)
     for names in COSTLY.values():
         tables.update({name: cli_tables[name] for name in names})
     return tables
@@ -253,6 +277,17 @@ def report_text(blocks: Sequence[str], total: int) -> str:
 
 
 # -- the pinning --------------------------------------------------------------------------------
+def test_the_paper_verdicts_match_the_expectations(paper_outcomes):
+    """The paper's checklist (every statement but the studies beyond it), on tables computed in
+    memory: the default tier's pinning; the full one below adds the costly studies."""
+    if os.environ.get(UPDATE_VARIABLE) == "1":
+        pytest.skip(f"{UPDATE_VARIABLE}=1: written by the full-size test")
+    assert [o.id for o in paper_outcomes] == [c.id for c in CHECKS]
+    blocks = differences(paper_expectations(), paper_outcomes)
+    assert not blocks, report_text(blocks, len(paper_outcomes))
+
+
+@pytest.mark.full_size
 def test_verdicts_on_the_real_outputs_match_the_expectations(real_outcomes, bound_outcomes):
     assert len(real_outcomes) == len(CHECKS) + len(INFO_CHECKS)
     if os.environ.get(UPDATE_VARIABLE) == "1":
@@ -273,6 +308,7 @@ def test_verdicts_on_the_real_outputs_match_the_expectations(real_outcomes, boun
     assert not blocks, report_text(blocks, len(real_outcomes))
 
 
+@pytest.mark.full_size
 def test_bound_verdicts_on_the_real_outputs_match_the_expectations(bound_outcomes):
     """The "Is the bound attained?" rows: 4 policies x 3 σ̂ x (EKF prior, EKF measurements,
     MLE), each verdict and headline pinned like the checklist's."""
@@ -283,6 +319,7 @@ def test_bound_verdicts_on_the_real_outputs_match_the_expectations(bound_outcome
     assert not blocks, report_text(blocks, len(bound_outcomes))
 
 
+@pytest.mark.full_size
 def test_a_changed_bound_row_is_a_difference_and_its_verdict_can_flip(real_tables,
                                                                       bound_outcomes):
     expected = load_expectations()
@@ -301,6 +338,7 @@ def test_a_changed_bound_row_is_a_difference_and_its_verdict_can_flip(real_table
         attainment.BELOW
 
 
+@pytest.mark.full_size
 def test_the_real_outputs_are_graded_by_every_check(real_outcomes):
     """Every row is computed on the real tables (none says "not computed"), so the pinning
     covers every check."""
@@ -310,7 +348,8 @@ def test_the_real_outputs_are_graded_by_every_check(real_outcomes):
 
 
 # -- the pinning can fail -------------------------------------------------------------------------
-def test_a_changed_number_or_verdict_is_a_difference(real_outcomes):
+def test_a_changed_number_or_verdict_is_a_difference(paper_outcomes):
+    real_outcomes = paper_outcomes
     expected = expectation_record(real_outcomes)
     assert differences(expected, real_outcomes) == []
     row = next(r for r in expected["rows"] if r["id"] == "table1.gvf")
@@ -336,19 +375,20 @@ def test_a_changed_number_or_verdict_is_a_difference(real_outcomes):
     assert "table1.ideal: expected" in block and "no such checklist row" in block
 
 
-def test_a_perturbed_table_fails_the_pinning(real_tables):
+def test_a_perturbed_table_fails_the_pinning(paper_tables):
     """A change in the science as small as 1e-7 relative, in one table value, fails the
     comparison with the stored file -- on that row only."""
-    tables = dict(real_tables)
-    table1 = Table(real_tables["table1"], name="table1")
+    tables = dict(paper_tables)
+    table1 = Table(paper_tables["table1"], name="table1")
     table1["min_gamma_deg"] = table1["min_gamma_deg"] * (1 + 1e-7)
     tables["table1"] = table1
-    blocks = differences(load_expectations(), grade_all(tables))
+    blocks = differences(paper_expectations(), run_checks(tables))
     assert [b.split("\n")[0].strip() for b in blocks] == ["table1.gvf", "table1.gvf_rad",
                                                           "table1.rad"], blocks
     assert all("headline[0]" in b and "verdict" not in b.split("(headline")[0] for b in blocks)
 
 
+@pytest.mark.full_size
 def test_the_cli_tables_grade_the_same(cli_tables, real_outcomes, bound_outcomes):
     """What the test pins (the paper's tables in memory) is what users grade: `standoff
     reproduce --no-render` writes tables whose checklist is identical, text and numbers."""
@@ -360,6 +400,7 @@ def test_the_cli_tables_grade_the_same(cli_tables, real_outcomes, bound_outcomes
         [(o.id, o.verdict, o.detail, o.headline) for o in bound_outcomes]
 
 
+@pytest.mark.full_size
 def test_the_costly_artifacts_are_what_the_library_computes(tmp_path):
     """The estimators and info tables that the pinning takes from the CLI equal the library's
     in-memory ones, bit for bit, at reduced sizes (10 Monte Carlo runs, 3 sigma_hat samples):
@@ -383,7 +424,27 @@ def test_the_costly_artifacts_are_what_the_library_computes(tmp_path):
                     assert list(a) == list(b), f"{name}.{column}"
 
 
+def test_the_estimators_table_is_what_the_library_computes(tmp_path):
+    """The default tier's check of the CLI's costly-study path (the full-size one is above):
+    `standoff reproduce --only estimators` at 10 runs on two threads equals the library's
+    in-memory table on one thread, bit for bit."""
+    core = _core()
+    reproduce(tmp_path, "--only", "estimators", "--estimator-runs", "10", "--mle-runs", "10",
+              "--threads", "2")
+    from_file = load_all(tmp_path)["estimators"]
+    memory = Table(core.compute_artifact("estimators", estimator_runs=10, mle_runs=10,
+                                         threads=1)["estimators"], name="estimators")
+    assert list(from_file) == list(memory)
+    for column in memory:
+        a, b = np.asarray(from_file[column]), np.asarray(memory[column])
+        if a.dtype.kind in "fc":
+            np.testing.assert_array_equal(a, b, err_msg=column)
+        else:
+            assert list(a) == list(b), column
+
+
 # -- the report explains its deviations ---------------------------------------------------------
+@pytest.mark.full_size
 def test_every_row_not_reproduced_says_why_in_the_report(real_tables, real_outcomes, tmp_path):
     """Each row whose verdict is not "reproduced" carries one sentence of why, and that sentence
     is in report.html and report.md themselves (not a path into the repository)."""
@@ -411,6 +472,7 @@ def test_every_row_not_reproduced_says_why_in_the_report(real_tables, real_outco
         assert outcome.why.replace("|", "\\|") in markdown, outcome.id
 
 
+@pytest.mark.full_size
 def test_every_info_shortfall_says_why_in_the_report(real_tables, real_outcomes, tmp_path):
     """Where info falls short of its bar, the row says by how much (its detail) and why (one
     sentence of INFO_WHY), and both are in report.html and report.md; the dominance table has a
