@@ -28,6 +28,9 @@ find_package(Threads REQUIRED)  # results.sqlite of `standoff sweep` (Debian: li
 # (Debian: libgeographiclib-dev, which ships a library and pkg-config file but no CMake package).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(GeographicLib REQUIRED IMPORTED_TARGET geographiclib)
+# Terrain ([terrain], docs/terrain.md): elevation rasters in any format and CRS GDAL reads
+# (Debian: libgdal-dev, which ships GDAL's CMake package).
+find_package(GDAL CONFIG REQUIRED)
 # MPI is optional: with it the CLI's sweep distributes cases over the processes of mpirun/srun.
 find_package(MPI COMPONENTS CXX QUIET)
 option(STANDOFF_MPI "Build standoff sweep with MPI (needs an MPI implementation, e.g. OpenMPI)" ${MPI_CXX_FOUND})
@@ -62,7 +65,7 @@ if(STANDOFF_FUZZ)
   target_compile_options(standoff PRIVATE -fsanitize=fuzzer-no-link)  # coverage for libFuzzer
 endif()
 target_link_libraries(standoff PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt
-                      SQLite::SQLite3 Threads::Threads PkgConfig::GeographicLib
+                      SQLite::SQLite3 Threads::Threads PkgConfig::GeographicLib GDAL::GDAL
                       $<BUILD_INTERFACE:tomlplusplus::tomlplusplus> $<BUILD_INTERFACE:standoff_warnings>)
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/standoff/version.hpp @ONLY)
 # The paper's printed facts (Table 1, the Sec. IV numbers, the captions) have one copy in the

@@ -22,6 +22,8 @@ packages=(
   python3-pip python3-venv python3-setuptools
   libsqlite3-dev libopenmpi-dev openmpi-bin
   libgeographiclib-dev  # [site]: WGS-84 and the local east-north-up frame
+  libgdal-dev gdal-bin  # [terrain]: elevation rasters in any format and CRS GDAL reads
+  python3-gdal python3-pyproj  # tests: rasters the terrain tests make; pyproj checks [site]
 )
 # scripts/test.sh --full: Clang's sanitizers and libFuzzer; the browser explorer (web/,
 # scripts/test-web.sh): emscripten compiles the library to WebAssembly, its optimizer needs

@@ -125,6 +125,25 @@ void EstimationOptions::validate() const {
   }
 }
 
+LocalArea Scenario::terrain_area() const {
+  const Eigen::Vector2d end =
+      target.position_m + (time.steps * time.step_s) * target.velocity_mps;
+  LocalArea area{std::min(target.position_m.x(), end.x()), std::max(target.position_m.x(), end.x()),
+                 std::min(target.position_m.y(), end.y()), std::max(target.position_m.y(), end.y())};
+  double turn_m = 0.0;
+  for (const AircraftSpec& spec : aircraft) {
+    area.x_min_m = std::min(area.x_min_m, spec.position_m.x());
+    area.x_max_m = std::max(area.x_max_m, spec.position_m.x());
+    area.y_min_m = std::min(area.y_min_m, spec.position_m.y());
+    area.y_max_m = std::max(area.y_max_m, spec.position_m.y());
+    turn_m = std::max(turn_m, spec.limits.max_speed_mps / spec.limits.turn_rate_limit_radps);
+  }
+  const double margin_m = 1.1 * (policy.standoff_m + 2.0 * turn_m);
+  area.x_min_m -= margin_m, area.x_max_m += margin_m;
+  area.y_min_m -= margin_m, area.y_max_m += margin_m;
+  return area;
+}
+
 void Scenario::validate() const {
   // --- time
   require_positive(time.step_s, "time.step_s", "sample time T_s in seconds");
@@ -145,6 +164,20 @@ void Scenario::validate() const {
                      "plane)");
   }
   require_bounded(target.altitude_m, "target.altitude_m", "target altitude in metres");
+
+  // --- site and terrain
+  if (site) site->validate();
+  if (terrain) {
+    if (!site) {
+      throw InputError("terrain.elevation_file", terrain->elevation_file,
+                       "needs a [site] (latitude_deg, longitude_deg, height_m): the raster is "
+                       "placed in the site's local frame");
+    }
+  }
+  if (target.on_ground && !terrain) {
+    throw InputError("target.on_ground", "true",
+                     "needs a [terrain] elevation_file (the target's height is the ground's)");
+  }
 
   // --- aircraft
   if (aircraft.empty()) {
@@ -197,6 +230,11 @@ void Scenario::validate() const {
                        "plane; the target's is target.altitude_m)");
     }
     require_bounded(spec.altitude_m, prefix + "altitude_m", "flight altitude in metres");
+    if (spec.altitude_reference == AltitudeReference::terrain && !terrain) {
+      throw InputError(prefix + "altitude_reference", "\"terrain\"",
+                       "needs a [terrain] elevation_file (terrain following flies altitude_m "
+                       "above the ground); or altitude_reference = \"site\"");
+    }
   }
 
   // --- policy: the shared keys, the policy's own keys and the team size are the registry's.
@@ -219,7 +257,7 @@ void Scenario::validate() const {
                        "elevation_sigma_deg), so the sensor would measure nothing; give at least "
                        "one a finite sigma");
     }
-    const bool any_height_difference =
+    const bool any_height_difference = terrain.has_value() ||
         std::any_of(aircraft.begin(), aircraft.end(),
                     [&](const AircraftSpec& spec) { return spec.altitude_m != target.altitude_m; });
     if (!any_height_difference) {

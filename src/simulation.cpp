@@ -28,11 +28,16 @@ double Trajectory::height_m(int aircraft) const {
                                          : aircraft_altitude_m(aircraft) - target_altitude_m;
 }
 
+double Trajectory::height_m(int row, int aircraft) const {
+  if (terrain_aircraft_height_m.size() == 0) return height_m(aircraft);
+  return terrain_aircraft_height_m(row, aircraft) - terrain_target_height_m(row);
+}
+
 Eigen::MatrixXd Trajectory::slant_range_m() const {
   Eigen::MatrixXd slant(range_m.rows(), range_m.cols());
   for (Eigen::Index i = 0; i < range_m.cols(); ++i) {
-    const double height = height_m(static_cast<int>(i));
     for (Eigen::Index k = 0; k < range_m.rows(); ++k) {
+      const double height = height_m(static_cast<int>(k), static_cast<int>(i));
       slant(k, i) = standoff::slant_range_m(SensingPose{range_m(k, i), 0.0, height, 0.0});
     }
   }
@@ -51,6 +56,16 @@ SensingGeometry Trajectory::sensing_geometry() const {
         ground_vx_mps.bottomRows(epochs).colwise() - target_vx_mps.tail(epochs);
     geometry.relative_velocity_y_mps =
         ground_vy_mps.bottomRows(epochs).colwise() - target_vy_mps.tail(epochs);
+  }
+  if (has_terrain()) {
+    geometry.occluded = occluded.bottomRows(epochs);
+    geometry.height_m.resize(epochs, aircraft());
+    for (int i = 0; i < aircraft(); ++i) {
+      for (Eigen::Index j = 0; j < epochs; ++j) {
+        geometry.height_m(j, i) = height_m(static_cast<int>(j + 1), i);
+      }
+    }
+    return geometry;
   }
   bool any_height = false;
   for (int i = 0; i < aircraft(); ++i) any_height = any_height || height_m(i) != 0.0;
@@ -86,6 +101,9 @@ void Visibility::count(int aircraft, ViewLoss loss) {
     case ViewLoss::field_of_regard:
       ++outside_field_of_regard(aircraft);
       break;
+    case ViewLoss::terrain:
+      ++occluded_by_terrain(aircraft);
+      break;
   }
 }
 
@@ -94,6 +112,7 @@ Visibility Visibility::empty(int aircraft, double detection_probability) {
   visibility.in_view.setZero(aircraft);
   visibility.beyond_max_range.setZero(aircraft);
   visibility.outside_field_of_regard.setZero(aircraft);
+  visibility.occluded_by_terrain.setZero(aircraft);
   visibility.detection_probability = detection_probability;
   return visibility;
 }
@@ -101,9 +120,11 @@ Visibility Visibility::empty(int aircraft, double detection_probability) {
 Visibility Trajectory::visibility(const SensorLimits& limits) const {
   Visibility visibility = Visibility::empty(aircraft(), limits.detection_probability);
   visibility.epochs = std::max(0, rows() - 1);
+  visibility.terrain = has_terrain();
   for (int i = 0; i < aircraft(); ++i) {
     for (int k = 1; k < rows(); ++k) {  // row 0 is not sensed
-      const SensingPose pose{range_m(k, i), theta_rad(k, i), height_m(i), heading_rad(k, i)};
+      SensingPose pose{range_m(k, i), theta_rad(k, i), height_m(k, i), heading_rad(k, i)};
+      pose.occluded = has_terrain() && occluded(k, i);
       visibility.count(i, view_loss(limits, pose));
     }
   }
@@ -135,6 +156,11 @@ std::vector<std::string> visibility_warnings(const Visibility& visibility,
           format_value((*limits.field_of_regard_rad)[0] * kDegree),
           format_value((*limits.field_of_regard_rad)[1] * kDegree)));
     }
+    if (visibility.occluded_by_terrain.size() != 0 && visibility.occluded_by_terrain(i) > 0) {
+      causes.push_back(fmt::format("{} to the terrain (the line of sight crosses the ground of "
+                                   "terrain.elevation_file)",
+                                   visibility.occluded_by_terrain(i)));
+    }
     if (probability < 1.0 && visibility.in_view(i) > 0) {
       causes.push_back(fmt::format(
           "an expected {} of the {} in view to the detection probability "
@@ -154,9 +180,11 @@ std::vector<std::string> visibility_warnings(const Visibility& visibility,
   if (visibility.aircraft() > 0 && visibility.in_view.sum() == 0) {
     messages.push_back(fmt::format(
         "no aircraft had the target in view at any of the {} epochs: the team measured nothing "
-        "and the bound is the prior alone (a blind sensor; check sensor.max_range_m and "
-        "sensor.field_of_regard_deg against the geometry)",
-        visibility.epochs));
+        "and the bound is the prior alone (a blind sensor; check {} against the geometry)",
+        visibility.epochs,
+        visibility.terrain
+            ? "sensor.max_range_m, sensor.field_of_regard_deg and the terrain"
+            : "sensor.max_range_m and sensor.field_of_regard_deg"));
   }
   return messages;
 }
@@ -166,8 +194,9 @@ Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> Trajectory::measured(
   Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> seen(range_m.rows(), range_m.cols());
   for (Eigen::Index i = 0; i < range_m.cols(); ++i) {
     for (Eigen::Index k = 0; k < range_m.rows(); ++k) {
-      const SensingPose pose{range_m(k, i), theta_rad(k, i), height_m(static_cast<int>(i)),
-                             heading_rad(k, i)};
+      SensingPose pose{range_m(k, i), theta_rad(k, i),
+                       height_m(static_cast<int>(k), static_cast<int>(i)), heading_rad(k, i)};
+      pose.occluded = has_terrain() && occluded(k, i);
       // Row 0 is not sensed (the first measurement is at k = 1).
       seen(k, i) = k > 0 && in_view(limits, pose);
     }
@@ -179,6 +208,11 @@ Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> Trajectory::measured(
 
 Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   scenario_.validate();
+  if (scenario_.terrain && !scenario_.terrain->grid) {
+    throw InputError("terrain.elevation_file", scenario_.terrain->elevation_file,
+                     "has not been loaded: read the scenario with the scenario readers, or set "
+                     "terrain.grid from load_elevation()");
+  }
   const int count = static_cast<int>(scenario_.aircraft.size());
   policy_ = make_policy(scenario_.policy, scenario_.time.step_s, count);
   if (find_policy(scenario_.policy.name).depends_on_sensor) {
@@ -201,6 +235,9 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
   context_.aircraft = scenario_.aircraft;
   context_.sensor = &scenario_.sensor;
   context_.target_altitude_m = scenario_.target.altitude_m;
+  terrain_ = scenario_.elevation();
+  context_.terrain = terrain_;
+  context_.target_on_ground = scenario_.target.on_ground;
   context_.information = filter_.get();
   needs_estimate_ = policy_->plans_on_estimate();
   step_ = 0;
@@ -209,14 +246,55 @@ Simulation::Simulation(const Scenario& scenario) : scenario_(scenario) {
 
 Simulation::~Simulation() = default;
 
+double Simulation::ground_m(const Eigen::Vector2d& position_m, std::string_view who) const {
+  const double ground = terrain_->height_m(position_m.x(), position_m.y());
+  if (std::isnan(ground)) {
+    const LocalArea area = terrain_->area();
+    throw InputError(
+        "terrain.elevation_file", scenario_.terrain->elevation_file,
+        fmt::format("{} reached local ({:.0f}, {:.0f}) m at t = {} s, outside the elevation "
+                    "grid loaded for the run (x in [{:.0f}, {:.0f}] m, y in [{:.0f}, {:.0f}] m): "
+                    "the run left the area Scenario::terrain_area() predicted; shorten "
+                    "time.steps or move the starts closer to the target",
+                    who, position_m.x(), position_m.y(), format_value(time_s()), area.x_min_m,
+                    area.x_max_m, area.y_min_m, area.y_max_m));
+  }
+  return ground;
+}
+
+double Simulation::aircraft_height_m(int aircraft) const {
+  const AircraftSpec& spec = scenario_.aircraft[static_cast<std::size_t>(aircraft)];
+  if (spec.altitude_reference == AltitudeReference::site) return spec.altitude_m;
+  return spec.altitude_m +
+         ground_m(states_[static_cast<std::size_t>(aircraft)].position_m,
+                  fmt::format("aircraft[{}]", aircraft + 1));
+}
+
+double Simulation::target_height_m() const {
+  if (!scenario_.target.on_ground) return scenario_.target.altitude_m;
+  return ground_m(context_.target_position_m, "the target");
+}
+
 SensingPose Simulation::pose(int aircraft) const {
   const AircraftState& state = states_[static_cast<std::size_t>(aircraft)];
   const Eigen::Vector2d relative = state.position_m - context_.target_position_m;
   SensingPose pose;
   pose.range_m = relative.norm();
   pose.bearing_rad = std::atan2(relative.y(), relative.x());
-  pose.height_m = scenario_.aircraft[static_cast<std::size_t>(aircraft)].altitude_m -
-                  scenario_.target.altitude_m;
+  if (terrain_ != nullptr) {
+    const double sensor_height_m = aircraft_height_m(aircraft);
+    const double target_height = target_height_m();
+    // The aircraft's own ground is checked too: the segment's ends must lie on the grid.
+    ground_m(state.position_m, fmt::format("aircraft[{}]", aircraft + 1));
+    pose.height_m = sensor_height_m - target_height;
+    pose.occluded = !terrain_->line_of_sight(
+        Eigen::Vector3d(state.position_m.x(), state.position_m.y(), sensor_height_m),
+        Eigen::Vector3d(context_.target_position_m.x(), context_.target_position_m.y(),
+                        target_height));
+  } else {
+    pose.height_m = scenario_.aircraft[static_cast<std::size_t>(aircraft)].altitude_m -
+                    scenario_.target.altitude_m;
+  }
   pose.heading_rad = state.heading_rad;
   // Only a channel on the velocity (range rate) reads it: no trigonometry for the others.
   if (velocity_needed_) {
@@ -348,6 +426,13 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
   for (int i = 0; i < count; ++i)
     trajectory.aircraft_altitude_m(i) = scenario.aircraft[i].altitude_m;
   trajectory.target_altitude_m = scenario.target.altitude_m;
+  trajectory.site = scenario.site;
+  const bool terrain = scenario.elevation() != nullptr;
+  if (terrain) {
+    trajectory.terrain_aircraft_height_m.resize(rows, count);
+    trajectory.terrain_target_height_m.resize(rows);
+    trajectory.occluded.setConstant(rows, count, false);
+  }
 
   do {
     const int k = run.step();
@@ -372,12 +457,17 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
       const Eigen::Vector2d relative = state.position_m - run.target_position_m();
       trajectory.range_m(k, i) = relative.norm();
       trajectory.theta_rad(k, i) = std::atan2(relative.y(), relative.x());
+      if (terrain) {
+        trajectory.terrain_aircraft_height_m(k, i) = run.aircraft_height_m(i);
+        trajectory.occluded(k, i) = run.pose(i).occluded;
+      }
       if (velocities) {
         const Eigen::Vector2d ground_velocity = run.ground_velocity_mps(i);
         trajectory.ground_vx_mps(k, i) = ground_velocity.x();
         trajectory.ground_vy_mps(k, i) = ground_velocity.y();
       }
     }
+    if (terrain) trajectory.terrain_target_height_m(k) = run.target_height_m();
     if (count == 2) {
       trajectory.gamma_rad(k) =
           wrap_angle_rad(trajectory.theta_rad(k, 1) - trajectory.theta_rad(k, 0));
@@ -412,6 +502,7 @@ RunSummary simulate_summary(const Scenario& scenario) {
   summary.measured_epochs.setZero(count);
   summary.visibility = Visibility::empty(count, scenario.sensor.limits.detection_probability);
   summary.visibility.epochs = scenario.time.steps;
+  summary.visibility.terrain = scenario.elevation() != nullptr;
   summary.min_gamma_rad = std::numeric_limits<double>::infinity();
   summary.max_gamma_rad = -std::numeric_limits<double>::infinity();
   std::vector<SensingPose> poses(static_cast<std::size_t>(count));

@@ -28,13 +28,17 @@ file(GLOB STANDOFF_WEB_LIBRARY_SOURCES CONFIGURE_DEPENDS
      ${STANDOFF_ROOT}/src/information/*.cpp
      ${STANDOFF_ROOT}/src/guidance/*.cpp ${STANDOFF_ROOT}/src/policies/*.cpp
      ${STANDOFF_ROOT}/src/scenario.cpp ${STANDOFF_ROOT}/src/simulation.cpp
-     ${STANDOFF_ROOT}/src/io/scenario_file.cpp)
+     ${STANDOFF_ROOT}/src/io/scenario_file.cpp
+     ${STANDOFF_ROOT}/src/terrain/elevation_grid.cpp)
 file(READ ${STANDOFF_ROOT}/CMakeLists.txt STANDOFF_TOP_LEVEL)
 string(REGEX MATCH "project\\(standoff VERSION ([0-9.]+)" _ "${STANDOFF_TOP_LEVEL}")
 set(PROJECT_VERSION ${CMAKE_MATCH_1})
 configure_file(${STANDOFF_ROOT}/cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/standoff/version.hpp @ONLY)
 
-add_executable(standoff_wasm ${STANDOFF_WEB_LIBRARY_SOURCES} src/bindings.cpp)
+# geodesy_unavailable.cpp: the site's frame (GeographicLib) and the elevation loader (GDAL) are
+# not compiled to WebAssembly; a [site] or [terrain] gets NotYetError there.
+add_executable(standoff_wasm ${STANDOFF_WEB_LIBRARY_SOURCES} src/bindings.cpp
+               src/geodesy_unavailable.cpp)
 set_target_properties(standoff_wasm PROPERTIES OUTPUT_NAME standoff SUFFIX ".js")
 target_include_directories(standoff_wasm PRIVATE ${STANDOFF_ROOT}/include ${PROJECT_BINARY_DIR}/include)
 # After the project's own headers, so that emscripten's sysroot is not shadowed by /usr/include's

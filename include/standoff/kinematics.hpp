@@ -11,6 +11,11 @@ struct AircraftLimits {
   double turn_rate_limit_radps = 0.2;  // ω_max > 0: |u₂| ≤ ω_max
 };
 
+// What an aircraft's altitude_m is measured from ([[aircraft]] altitude_reference): the
+// reference plane (with a [site], the site's vertical reference), or the terrain below the
+// aircraft (terrain following; needs [terrain]).
+enum class AltitudeReference { site, terrain };
+
 // Initial state and limits of one aircraft, as a scenario file gives them.
 struct AircraftSpec {
   Eigen::Vector2d position_m{0.0, 0.0};
@@ -18,6 +23,7 @@ struct AircraftSpec {
   AircraftLimits limits;
   double nominal_speed_mps = 20.0;  // u_nom of Eq. 9
   double altitude_m = 0.0;          // constant flight altitude above the reference plane, >= 0
+  AltitudeReference altitude_reference = AltitudeReference::site;  // terrain: above the ground
 };
 
 struct AircraftState {

@@ -8,11 +8,13 @@
 #include <string>
 #include <vector>
 
+#include "standoff/geodesy/site.hpp"
 #include "standoff/information/fisher.hpp"
 #include "standoff/information/nuisance.hpp"
 #include "standoff/kinematics.hpp"
 #include "standoff/policies/policy.hpp"
 #include "standoff/sensing/sensor_model.hpp"
+#include "standoff/terrain/elevation.hpp"
 
 namespace standoff {
 
@@ -30,6 +32,9 @@ struct TargetOptions {
   Eigen::Vector2d position_m{0.0, 0.0};
   Eigen::Vector2d velocity_mps{10.0, 0.0};  // zero for a static target
   double altitude_m = 0.0;                  // height of the target above the reference plane
+  // [target] on_ground: the target's height is the terrain's below it at every epoch (needs
+  // [terrain]; altitude_m is then unused).
+  bool on_ground = false;
 };
 
 // The [estimation] section: the target model the bound is computed for, its prior and process
@@ -79,6 +84,21 @@ struct Scenario {
   // <channel>_bias_sigma_*) and navigation errors ([[aircraft]] navigation_sigma_m). Empty (the
   // default): the paper's ideal team, and every output is the noise-only bound.
   NuisanceModel nuisance;
+  // [site]: the geodetic origin of the local east-north-up frame (x east, y north). Unset: a
+  // flat plane with no place on the Earth (every output as before).
+  std::optional<Site> site;
+  // [terrain]: the elevation raster and its grid in the site's frame (needs the site). With it,
+  // every aircraft's line of sight to the target is tested at every epoch (ViewLoss::terrain).
+  std::optional<TerrainOptions> terrain;
+
+  // The loaded elevation grid, or nullptr without [terrain].
+  const ElevationGrid* elevation() const {
+    return terrain && terrain->grid ? terrain->grid.get() : nullptr;
+  }
+  // The part of the local frame a run of this scenario needs elevations for: the box of the
+  // target's path and the aircraft's starts, widened by the standoff and by twice the widest
+  // turn (u_max / ω_max) of any aircraft, plus 10 %.
+  LocalArea terrain_area() const;
 
   // Throws InputError naming the field ("aircraft[2].speed_limits_mps", "policy.standoff_m", ...),
   // or InfeasibleError when the target (relative to the wind) outruns an aircraft.

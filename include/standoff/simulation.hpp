@@ -9,6 +9,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "standoff/information/filter.hpp"
@@ -30,7 +31,9 @@ struct Visibility {
   Eigen::VectorXi in_view;                      // per aircraft: epochs in view (range and FoR)
   Eigen::VectorXi beyond_max_range;             // per aircraft: epochs lost to sensor.max_range_m
   Eigen::VectorXi outside_field_of_regard;      // per aircraft: epochs lost to the field of regard
+  Eigen::VectorXi occluded_by_terrain;          // per aircraft: epochs the terrain hid the target
   double detection_probability = 1.0;           // the sensor's P_d
+  bool terrain = false;  // the scenario has [terrain] (run.json then lists occluded epochs)
 
   int aircraft() const { return static_cast<int>(in_view.size()); }
   // in_view / K: the fraction of epochs the target was in view (0 when K = 0).
@@ -71,11 +74,21 @@ struct Trajectory {
   Eigen::VectorXd gamma_rad;  // wrap(θ₂ − θ₁) in (−π, π]; empty unless 2 aircraft
   Eigen::VectorXd aircraft_altitude_m;  // per aircraft (constant)
   double target_altitude_m = 0.0;
+  // With [terrain]: the heights of every row (a terrain-following aircraft, a target on the
+  // ground) and whether the terrain blocked each aircraft's line of sight (rows × aircraft);
+  // empty otherwise, and then the constant altitudes above hold.
+  Eigen::MatrixXd terrain_aircraft_height_m;
+  Eigen::VectorXd terrain_target_height_m;
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> occluded;
+  std::optional<Site> site;  // the scenario's [site] (trajectory.csv then has latitudes)
 
   int rows() const { return static_cast<int>(time_s.size()); }
   int aircraft() const { return static_cast<int>(x_m.cols()); }
-  // Height of aircraft i above the target, Δh_i = h_i − h_t.
+  // Height of aircraft i above the target, Δh_i = h_i − h_t (without terrain: every row's).
   double height_m(int aircraft) const;
+  // Δh of aircraft i at row k (the terrain's heights when the scenario has them).
+  double height_m(int row, int aircraft) const;
+  bool has_terrain() const { return occluded.size() != 0; }
   // √(r² + Δh²) per row and aircraft.
   Eigen::MatrixXd slant_range_m() const;
   // Sensing geometry of epochs k = 1..steps (row 0, the initial state, is not sensed), with the
@@ -117,6 +130,11 @@ class Simulation {
   // That ground velocity of aircraft i at the current row, m/s.
   Eigen::Vector2d ground_velocity_mps(int aircraft) const;
   const Eigen::Vector2d& target_velocity_mps() const { return context_.target_velocity_mps; }
+  // Heights at the current row: aircraft i's (altitude_m, above the ground below it when it
+  // follows the terrain) and the target's (the ground's when on_ground, else its altitude_m).
+  // A terrain query outside the loaded grid throws InputError naming terrain.elevation_file.
+  double aircraft_height_m(int aircraft) const;
+  double target_height_m() const;
   // The information filter inside the loop (J_k of rows 1..k), or nullptr when the policy does
   // not depend on the sensor.
   const InformationFilter* information() const { return filter_.get(); }
@@ -145,7 +163,9 @@ class Simulation {
 
  private:
   void compute_row();
+  double ground_m(const Eigen::Vector2d& position_m, std::string_view who) const;
   Scenario scenario_;
+  const ElevationGrid* terrain_ = nullptr;
   std::unique_ptr<Policy> policy_;
   std::unique_ptr<InformationFilter> filter_;
   std::vector<AircraftState> states_;

@@ -33,4 +33,5 @@
 #include "standoff/studies/recommend.hpp"
 #include "standoff/studies/sweep.hpp"
 #include "standoff/studies/sweep_spec.hpp"
+#include "standoff/terrain/elevation.hpp"
 #include "standoff/version.hpp"

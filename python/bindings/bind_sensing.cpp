@@ -93,7 +93,9 @@ void bind_sensing(py::module_& module) {
       .def_readwrite("bearing_rad", &SensingPose::bearing_rad)
       .def_readwrite("height_m", &SensingPose::height_m)
       .def_readwrite("heading_rad", &SensingPose::heading_rad)
-      .def_readwrite("relative_velocity_mps", &SensingPose::relative_velocity_mps);
+      .def_readwrite("relative_velocity_mps", &SensingPose::relative_velocity_mps)
+      .def_readwrite("occluded", &SensingPose::occluded,
+                     "True when the terrain blocks the line of sight: not measured");
   module.def("measure", &measure, py::arg("pose"),
              "h = [slant range (m), bearing (rad), elevation (rad), range rate (m/s)] of one "
              "aircraft: one entry per measurement_channels() entry, in that order.");

@@ -146,6 +146,16 @@ def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, An
         x, y = traj[f"x{i + 1}_m"], traj[f"y{i + 1}_m"]
         ax_map.plot(x, y, color=colours[i], lw=1.0, label=f"aircraft {i + 1}")
         ax_map.plot(x[0], y[0], "o", color=colours[i], ms=5)
+        # With [terrain]: where the ground hid the target from this aircraft (occluded{i}).
+        column = f"occluded{i + 1}"
+        if column in traj:
+            hidden = np.asarray(traj[column], dtype=float) > 0.5
+            if hidden.any():
+                ax_map.plot(np.asarray(x)[hidden], np.asarray(y)[hidden], ".", color="#555555",
+                            ms=2.5, zorder=3,
+                            label="target behind the terrain" if i == 0 or not any(
+                                np.asarray(traj[f"occluded{j + 1}"], dtype=float).max() > 0.5
+                                for j in range(i)) else None)
     tx, ty = traj["target_x_m"], traj["target_y_m"]
     ax_map.plot(tx, ty, color=_TARGET, lw=2.0, label="target path")
     ax_map.plot(tx[0], ty[0], "x", color=_TARGET, ms=8, mew=2, label="target at t = 0")

@@ -53,6 +53,12 @@ EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario) {
     problem.aircraft_altitude_m(i) = scenario.aircraft[static_cast<std::size_t>(i)].altitude_m;
   problem.target_altitude_m = scenario.target.altitude_m;
   fill_problem(scenario, problem);
+  if (scenario.terrain) {
+    throw NotYetError(
+        "terrain.elevation_file: a Monte Carlo study whose runs fly their own closed loop "
+        "(process noise, or a policy planning on the estimate) over terrain; the study of the "
+        "nominal trajectory (no process noise, knowledge = \"truth\") is built");
+  }
   if (!problem.closed_loop()) {
     throw InputError("scenario", "without process noise or an estimate-planning policy",
                      "needs its nominal trajectory (EstimationProblem::from_scenario(scenario, "
@@ -79,7 +85,20 @@ EstimationProblem EstimationProblem::from_scenario(const Scenario& scenario,
   }
   problem.aircraft_altitude_m = trajectory.aircraft_altitude_m;
   problem.target_altitude_m = trajectory.target_altitude_m;
+  if (trajectory.has_terrain()) {
+    problem.occluded = trajectory.occluded.bottomRows(epochs);
+    problem.terrain_height_m.resize(epochs, problem.aircraft);
+    for (int k = 1; k <= epochs; ++k) {
+      for (int i = 0; i < problem.aircraft; ++i) problem.terrain_height_m(k - 1, i) = trajectory.height_m(k, i);
+    }
+  }
   fill_problem(scenario, problem);
+  if (trajectory.has_terrain() && problem.closed_loop()) {
+    throw NotYetError(
+        "terrain.elevation_file: a Monte Carlo study whose runs fly their own closed loop "
+        "(process noise, or a policy planning on the estimate) over terrain; the study of the "
+        "nominal trajectory (no process noise, knowledge = \"truth\") is built");
+  }
   return problem;
 }
 
@@ -134,8 +153,9 @@ void fill_problem(const Scenario& scenario, EstimationProblem& problem) {
         SensingPose pose;
         pose.range_m = offset.norm();
         pose.bearing_rad = std::atan2(offset.y(), offset.x());
-        pose.height_m = problem.aircraft_altitude_m(i) - problem.target_altitude_m;
+        pose.height_m = problem.height_m(k, i);
         pose.heading_rad = problem.aircraft_heading_rad(k - 1, i);
+        pose.occluded = problem.occluded_at(k, i);
         EstimationProblem::NominalView& view =
             problem.nominal_view[static_cast<std::size_t>(k - 1) * problem.aircraft + i];
         view.slant_range_m = slant_range_m(pose);
@@ -309,7 +329,7 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
       observation.aircraft = i;
       observation.aircraft_position_m << problem_.aircraft_x_m(k - 1, i),
           problem_.aircraft_y_m(k - 1, i);
-      observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
+      observation.height_m = problem_.height_m(k, i);
       if (plugin_channels_) {
         observation.aircraft_velocity_mps << problem_.aircraft_vx_mps(k - 1, i),
             problem_.aircraft_vy_mps(k - 1, i);
@@ -347,7 +367,7 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     Observation observation;
     observation.aircraft = i;
     observation.aircraft_position_m = aircraft_position_m(k, i);
-    observation.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
+    observation.height_m = problem_.height_m(k, i);
     if (plugin_channels_) observation.aircraft_velocity_mps = aircraft_velocity_mps(k, i);
     // The sensor measures from the true position p = p̂ − e (e = 0 without nuisance).
     const Eigen::Vector3d& error = navigation_[static_cast<std::size_t>(i)];
@@ -360,6 +380,7 @@ void MeasurementSimulator::advance(int k, std::vector<Observation>& out) {
     pose.bearing_rad = std::atan2(d.y(), d.x());
     pose.height_m = true_height;
     pose.heading_rad = aircraft_heading_rad(k, i);
+    pose.occluded = problem_.occluded_at(k, i);
     const double slant = slant_range_m(pose);
     const double detection = uniform();
     std::array<double, channel_count> noise{};
@@ -411,8 +432,9 @@ Eigen::Matrix2d MeasurementSimulator::truth_information(int k) const {
     SensingPose pose;
     pose.range_m = d.norm();
     pose.bearing_rad = std::atan2(d.y(), d.x());
-    pose.height_m = problem_.aircraft_altitude_m(i) - problem_.target_altitude_m;
+    pose.height_m = problem_.height_m(k, i);
     pose.heading_rad = aircraft_heading_rad(k, i);
+    pose.occluded = problem_.occluded_at(k, i);
     if (pose.range_m > 0.0) information += measurement_information(problem_.sensor, pose);
   }
   return information;

@@ -132,6 +132,7 @@ SensingPose SensingGeometry::pose(int row, int aircraft) const {
   pose.bearing_rad = bearing_rad(row, aircraft);
   if (has_heights()) pose.height_m = height_m(row, aircraft);
   if (has_headings()) pose.heading_rad = heading_rad(row, aircraft);
+  if (occluded.size() != 0) pose.occluded = occluded(row, aircraft);
   if (has_velocities()) {
     pose.relative_velocity_mps << relative_velocity_x_mps(row, aircraft),
         relative_velocity_y_mps(row, aircraft);
@@ -150,6 +151,11 @@ void SensingGeometry::validate() const {
   same_shape(bearing_rad, "geometry.bearing_rad");
   if (has_heights()) same_shape(height_m, "geometry.height_m");
   if (has_headings()) same_shape(heading_rad, "geometry.heading_rad");
+  if (occluded.size() != 0 &&
+      (occluded.rows() != range_m.rows() || occluded.cols() != range_m.cols())) {
+    throw InputError("geometry.occluded", fmt::format("{}x{}", occluded.rows(), occluded.cols()),
+                     fmt::format("must have the shape of geometry.range_m ({})", shape_of(range_m)));
+  }
   if (has_velocities() || relative_velocity_y_mps.size() != 0) {
     same_shape(relative_velocity_x_mps, "geometry.relative_velocity_x_mps");
     same_shape(relative_velocity_y_mps, "geometry.relative_velocity_y_mps");

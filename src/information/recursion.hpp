@@ -111,7 +111,8 @@ inline EpochChannels planar_epoch_channels(const SensingGeometry& geometry, int 
 
 // Whether the geometry and the limits reduce to the paper's planar, unlimited case.
 inline bool is_planar_unlimited(const SensingGeometry& geometry, const SensorLimits& limits) {
-  return limits.unlimited() && (!geometry.has_heights() || geometry.height_m.isZero(0.0));
+  return limits.unlimited() && (!geometry.has_heights() || geometry.height_m.isZero(0.0)) &&
+         !geometry.has_occlusion();
 }
 
 inline EpochChannels epoch_channels(const SensingGeometry& geometry, const SensorLimits& limits,
@@ -131,7 +132,7 @@ inline EpochChannels epoch_channels(const SensingGeometry& geometry, const Senso
 // the same arithmetic as epoch_channels() for the same epoch.
 inline EpochChannels pose_channels(const SensorLimits& limits, std::span<const SensingPose> poses) {
   bool planar = limits.unlimited();
-  for (const SensingPose& pose : poses) planar = planar && pose.height_m == 0.0;
+  for (const SensingPose& pose : poses) planar = planar && pose.height_m == 0.0 && !pose.occluded;
   if (planar) {
     const int count = static_cast<int>(poses.size());
     return planar_channels(

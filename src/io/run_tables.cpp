@@ -7,6 +7,7 @@
 #include <numbers>
 
 #include "standoff/error.hpp"
+#include "standoff/geodesy/site.hpp"
 #include "standoff/policies/policy.hpp"
 
 namespace standoff {
@@ -38,6 +39,35 @@ Table trajectory_table(const Trajectory& trajectory, const SensorLimits& limits)
   for (int i = 0; i < trajectory.aircraft(); ++i) {
     table.add(fmt::format("slant_range{}_m", i + 1), to_number_column(slant.col(i)))
         .add(fmt::format("measured{}", i + 1), to_number_column(measured.col(i).cast<double>()));
+  }
+  if (trajectory.site) {
+    // Geodetic positions (geodesy/site.hpp, geodetic_of_local()), shortest round-trip digits.
+    const LocalFrame frame(*trajectory.site);
+    const auto geodetic = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& y,
+                              std::string_view latitude, std::string_view longitude) {
+      std::vector<double> lat(static_cast<std::size_t>(rows)), lon(lat.size());
+      for (int row = 0; row < rows; ++row) {
+        const GeodeticPosition g = geodetic_of_local(frame, x(row), y(row), 0.0);
+        lat[static_cast<std::size_t>(row)] = g.latitude_deg;
+        lon[static_cast<std::size_t>(row)] = g.longitude_deg;
+      }
+      table.add(std::string(latitude), lat).add(std::string(longitude), lon);
+    };
+    for (int i = 0; i < trajectory.aircraft(); ++i) {
+      geodetic(trajectory.x_m.col(i), trajectory.y_m.col(i), fmt::format("lat{}_deg", i + 1),
+               fmt::format("lon{}_deg", i + 1));
+    }
+    geodetic(trajectory.target_x_m, trajectory.target_y_m, "target_lat_deg", "target_lon_deg");
+  }
+  if (trajectory.has_terrain()) {
+    for (int i = 0; i < trajectory.aircraft(); ++i) {
+      table
+          .add(fmt::format("height{}_m", i + 1),
+               to_number_column(trajectory.terrain_aircraft_height_m.col(i)))
+          .add(fmt::format("occluded{}", i + 1),
+               to_number_column(trajectory.occluded.col(i).cast<double>()));
+    }
+    table.add("target_height_m", to_number_column(trajectory.terrain_target_height_m));
   }
   return table;
 }
@@ -101,6 +131,12 @@ nlohmann::json visibility_json(const Visibility& visibility) {
                         {"beyond_max_range_epochs", visibility.beyond_max_range(i)},
                         {"outside_field_of_regard_epochs", visibility.outside_field_of_regard(i)},
                         {"expected_measured_epochs", visibility.expected_measured_epochs(i)}});
+  }
+  if (visibility.terrain) {
+    for (int i = 0; i < visibility.aircraft(); ++i) {
+      aircraft[static_cast<std::size_t>(i)]["occluded_by_terrain_epochs"] =
+          visibility.occluded_by_terrain(i);
+    }
   }
   return {{"epochs", visibility.epochs},
           {"detection_probability", visibility.detection_probability},

@@ -24,6 +24,8 @@
 #include <vector>
 
 #include "standoff/error.hpp"
+#include "standoff/geodesy/site.hpp"
+#include "standoff/terrain/elevation.hpp"
 #include "standoff/policies/registry.hpp"
 #include "standoff/sensing/channels.hpp"
 
@@ -172,16 +174,20 @@ std::string key_list(std::span<const std::string_view> keys) {
 
 // ---- the reader -------------------------------------------------------------------------------
 
-constexpr std::array<std::string_view, 7> section_keys{"time",   "target", "wind",      "aircraft",
-                                                       "policy", "sensor", "estimation"};
+constexpr std::array<std::string_view, 9> section_keys{
+    "time", "target", "wind", "aircraft", "policy", "sensor", "estimation", "site", "terrain"};
+constexpr std::array<std::string_view, 3> site_keys{"latitude_deg", "longitude_deg", "height_m"};
+constexpr std::array<std::string_view, 2> geodetic_keys{"latitude_deg", "longitude_deg"};
+constexpr std::array<std::string_view, 1> terrain_keys{"elevation_file"};
+constexpr std::array<std::string_view, 2> altitude_reference_names{"site", "terrain"};
 constexpr std::array<std::string_view, 2> time_keys{"step_s", "steps"};
-constexpr std::array<std::string_view, 5> target_keys{"position_m", "velocity_mps", "speed_mps",
-                                                      "course_deg", "altitude_m"};
+constexpr std::array<std::string_view, 6> target_keys{"position_m", "velocity_mps", "speed_mps",
+                                                      "course_deg", "altitude_m", "on_ground"};
 constexpr std::array<std::string_view, 3> wind_keys{"velocity_mps", "speed_mps", "from_deg"};
-constexpr std::array<std::string_view, 9> aircraft_keys{
+constexpr std::array<std::string_view, 10> aircraft_keys{
     "position_m",   "heading_rad", "speed_limits_mps",   "nominal_speed_mps",
     "turn_rate_limit_radps", "altitude_m", "start", "navigation_sigma_m",
-    "navigation_correlation_time_s"};
+    "navigation_correlation_time_s", "altitude_reference"};
 constexpr std::array<std::string_view, 2> start_keys{"on_orbit", "polar_angle_deg"};
 // The keys every policy shares; a policy's own keys are its definition's (policies/registry.hpp).
 constexpr std::array<std::string_view, 5> shared_policy_keys{
@@ -259,6 +265,19 @@ class Reader {
     check_keys(root, "", section_keys);
 
     Scenario scenario;
+    // The site first: positions given as latitude and longitude need its frame.
+    frame_.reset();
+    if (const json* site = optional_section(root, "site")) {
+      scenario.site = read_site(*site);
+      try {
+        frame_.emplace(*scenario.site);
+      } catch (const InputError& error) {
+        throw InputError(locate(error.what()));
+      }
+    }
+    if (const json* terrain = optional_section(root, "terrain")) {
+      scenario.terrain = read_terrain(*terrain);
+    }
     read_time(require_section(root, "time", "step_s, steps"), scenario.time);
     read_target(require_section(root, "target", "position_m, velocity_mps"), scenario.target);
     if (const json* wind = optional_section(root, "wind")) {
@@ -277,6 +296,11 @@ class Reader {
     try {
       resolve_on_orbit_starts(scenario);
       scenario.validate();
+      // The elevation grid over the area the run needs, once (terrain/elevation.hpp).
+      if (scenario.terrain) {
+        scenario.terrain->grid = std::make_shared<const ElevationGrid>(
+            load_elevation(scenario.terrain->path, *frame_, scenario.terrain_area()));
+      }
     } catch (const InputError& error) {
       throw InputError(locate(error.what()));
     } catch (const InfeasibleError& error) {
@@ -436,6 +460,70 @@ class Reader {
   }
 
   // ---- sections
+  Site read_site(const json& section) const {
+    check_keys(section, "site", site_keys);
+    Site site;
+    site.latitude_deg =
+        number(require(section, "site", "latitude_deg", "geodetic latitude of the origin, degrees"),
+               "site.latitude_deg", "geodetic latitude in degrees, [-90, 90]");
+    site.longitude_deg = number(
+        require(section, "site", "longitude_deg", "longitude of the origin, degrees east"),
+        "site.longitude_deg", "longitude in degrees east");
+    if (const json* height = find(section, "height_m")) {
+      site.height_m = number(*height, "site.height_m", "height of the origin in metres");
+    }
+    return site;
+  }
+
+  TerrainOptions read_terrain(const json& section) const {
+    check_keys(section, "terrain", terrain_keys);
+    TerrainOptions terrain;
+    terrain.elevation_file =
+        text(require(section, "terrain", "elevation_file",
+                     "path of an elevation raster GDAL reads (GeoTIFF, SRTM .hgt, DTED), "
+                     "relative to the scenario file"),
+             "terrain.elevation_file", "a path");
+    // Relative to the scenario file's folder (the working folder for text with no file).
+    const std::filesystem::path given(terrain.elevation_file);
+    terrain.path = given.is_absolute()
+                       ? given
+                       : (std::filesystem::path(source_name_).parent_path() / given).lexically_normal();
+    return terrain;
+  }
+
+  // A position: [x, y] in metres, or { latitude_deg, longitude_deg } with a [site].
+  Eigen::Vector2d position(const json& value, std::string_view field, std::string_view what) const {
+    if (!value.is_object()) return vector2(value, field, what);
+    if (!frame_) {
+      fail(field, describe(value),
+           "a position given as { latitude_deg, longitude_deg } needs a [site] (latitude_deg, "
+           "longitude_deg, height_m: the origin of the local frame); or give [x, y] in metres");
+    }
+    const std::string path(field);
+    check_keys(value, path, geodetic_keys);
+    const double latitude = number(require(value, path, "latitude_deg", "geodetic latitude, degrees"),
+                                   join(path, "latitude_deg"), "degrees");
+    const double longitude = number(require(value, path, "longitude_deg", "longitude, degrees east"),
+                                    join(path, "longitude_deg"), "degrees");
+    if (!(std::isfinite(latitude) && std::abs(latitude) <= 90.0)) {
+      fail(join(path, "latitude_deg"), format_value(latitude),
+           "must be a geodetic latitude in [-90, 90] degrees");
+    }
+    if (!std::isfinite(longitude)) {
+      fail(join(path, "longitude_deg"), format_value(longitude),
+           "must be a finite longitude in degrees east");
+    }
+    return local_of_geodetic(*frame_, latitude, longitude);
+  }
+
+  bool boolean(const json& value, std::string_view field, std::string_view what) const {
+    if (!value.is_boolean()) {
+      fail(field, describe(value), fmt::format("must be true or false ({}), not {}", what,
+                                               type_name(value)));
+    }
+    return value.get<bool>();
+  }
+
   void read_time(const json& section, TimeOptions& time) const {
     check_keys(section, "time", time_keys);
     time.step_s = number(require(section, "time", "step_s", "sample time T_s in seconds, > 0"),
@@ -466,13 +554,23 @@ class Reader {
 
   void read_target(const json& section, TargetOptions& target) const {
     check_keys(section, "target", target_keys);
-    target.position_m = vector2(
-        require(section, "target", "position_m", "initial target position [x, y] in metres"),
+    target.position_m = position(
+        require(section, "target", "position_m",
+                "initial target position [x, y] in metres, or { latitude_deg, longitude_deg } "
+                "with a [site]"),
         "target.position_m", "[x, y] in metres");
     target.velocity_mps = read_target_velocity(section);
     if (const json* altitude = find(section, "altitude_m")) {
       target.altitude_m = number(*altitude, "target.altitude_m",
                                  "target altitude in metres above the reference plane, >= 0");
+    }
+    if (const json* ground = find(section, "on_ground")) {
+      target.on_ground = boolean(*ground, "target.on_ground",
+                                 "true: the target's height is the terrain's ([terrain])");
+      if (target.on_ground && find(section, "altitude_m") != nullptr) {
+        fail("target.altitude_m", describe(*find(section, "altitude_m")),
+             "give target.altitude_m or target.on_ground = true, not both");
+      }
     }
   }
 
@@ -557,7 +655,7 @@ class Reader {
       if (const json* start = find(table, "start")) {
         on_orbit_.emplace_back(index, read_start(*start, table, path));
       } else {
-        spec.position_m = vector2(require(table, path, "position_m",
+        spec.position_m = position(require(table, path, "position_m",
                                           "initial position [x, y] in m; or start = { on_orbit = "
                                           "true, polar_angle_deg = ... }"),
                                   join(path, "position_m"), "[x, y] in metres");
@@ -594,6 +692,20 @@ class Reader {
       if (const json* altitude = find(table, "altitude_m")) {
         spec.altitude_m = number(*altitude, join(path, "altitude_m"),
                                  "flight altitude in metres above the reference plane, >= 0");
+      }
+      if (const json* reference = find(table, "altitude_reference")) {
+        const std::string field = join(path, "altitude_reference");
+        const std::string name = text(*reference, field, "\"site\" or \"terrain\"");
+        if (name == "terrain") {
+          spec.altitude_reference = AltitudeReference::terrain;
+        } else if (name != "site") {
+          const std::string suggestion = closest_name(name, altitude_reference_names);
+          fail(field, describe(*reference),
+               fmt::format("must be \"site\" (altitude_m in the site's vertical reference) or "
+                           "\"terrain\" (altitude_m above the ground below the aircraft){}",
+                           suggestion.empty() ? "" : fmt::format("; did you mean \"{}\"?",
+                                                                 suggestion)));
+        }
       }
       aircraft.push_back(spec);
       read_navigation(table, path, index, navigation);
@@ -1024,6 +1136,7 @@ class Reader {
 
   std::string source_name_;
   const LocationMap* locations_;
+  std::optional<LocalFrame> frame_;  // the [site]'s frame while reading
   // Filled while reading (read_* are const readers of the tree; these are their side results).
   mutable std::vector<std::string> warnings_;
   mutable std::vector<std::pair<std::size_t, double>>
@@ -1195,6 +1308,9 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
         {"turn_rate_limit_radps", spec.limits.turn_rate_limit_radps},
         {"altitude_m", spec.altitude_m},
     });
+    if (spec.altitude_reference == AltitudeReference::terrain) {
+      aircraft.back()["altitude_reference"] = "terrain";
+    }
     // The navigation error only when the scenario has one (absent = none = the paper's team).
     if (i < navigation.size() && navigation[i].active()) {
       aircraft.back()["navigation_sigma_m"] =
@@ -1268,7 +1384,7 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
   }
   const json options = resolve_policy_options(scenario.policy);
   for (const auto& item : options.items()) policy_json[item.key()] = item.value();
-  return {
+  json tree = {
       {"time", {{"step_s", scenario.time.step_s}, {"steps", scenario.time.steps}}},
       {"target",
        {{"position_m", vector_json(scenario.target.position_m)},
@@ -1280,6 +1396,24 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
       {"sensor", sensor_json},
       {"estimation", estimation_json},
   };
+  // The geodetic keys only when given, so that a scenario without them writes what it always did.
+  if (scenario.target.on_ground) {
+    tree["target"].erase("altitude_m");
+    tree["target"]["on_ground"] = true;
+  }
+  if (scenario.site) {
+    tree["site"] = {{"latitude_deg", scenario.site->latitude_deg},
+                    {"longitude_deg", scenario.site->longitude_deg},
+                    {"height_m", scenario.site->height_m}};
+  }
+  if (scenario.terrain) {
+    // Absolute, so that the record reads back from any folder (run.json, recommended.toml).
+    std::error_code error;
+    const std::filesystem::path absolute = std::filesystem::absolute(scenario.terrain->path, error);
+    tree["terrain"] = {
+        {"elevation_file", (error ? scenario.terrain->path : absolute).lexically_normal().string()}};
+  }
+  return tree;
 }
 
 namespace {
@@ -1343,7 +1477,7 @@ std::string scenario_tree_to_toml(const nlohmann::json& tree, std::string_view h
   const auto present = [&](const char* section) {
     return tree.contains(section) && !tree[section].is_null();
   };
-  for (const char* section : {"time", "target", "wind"}) {
+  for (const char* section : {"site", "terrain", "time", "target", "wind"}) {
     if (present(section)) write_toml_table(text, fmt::format("[{}]", section), tree[section]);
   }
   if (present("aircraft")) {

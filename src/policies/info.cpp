@@ -236,7 +236,9 @@ class InfoPolicy final : public Policy {
     const AircraftSpec& spec = context.aircraft[static_cast<std::size_t>(index)];
     const AircraftLimits& limits = spec.limits;
     const SensorModel& sensor = *context.sensor;
-    const bool limited = !sensor.limits.unlimited();
+    // The terrain hides the target like a limit: the prediction tests each step's line of sight.
+    const ElevationGrid* terrain = context.terrain;
+    const bool limited = !sensor.limits.unlimited() || terrain != nullptr;
     const std::array<double, channel_count> weights = sensor.weights();
     const Eigen::Vector2d drift = target_velocity_ - context.wind_velocity_mps;
     const double height_m = spec.altitude_m - context.target_altitude_m;
@@ -281,6 +283,7 @@ class InfoPolicy final : public Policy {
           pose.bearing_rad = std::atan2(relative.y(), relative.x());
           pose.height_m = height_m;
           pose.heading_rad = predicted.heading_rad;
+          if (terrain != nullptr) predict_terrain(*terrain, spec, context, predicted, target_after, pose);
           candidate.min_range_m = std::min(candidate.min_range_m, clearance_m(relative));
           if (limited && !in_view(sensor.limits, pose)) ++candidate.hidden_epochs;
           // Σ_c w_c U_c (measurement_information() without re-validating the sensor each call).
@@ -305,6 +308,29 @@ class InfoPolicy final : public Policy {
   }
 
   int total_steps() const { return horizon_steps_; }
+
+  // The heights and the line of sight of a predicted step over the terrain (as
+  // Simulation::pose() computes them for the flown step). A prediction off the loaded grid counts
+  // as hidden: the flown run would stop there with an error.
+  static void predict_terrain(const ElevationGrid& terrain, const AircraftSpec& spec,
+                              const PolicyContext& context, const AircraftState& predicted,
+                              const Eigen::Vector2d& target_m, SensingPose& pose) {
+    const double aircraft_ground_m = terrain.height_m(predicted.position_m.x(), predicted.position_m.y());
+    const double target_ground_m = terrain.height_m(target_m.x(), target_m.y());
+    if (std::isnan(aircraft_ground_m) || std::isnan(target_ground_m)) {
+      pose.occluded = true;
+      return;
+    }
+    const double sensor_height_m =
+        spec.altitude_m +
+        (spec.altitude_reference == AltitudeReference::terrain ? aircraft_ground_m : 0.0);
+    const double target_height_m =
+        context.target_on_ground ? target_ground_m : context.target_altitude_m;
+    pose.height_m = sensor_height_m - target_height_m;
+    pose.occluded = !terrain.line_of_sight(
+        {predicted.position_m.x(), predicted.position_m.y(), sensor_height_m},
+        {target_m.x(), target_m.y(), target_height_m});
+  }
 
   // The range the constraint sees: the range itself, or with an estimate the range less
   // estimate_margin_sigmas standard deviations of the estimate (at the next row) along the line

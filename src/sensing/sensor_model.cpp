@@ -190,6 +190,7 @@ ViewLoss view_loss(const SensorLimits& limits, const SensingPose& pose) {
       if (offset > width) return ViewLoss::field_of_regard;
     }
   }
+  if (pose.occluded) return ViewLoss::terrain;
   return ViewLoss::none;
 }
 

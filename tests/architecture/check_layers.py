@@ -18,6 +18,7 @@ LAYERS = {
     "error": 0, "version": 0, "parallel": 0,
     "kinematics": 1, "sensing": 1,
     "geodesy": 1,  # the site and its local east-north-up frame (GeographicLib)
+    "terrain": 1,  # the elevation grid, line of sight, GDAL's loader (on geodesy)
     "information": 2,
     "guidance": 3,
     "policies": 4,

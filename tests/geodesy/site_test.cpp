@@ -58,5 +58,32 @@ TEST(Site, RefusesALatitudeBeyondThePoles) {
   }
 }
 
+// The plane's horizontal positions: geodetic_of_local() inverts local_of_geodetic() (to the
+// 1e-7 m it converges to), its height is the one given, and a point's latitude/longitude is
+// that of the ENU point at the site's height (so its ENU up there is the surface's, which
+// lies −ρ²/(2R) below the tangent plane to first order).
+TEST(LocalPlane, GeodeticOfLocalInvertsLocalOfGeodeticFarFromTheSite) {
+  for (const Site site : {Site{0.0, 0.0, 0.0}, Site{60.0, 25.0, 150.0}, Site{-16.5, 179.995, 20.0}}) {
+    const LocalFrame frame(site);
+    for (const Eigen::Vector2d& point : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(1500.0, -800.0),
+                                        Eigen::Vector2d(-40000.0, 25000.0),
+                                        Eigen::Vector2d(90000.0, 120000.0)}) {
+      const GeodeticPosition g = geodetic_of_local(frame, point.x(), point.y(), 432.0);
+      EXPECT_EQ(g.height_m, 432.0);
+      const Eigen::Vector2d back = local_of_geodetic(frame, g.latitude_deg, g.longitude_deg);
+      EXPECT_LT((back - point).norm(), 2e-7) << point.transpose();
+      const Eigen::Vector3d enu =
+          frame.to_local({g.latitude_deg, g.longitude_deg, site.height_m});
+      const double rho = point.norm();
+      // The surface's drop below the tangent plane: ρ²/(2R) within 1 % (R between the WGS-84
+      // radii of curvature, 6.33e6 to 6.40e6 m).
+      if (rho > 0.0) {
+        EXPECT_GT(-enu.z(), rho * rho / (2.0 * 6.40e6) * 0.99);
+        EXPECT_LT(-enu.z(), rho * rho / (2.0 * 6.33e6) * 1.01);
+      }
+    }
+  }
+}
+
 }  // namespace
 }  // namespace standoff

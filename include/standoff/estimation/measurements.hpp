@@ -78,6 +78,20 @@ struct EstimationProblem {
   Eigen::MatrixXd aircraft_vx_mps, aircraft_vy_mps;  // ground velocity (Trajectory's)
   Eigen::VectorXd aircraft_altitude_m;
   double target_altitude_m = 0.0;
+  // With [terrain]: Δh = h_aircraft − h_target of every epoch (a terrain-following aircraft, a
+  // target on the ground) and whether the terrain blocked the line of sight, rows as above, from
+  // the nominal trajectory; empty without terrain. The truth of every run is the nominal one
+  // (a closed loop over terrain is refused), so these are every run's.
+  Eigen::MatrixXd terrain_height_m;
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> occluded;
+  // Δh of aircraft i at epoch k (1-based) and whether the terrain hid the target from it.
+  double height_m(int epoch, int aircraft_index) const {
+    return terrain_height_m.size() != 0 ? terrain_height_m(epoch - 1, aircraft_index)
+                                        : aircraft_altitude_m(aircraft_index) - target_altitude_m;
+  }
+  bool occluded_at(int epoch, int aircraft_index) const {
+    return occluded.size() != 0 && occluded(epoch - 1, aircraft_index);
+  }
   Eigen::Vector4d initial_state = Eigen::Vector4d::Zero();  // [x, y, ẋ, ẏ] (velocity 0: static)
   SensorModel sensor;
   InformationOptions information;  // model, T_s, prior, Q (the bound's options)

@@ -43,4 +43,15 @@ class LocalFrame {
   std::shared_ptr<const Impl> impl_;
 };
 
+// standoff's plane and the ellipsoid: a local point (x, y) at height h is the geodetic position
+// whose ENU east and north at the site's height are x and y, with height h (heights are not ENU
+// up: the simulation's vertical coordinate is the height in the site's vertical reference). So a
+// horizontal position does not depend on the height, and [site] positions given as latitude and
+// longitude are local_of_geodetic()'s. geodetic_of_local() inverts it by a fixed point (the
+// ENU up of the site-height surface is −(x² + y²)/(2R) to first order), converged to 1e-7 m.
+GeodeticPosition geodetic_of_local(const LocalFrame& frame, double x_m, double y_m,
+                                   double height_m);
+Eigen::Vector2d local_of_geodetic(const LocalFrame& frame, double latitude_deg,
+                                  double longitude_deg);
+
 }  // namespace standoff

@@ -41,11 +41,15 @@ struct SensingGeometry {
   // v_a − v_t per epoch and aircraft (x and y components, m/s): empty or the shape of range_m;
   // only the channels that depend on the velocity (range rate) use them.
   Eigen::MatrixXd relative_velocity_x_mps, relative_velocity_y_mps;
+  // Whether the terrain blocks the line of sight of aircraft i at row j ([terrain]): empty (none
+  // blocked) or the shape of range_m; a blocked epoch is not measured (SensingPose::occluded).
+  Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic> occluded;
   int epochs() const { return static_cast<int>(range_m.rows()); }
   int aircraft() const { return static_cast<int>(range_m.cols()); }
   bool has_heights() const { return height_m.size() != 0; }
   bool has_headings() const { return heading_rad.size() != 0; }
   bool has_velocities() const { return relative_velocity_x_mps.size() != 0; }
+  bool has_occlusion() const { return occluded.size() != 0 && occluded.any(); }
   // The pose of aircraft i at row j (Δh = 0 and ψ = 0 where the geometry has none).
   SensingPose pose(int row, int aircraft) const;
   void validate() const;  // same shapes, finite, range > 0

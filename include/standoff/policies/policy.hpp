@@ -19,6 +19,7 @@
 
 #include "standoff/kinematics.hpp"
 #include "standoff/sensing/sensor_model.hpp"
+#include "standoff/terrain/elevation.hpp"
 
 namespace standoff {
 
@@ -72,6 +73,10 @@ struct PolicyContext {
   std::span<const AircraftSpec> aircraft;  // limits, nominal speed and altitude of each aircraft
   const SensorModel* sensor = nullptr;     // the scenario's sensor (always set by simulate())
   double target_altitude_m = 0.0;
+  // The scenario's elevation grid ([terrain]) or nullptr, and whether the target's height is the
+  // ground's (target.on_ground): for a policy that predicts what the sensor will see (info).
+  const ElevationGrid* terrain = nullptr;
+  bool target_on_ground = false;
   // J_k of the measurements up to row k (the filter's state before row k+1 is sensed). Set by
   // simulate() only for a policy whose definition says depends_on_sensor; nullptr otherwise.
   const InformationFilter* information = nullptr;

@@ -94,6 +94,10 @@ struct SensingPose {
   // v_a − v_t: the aircraft's ground velocity at the epoch minus the target's, horizontal
   // (altitudes are constant), m/s. Used only by the channels that depend on the velocity.
   Eigen::Vector2d relative_velocity_mps{0.0, 0.0};
+  // The terrain blocks the line of sight from the sensor to the target ([terrain]; the caller
+  // tests it, terrain/elevation.hpp): the target is not measured, like outside the field of
+  // regard.
+  bool occluded = false;
 };
 
 // s = √(ρ² + Δh²) (exactly ρ when Δh = 0).
@@ -104,9 +108,10 @@ double target_azimuth_relative_rad(const SensingPose& pose);
 // Whether the sensor sees the target from this pose (max range and field of regard; P_d aside).
 bool in_view(const SensorLimits& limits, const SensingPose& pose);
 // Why the sensor does not see the target from this pose: the first limit it fails, max range
-// before field of regard (a target beyond the range is not seen however the sensor points), or
-// none when in view. in_view() is view_loss() == ViewLoss::none.
-enum class ViewLoss { none, max_range, field_of_regard };
+// before field of regard (a target beyond the range is not seen however the sensor points),
+// then the terrain (pose.occluded), or none when in view. in_view() is view_loss() ==
+// ViewLoss::none.
+enum class ViewLoss { none, max_range, field_of_regard, terrain };
 ViewLoss view_loss(const SensorLimits& limits, const SensingPose& pose);
 
 // h: the noise-free measurement [s, θ, ε, ṙ] of one aircraft (one entry per channel, in order).
