@@ -264,8 +264,10 @@ def test_occlusion_agrees_with_an_independent_line_of_sight(tmp_path, name, surf
     simulate(terrain_scenario(tmp_path, raster, altitude=altitude), tmp_path / "out")
     table = read_csv(tmp_path / "out" / "trajectory.csv")
     run = json.loads((tmp_path / "out" / "run.json").read_text())
-    # The target on the ground: its height is the surface's (bilinear of a 20 m raster).
-    assert abs(table["target_height_m"][0] - surface(0.0, 0.0)) < 2.0
+    # The target on the ground: its height is the surface's, to within what a 20 m raster keeps
+    # of a kink under it (the valley's floor: slope 2/3 over half a pixel and the grid's own
+    # half cell, 13 m; the others are flat there).
+    assert abs(table["target_height_m"][0] - surface(0.0, 0.0)) < (14.0 if surface is valley else 0.5)
     for i in (1, 2):
         # The raster's pixels are 20 m: its bilinear surface differs from the analytic one by up
         # to slope × 20 m near a crest (1 m/m for the ridge); answers within that are not called.
@@ -274,7 +276,7 @@ def test_occlusion_agrees_with_an_independent_line_of_sight(tmp_path, name, surf
         called = expected != 0
         assert np.all((occluded[called] == 1) == (expected[called] == 1)), name
         assert np.all(table[f"measured{i}"][occluded == 1] == 0)
-        lost = run["visibility"]["aircraft"][i - 1]["occluded_by_terrain_epochs"]
+        lost = run["summary"]["visibility"]["aircraft"][i - 1]["occluded_by_terrain_epochs"]
         assert lost == int(occluded[1:].sum())
     total = table["occluded1"][1:].sum() + table["occluded2"][1:].sum()
     assert 0 < total < 2 * (len(table["k"]) - 1), name  # something hidden, not everything

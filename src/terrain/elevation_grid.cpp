@@ -14,8 +14,57 @@
 namespace standoff {
 
 namespace {
-constexpr int kBlock = 16;  // cells per side of a block of the skip structure
+
+constexpr int kCoarse = 16, kFine = 4;  // cells a side of the two levels of blocks
+
+int blocks_along(int nodes, int cells) { return (nodes - 1 + cells - 1) / cells; }
+
+// Block maxima over the cells of each block (their nodes, the far edges' included), then
+// dilated by one block in every direction; row-major.
+std::vector<float> block_maxima(const std::vector<float>& heights, int columns, int rows,
+                                int cells) {
+  const int block_columns = blocks_along(columns, cells), block_rows = blocks_along(rows, cells);
+  std::vector<float> block(static_cast<std::size_t>(block_columns) * block_rows,
+                           -std::numeric_limits<float>::infinity());
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < columns; ++c) {
+      const float h = heights[static_cast<std::size_t>(r) * columns + c];
+      // A node on a block boundary belongs to the cells of both blocks.
+      for (int br = std::max(0, (r - 1) / cells); br <= std::min(block_rows - 1, r / cells); ++br) {
+        for (int bc = std::max(0, (c - 1) / cells); bc <= std::min(block_columns - 1, c / cells);
+             ++bc) {
+          float& top = block[static_cast<std::size_t>(br) * block_columns + bc];
+          top = std::max(top, h);
+        }
+      }
+    }
+  }
+  std::vector<float> dilated(block.size(), -std::numeric_limits<float>::infinity());
+  for (int br = 0; br < block_rows; ++br) {
+    for (int bc = 0; bc < block_columns; ++bc) {
+      float top = -std::numeric_limits<float>::infinity();
+      for (int dr = -1; dr <= 1; ++dr) {
+        for (int dc = -1; dc <= 1; ++dc) {
+          const int r = br + dr, c = bc + dc;
+          if (r < 0 || c < 0 || r >= block_rows || c >= block_columns) continue;
+          top = std::max(top, block[static_cast<std::size_t>(r) * block_columns + c]);
+        }
+      }
+      dilated[static_cast<std::size_t>(br) * block_columns + bc] = top;
+    }
+  }
+  return dilated;
 }
+
+// The dilated maximum of the block holding grid coordinates (u, v) (cells from the origin).
+double block_lookup(const float* maxima, int block_columns, int block_rows, int cells, double u,
+                    double v) {
+  const int bc = std::clamp(static_cast<int>(u / cells), 0, block_columns - 1);
+  const int br = std::clamp(static_cast<int>(v / cells), 0, block_rows - 1);
+  return maxima[static_cast<std::size_t>(br) * block_columns + bc];
+}
+
+}  // namespace
 
 ElevationGrid::ElevationGrid(double x0_m, double y0_m, double cell_m, int columns, int rows,
                              std::vector<float> heights_m)
@@ -47,40 +96,18 @@ ElevationGrid::ElevationGrid(double x0_m, double y0_m, double cell_m, int column
     }
     highest_m_ = std::max(highest_m_, double(h));
   }
-  // Block maxima over the cells of each block (its nodes and the far edge's), then dilated by
-  // one block in every direction.
-  const int cells_x = columns_ - 1, cells_y = rows_ - 1;
-  block_columns_ = (cells_x + kBlock - 1) / kBlock;
-  block_rows_ = (cells_y + kBlock - 1) / kBlock;
-  std::vector<float> block(static_cast<std::size_t>(block_columns_) * block_rows_,
-                           -std::numeric_limits<float>::infinity());
-  for (int r = 0; r < rows_; ++r) {
-    for (int c = 0; c < columns_; ++c) {
-      const float h = heights_m_[static_cast<std::size_t>(r) * columns_ + c];
-      // A node on a block boundary belongs to the cells of both blocks.
-      for (int br = std::max(0, (r - 1) / kBlock); br <= std::min(block_rows_ - 1, r / kBlock); ++br) {
-        for (int bc = std::max(0, (c - 1) / kBlock); bc <= std::min(block_columns_ - 1, c / kBlock);
-             ++bc) {
-          float& top = block[static_cast<std::size_t>(br) * block_columns_ + bc];
-          top = std::max(top, h);
-        }
-      }
-    }
-  }
-  dilated_block_max_m_.assign(block.size(), -std::numeric_limits<float>::infinity());
-  for (int br = 0; br < block_rows_; ++br) {
-    for (int bc = 0; bc < block_columns_; ++bc) {
-      float top = -std::numeric_limits<float>::infinity();
-      for (int dr = -1; dr <= 1; ++dr) {
-        for (int dc = -1; dc <= 1; ++dc) {
-          const int r = br + dr, c = bc + dc;
-          if (r < 0 || c < 0 || r >= block_rows_ || c >= block_columns_) continue;
-          top = std::max(top, block[static_cast<std::size_t>(r) * block_columns_ + c]);
-        }
-      }
-      dilated_block_max_m_[static_cast<std::size_t>(br) * block_columns_ + bc] = top;
-    }
-  }
+  // The two levels of block maxima, stored one after the other.
+  std::vector<float> coarse = block_maxima(heights_m_, columns_, rows_, kCoarse);
+  const std::vector<float> fine = block_maxima(heights_m_, columns_, rows_, kFine);
+  block_columns_ = blocks_along(columns_, kCoarse);
+  block_rows_ = blocks_along(rows_, kCoarse);
+  coarse.insert(coarse.end(), fine.begin(), fine.end());
+  dilated_block_max_m_ = std::move(coarse);
+}
+
+double ElevationGrid::block_max(double x_m, double y_m) const {
+  return block_lookup(dilated_block_max_m_.data(), block_columns_, block_rows_, kCoarse,
+                      (x_m - x0_m_) / cell_m_, (y_m - y0_m_) / cell_m_);
 }
 
 LocalArea ElevationGrid::area() const {
@@ -102,18 +129,9 @@ double ElevationGrid::height_m(double x_m, double y_m) const {
   return south + fv * (north - south);
 }
 
-double ElevationGrid::block_max(double x_m, double y_m) const {
-  const int bc = std::clamp(static_cast<int>((x_m - x0_m_) / (cell_m_ * kBlock)), 0,
-                            block_columns_ - 1);
-  const int br = std::clamp(static_cast<int>((y_m - y0_m_) / (cell_m_ * kBlock)), 0,
-                            block_rows_ - 1);
-  return dilated_block_max_m_[static_cast<std::size_t>(br) * block_columns_ + bc];
-}
-
 bool ElevationGrid::line_of_sight(const Eigen::Vector3d& sensor_m,
                                   const Eigen::Vector3d& target_m) const {
-  const Eigen::Vector2d start = sensor_m.head<2>();
-  const Eigen::Vector2d delta = target_m.head<2>() - start;
+  const Eigen::Vector2d delta = target_m.head<2>() - sensor_m.head<2>();
   const double length_m = delta.norm();
   const double rise_m = target_m.z() - sensor_m.z();
   // The segment's height at fraction t, lowered by the curvature of the Earth.
@@ -127,28 +145,48 @@ bool ElevationGrid::line_of_sight(const Eigen::Vector3d& sensor_m,
   // Samples within one cell of either end are not tested (see the header).
   const int skip = static_cast<int>(std::ceil(cell_m_ / step_m));
   const int first = skip, last = samples - skip;
-  const double block_side_m = cell_m_ * kBlock;
-  // Samples per block side: from a point in a block, the next `jump` samples stay within one
-  // block side of it, so under the dilated maximum of its block.
-  const int jump = std::max(1, static_cast<int>(block_side_m / (length_m * dt)));
+  // In grid coordinates (cells from the origin): sample j at (u0 + j du, v0 + j dv).
+  const double u0 = (sensor_m.x() - x0_m_) / cell_m_, v0 = (sensor_m.y() - y0_m_) / cell_m_;
+  const double du = delta.x() / cell_m_ * dt, dv = delta.y() / cell_m_ * dt;
+  const double z0 = sensor_m.z(), dz = rise_m * dt;
+  const double sample_cells = std::max(std::hypot(du, dv), 1e-300);
+  // From a point of a block, the next `jump` samples stay within one block side of it, so under
+  // the dilated maximum of its block.
+  const int coarse_jump = std::max(1, static_cast<int>(kCoarse / sample_cells));
+  const int fine_jump = std::max(1, static_cast<int>(kFine / sample_cells));
+  const float* coarse = dilated_block_max_m_.data();
+  const float* fine = coarse + static_cast<std::size_t>(block_columns_) * block_rows_;
+  const int fine_columns = blocks_along(columns_, kFine), fine_rows = blocks_along(rows_, kFine);
+  const double margin_m = 0.25 * bulge_m;  // the largest curvature drop of any stretch
+  const int last_column = columns_ - 2, last_row = rows_ - 2;
   int j = first;
   while (j < last) {
-    const double t = j * dt;
-    const double x = start.x() + t * delta.x(), y = start.y() + t * delta.y();
-    const int end = std::min(last, j + jump);
-    const double t_end = end * dt;
-    // The segment over [t, t_end] lies above min of its ends less the largest curvature drop.
-    const double low_m = std::min(sensor_m.z() + t * rise_m, sensor_m.z() + t_end * rise_m) -
-                         0.25 * bulge_m;
-    if (low_m > block_max(x, y)) {
-      j = end;
+    const double u = u0 + j * du, v = v0 + j * dv;
+    const double z = z0 + j * dz;
+    const int coarse_end = std::min(last, j + coarse_jump);
+    if (std::min(z, z0 + coarse_end * dz) - margin_m >
+        block_lookup(coarse, block_columns_, block_rows_, kCoarse, u, v)) {
+      j = coarse_end;
       continue;
     }
-    for (; j < end; ++j) {
+    const int fine_end = std::min(last, j + fine_jump);
+    if (std::min(z, z0 + fine_end * dz) - margin_m >
+        block_lookup(fine, fine_columns, fine_rows, kFine, u, v)) {
+      j = fine_end;
+      continue;
+    }
+    for (; j < fine_end; ++j) {
       const double s = j * dt;
-      const double line_m = sensor_m.z() + s * rise_m - s * (1.0 - s) * bulge_m;
-      const double ground_m = height_m(start.x() + s * delta.x(), start.y() + s * delta.y());
-      if (ground_m > line_m) return false;
+      const double line_m = z0 + j * dz - s * (1.0 - s) * bulge_m;
+      const double su = u0 + j * du, sv = v0 + j * dv;
+      const int c = std::clamp(static_cast<int>(su), 0, last_column);
+      const int r = std::clamp(static_cast<int>(sv), 0, last_row);
+      const double fu = su - c, fv = sv - r;
+      const float* south = &heights_m_[static_cast<std::size_t>(r) * columns_ + c];
+      const float* north = south + columns_;
+      const double low = south[0] + fu * (south[1] - south[0]);
+      const double high = north[0] + fu * (north[1] - north[0]);
+      if (low + fv * (high - low) > line_m) return false;
     }
   }
   return true;

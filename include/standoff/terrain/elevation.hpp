@@ -50,8 +50,8 @@ class ElevationGrid {
   // one cell of either end are not tested: a target on the ground lies in its own cell's surface
   // (and a terrain-following sensor in its own), where the bilinear surface may bulge over the
   // chord. Both ends must lie in area() (the caller checks; outside, the result is unspecified).
-  // Blocks of 16 × 16 cells with their highest node skip the parts of the segment that pass
-  // over all the terrain near them.
+  // Blocks of 16 × 16 and of 4 × 4 cells with their highest node skip the parts of the segment
+  // that pass over all the terrain near them.
   bool line_of_sight(const Eigen::Vector3d& sensor_m, const Eigen::Vector3d& target_m) const;
 
  private:
@@ -63,7 +63,7 @@ class ElevationGrid {
   double x0_m_, y0_m_, cell_m_;
   int columns_, rows_;
   std::vector<float> heights_m_;
-  // Per block of kBlock × kBlock cells: the highest node of the block and its 8 neighbours
+  // Per block of 16 × 16, then of 4 × 4 cells: the highest node of the block and its 8 neighbours
   // (so that any point within one block side of a point of the block lies under it).
   int block_columns_ = 0, block_rows_ = 0;
   std::vector<float> dilated_block_max_m_;
