@@ -17,6 +17,7 @@
 #include "standoff/information/fisher.hpp"
 #include "standoff/information/history.hpp"
 #include "standoff/information/nuisance.hpp"
+#include "standoff/io/map_export.hpp"
 #include "standoff/io/run_tables.hpp"
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/io/table.hpp"

@@ -24,6 +24,7 @@ LAYERS = {
     "scenario": 5,
     "simulation": 6,
     "io/table": 7, "io/run_tables": 7,
+    "io/map_export": 7,  # GeoJSON/KML/CZML of a run (on geodesy and the tables)
     "analysis": 8,
     "estimation": 8,  # measurement simulation, EKF/UKF/MLE, Monte Carlo (on simulation, tables)
     "paper": 9,  # builds on analysis (Figs. 5-7) and on the tables
