@@ -9,6 +9,8 @@
 #include <string>
 #include <string_view>
 
+#include "standoff/io/map_export.hpp"
+
 namespace standoff::cli {
 
 using Runner = std::function<int()>;
@@ -27,6 +29,12 @@ int render_folder_plot(const std::string& out, const std::string& without);
 Runner add_sweep_command(CLI::App& app);
 Runner add_recommend_command(CLI::App& app);
 Runner add_budget_command(CLI::App& app);
+Runner add_export_command(CLI::App& app);
+
+// Writes the simulate folder `run_dir` as a map file `out` (atomically); returns its path.
+// InputError when the run has no [site] (docs/maps.md).
+std::string export_run_map(const std::filesystem::path& run_dir, MapFormat format,
+                           const std::filesystem::path& out, const MapExportOptions& options);
 
 // Refuses an --out folder that holds files other than `own_files` (what `standoff <command>`
 // writes there; a temporary "<file>.tmp-..." counts as its file) unless `force`, so that old and

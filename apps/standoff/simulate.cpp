@@ -30,11 +30,13 @@ struct SimulateArguments {
   bool seed_given = false;
   std::string estimator = "ekf";
   std::string init = "measurements";
+  std::vector<std::string> export_formats;  // --export: run.geojson, run.kml, run.czml
 };
 
 // What `standoff simulate` writes into --out; anything else there is someone else's.
-constexpr std::array<std::string_view, 5> kRunFiles{"run.json", "trajectory.csv", "information.csv",
-                                                    "run.png", "run.svg"};
+constexpr std::array<std::string_view, 8> kRunFiles{
+    "run.json", "trajectory.csv", "information.csv", "run.png", "run.svg",
+    "run.geojson", "run.kml", "run.czml"};
 
 }  // namespace
 
@@ -295,6 +297,11 @@ Runner add_simulate_command(CLI::App& app) {
                  "diverging on the Table 1 scenario) or prior");
   app.add_flag("--plot", arguments->plot,
                "also draw DIR/run.png and DIR/run.svg (needs the Python package and matplotlib)");
+  app.add_option("--export", arguments->export_formats,
+                 "also write the run for map tools as DIR/run.geojson, run.kml or run.czml "
+                 "(geojson, kml, czml; repeatable; needs a [site]; ellipses every 60 s: "
+                 "standoff export --help)")
+      ->type_name("FORMAT");
 
   return [arguments]() {
     std::vector<std::string> warnings;
@@ -320,6 +327,22 @@ Runner add_simulate_command(CLI::App& app) {
       warnings.push_back(
           "--seed, --estimator and --init only matter for a policy that plans on an estimate "
           "(policy.knowledge = \"estimate\"); this run has no random element and ignores them");
+    }
+    std::vector<MapFormat> map_formats;
+    for (const std::string& text : arguments->export_formats) {
+      map_formats.push_back(parse_map_format(text, "--export"));
+    }
+    if (!map_formats.empty() && arguments->summary_only) {
+      throw InputError("--export", "with --summary-only",
+                       "a streamed run stores no trajectory to draw on a map; drop one of the two");
+    }
+    const nlohmann::json scenario_record = scenario_to_json(scenario);
+    if (!map_formats.empty() && !scenario_record.contains("site")) {
+      throw InputError(fmt::format(
+          "--export {}: the run has no [site]: add [site] latitude_deg, longitude_deg (and "
+          "height_m) to the scenario, so that its local x/y can be placed on the map "
+          "(docs/scenario-files.md, docs/maps.md)",
+          arguments->export_formats.front()));
     }
     const std::filesystem::path out(arguments->out);
     claim_output_directory(out, kRunFiles, "simulate", arguments->force);
@@ -391,13 +414,22 @@ Runner add_simulate_command(CLI::App& app) {
     run["warnings"] = warnings;
     run["files"] = {"trajectory.csv", "information.csv"};
 
-    write_file_atomically(out / "trajectory.csv",
-                          trajectory_table(trajectory, scenario.sensor.limits).to_csv());
-    write_file_atomically(
-        out / "information.csv",
+    const Table trajectory_csv = trajectory_table(trajectory, scenario.sensor.limits);
+    const Table information_csv =
         information_table(history, scenario.time.step_s,
-                          scenario.aircraft.front().nominal_speed_mps, scenario.policy.standoff_m)
-            .to_csv());
+                          scenario.aircraft.front().nominal_speed_mps, scenario.policy.standoff_m);
+    write_file_atomically(out / "trajectory.csv", trajectory_csv.to_csv());
+    write_file_atomically(out / "information.csv", information_csv.to_csv());
+    if (!map_formats.empty()) {
+      // From the tables just written (the same numbers as the CSV files), so the files equal
+      // `standoff export DIR` with the default options.
+      const MapRun map = map_run_from_tables(run, trajectory_csv, information_csv);
+      for (const MapFormat format : map_formats) {
+        const std::string name = map_file_name(format);
+        write_file_atomically(out / name, map_text(map, format));
+        run["files"].push_back(name);
+      }
+    }
     // run.json last: its presence says the run is complete.
     write_file_atomically(out / "run.json", run.dump(2) + "\n");
     print_progress(fmt::format("simulated {} steps of {} aircraft; wrote {}", scenario.time.steps,
