@@ -147,4 +147,5 @@ PYBIND11_MODULE(_core, module) {
   bind_paper(module);
   bind_estimation(module);
   bind_studies(module);
+  bind_maps(module);
 }

@@ -133,3 +133,25 @@ def recommend(scenario, *, horizon_s=None, criterion: str = "rho_max", target_m=
 
 
 __all__ += ["recommend"]
+
+
+def export(run_dir, format: str = "geojson", out=None, *, ellipse_every_s: float = 60.0,
+           start_utc: str = "2000-01-01T00:00:00Z") -> str:
+    """``standoff export``: a folder of ``standoff simulate`` as a file for map tools.
+
+    ``format`` is "geojson" (RFC 7946), "kml" (KML 2.2, Google Earth) or "czml" (Cesium); the run
+    needs a site (its scenario's ``[site]``). Returns the file's text; with ``out`` (a path) it
+    is also written there atomically, byte for byte what the CLI writes. ``ellipse_every_s``:
+    seconds of run time between the drawn 1-sigma and 95 % ellipses (and the last epoch; 0: the
+    last only); ``start_utc``: the UTC time of t = 0 for KML's and CZML's times. What the file
+    holds: docs/maps.md. Bad input (no site, an unknown format) raises ``ValueError`` with the
+    CLI's message.
+    """
+    if not HAVE_CORE:
+        raise ImportError(f"standoff._core is not built: {CORE_IMPORT_ERROR}")
+    return _core_module._export_map(str(run_dir), format,
+                                    None if out is None else str(out), float(ellipse_every_s),
+                                    start_utc)
+
+
+__all__ += ["export"]

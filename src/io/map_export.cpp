@@ -413,7 +413,7 @@ nlohmann::json ellipse_properties(const MapRun& run, const DrawnEllipse& ellipse
           {"level", ellipse.level.name},
           {"probability", ellipse.level.probability},
           {"scale", ellipse.level.scale},
-          {"t_s", epoch.t_s},
+          {"epoch_t_s", epoch.t_s},
           {"time_utc", utc_after(run.start_utc, epoch.t_s)},
           {"semi_major_m", ellipse.semi_major_m},
           {"semi_minor_m", ellipse.semi_minor_m},
@@ -432,7 +432,7 @@ nlohmann::json circle_properties(const MapRun& run, const DrawnCircle& circle, b
           {"name", moving ? fmt::format("minimum standoff at t = {} s", format_value(circle.t_s))
                           : std::string("minimum standoff")},
           {"radius_m", run.standoff_m},
-          {"t_s", circle.t_s},
+          {"epoch_t_s", circle.t_s},
           {"time_utc", utc_after(run.start_utc, circle.t_s)}};
 }
 
