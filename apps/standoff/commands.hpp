@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "standoff/io/map_export.hpp"
+#include "standoff/scenario.hpp"
 
 namespace standoff::cli {
 
@@ -35,6 +36,10 @@ Runner add_export_command(CLI::App& app);
 // InputError when the run has no [site] (docs/maps.md).
 std::string export_run_map(const std::filesystem::path& run_dir, MapFormat format,
                            const std::filesystem::path& out, const MapExportOptions& options);
+// Simulates `scenario` (as `standoff simulate` does) and returns the run as a map file's text
+// with the default export options; InputError when the scenario has no [site].
+std::string simulated_map(const Scenario& scenario, const std::string& scenario_file,
+                          MapFormat format);
 
 // Refuses an --out folder that holds files other than `own_files` (what `standoff <command>`
 // writes there; a temporary "<file>.tmp-..." counts as its file) unless `force`, so that old and

@@ -4,8 +4,13 @@
 
 #include "commands.hpp"
 #include "standoff/error.hpp"
+#include "standoff/estimation/monte_carlo.hpp"
+#include "standoff/information/circular_error.hpp"
 #include "standoff/io/map_export.hpp"
+#include "standoff/io/run_tables.hpp"
+#include "standoff/io/scenario_file.hpp"
 #include "standoff/io/table.hpp"
+#include "standoff/simulation.hpp"
 
 namespace standoff::cli {
 namespace {
@@ -25,6 +30,38 @@ std::string export_run_map(const std::filesystem::path& run_dir, MapFormat forma
   const std::string text = map_text(map_run_from_folder(run_dir, options), format);
   write_file_atomically(out, text);
   return out.string();
+}
+
+std::string simulated_map(const Scenario& scenario, const std::string& scenario_file,
+                          MapFormat format) {
+  // As `standoff simulate` flies it: a policy that plans on an estimate flies its realisation
+  // of seed 1 with the default estimator (run 0 of montecarlo --seed 1).
+  EstimatorSettings estimator;
+  estimator.name = parse_estimator("ekf", "--estimator");
+  estimator.init = parse_initialisation("measurements", "--init");
+  const Trajectory trajectory = plans_on_estimate(scenario)
+                                    ? simulate_estimated(scenario, 1, estimator)
+                                    : simulate(scenario);
+  const InformationHistory history = scenario_information(scenario, trajectory);
+  nlohmann::json run;
+  run["scenario_file"] = scenario_file;
+  run["scenario"] = scenario_to_json(scenario);
+  run["sigma_hat"] = finite_or_text(scenario.sensor.sigma_hat(scenario.policy.standoff_m));
+  run["summary"] = run_summary(trajectory, history);
+  run["summary"]["minimum_standoff_m"] = scenario.policy.minimum_range_m();
+  if (history.epochs() > 0) {
+    const int last = history.epochs() - 1;
+    Eigen::Matrix2d covariance;
+    covariance << history.position_covariance_m2(last, 0), history.position_covariance_m2(last, 1),
+        history.position_covariance_m2(last, 1), history.position_covariance_m2(last, 2);
+    run["summary"]["final_cep_m"] = finite_or_text(circular_error_probable_m(covariance));
+    run["summary"]["final_cep95_m"] = finite_or_text(circular_error_radius_m(covariance, 0.95));
+  }
+  const MapRun map = map_run_from_tables(
+      run, trajectory_table(trajectory, scenario.sensor.limits),
+      information_table(history, scenario.time.step_s, scenario.aircraft.front().nominal_speed_mps,
+                        scenario.policy.standoff_m));
+  return map_text(map, format);
 }
 
 Runner add_export_command(CLI::App& app) {

@@ -65,8 +65,9 @@ Runner add_recommend_command(CLI::App& app) {
       "there, and any of them may be chosen by other concerns.\n"
       "Writes DIR/recommended.toml (your scenario with the recommended policy, standoff,\n"
       "gamma_des and starts: `standoff simulate DIR/recommended.toml --out RUN --plot` flies it\n"
-      "and, without --vary, prints the recommended number), DIR/recommendation.csv (every\n"
-      "candidate, ranked), DIR/recommendation.json (the\n"
+      "and, without --vary, prints the recommended number); with a [site] also\n"
+      "DIR/recommended.geojson (that plan flown, for map tools: standoff export --help);\n"
+      "DIR/recommendation.csv (every candidate, ranked), DIR/recommendation.json (the\n"
       "answer, the binding constraint, the best per policy), DIR/recommendation.png/.svg (the\n"
       "criterion against gamma_des per policy at the recommended standoff) and DIR/sweep/ (the\n"
       "sweep database results.sqlite and results.csv it used; see standoff sweep --help).\n"
@@ -168,6 +169,8 @@ Runner add_recommend_command(CLI::App& app) {
     write_file_atomically(out / "recommendation.csv", recommendation.table.to_csv());
     std::error_code no_file;
     std::filesystem::remove(out / "recommended.toml", no_file);
+    std::filesystem::remove(out / "recommended.geojson", no_file);
+    bool wrote_map = false;
     if (recommendation.cases > 0 && recommendation.failed_cases == recommendation.cases) {
       // Nothing ran: one line with the first reason (the CSV has every case's), exit 2.
       throw InputError(fmt::format("recommend: {}", recommendation.answer));
@@ -224,6 +227,14 @@ Runner add_recommend_command(CLI::App& app) {
                     : "\nIt flies your nominal scenario; the number above is the worst case (or "
                       "mean) over --vary, so simulate gives that scenario's own value.";
       write_file_atomically(out / "recommended.toml", scenario_tree_to_toml(chosen, header) + "\n");
+      if (scenario_to_json(scenario).contains("site")) {
+        // With a site the recommended plan goes on a map too: recommended.toml flown as
+        // `standoff simulate` flies it, written as `standoff export --format geojson` would.
+        const Scenario recommended = parse_scenario_json(chosen, "recommended.toml");
+        write_file_atomically(out / "recommended.geojson",
+                              simulated_map(recommended, "recommended.toml", MapFormat::geojson));
+        wrote_map = true;
+      }
     }
 
     nlohmann::json record = recommendation.record;
@@ -236,6 +247,7 @@ Runner add_recommend_command(CLI::App& app) {
     record["sweep_database"] = "sweep/results.sqlite";
     record["files"] = {"recommendation.csv", "sweep/results.sqlite", "sweep/results.csv"};
     if (recommendation.best) record["files"].push_back("recommended.toml");
+    if (wrote_map) record["files"].push_back("recommended.geojson");
     int status = 0;
     if (a.plot) {
       try {

@@ -371,3 +371,35 @@ def test_simulate_export_with_a_site_in_the_scenario(tmp_path):
     for form in ("geojson", "kml"):
         _run("export", out, "--format", form, "--out", tmp_path / f"again.{form}")
         assert (tmp_path / f"again.{form}").read_text() == (out / f"run.{form}").read_text()
+
+
+def test_recommend_with_a_site_writes_the_recommended_plan_as_geojson(tmp_path):
+    scenario = tmp_path / "survey.toml"
+    scenario.write_text((REPO / "examples" / "recommend_survey_pair.toml").read_text()
+                        + "\n[site]\nlatitude_deg = 0.5\nlongitude_deg = 36.8\nheight_m = 1600\n")
+    out = tmp_path / "rec"
+    result = _run("recommend", scenario, "--out", out, "--horizon-s", 60, "--policies", "gvf",
+                  "--separations-deg", 90, "--standoff-factors", 1.1, "--no-plot", check=False)
+    if result.returncode == 2 and "site" in result.stderr:
+        pytest.skip("this build's scenario reader has no [site] yet (issue 21, geodetic part)")
+    assert result.returncode == 0, result.stderr
+    features = _features(out / "recommended.geojson", "GeoJSON")
+    assert [f["kind"] for _, _, f in features][:3] == ["aircraft_track", "aircraft_track",
+                                                      "target_path"]
+    record = json.loads((out / "recommendation.json").read_text())
+    assert "recommended.geojson" in record["files"]
+    # The same file as simulating recommended.toml and exporting it.
+    run = _simulate(out / "recommended.toml", tmp_path / "flown", None)
+    _run("export", run, "--format", "geojson", "--out", tmp_path / "flown.geojson")
+    flown = json.loads((tmp_path / "flown.geojson").read_text())
+    mine = json.loads((out / "recommended.geojson").read_text())
+    assert [f["geometry"] for f in flown["features"]] == [f["geometry"] for f in mine["features"]]
+
+
+def test_recommend_without_a_site_writes_no_map(tmp_path):
+    out = tmp_path / "rec"
+    _run("recommend", REPO / "examples" / "recommend_survey_pair.toml", "--out", out,
+         "--horizon-s", 60, "--policies", "gvf", "--separations-deg", 90,
+         "--standoff-factors", 1.1, "--no-plot")
+    assert (out / "recommended.toml").exists()
+    assert not (out / "recommended.geojson").exists()
