@@ -22,6 +22,9 @@ packages=(
   python3-pip python3-venv python3-setuptools
   libsqlite3-dev libopenmpi-dev openmpi-bin
   libgeographiclib-dev  # [site]: WGS-84 and the local east-north-up frame
+  # The map files' tests (python/tests/test_maps.py): GDAL/OGR reads the GeoJSON and KML back
+  # (python3-gdal; gdal-bin's ogrinfo to look at them), pyproj is the independent conversion.
+  python3-gdal gdal-bin python3-pyproj
 )
 # scripts/test.sh --full: Clang's sanitizers and libFuzzer; the browser explorer (web/,
 # scripts/test-web.sh): emscripten compiles the library to WebAssembly, its optimizer needs
