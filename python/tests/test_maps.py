@@ -86,27 +86,52 @@ def _table(path: pathlib.Path) -> dict:
 
 
 class Enu:
-    """The site's east-north-up frame through PROJ: geodetic <-> ECEF, and the ENU rotation."""
+    """The site's plane through PROJ: geodetic <-> ECEF, and the east-north-up rotation.
+
+    standoff's convention ([site], docs/scenario-files.md): a point (x, y) of the plane at height
+    h is the latitude and longitude whose ENU east and north at the site's height are (x, y),
+    at height h (the height itself, not the ENU up). geodetic() finds them by Newton steps on
+    PROJ's forward conversion (its own Jacobian by differences), independent of the C++ side's
+    fixed point.
+    """
 
     def __init__(self, site: dict):
         self.to_ecef = pyproj.Transformer.from_crs("EPSG:4979", "EPSG:4978", always_xy=True)
         self.to_geodetic = pyproj.Transformer.from_crs("EPSG:4978", "EPSG:4979", always_xy=True)
+        self.site = site
+        self.height = site.get("height_m", 0.0)
         lat, lon = math.radians(site["latitude_deg"]), math.radians(site["longitude_deg"])
         self.origin = np.array(self.to_ecef.transform(site["longitude_deg"], site["latitude_deg"],
-                                                      site.get("height_m", 0.0)))
+                                                      self.height))
         self.rotation = np.array([  # rows: east, north, up in ECEF
             [-math.sin(lon), math.cos(lon), 0.0],
             [-math.sin(lat) * math.cos(lon), -math.sin(lat) * math.sin(lon), math.cos(lat)],
             [math.cos(lat) * math.cos(lon), math.cos(lat) * math.sin(lon), math.sin(lat)]])
 
-    def geodetic(self, east, north, up):
-        ecef = self.origin[:, None] + self.rotation.T @ np.vstack([east, north, up])
-        lon, lat, height = self.to_geodetic.transform(ecef[0], ecef[1], ecef[2])
-        return np.asarray(lon), np.asarray(lat), np.asarray(height)
-
-    def local(self, lon, lat, height):
-        ecef = np.vstack(self.to_ecef.transform(lon, lat, height)) - self.origin[:, None]
+    def local(self, lon, lat, height=None):
+        """East, north, up of geodetic positions (at the site's height when height is None)."""
+        lon, lat = np.asarray(lon, float), np.asarray(lat, float)
+        h = np.full(lon.shape, self.height) if height is None else np.asarray(height, float)
+        ecef = np.vstack(self.to_ecef.transform(lon, lat, h)) - self.origin[:, None]
         return self.rotation @ ecef
+
+    def geodetic(self, east, north, height):
+        east, north = np.asarray(east, float), np.asarray(north, float)
+        # Start from the ENU point on the tangent plane, then Newton on (lon, lat) -> (e, n).
+        ecef = self.origin[:, None] + self.rotation.T @ np.vstack([east, north, 0 * east])
+        lon, lat, _ = (np.asarray(v) for v in self.to_geodetic.transform(*ecef))
+        step = 1e-6  # deg: a ~0.1 m difference, Jacobian good to ~1e-8 relative
+        for _ in range(4):
+            e0, n0, _ = self.local(lon, lat)
+            e_lon, n_lon, _ = self.local(lon + step, lat)
+            e_lat, n_lat, _ = self.local(lon, lat + step)
+            a, b = (e_lon - e0) / step, (e_lat - e0) / step
+            c, d = (n_lon - n0) / step, (n_lat - n0) / step
+            miss_e, miss_n = east - e0, north - n0
+            det = a * d - b * c
+            lon = lon + (d * miss_e - b * miss_n) / det
+            lat = lat + (a * miss_n - c * miss_e) / det
+        return lon, lat, np.broadcast_to(np.asarray(height, float), lon.shape)
 
 
 SITES = {
@@ -179,10 +204,14 @@ def test_geojson_reads_back_in_gdal_with_the_tracks_of_trajectory_csv(runs, name
         lon, lat, height = enu.geodetic(trajectory[f"x{i}_m"], trajectory[f"y{i}_m"],
                                         np.full(len(points), altitude))
         # 1e-9 deg is 0.1 mm of latitude: far above double round-off (1e-13 deg), far below any
-        # convention slip (an ENU point at 600 m up moves 0.04 m, 4e-7 deg, if 'up' is dropped).
+        # convention slip (reading the height as ENU up moves a point 400 m from the site at
+        # 600 m by 0.04 m, 4e-7 deg).
         assert np.max(np.abs(points[:, 0] - lon)) < 1e-9
         assert np.max(np.abs(points[:, 1] - lat)) < 1e-9
         assert np.max(np.abs(points[:, 2] - height)) < 1e-3
+        if f"lat{i}_deg" in trajectory:  # trajectory.csv's own columns, with the [site] key
+            assert np.max(np.abs(points[:, 0] - trajectory[f"lon{i}_deg"])) < 1e-9
+            assert np.max(np.abs(points[:, 1] - trajectory[f"lat{i}_deg"])) < 1e-9
         assert features[i - 1][2]["t_s"] == pytest.approx(list(trajectory["t_s"]), abs=0)
     target = np.array(features[2][1].GetPoints())
     lon, lat, _ = enu.geodetic(trajectory["target_x_m"], trajectory["target_y_m"],
@@ -212,18 +241,19 @@ def test_ellipse_areas_are_the_bounds(runs, name):
         expected = math.pi * math.sqrt(det) * scale2 * INSCRIBED
         ring = np.array(geometry.GetGeometryRef(0).GetPoints())
         assert len(ring) == VERTICES + 1 and np.array_equal(ring[0], ring[-1])
-        # Back on the local plane through PROJ: the shoelace area. Tolerance 1e-7 relative: the
-        # round trip through ECEF keeps ~1e-9 m on positions hundreds of metres from the site.
-        east, north, _ = enu.local(ring[:, 0], ring[:, 1], ring[:, 2])
+        # Back on the plane through PROJ (at the site's height): the shoelace area. Tolerance
+        # 1e-7 relative: the round trip through ECEF keeps ~1e-9 m on positions hundreds of
+        # metres from the site, against axes of 0.3 m and more.
+        east, north, _ = enu.local(ring[:, 0], ring[:, 1])
         area = 0.5 * np.sum(east[:-1] * north[1:] - east[1:] * north[:-1])
         assert area == pytest.approx(expected, rel=1e-7)  # positive: counter-clockwise
         # The centre is the target at that epoch.
         k = int(information["k"][e])
         assert np.mean(east[:-1]) == pytest.approx(trajectory["target_x_m"][k], abs=1e-6)
         assert np.mean(north[:-1]) == pytest.approx(trajectory["target_y_m"][k], abs=1e-6)
-        # On the ellipsoid (pyproj.Geod): the ring lies at the site's height above it, so its
-        # footprint is smaller by about 2 h / R (4e-4 at 2800 m) and the tangent plane's own
-        # distortion is (d/R)^2 ~ 1e-8 at a few hundred metres; 1e-3 covers both.
+        # On the ellipsoid (pyproj.Geod): the plane lies at the site's height above it, so the
+        # footprint there is smaller by about 2 h / R (8.8e-4 at 2800 m) and the tangent plane's
+        # own distortion is (d/R)^2 ~ 1e-8 at a few hundred metres; 1e-3 covers both.
         geod_area, _ = geod.polygon_area_perimeter(ring[:, 0], ring[:, 1])
         assert geod_area == pytest.approx(expected, rel=1e-3)
         assert geod_area > 0  # pyproj: positive for counter-clockwise rings
@@ -245,7 +275,7 @@ def test_standoff_circle_has_the_minimum_standoff_radius(runs):
     circle = [g for _, g, f in features if f["kind"] == "standoff_circle"]
     assert len(circle) == 1
     ring = np.array(circle[0].GetGeometryRef(0).GetPoints())
-    east, north, _ = Enu(site).local(ring[:, 0], ring[:, 1], ring[:, 2])
+    east, north, _ = Enu(site).local(ring[:, 0], ring[:, 1])
     assert np.hypot(east, north) == pytest.approx(np.full(len(east), 350.0), abs=1e-6)
 
 

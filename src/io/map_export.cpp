@@ -76,6 +76,25 @@ std::vector<Eigen::Vector2d> ellipse_ring_m(const Eigen::Vector2d& centre_m,
   return ring;
 }
 
+GeodeticPosition map_geodetic(const LocalFrame& frame, double x_m, double y_m, double height_m) {
+  // g: a guess of the ENU point. Its geodetic position, taken to the site's height (same latitude
+  // and longitude), misses (x, y) by `miss` on the plane; moving g by −miss (and to that
+  // surface's up) shrinks the miss by about ρ/R per pass, ρ the distance from the site.
+  const Eigen::Vector2d wanted(x_m, y_m);
+  Eigen::Vector3d guess(x_m, y_m, 0.0);
+  GeodeticPosition position = frame.to_geodetic(guess);
+  for (int pass = 0; pass < 50; ++pass) {
+    const Eigen::Vector3d surface =
+        frame.to_local({position.latitude_deg, position.longitude_deg, frame.site().height_m});
+    const Eigen::Vector2d miss = surface.head<2>() - wanted;
+    if (miss.norm() <= 1e-9) break;
+    guess << guess.head<2>() - miss, surface.z();
+    position = frame.to_geodetic(guess);
+  }
+  position.height_m = height_m;
+  return position;
+}
+
 namespace {
 
 // Days since 1970-01-01 of a proleptic Gregorian date, and back (H. Hinnant's algorithms).
@@ -252,8 +271,8 @@ struct DrawnRun {
 class Converter {
  public:
   explicit Converter(const Site& site) : frame_(site) {}
-  LonLatHeight operator()(const Eigen::Vector3d& enu_m) const {
-    const GeodeticPosition p = frame_.to_geodetic(enu_m);
+  LonLatHeight operator()(const Eigen::Vector3d& point_m) const {
+    const GeodeticPosition p = map_geodetic(frame_, point_m.x(), point_m.y(), point_m.z());
     return {p.longitude_deg, p.latitude_deg, p.height_m};
   }
   std::vector<LonLatHeight> path(const std::vector<Eigen::Vector3d>& points,
@@ -292,9 +311,9 @@ class Converter {
 };
 
 void check_track(const MapTrack& track) {
-  if (track.t_s.size() != track.enu_m.size()) {
+  if (track.t_s.size() != track.position_m.size()) {
     throw InputError(track.name, fmt::format("{} times, {} points", track.t_s.size(),
-                                             track.enu_m.size()),
+                                             track.position_m.size()),
                      "a track needs one time per point");
   }
   if (track.t_s.empty()) throw InputError(track.name, "no points", "a track needs points");
@@ -314,17 +333,17 @@ DrawnRun draw(const MapRun& run) {
   DrawnRun drawn;
   for (const MapTrack& track : run.aircraft) {
     check_track(track);
-    drawn.aircraft.push_back(convert.path(track.enu_m, track.name));
+    drawn.aircraft.push_back(convert.path(track.position_m, track.name));
     drawn.start_s = std::min(drawn.start_s, track.t_s.front());
     drawn.end_s = std::max(drawn.end_s, track.t_s.back());
   }
   check_track(run.target);
-  drawn.target = convert.path(run.target.enu_m, "the target's path");
-  for (const Eigen::Vector3d& point : run.target.enu_m) {
-    if (point != run.target.enu_m.front()) drawn.target_static = false;
+  drawn.target = convert.path(run.target.position_m, "the target's path");
+  for (const Eigen::Vector3d& point : run.target.position_m) {
+    if (point != run.target.position_m.front()) drawn.target_static = false;
   }
   // The target's height: its path's (the ellipses and circle lie in the target's plane).
-  const Eigen::Vector3d& start = run.target.enu_m.front();
+  const Eigen::Vector3d& start = run.target.position_m.front();
   const Eigen::Matrix2d circle = run.standoff_m * run.standoff_m * Eigen::Matrix2d::Identity();
   const double chi95 = std::sqrt(chi2_2dof_quantile(0.95));
   const Level levels[] = {{"1 sigma", "1sigma", kOneSigmaProbability2d, 1.0},
@@ -340,7 +359,7 @@ DrawnRun draw(const MapRun& run) {
   for (std::size_t j = 0; j < finite.size(); ++j) {
     const MapEpoch& epoch = *finite[j];
     const double until = j + 1 < finite.size() ? finite[j + 1]->t_s : drawn.end_s;
-    const Eigen::Vector2d centre = epoch.target_enu_m.head<2>();
+    const Eigen::Vector2d centre = epoch.target_position_m.head<2>();
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver(epoch.covariance_m2);
     const Eigen::Vector2d major_axis = solver.eigenvectors().col(1);
     double orientation_deg = std::atan2(major_axis.y(), major_axis.x()) * 180.0 / std::numbers::pi;
@@ -357,7 +376,7 @@ DrawnRun draw(const MapRun& run) {
                            cep95,
                            convert.ring(ellipse_ring_m(centre, epoch.covariance_m2, level.scale,
                                                        run.vertices),
-                                        epoch.target_enu_m.z(),
+                                        epoch.target_position_m.z(),
                                         fmt::format("the {} ellipse at t = {} s", level.name,
                                                     format_value(epoch.t_s))),
                            until};
@@ -366,7 +385,7 @@ DrawnRun draw(const MapRun& run) {
     if (!drawn.target_static) {
       drawn.circles.push_back(
           {epoch.t_s, until,
-           convert.ring(ellipse_ring_m(centre, circle, 1.0, run.vertices), epoch.target_enu_m.z(),
+           convert.ring(ellipse_ring_m(centre, circle, 1.0, run.vertices), epoch.target_position_m.z(),
                         fmt::format("the standoff circle at t = {} s", format_value(epoch.t_s)))});
     }
   }
@@ -903,21 +922,15 @@ MapRun map_run_from_tables(const nlohmann::json& run, const Table& trajectory,
     map.name = fmt::format("standoff run of {}", run["scenario_file"].get<std::string>());
   }
 
-  // Heights: the scenario record's altitudes, constant over the run.
+  // Heights: trajectory.csv's per-row heights when the run has them (terrain: height{i}_m,
+  // target_height_m), else the scenario record's altitudes, constant over the run.
   const nlohmann::json aircraft = scenario.value("aircraft", nlohmann::json::array());
   const nlohmann::json target = scenario.value("target", nlohmann::json::object());
-  for (const nlohmann::json& spec : aircraft) {
-    if (spec.value("altitude_reference", std::string("site")) != "site") {
-      throw NotYetError("export of an aircraft flying at a height above the terrain "
-                        "(altitude_reference = \"terrain\"): its per-row height is not in "
-                        "trajectory.csv yet");
-    }
-  }
-  if (target.value("on_ground", false)) {
-    throw NotYetError("export of a target on the terrain (target.on_ground): its per-row height "
-                      "is not in trajectory.csv yet");
-  }
   const double target_altitude_m = number_at(target, "altitude_m").value_or(0.0);
+  const auto heights = [&](const std::string& name, double constant) {
+    return trajectory.has(name) ? trajectory.numbers(name)
+                                : Table::NumberColumn(trajectory.rows(), constant);
+  };
   const auto& t_s = column(trajectory, "t_s", "trajectory.csv");
   const auto& target_x = column(trajectory, "target_x_m", "trajectory.csv");
   const auto& target_y = column(trajectory, "target_y_m", "trajectory.csv");
@@ -934,8 +947,9 @@ MapRun map_run_from_tables(const nlohmann::json& run, const Table& trajectory,
         static_cast<std::size_t>(i - 1) < aircraft.size()
             ? number_at(aircraft[static_cast<std::size_t>(i - 1)], "altitude_m").value_or(0.0)
             : 0.0;
+    const Table::NumberColumn height = heights(fmt::format("height{}_m", i), altitude);
     track.t_s = t_s;
-    for (std::size_t r = 0; r < x.size(); ++r) track.enu_m.emplace_back(x[r], y[r], altitude);
+    for (std::size_t r = 0; r < x.size(); ++r) track.position_m.emplace_back(x[r], y[r], height[r]);
     track.numbers.push_back({"altitude_m", altitude});
     for (const char* key : {"min_range_m", "max_range_m", "measured_fraction"}) {
       if (summary.contains(key) && summary[key].is_array() &&
@@ -947,8 +961,9 @@ MapRun map_run_from_tables(const nlohmann::json& run, const Table& trajectory,
   }
   map.target.name = "target";
   map.target.t_s = t_s;
+  const Table::NumberColumn target_height = heights("target_height_m", target_altitude_m);
   for (std::size_t r = 0; r < target_x.size(); ++r) {
-    map.target.enu_m.emplace_back(target_x[r], target_y[r], target_altitude_m);
+    map.target.position_m.emplace_back(target_x[r], target_y[r], target_height[r]);
   }
   map.target.numbers.push_back({"altitude_m", target_altitude_m});
 
@@ -988,7 +1003,7 @@ MapRun map_run_from_tables(const nlohmann::json& run, const Table& trajectory,
     const std::size_t r = static_cast<std::size_t>(row);
     MapEpoch epoch;
     epoch.t_s = epoch_t[e];
-    epoch.target_enu_m = Eigen::Vector3d(target_x[r], target_y[r], target_altitude_m);
+    epoch.target_position_m = Eigen::Vector3d(target_x[r], target_y[r], target_height[r]);
     epoch.covariance_m2 << p_xx[e], p_xy[e], p_xy[e], p_yy[e];
     epoch.eta_hat = eta[e];
     epoch.rho_max_m = rho[e];

@@ -99,6 +99,27 @@ TEST(MapKml, EscapesMarkupInEveryText) {
   EXPECT_EQ(xml_escape("2 °, ρ"), "2 °, ρ");                  // UTF-8 passes through
 }
 
+TEST(MapGeodetic, PlacesThePlanesPointAtTheSitesHeightWhateverItsOwnHeight) {
+  // The [site] convention: (x, y) are the ENU east and north of the geodetic position taken to
+  // the site's height; the point's own height does not move it.
+  for (const Site& site : {Site{0.0, -78.5, 2800.0}, Site{60.0, 5.3, 0.0}, Site{-33.9, 151.2, 40.0}}) {
+    const LocalFrame frame(site);
+    for (const Eigen::Vector2d& xy : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(400.0, -250.0),
+                                     Eigen::Vector2d(-30000.0, 52000.0)}) {
+      const GeodeticPosition low = map_geodetic(frame, xy.x(), xy.y(), 0.0);
+      const GeodeticPosition high = map_geodetic(frame, xy.x(), xy.y(), 5000.0);
+      EXPECT_EQ(low.latitude_deg, high.latitude_deg);
+      EXPECT_EQ(high.height_m, 5000.0);
+      const Eigen::Vector3d back =
+          frame.to_local({low.latitude_deg, low.longitude_deg, site.height_m});
+      EXPECT_NEAR((back.head<2>() - xy).norm(), 0.0, 1e-8) << xy.transpose();
+    }
+    const GeodeticPosition origin = map_geodetic(frame, 0.0, 0.0, site.height_m);
+    EXPECT_NEAR(origin.latitude_deg, site.latitude_deg, 1e-12);
+    EXPECT_NEAR(origin.longitude_deg, site.longitude_deg, 1e-12);
+  }
+}
+
 // A small run: two aircraft on circles about a moving target, a site at 10° N 100° E.
 MapRun small_run(bool moving_target = true) {
   MapRun run;
@@ -111,7 +132,7 @@ MapRun small_run(bool moving_target = true) {
     for (int k = 0; k <= 120; ++k) {
       const double theta = 0.05 * k + i * std::numbers::pi / 2.0;
       track.t_s.push_back(k);
-      track.enu_m.emplace_back(300.0 * std::cos(theta) + (moving_target ? 5.0 * k : 0.0),
+      track.position_m.emplace_back(300.0 * std::cos(theta) + (moving_target ? 5.0 * k : 0.0),
                                300.0 * std::sin(theta), 500.0);
     }
     track.numbers.push_back({"min_range_m", 299.5});
@@ -120,12 +141,12 @@ MapRun small_run(bool moving_target = true) {
   run.target.name = "target";
   for (int k = 0; k <= 120; ++k) {
     run.target.t_s.push_back(k);
-    run.target.enu_m.emplace_back(moving_target ? 5.0 * k : 0.0, 0.0, 0.0);
+    run.target.position_m.emplace_back(moving_target ? 5.0 * k : 0.0, 0.0, 0.0);
   }
   for (const int k : {60, 120}) {
     MapEpoch epoch;
     epoch.t_s = k;
-    epoch.target_enu_m = run.target.enu_m[static_cast<std::size_t>(k)];
+    epoch.target_position_m = run.target.position_m[static_cast<std::size_t>(k)];
     epoch.covariance_m2 << 4.0, 1.0, 1.0, 2.0;
     epoch.eta_hat = 0.8;
     epoch.rho_max_m = 2.1;
@@ -149,7 +170,7 @@ TEST(MapGeojson, IsAFeatureCollectionInLonLatOrderWithClosedCounterClockwiseRing
   const auto& first = features[0]["geometry"]["coordinates"][0];
   EXPECT_NEAR(first[0].get<double>(), 100.0, 0.01);
   EXPECT_NEAR(first[1].get<double>(), 10.0, 0.01);
-  EXPECT_NEAR(first[2].get<double>(), 550.0, 0.1);  // 500 m above a site at 50 m
+  EXPECT_EQ(first[2].get<double>(), 500.0);  // the height itself, not the site's plus it
   EXPECT_EQ(features[0]["properties"]["t_s"].size(), 121u);
   int ellipses = 0;
   for (const auto& feature : features) {
@@ -252,7 +273,7 @@ TEST(MapRun, FromTablesNeedsTheSite) {
   EXPECT_EQ(map.site.latitude_deg, 60.0);
   EXPECT_EQ(map.standoff_m, 250.0);  // the summary's minimum standoff
   ASSERT_EQ(map.aircraft.size(), 1u);
-  EXPECT_EQ(map.aircraft[0].enu_m[1], Eigen::Vector3d(299, 20, 100));
+  EXPECT_EQ(map.aircraft[0].position_m[1], Eigen::Vector3d(299, 20, 100));
   ASSERT_EQ(map.epochs.size(), 1u);  // the last epoch, always
   EXPECT_EQ(map.epochs[0].covariance_m2(0, 0), 4.0);
   MapExportOptions bad;

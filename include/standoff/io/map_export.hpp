@@ -4,12 +4,14 @@
 // ellipsoid, as GeoJSON (RFC 7946), KML 2.2 (tracks as gx:Track for Google Earth's time slider)
 // or CZML (time-dynamic, for Cesium).
 //
-// The writers take plain values in the run's local east-north-up frame (x east, y north, up, in
-// metres from the site) and convert every point, ellipse vertices included, through the site's
-// LocalFrame (GeographicLib's exact local tangent plane): a point (x, y, altitude) of the run is
-// the ENU point (x, y, altitude), and its height is that point's height in the site's vertical
-// reference (no geoid model is applied). Ellipses are drawn on the local plane first (they are
-// the bound of the ground-plane position) and then converted vertex by vertex.
+// The writers take plain values in standoff's plane at the site (x east, y north, metres from the
+// site) with heights, and convert every point, ellipse vertices included, on the site's
+// LocalFrame (GeographicLib's exact local tangent plane) with the convention of the [site] key
+// (docs/scenario-files.md): a point (x, y, h) is the geodetic position whose east and north at
+// the site's height are x and y, at height h; a height is the height in the site's vertical
+// reference (altitude_m), not the ENU up, and no geoid model is applied. Ellipses are drawn on
+// the plane first (they are the bound of the ground-plane position) and then converted vertex
+// by vertex.
 #include <Eigen/Core>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -37,18 +39,18 @@ struct MapNumber {
   double value = 0.0;
 };
 
-// A path in time: t_s[j] and the ENU point enu_m[j] (x east, y north, up; metres).
+// A path in time: t_s[j] and the point position_m[j] (x east, y north, height; metres).
 struct MapTrack {
   std::string name;  // "aircraft 1", "target"
   std::vector<double> t_s;
-  std::vector<Eigen::Vector3d> enu_m;
+  std::vector<Eigen::Vector3d> position_m;
   std::vector<MapNumber> numbers;  // the track's own numbers (closest range, ...)
 };
 
 // The position bound at one epoch: the 2×2 position CRLB about the target's position there.
 struct MapEpoch {
   double t_s = 0.0;
-  Eigen::Vector3d target_enu_m = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target_position_m = Eigen::Vector3d::Zero();
   Eigen::Matrix2d covariance_m2 = Eigen::Matrix2d::Zero();  // [p_xx p_xy; p_xy p_yy]
   double eta_hat = 0.0;
   double rho_max_m = 0.0;
@@ -81,6 +83,11 @@ std::vector<Eigen::Vector2d> ellipse_ring_m(const Eigen::Vector2d& centre_m,
                                             const Eigen::Matrix2d& covariance_m2, double scale,
                                             int vertices);
 
+// The geodetic position of the point (x, y) of the plane at height `height_m` (the convention
+// above): the latitude and longitude whose ENU east and north at the site's height are (x, y),
+// found by a fixed point (the miss shrinks by about ρ/R per pass) to 1e-9 m.
+GeodeticPosition map_geodetic(const LocalFrame& frame, double x_m, double y_m, double height_m);
+
 // ISO 8601 UTC of start_utc + t_s (microseconds, trailing zeros dropped). InputError naming
 // "start_utc" for a malformed start.
 std::string utc_after(std::string_view start_utc, double t_s);
@@ -104,8 +111,9 @@ struct MapExportOptions {
 
 // A MapRun from what `standoff simulate` writes: run.json's content (the scenario record with
 // its "site", the summary), trajectory.csv's and information.csv's tables. Positions are
-// converted from the local columns (x{i}_m, y{i}_m, target_x_m, target_y_m), heights from the
-// scenario record's altitudes, so the lat/lon columns of trajectory.csv are not needed.
+// converted from the local columns (x{i}_m, y{i}_m, target_x_m, target_y_m), so the lat/lon
+// columns of trajectory.csv are not needed; heights are trajectory.csv's height{i}_m and
+// target_height_m when it has them (terrain), else the scenario record's altitude_m.
 // InputError when the run has no site ("the run has no [site]: ...") or a column is missing.
 MapRun map_run_from_tables(const nlohmann::json& run, const Table& trajectory,
                            const Table& information, const MapExportOptions& options = {});
