@@ -433,3 +433,22 @@ def test_recommend_without_a_site_writes_no_map(tmp_path):
          "--standoff-factors", 1.1, "--no-plot")
     assert (out / "recommended.toml").exists()
     assert not (out / "recommended.geojson").exists()
+
+
+@pytest.mark.skipif(not (REPO / "examples" / "terrain_ridge.toml").exists(),
+                    reason="the terrain example of issue 21's geodetic part is not here yet")
+def test_simulate_export_of_the_terrain_example_matches_trajectory_csv(tmp_path):
+    """With [site] and [terrain], trajectory.csv has lat/lon and per-row heights: the map's
+    positions are those (1e-9 deg, 1 mm), the heights follow the terrain."""
+    out = tmp_path / "ridge"
+    _run("simulate", REPO / "examples" / "terrain_ridge.toml", "--out", out, "--export",
+         "geojson", "--export", "kml")
+    trajectory = _table(out / "trajectory.csv")
+    for path, driver in ((out / "run.geojson", "GeoJSON"), (out / "run.kml", "LIBKML")):
+        features = _features(path, driver)
+        for i in (1, 2):
+            points = np.array(features[i - 1][1].GetPoints())
+            assert np.max(np.abs(points[:, 0] - trajectory[f"lon{i}_deg"])) < 1e-9
+            assert np.max(np.abs(points[:, 1] - trajectory[f"lat{i}_deg"])) < 1e-9
+            if f"height{i}_m" in trajectory and driver == "GeoJSON":
+                assert np.max(np.abs(points[:, 2] - trajectory[f"height{i}_m"])) < 1e-3
