@@ -16,8 +16,9 @@ Closed forms of Sec. III-IV: ``eta_d``, ``eta_d_star``, ``eta_hat_d``, ``j_r``, 
 ``information_history``. Paper artifacts as tables: ``compute_artifact(name)``,
 ``artifact_catalog()``. Estimators against the bound: ``monte_carlo(scenario, runs=, seed=,
 estimator='ekf'|'ukf'|'mle', init='measurements'|'prior', threads=)`` returns the columns of
-``standoff montecarlo``'s montecarlo.csv as NumPy arrays (docs/estimation.md). Bad input raises
-``ValueError`` with the CLI's message.
+``standoff montecarlo``'s montecarlo.csv as NumPy arrays (docs/estimation.md). Map files of a
+simulate folder at a site: ``export(run_dir, "geojson"|"kml"|"czml", out=)`` (docs/maps.md). Bad
+input raises ``ValueError`` with the CLI's message.
 
 The pure-Python part renders the tables of ``standoff reproduce --out DIR`` into figures and a
 report::
