@@ -69,8 +69,9 @@ Runner add_export_command(CLI::App& app) {
   app.footer(
       "Write a folder of `standoff simulate` (run.json, trajectory.csv, information.csv) as a\n"
       "file that map tools open. The run needs a site: its scenario's [site] latitude_deg,\n"
-      "longitude_deg (height_m) places the local frame (x east, y north, metres) on the WGS-84\n"
-      "ellipsoid; every point is converted exactly (GeographicLib's local tangent plane).\n"
+      "longitude_deg (height_m) places the plane (x east, y north, metres) on the WGS-84\n"
+      "ellipsoid; every point is converted as [site] defines it (east and north at the site's\n"
+      "height, GeographicLib's exact local tangent plane; docs/maps.md).\n"
       "What the file holds, in this order:\n"
       "  aircraft tracks      one line per aircraft, with its times (t_s; KML <when>, CZML\n"
       "                       time-tagged positions) at its altitude\n"
@@ -89,17 +90,17 @@ Runner add_export_command(CLI::App& app) {
       "  kml      KML 2.2 for Google Earth: tracks as gx:Track (the time slider plays them),\n"
       "           ellipses shown over their epoch's time span, numbers in ExtendedData\n"
       "  czml     for Cesium: a document packet with the run's clock, time-tagged positions\n"
-      "Heights are the height of each point in the site's vertical reference (no geoid model:\n"
-      "give the site's height_m above mean sea level for KML, whose 'absolute' is above sea\n"
-      "level; Cesium's heights are ellipsoidal). The scenario has no date: the times start at\n"
-      "--start-utc.\n"
+      "Heights are the run's (altitude_m; with [terrain] trajectory.csv's height columns), in\n"
+      "the site's vertical reference (no geoid model: give heights above mean sea level for\n"
+      "KML, whose 'absolute' is above sea level; Cesium's heights are ellipsoidal). The\n"
+      "scenario has no date: the times start at --start-utc.\n"
       "Examples:\n"
       "  standoff simulate my_site.toml --out out/run\n"
       "  standoff export out/run --format kml --out out/run.kml\n"
       "  standoff export out/run --format geojson --out out/run.geojson --ellipse-every-s 30\n"
       "  standoff simulate my_site.toml --out out/run --export czml   (writes out/run/run.czml)\n"
       "Exit status: 0 done, 2 bad arguments or a run without a [site], 3 not built yet (a run\n"
-      "across the antimeridian, heights above the terrain), 4 the file could not be written.");
+      "across the antimeridian), 4 the file could not be written.");
   app.add_option("run_dir", arguments->run_dir, "folder written by standoff simulate")
       ->required()
       ->type_name("RUN_DIR");
