@@ -23,7 +23,9 @@ packages=(
   libsqlite3-dev libopenmpi-dev openmpi-bin
   libgeographiclib-dev  # [site]: WGS-84 and the local east-north-up frame
   libgdal-dev gdal-bin  # [terrain]: elevation rasters in any format and CRS GDAL reads
-  python3-gdal python3-pyproj  # tests: rasters the terrain tests make; pyproj checks [site]
+  # Tests: GDAL makes the terrain tests' rasters and reads the map files (GeoJSON, KML) back;
+  # pyproj is the independent conversion of [site] positions.
+  python3-gdal python3-pyproj
 )
 # scripts/test.sh --full: Clang's sanitizers and libFuzzer; the browser explorer (web/,
 # scripts/test-web.sh): emscripten compiles the library to WebAssembly, its optimizer needs

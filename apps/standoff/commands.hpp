@@ -9,6 +9,9 @@
 #include <string>
 #include <string_view>
 
+#include "standoff/io/map_export.hpp"
+#include "standoff/scenario.hpp"
+
 namespace standoff::cli {
 
 using Runner = std::function<int()>;
@@ -27,6 +30,16 @@ int render_folder_plot(const std::string& out, const std::string& without);
 Runner add_sweep_command(CLI::App& app);
 Runner add_recommend_command(CLI::App& app);
 Runner add_budget_command(CLI::App& app);
+Runner add_export_command(CLI::App& app);
+
+// Writes the simulate folder `run_dir` as a map file `out` (atomically); returns its path.
+// InputError when the run has no [site] (docs/maps.md).
+std::string export_run_map(const std::filesystem::path& run_dir, MapFormat format,
+                           const std::filesystem::path& out, const MapExportOptions& options);
+// Simulates `scenario` (as `standoff simulate` does) and returns the run as a map file's text
+// with the default export options; InputError when the scenario has no [site].
+std::string simulated_map(const Scenario& scenario, const std::string& scenario_file,
+                          MapFormat format);
 
 // Refuses an --out folder that holds files other than `own_files` (what `standoff <command>`
 // writes there; a temporary "<file>.tmp-..." counts as its file) unless `force`, so that old and
