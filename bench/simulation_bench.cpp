@@ -1,5 +1,6 @@
 // Closed-loop simulation throughput: aircraft-steps per second for each policy on the paper's
-// Fig. 3 / Table 1 scenario (two aircraft, 450 steps), and for μ_gvf with larger teams.
+// Fig. 3 / Table 1 scenario (two aircraft, 450 steps), and for μ_gvf with larger teams; and the
+// cost of the flight-cost figures (effort, power, energy) of such a run.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -35,7 +36,23 @@ void BM_SimulateGvfTeam(benchmark::State& state) {
   run(state, "gvf", static_cast<int>(state.range(0)));
 }
 
+// The flight cost of one stored 450-step run of two aircraft, each with the Aerosonde power
+// model of examples/fig3_gvf_power.toml (docs/flight-cost.md): what every run now adds.
+void BM_FlightCostGvf(benchmark::State& state) {
+  standoff::Scenario scenario = fig3_scenario("gvf", 2);
+  for (standoff::AircraftSpec& spec : scenario.aircraft) {
+    spec.power = standoff::PowerModel{13.5, 0.55, 0.0437, 0.9, 15.24, 1.2682, 0.5};
+  }
+  const standoff::Trajectory trajectory = standoff::simulate(scenario);
+  for (auto _ : state) {
+    const auto cost = standoff::trajectory_flight_cost(scenario, trajectory);
+    benchmark::DoNotOptimize(cost.data());
+  }
+  state.SetItemsProcessed(state.iterations() * scenario.time.steps * 2);
+}
+
 BENCHMARK(BM_SimulateGvf);
+BENCHMARK(BM_FlightCostGvf);
 BENCHMARK(BM_SimulateRad);
 BENCHMARK(BM_SimulateGvfRad);
 BENCHMARK(BM_SimulateIdeal);

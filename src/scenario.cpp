@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "standoff/error.hpp"
+#include "standoff/flight_cost.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/fisher.hpp"
 #include "standoff/policies/registry.hpp"
@@ -197,6 +198,7 @@ void Scenario::validate() const {
                        "plane; the target's is target.altitude_m)");
     }
     require_bounded(spec.altitude_m, prefix + "altitude_m", "flight altitude in metres");
+    if (spec.power) validate_power_model(*spec.power, prefix + "power");
   }
 
   // --- policy: the shared keys, the policy's own keys and the team size are the registry's.

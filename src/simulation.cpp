@@ -392,6 +392,12 @@ InformationHistory scenario_information(const Scenario& scenario, const Trajecto
                              scenario.nuisance);
 }
 
+std::vector<FlightCost> trajectory_flight_cost(const Scenario& scenario,
+                                               const Trajectory& trajectory) {
+  return flight_costs(scenario.aircraft, trajectory.speed_mps, trajectory.turn_rate_radps,
+                      trajectory.step_s);
+}
+
 RunSummary simulate_summary(const Scenario& scenario) {
   Simulation run(scenario);
   refuse_estimate_loop(run);
@@ -415,7 +421,9 @@ RunSummary simulate_summary(const Scenario& scenario) {
   summary.min_gamma_rad = std::numeric_limits<double>::infinity();
   summary.max_gamma_rad = -std::numeric_limits<double>::infinity();
   std::vector<SensingPose> poses(static_cast<std::size_t>(count));
+  FlightCostAccumulator flight_cost(scenario.aircraft, scenario.time.step_s);
   do {
+    if (run.step() < run.steps()) flight_cost.add(run.commands());  // the last row's is not flown
     for (int i = 0; i < count; ++i) {
       poses[static_cast<std::size_t>(i)] = run.pose(i);
       const double range = poses[static_cast<std::size_t>(i)].range_m;
@@ -444,6 +452,7 @@ RunSummary simulate_summary(const Scenario& scenario) {
     }
   } while (run.advance());
   if (count != 2) summary.min_gamma_rad = summary.max_gamma_rad = 0.0;
+  summary.flight_cost = flight_cost.result();
   summary.final_criteria = team.criteria();
   summary.final_log_det = summary.final_criteria.log_det;
   summary.final_noise_only_criteria = summary.final_criteria;

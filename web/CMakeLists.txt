@@ -24,6 +24,7 @@ get_filename_component(STANDOFF_ROOT ${PROJECT_SOURCE_DIR}/.. ABSOLUTE)
 # The modules below simulation in docs/design.md's order, and the scenario-file reader.
 file(GLOB STANDOFF_WEB_LIBRARY_SOURCES CONFIGURE_DEPENDS
      ${STANDOFF_ROOT}/src/error.cpp ${STANDOFF_ROOT}/src/kinematics.cpp
+     ${STANDOFF_ROOT}/src/flight_cost.cpp
      ${STANDOFF_ROOT}/src/sensing/*.cpp ${STANDOFF_ROOT}/src/sensing/channels/*.cpp
      ${STANDOFF_ROOT}/src/information/*.cpp
      ${STANDOFF_ROOT}/src/guidance/*.cpp ${STANDOFF_ROOT}/src/policies/*.cpp

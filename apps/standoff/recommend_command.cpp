@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 
 #include "commands.hpp"
 #include "python_runner.hpp"
@@ -32,6 +33,7 @@ struct RecommendArguments {
   std::string aggregate = "worst";
   double tolerance = 0.02;
   double min_measured_fraction = 0.95;
+  std::optional<double> max_mean_power_w;
   std::vector<std::string> policies;
   std::vector<double> separations_deg;
   std::vector<double> standoff_factors;
@@ -63,6 +65,13 @@ Runner add_recommend_command(CLI::App& app) {
       "time until rho_max <= --target-m).\n"
       "Candidates within --tolerance (default 2 %) of the best are listed: the ranking is flat\n"
       "there, and any of them may be chosen by other concerns.\n"
+      "The cost of flying: when both aircraft have a power model ([[aircraft]] power, see\n"
+      "docs/flight-cost.md), every candidate gets the team's electrical energy and the largest\n"
+      "mean power of an aircraft, the trade-off (criterion against energy, the non-dominated\n"
+      "candidates marked) is printed beside the ranking and drawn in DIR/recommendation_tradeoff\n"
+      ".png/.svg, and --max-mean-power-w W excludes the candidates whose aircraft draw more on\n"
+      "average (a cap below what level flight needs at the least-power airspeed within the\n"
+      "speed limits, or a cap without power models, is refused: exit 2).\n"
       "Writes DIR/recommended.toml (your scenario with the recommended policy, standoff,\n"
       "gamma_des and starts: `standoff simulate DIR/recommended.toml --out RUN --plot` flies it\n"
       "and, without --vary, prints the recommended number), DIR/recommendation.csv (every\n"
@@ -109,6 +118,10 @@ Runner add_recommend_command(CLI::App& app) {
                  "(max range, field of regard) at this fraction of the epochs or more, in every "
                  "case (default 0.95; 0 turns the check off)")
       ->type_name("F");
+  app.add_option("--max-mean-power-w", arguments->max_mean_power_w,
+                 "a candidate is admissible only when no aircraft draws more than this mean "
+                 "electrical power (W) in any case; needs [[aircraft]] power on both aircraft")
+      ->type_name("W");
   app.add_option("--policies", arguments->policies,
                  "policies to try (default gvf gvf_rad rad ideal info)")
       ->type_name("NAME");
@@ -149,6 +162,7 @@ Runner add_recommend_command(CLI::App& app) {
     request.use_mean = a.aggregate == "mean";
     request.tolerance = a.tolerance;
     request.min_measured_fraction = a.min_measured_fraction;
+    request.max_mean_power_w = a.max_mean_power_w;
     if (!a.policies.empty()) request.policies = a.policies;
     if (!a.separations_deg.empty()) request.separations_deg = a.separations_deg;
     if (!a.standoff_factors.empty()) request.standoff_factors = a.standoff_factors;
@@ -180,16 +194,21 @@ Runner add_recommend_command(CLI::App& app) {
     // The ranked table, top ten admissible candidates and the references.
     const Table& table = recommendation.table;
     const std::string value_column = table.names()[6];
-    std::cout << fmt::format("{:>4}  {:<8} {:>9} {:>10}  {:<22} {:>14} {:>12}\n", "rank", "policy",
+    const bool power = recommendation.has_power;
+    std::cout << fmt::format("{:>4}  {:<8} {:>9} {:>10}  {:<22} {:>14} {:>12}", "rank", "policy",
                              "gamma_deg", "standoff_m", "flyable", value_column.substr(0, 14),
-                             "closest_m");
+                             "closest_m")
+              << (power ? fmt::format(" {:>10} {:>9} {:>6}", "energy_kJ", "max_P_W", "pareto")
+                        : std::string())
+              << "\n";
     int shown = 0;
     std::vector<std::string> references_shown;
     for (std::size_t r = 0; r < table.rows(); ++r) {
       const bool reference = table.text("flyable")[r] != "yes";
-      const bool admissible = !reference && table.numbers("respects_minimum")[r] == 1.0 &&
-                              table.numbers("sees_target")[r] == 1.0 &&
-                              table.text("status")[r] == "ok";
+      const bool admissible =
+          !reference && table.numbers("respects_minimum")[r] == 1.0 &&
+          table.numbers("sees_target")[r] == 1.0 && table.text("status")[r] == "ok" &&
+          (!recommendation.has_power || table.numbers("within_power")[r] == 1.0);
       const std::string& policy = table.text("policy")[r];
       // The ten best admissible candidates, and the best row of each reference policy.
       bool show = admissible && shown < 10;
@@ -203,15 +222,23 @@ Runner add_recommend_command(CLI::App& app) {
       shown += admissible;
       const double separation = table.numbers("separation_deg")[r];
       std::cout << fmt::format(
-          "{:>4}  {:<8} {:>9} {:>10}  {:<22} {:>14.4g} {:>12.1f}\n", table.numbers("rank")[r],
+          "{:>4}  {:<8} {:>9} {:>10}  {:<22} {:>14.4g} {:>12.1f}", table.numbers("rank")[r],
           policy, std::isnan(separation) ? std::string("-") : format_value(separation),
           format_value(table.numbers("standoff_m")[r]), table.text("flyable")[r],
           table.numbers(value_column)[r], table.numbers("closest_range_m")[r]);
+      if (power) {
+        const std::string energy_column = table.names()[12];  // worst_energy_j or mean_energy_j
+        std::cout << fmt::format(" {:>10.4g} {:>9.4g} {:>6}", table.numbers(energy_column)[r] / 1e3,
+                                 table.numbers("max_mean_power_w")[r],
+                                 table.numbers("pareto")[r] == 1.0 ? "*" : "");
+      }
+      std::cout << "\n";
     }
     std::cout << "\n"
               << recommendation.answer << "\n"
               << recommendation.binding << "\n"
               << recommendation.flatness << "\n";
+    if (!recommendation.tradeoff.empty()) std::cout << recommendation.tradeoff << "\n";
     if (recommendation.best) {
       const Candidate& best = *recommendation.best;
       const nlohmann::json chosen = candidate_scenario_tree(tree.tree, a.scenario_path, request, best);
@@ -251,6 +278,9 @@ Runner add_recommend_command(CLI::App& app) {
         status = 4;
       }
       if (status == 0) record["files"].push_back("recommendation.png");
+      if (status == 0 && recommendation.has_power) {
+        record["files"].push_back("recommendation_tradeoff.png");
+      }
     }
     write_file_atomically(out / "recommendation.json", record.dump(2) + "\n");  // last
     print_progress(fmt::format("recommend: wrote {}", (out / "recommendation.json").string()));

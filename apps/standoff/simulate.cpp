@@ -101,6 +101,7 @@ nlohmann::json streamed_summary(const RunSummary& summary) {
   }
   json["measured_fraction"] = fractions;
   json["visibility"] = visibility_json(summary.visibility);
+  json["flight_cost"] = flight_cost_json(summary.flight_cost);
   json["placed_steps"] = summary.placed_steps;
   const Criteria& criteria = summary.final_criteria;
   json["final_eta_hat"] = summary.final_eta_hat;
@@ -381,6 +382,7 @@ Runner add_simulate_command(CLI::App& app) {
     run["summary"] = run_summary(trajectory, history);
     run["summary"].update(print_headline(scenario, trajectory, history));
     run["summary"]["visibility"] = visibility_json(visibility);
+    run["summary"]["flight_cost"] = flight_cost_json(trajectory_flight_cost(scenario, trajectory));
     if (steered) {
       run["closed_loop"] = {{"seed", arguments->seed},
                             {"estimator", estimator.name},

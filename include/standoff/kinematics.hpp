@@ -2,6 +2,7 @@
 // Aircraft kinematics of Sec. II (Eqs. 1–4): a unicycle with commanded airspeed u₁ and turn
 // rate u₂, flying in a constant wind, integrated exactly under a zero-order hold.
 #include <Eigen/Core>
+#include <optional>
 
 namespace standoff {
 
@@ -11,6 +12,19 @@ struct AircraftLimits {
   double turn_rate_limit_radps = 0.2;  // ω_max > 0: |u₂| ≤ ω_max
 };
 
+// The drag polar and propulsion of one aircraft ([[aircraft]] power = { ... },
+// docs/scenario-files.md): what flight_cost.hpp turns into power and energy. Every field > 0;
+// oswald_efficiency and propulsive_efficiency in (0, 1].
+struct PowerModel {
+  double mass_kg = 0.0;
+  double wing_area_m2 = 0.0;             // S
+  double cd0 = 0.0;                      // parasitic drag coefficient C_D0 of C_D = C_D0 + C_L²/(π e AR)
+  double oswald_efficiency = 0.0;        // e
+  double aspect_ratio = 0.0;             // AR = b²/S
+  double air_density_kgpm3 = 0.0;        // ρ at the flight altitude
+  double propulsive_efficiency = 0.0;    // η: thrust power / electrical power (propeller, motor, ESC)
+};
+
 // Initial state and limits of one aircraft, as a scenario file gives them.
 struct AircraftSpec {
   Eigen::Vector2d position_m{0.0, 0.0};
@@ -18,6 +32,7 @@ struct AircraftSpec {
   AircraftLimits limits;
   double nominal_speed_mps = 20.0;  // u_nom of Eq. 9
   double altitude_m = 0.0;          // constant flight altitude above the reference plane, >= 0
+  std::optional<PowerModel> power;  // none: the run reports effort, not power or energy
 };
 
 struct AircraftState {

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "standoff/flight_cost.hpp"
 #include "standoff/information/filter.hpp"
 #include "standoff/information/history.hpp"
 #include "standoff/kinematics.hpp"
@@ -174,6 +175,11 @@ Trajectory simulate(const Scenario& scenario);
 // record_trajectory(run, [&] { return run.advance(); }).
 Trajectory record_trajectory(const Simulation& run, const std::function<bool()>& advance);
 
+// Per aircraft, the effort, power and energy of the trajectory's commands (flight_cost.hpp; the
+// scenario's aircraft give the limits and the power models).
+std::vector<FlightCost> trajectory_flight_cost(const Scenario& scenario,
+                                               const Trajectory& trajectory);
+
 // The information history of a simulated scenario (its sensor and estimation options).
 InformationHistory scenario_information(const Scenario& scenario, const Trajectory& trajectory);
 
@@ -193,6 +199,7 @@ struct RunSummary {
   Visibility visibility;                            // the same epochs, and why not at the others
   double min_gamma_rad = 0.0, max_gamma_rad = 0.0;  // 2 aircraft only (else 0)
   int placed_steps = 0;                             // rows in which the policy placed an aircraft
+  std::vector<FlightCost> flight_cost;              // per aircraft: effort, power, energy
 };
 
 // Simulates and computes the information epoch by epoch without storing the trajectory. Its

@@ -8,6 +8,7 @@
 #include "standoff/estimation/measurements.hpp"
 #include "standoff/estimation/monte_carlo.hpp"
 #include "standoff/estimation/random.hpp"
+#include "standoff/flight_cost.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/basis.hpp"
 #include "standoff/information/circular_error.hpp"

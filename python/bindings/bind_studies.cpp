@@ -57,7 +57,7 @@ void bind_studies(py::module_& module) {
          std::optional<double> target_m, const std::vector<std::string>& vary, int vary_points,
          const std::string& aggregate, double tolerance, std::vector<std::string> policies,
          std::vector<double> separations_deg, std::vector<double> standoff_factors,
-         int threads, double min_measured_fraction) {
+         int threads, double min_measured_fraction, std::optional<double> max_mean_power_w) {
         // The scenario: a TOML file's path (as the CLI takes it) or a dict of its sections.
         nlohmann::json tree;
         std::string source = "scenario";
@@ -91,6 +91,7 @@ void bind_studies(py::module_& module) {
         request.use_mean = aggregate == "mean";
         request.tolerance = tolerance;
         request.min_measured_fraction = min_measured_fraction;
+        request.max_mean_power_w = max_mean_power_w;
         if (!policies.empty()) request.policies = std::move(policies);
         if (!separations_deg.empty()) request.separations_deg = std::move(separations_deg);
         if (!standoff_factors.empty()) request.standoff_factors = std::move(standoff_factors);
@@ -105,6 +106,7 @@ void bind_studies(py::module_& module) {
         result["answer"] = recommendation.answer;
         result["binding"] = recommendation.binding;
         result["flatness"] = recommendation.flatness;
+        result["tradeoff"] = recommendation.tradeoff;
         result["record"] = from_json(recommendation.record);
         if (recommendation.best) {
           result["recommended_scenario"] = from_json(
@@ -120,7 +122,7 @@ void bind_studies(py::module_& module) {
       py::arg("policies") = std::vector<std::string>{},
       py::arg("separations_deg") = std::vector<double>{},
       py::arg("standoff_factors") = std::vector<double>{}, py::arg("threads") = 1,
-      py::arg("min_measured_fraction") = 0.95,
+      py::arg("min_measured_fraction") = 0.95, py::arg("max_mean_power_w") = py::none(),
       "standoff recommend in memory; use standoff.recommend().");
 }
 

@@ -95,7 +95,7 @@ __all__ += ["sweep"]
 def recommend(scenario, *, horizon_s=None, criterion: str = "rho_max", target_m=None,
               vary=(), vary_points: int = 3, aggregate: str = "worst", tolerance: float = 0.02,
               policies=(), separations_deg=(), standoff_factors=(), threads: int = 1,
-              min_measured_fraction: float = 0.95):
+              min_measured_fraction: float = 0.95, max_mean_power_w=None):
     """``standoff recommend`` in memory: which policy, gamma_des and standoff to fly.
 
     ``scenario`` is a scenario file's path or a dict of its sections (two aircraft; its
@@ -105,9 +105,12 @@ def recommend(scenario, *, horizon_s=None, criterion: str = "rho_max", target_m=
     ``vary_points``, ``aggregate`` ("worst" or "mean"), ``tolerance`` (a fraction, 0.02 = 2 %),
     ``policies``, ``separations_deg`` (deg), ``standoff_factors`` (multiples >= 1 of the
     minimum), ``threads``, ``min_measured_fraction`` (every aircraft must have the target in
-    view at this fraction of the epochs or more, default 0.95). Returns a dict: ``table`` (the columns of recommendation.csv, ranked,
+    view at this fraction of the epochs or more, default 0.95), ``max_mean_power_w`` (W: no
+    aircraft may draw more on average; needs ``[[aircraft]] power``, docs/flight-cost.md).
+    Returns a dict: ``table`` (the columns of recommendation.csv, ranked,
     NumPy arrays; a pandas DataFrame when pandas is installed), ``answer``, ``binding`` and
-    ``flatness`` (the sentences the CLI prints), ``record`` (recommendation.json's content) and
+    ``flatness`` (the sentences the CLI prints), ``tradeoff`` (the information-energy trade-off
+    the CLI prints with power models, else ""), ``record`` (recommendation.json's content) and
     ``recommended_scenario`` (the dict of recommended.toml, for ``Scenario.from_dict``; None when
     nothing is admissible). Bad input raises ``ValueError`` with the CLI's message.
     """
@@ -121,7 +124,8 @@ def recommend(scenario, *, horizon_s=None, criterion: str = "rho_max", target_m=
         scenario if isinstance(scenario, dict) else str(scenario), horizon_s, criterion,
         target_m, list(vary), vary_points, aggregate, tolerance, list(policies),
         [float(v) for v in separations_deg], [float(v) for v in standoff_factors], threads,
-        float(min_measured_fraction))
+        float(min_measured_fraction),
+        None if max_mean_power_w is None else float(max_mean_power_w))
     columns = {name: (value if isinstance(value, np.ndarray) else np.asarray(value, dtype=str))
                for name, value in result["table"].items()}
     try:

@@ -7,6 +7,11 @@ dashed, a policy that finds its own separation (info: no gamma_des) a horizontal
 recommendation marked, the band within the tolerance of the best shaded. A table with no case
 that ran gives a figure that says so; ``main`` prints one line, never a traceback, when a figure
 cannot be drawn. NumPy and matplotlib only.
+
+When the aircraft have power models (the table has ``pareto``), it also writes
+``DIR/recommendation_tradeoff.png`` and ``.svg``: the criterion against the team's energy for
+every candidate that ran, the non-dominated admissible ones joined and marked, candidates over
+``--max-mean-power-w`` hollow, the recommendation starred (docs/flight-cost.md).
 """
 from __future__ import annotations
 
@@ -100,6 +105,70 @@ def plot_recommendation(directory: str | Path):
     return fig
 
 
+def pareto_front(values: np.ndarray, energies: np.ndarray, lower_is_better: bool) -> np.ndarray:
+    """A boolean mask of the points no other point matches or beats in both the value and the
+    energy (lower energy is better) while beating it in one: the rule of the C++ ranking
+    (``Candidate::pareto``), written again here for the tests to compare."""
+    v = np.asarray(values, dtype=float)
+    e = np.asarray(energies, dtype=float)
+    sign = 1.0 if lower_is_better else -1.0
+    mask = np.zeros(len(v), dtype=bool)
+    for i in range(len(v)):
+        no_worse = (sign * v <= sign * v[i]) & (e <= e[i])
+        strictly = (sign * v < sign * v[i]) | (e < e[i])
+        mask[i] = not np.any(no_worse & strictly)
+    return mask
+
+
+def plot_tradeoff(directory: str | Path):
+    """The trade-off figure (matplotlib Figure) of DIR/recommendation.csv: criterion against
+    the team's energy (kJ), one colour per policy, the Pareto candidates joined."""
+    directory = Path(directory)
+    table = _read(directory / "recommendation.csv")
+    value_name = [n for n in table if n.startswith(("worst_", "mean_")) and
+                  not n.endswith("energy_j")][0]
+    energy_name = [n for n in table if n.endswith("_energy_j")][0]
+    label, _ = next((v for k, v in _LABELS.items() if k in value_name), (value_name, True))
+    fig = figures._new_figure(6.0, 3.8)
+    ax = fig.add_subplot(1, 1, 1)
+    ran = (table["status"] == "ok") & (table["flyable"] == "yes")
+    energy = table[energy_name] / 1e3
+    colours = list(figures.SERIES_COLOURS)
+    for number, policy in enumerate(dict.fromkeys(table["policy"][ran].tolist())):
+        colour = figures.POLICY_COLOURS.get(policy, colours[number % len(colours)])
+        rows = ran & (table["policy"] == policy)
+        inside = rows & (table["within_power"] == 1) & (table["respects_minimum"] == 1) & \
+            (table["sees_target"] == 1)
+        ax.plot(energy[inside], table[value_name][inside], "o", ms=3.5, color=colour,
+                label=figures.POLICY_LABELS.get(policy, policy))
+        outside = rows & ~inside
+        if outside.any():
+            ax.plot(energy[outside], table[value_name][outside], "o", ms=3.5, color=colour,
+                    markerfacecolor="none", alpha=0.6)
+    front = (table["pareto"] == 1) & ran
+    order = np.argsort(energy[front])
+    ax.plot(energy[front][order], table[value_name][front][order], "-", color="black", lw=0.9,
+            marker="s", ms=5, markerfacecolor="none",
+            label="not dominated (Pareto)")
+    best = (table["rank"] == 1) & ran & (table["within_power"] == 1)
+    if best.any():
+        ax.plot(energy[best], table[value_name][best], "*", ms=13, color="black",
+                linestyle="none", label="recommended")
+    if (ran & (table["within_power"] == 0)).any():
+        ax.plot([], [], "o", ms=3.5, color="#777777", markerfacecolor="none",
+                label="inadmissible (power cap, standoff or view)")
+    elif (ran & ((table["respects_minimum"] == 0) | (table["sees_target"] == 0))).any():
+        ax.plot([], [], "o", ms=3.5, color="#777777", markerfacecolor="none",
+                label="inadmissible (standoff or view)")
+    ax.set_xlabel("team electrical energy [kJ]")
+    ax.set_ylabel(label)
+    ax.set_title(f"information against energy ({value_name.split('_', 1)[0]} over the "
+                 "uncertain cases), flyable candidates", fontsize=9)
+    ax.grid(True, alpha=0.3)
+    ax.legend(fontsize=7)
+    return fig
+
+
 def main(argv: list[str] | None = None) -> int:
     argv = sys.argv[1:] if argv is None else argv
     if len(argv) != 1:
@@ -108,6 +177,10 @@ def main(argv: list[str] | None = None) -> int:
     try:
         fig = plot_recommendation(argv[0])
         figures.save_figure(fig, argv[0], "recommendation")
+        with open(Path(argv[0]) / "recommendation.csv", encoding="utf-8") as handle:
+            has_power = "pareto" in handle.readline().strip().split(",")
+        if has_power:
+            figures.save_figure(plot_tradeoff(argv[0]), argv[0], "recommendation_tradeoff")
     except Exception as error:  # a figure that cannot be drawn: one line, the tables stand
         print(f"recommend_plot: cannot draw {argv[0]}/recommendation.png: "
               f"{type(error).__name__}: {error}", file=sys.stderr)

@@ -8,7 +8,10 @@ One figure, five panels:
 (b) the horizontal range of each aircraft against the standoff r_des;
 (c) the phase separation gamma against gamma_des (two aircraft);
 (d) eta_hat = det J / det J_ideal;
-(e) rho_max, the largest 1-sigma position error (log scale).
+(e) rho_max, the largest 1-sigma position error (log scale);
+(f) with run.json's ``summary.flight_cost`` (docs/flight-cost.md): the cost of flying, each
+    aircraft's electrical power against time when it has a power model (its mean and energy in
+    the legend), else its airspeed with the turn and speed effort in the legend.
 
 Everything is drawn from the columns of ``trajectory.csv`` and ``information.csv`` (the ellipses
 from ``p_xx_m2``, ``p_xy_m2``, ``p_yy_m2``), so a simulate folder renders without the compiled
@@ -34,8 +37,9 @@ from matplotlib.ticker import FuncFormatter, LogLocator
 from .figures import OKABE_ITO, SERIES_COLOURS, _new_figure, _styled, save_figure
 from .tables import read_csv, read_run_json
 
-__all__ = ["RUN_PLOT_NAME", "ellipse_epochs", "ellipse_scale", "is_run_directory",
-           "plot_run", "plot_run_columns", "plot_run_directory", "save_run_plot"]
+__all__ = ["RUN_PLOT_NAME", "electrical_power_w", "ellipse_epochs", "ellipse_scale",
+           "is_run_directory", "plot_run", "plot_run_columns", "plot_run_directory",
+           "save_run_plot"]
 
 #: The file stem the run plot is saved under (run.png, run.svg).
 RUN_PLOT_NAME = "run"
@@ -95,6 +99,32 @@ def _count(columns: Mapping[str, Any]) -> int:
     return n
 
 
+#: Standard gravity, m/s^2 (the C++ library's standard_gravity_mps2).
+_G = 9.80665
+
+
+def electrical_power_w(speed_mps, turn_rate_radps, step_s: float,
+                       power: Mapping[str, float]) -> np.ndarray:
+    """Electrical power of each flown step k = 0..K-1 of one aircraft (rows 0..K of its
+    ``speed{i}_mps`` and ``turn_rate{i}_radps``; the last row is not flown), from its
+    ``[[aircraft]] power`` table: the drag polar in the coordinated turn,
+    n = sqrt(1 + (V w / g)^2), plus the kinetic energy of a rise in airspeed spread over its step
+    (no regeneration), divided by the propulsive efficiency (docs/flight-cost.md). A second
+    implementation of standoff/flight_cost.hpp: the mean of this is run.json's mean_power_w."""
+    u = np.asarray(speed_mps, dtype=float)[:-1]
+    w = np.asarray(turn_rate_radps, dtype=float)[:-1]
+    rho, area = float(power["air_density_kgpm3"]), float(power["wing_area_m2"])
+    weight = float(power["mass_kg"]) * _G
+    n2 = 1.0 + (u * w / _G) ** 2
+    parasitic = 0.5 * rho * u ** 3 * area * float(power["cd0"])
+    induced = 2.0 * n2 * weight ** 2 / (rho * u * area * math.pi *
+                                        float(power["oswald_efficiency"]) *
+                                        float(power["aspect_ratio"]))
+    rise = np.zeros_like(u)
+    rise[1:] = np.maximum(0.0, 0.5 * float(power["mass_kg"]) * (u[1:] ** 2 - u[:-1] ** 2))
+    return (parasitic + induced + rise / step_s) / float(power["propulsive_efficiency"])
+
+
 def came_inside(closest_range_m: float, minimum_standoff_m: float) -> bool:
     """True when a closest range is below the minimum standoff, by any amount: the one
     definition of standoff's C++ ``comes_inside_standoff`` (simulate's warning, recommend)."""
@@ -105,13 +135,16 @@ def came_inside(closest_range_m: float, minimum_standoff_m: float) -> bool:
 def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, Any], *,
                      standoff_m: float, separation_deg: float | None = None,
                      title: str | None = None, epochs: int = 4,
-                     minimum_standoff_m: float | None = None) -> Figure:
+                     minimum_standoff_m: float | None = None,
+                     flight_cost: Sequence[Mapping[str, Any]] | None = None,
+                     power_models: Sequence[Mapping[str, float] | None] | None = None) -> Figure:
     """The run plot from the columns of trajectory.csv and information.csv (dicts of arrays).
 
     ``minimum_standoff_m`` (default ``standoff_m``) is the range no aircraft may come inside
     (``policy.minimum_standoff_m``); panel (b) marks an aircraft whose closest range is below it,
     by any amount -- the definition ``standoff simulate`` warns by and ``standoff recommend``
-    ranks by (``came_inside``)."""
+    ranks by (``came_inside``). ``flight_cost`` (run.json's ``summary.flight_cost``) adds
+    panel (f); ``power_models`` (each aircraft's ``power`` table or None) draws its power."""
     traj = {k: np.asarray(v) for k, v in trajectory.items()}
     info = {k: np.asarray(v) for k, v in information.items()}
     aircraft = _count(traj)
@@ -121,24 +154,32 @@ def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, An
     xs = np.concatenate([traj[f"x{i + 1}_m"] for i in range(aircraft)] + [traj["target_x_m"]])
     ys = np.concatenate([traj[f"y{i + 1}_m"] for i in range(aircraft)] + [traj["target_y_m"]])
     wide = float(np.ptp(xs)) > 1.8 * max(float(np.ptp(ys)), 1e-9)
+    cost = list(flight_cost) if flight_cost else []
+    ax_cost = None
     if wide:  # a long track (a moving target): the map across the top, the criteria below
-        fig = _new_figure(11.0, 7.2)
-        grid = fig.add_gridspec(3, 2, height_ratios=(1.0, 1.0, 1.0))
+        fig = _new_figure(11.0, 9.0 if cost else 7.2)
+        grid = fig.add_gridspec(4 if cost else 3, 2)
         ax_map = fig.add_subplot(grid[0, :])
         ax_range = fig.add_subplot(grid[1, 0])
         ax_gamma = fig.add_subplot(grid[1, 1], sharex=ax_range)
         ax_eta = fig.add_subplot(grid[2, 0], sharex=ax_range)
         ax_rho = fig.add_subplot(grid[2, 1], sharex=ax_range)
         unlabelled = (ax_range, ax_gamma)
+        if cost:
+            ax_cost = fig.add_subplot(grid[3, :], sharex=ax_range)
+            unlabelled = (ax_range, ax_gamma, ax_eta, ax_rho)
     else:
-        fig = _new_figure(11.0, 6.6)
-        grid = fig.add_gridspec(4, 2, width_ratios=(1.25, 1.0))
+        fig = _new_figure(11.0, 8.0 if cost else 6.6)
+        grid = fig.add_gridspec(5 if cost else 4, 2, width_ratios=(1.25, 1.0))
         ax_map = fig.add_subplot(grid[:, 0])
         ax_range = fig.add_subplot(grid[0, 1])
         ax_gamma = fig.add_subplot(grid[1, 1], sharex=ax_range)
         ax_eta = fig.add_subplot(grid[2, 1], sharex=ax_range)
         ax_rho = fig.add_subplot(grid[3, 1], sharex=ax_range)
         unlabelled = (ax_range, ax_gamma, ax_eta)
+        if cost:
+            ax_cost = fig.add_subplot(grid[4, 1], sharex=ax_range)
+            unlabelled = (ax_range, ax_gamma, ax_eta, ax_rho)
 
     # (a) tracks, target, standoff circle, ellipses
     colours = [SERIES_COLOURS[(i + 1) % len(SERIES_COLOURS)] for i in range(aircraft)]
@@ -242,9 +283,37 @@ def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, An
         ax_rho.yaxis.set_minor_formatter(FuncFormatter(lambda _v, _pos: ""))
     ax_rho.set_ylabel("ρ_max [m]")
     ax_rho.set_xlabel("t [s]")
-    if wide:
+    if wide and ax_cost is None:
         ax_eta.set_xlabel("t [s]")
     ax_rho.set_title("(e) ρ_max: largest 1σ position error bound")
+
+    # (f) the cost of flying: electrical power with a power model, else the airspeed
+    if ax_cost is not None:
+        step = float(t[1] - t[0]) if len(t) > 1 else 1.0
+        models = list(power_models) if power_models else [None] * aircraft
+        powered = any(m for m in models)
+        for i in range(min(aircraft, len(cost))):
+            entry = cost[i]
+            speed, turn = traj[f"speed{i + 1}_mps"], traj[f"turn_rate{i + 1}_radps"]
+            effort = (f"∫ω²dt {entry['turn_effort_rad2ps']:.3g} rad²/s, "
+                      f"∫|du/dt|dt {entry['speed_effort_mps']:.3g} m/s")
+            if i < len(models) and models[i] and "mean_power_w" in entry:
+                watts = electrical_power_w(speed, turn, step, models[i])
+                ax_cost.plot(t[:-1], watts, color=colours[i], lw=0.8, drawstyle="steps-post",
+                             label=(f"aircraft {i + 1}: mean {entry['mean_power_w']:.4g} W, "
+                                    f"{entry['energy_j'] / 1e3:.4g} kJ; {effort}"))
+            else:
+                axis = ax_cost.twinx() if powered else ax_cost
+                axis.plot(t[:-1], np.asarray(speed)[:-1], color=colours[i], lw=0.8,
+                          ls=":" if powered else "-", drawstyle="steps-post",
+                          label=f"aircraft {i + 1} airspeed (no power model); {effort}")
+                if powered:
+                    axis.set_ylabel("u [m/s]")
+        ax_cost.set_ylabel("P [W]" if powered else "u [m/s]")
+        ax_cost.set_xlabel("t [s]")
+        ax_cost.set_title("(f) cost of flying: electrical power of each aircraft"
+                          if powered else "(f) cost of flying: airspeed (no power model)")
+        ax_cost.legend(loc="upper right", fontsize=6)
     for ax in unlabelled:
         ax.tick_params(labelbottom=False)
     if title:
@@ -278,10 +347,14 @@ def plot_run_directory(directory: str | os.PathLike, *, epochs: int = 4) -> Figu
     information = read_csv(directory / "information.csv")
     source = run.get("scenario_file") or directory.name
     title = f"{Path(str(source)).name}: policy {policy['name']}"
+    summary = run.get("summary") or {}
     return plot_run_columns(trajectory, information, standoff_m=float(policy["standoff_m"]),
                             separation_deg=float(policy["separation_deg"]), title=title,
                             epochs=epochs,
-                            minimum_standoff_m=policy.get("minimum_standoff_m"))
+                            minimum_standoff_m=policy.get("minimum_standoff_m"),
+                            flight_cost=summary.get("flight_cost"),
+                            power_models=[a.get("power") for a in
+                                          run["scenario"].get("aircraft", [])])
 
 
 def save_run_plot(directory: str | os.PathLike,

@@ -108,6 +108,32 @@ nlohmann::json visibility_json(const Visibility& visibility) {
           {"aircraft", aircraft}};
 }
 
+nlohmann::json flight_cost_json(std::span<const FlightCost> costs) {
+  nlohmann::json aircraft = nlohmann::json::array();
+  for (const FlightCost& cost : costs) {
+    nlohmann::json entry = {{"duration_s", cost.duration_s},
+                            {"turn_effort_rad2ps", cost.turn_effort_rad2ps},
+                            {"speed_effort_mps", cost.speed_effort_mps},
+                            {"turn_limit_fraction", cost.turn_limit_fraction},
+                            {"min_speed_fraction", cost.min_speed_fraction},
+                            {"max_speed_fraction", cost.max_speed_fraction}};
+    if (cost.has_power) {
+      entry["energy_j"] = cost.energy_j;
+      entry["mean_power_w"] = cost.mean_power_w;
+      entry["max_power_w"] = cost.max_power_w;
+      entry["parasitic_energy_j"] = cost.parasitic_energy_j;
+      entry["induced_energy_j"] = cost.induced_energy_j;
+      entry["acceleration_energy_j"] = cost.acceleration_energy_j;
+    } else {
+      entry["power"] =
+          "no power model ([[aircraft]] power = { mass_kg, wing_area_m2, cd0, oswald_efficiency, "
+          "aspect_ratio, air_density_kgpm3, propulsive_efficiency }): effort only, no energy";
+    }
+    aircraft.push_back(entry);
+  }
+  return aircraft;
+}
+
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history) {
   nlohmann::json summary;
   constexpr double kDegreesPerRadian = 180.0 / std::numbers::pi;

@@ -178,10 +178,14 @@ constexpr std::array<std::string_view, 2> time_keys{"step_s", "steps"};
 constexpr std::array<std::string_view, 5> target_keys{"position_m", "velocity_mps", "speed_mps",
                                                       "course_deg", "altitude_m"};
 constexpr std::array<std::string_view, 3> wind_keys{"velocity_mps", "speed_mps", "from_deg"};
-constexpr std::array<std::string_view, 9> aircraft_keys{
+constexpr std::array<std::string_view, 10> aircraft_keys{
     "position_m",   "heading_rad", "speed_limits_mps",   "nominal_speed_mps",
     "turn_rate_limit_radps", "altitude_m", "start", "navigation_sigma_m",
-    "navigation_correlation_time_s"};
+    "navigation_correlation_time_s", "power"};
+// [[aircraft]] power = { ... } (flight_cost.hpp): every key required.
+constexpr std::array<std::string_view, 7> power_keys{
+    "mass_kg", "wing_area_m2", "cd0", "oswald_efficiency", "aspect_ratio", "air_density_kgpm3",
+    "propulsive_efficiency"};
 constexpr std::array<std::string_view, 2> start_keys{"on_orbit", "polar_angle_deg"};
 // The keys every policy shares; a policy's own keys are its definition's (policies/registry.hpp).
 constexpr std::array<std::string_view, 5> shared_policy_keys{
@@ -595,11 +599,42 @@ class Reader {
         spec.altitude_m = number(*altitude, join(path, "altitude_m"),
                                  "flight altitude in metres above the reference plane, >= 0");
       }
+      if (const json* power = find(table, "power")) spec.power = read_power(*power, path);
       aircraft.push_back(spec);
       read_navigation(table, path, index, navigation);
     }
     // Every aircraft gets an entry (zero for those without the keys) once one has one.
     if (!navigation.empty()) navigation.resize(aircraft.size());
+  }
+
+  // [[aircraft]] power = { mass_kg = ..., ... }: the drag polar and propulsion (flight_cost.hpp).
+  // Types and presence here; the ranges are validate()'s (validate_power_model()).
+  PowerModel read_power(const json& power, const std::string& path) const {
+    const std::string field = join(path, "power");
+    if (!power.is_object()) {
+      fail(field, describe(power),
+           fmt::format("must be a table, power = {{ mass_kg = 13.5, wing_area_m2 = 0.55, cd0 = "
+                       "0.0437, oswald_efficiency = 0.9, aspect_ratio = 15.2, air_density_kgpm3 "
+                       "= 1.2682, propulsive_efficiency = 0.5 }}, not {}",
+                       type_name(power)));
+    }
+    check_keys(power, field, power_keys);
+    const auto value = [&](std::string_view key, std::string_view what) {
+      return number(require(power, field, key, fmt::format("{}; every key of power is required "
+                                                           "(docs/scenario-files.md)",
+                                                           what)),
+                    join(field, key), what);
+    };
+    PowerModel model;
+    model.mass_kg = value("mass_kg", "aircraft mass in kg, > 0");
+    model.wing_area_m2 = value("wing_area_m2", "wing area S in m^2, > 0");
+    model.cd0 = value("cd0", "parasitic drag coefficient C_D0, > 0");
+    model.oswald_efficiency = value("oswald_efficiency", "span efficiency e in (0, 1]");
+    model.aspect_ratio = value("aspect_ratio", "aspect ratio AR = b^2 / S, > 0");
+    model.air_density_kgpm3 = value("air_density_kgpm3", "air density in kg/m^3, > 0");
+    model.propulsive_efficiency =
+        value("propulsive_efficiency", "thrust power / electrical power, in (0, 1]");
+    return model;
   }
 
   // [[aircraft]] navigation_sigma_m = [horizontal, vertical] and navigation_correlation_time_s
@@ -1195,6 +1230,17 @@ nlohmann::json scenario_to_json(const Scenario& scenario) {
         {"turn_rate_limit_radps", spec.limits.turn_rate_limit_radps},
         {"altitude_m", spec.altitude_m},
     });
+    // The power model only when the aircraft has one.
+    if (spec.power) {
+      const PowerModel& power = *spec.power;
+      aircraft.back()["power"] = {{"mass_kg", power.mass_kg},
+                                  {"wing_area_m2", power.wing_area_m2},
+                                  {"cd0", power.cd0},
+                                  {"oswald_efficiency", power.oswald_efficiency},
+                                  {"aspect_ratio", power.aspect_ratio},
+                                  {"air_density_kgpm3", power.air_density_kgpm3},
+                                  {"propulsive_efficiency", power.propulsive_efficiency}};
+    }
     // The navigation error only when the scenario has one (absent = none = the paper's team).
     if (i < navigation.size() && navigation[i].active()) {
       aircraft.back()["navigation_sigma_m"] =

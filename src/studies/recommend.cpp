@@ -12,6 +12,7 @@
 #include <tuple>
 
 #include "standoff/error.hpp"
+#include "standoff/flight_cost.hpp"
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/policies/registry.hpp"
 
@@ -104,6 +105,11 @@ void RecommendRequest::validate() const {
                      "must be a fraction in [0, 1], e.g. 0.95 (every aircraft has the target in "
                      "view at 95 % of the epochs or more); 0 turns the check off");
   }
+  if (max_mean_power_w && !(std::isfinite(*max_mean_power_w) && *max_mean_power_w > 0.0)) {
+    throw InputError("--max-mean-power-w", format_value(*max_mean_power_w),
+                     "must be a power in watts > 0 (the largest mean electrical power any "
+                     "aircraft may draw)");
+  }
   if (separations_deg.empty() || standoff_factors.empty()) {
     throw InputError("--separations-deg", "", "give at least one separation and one standoff");
   }
@@ -118,7 +124,43 @@ struct RecommendBase {
   json tree;
   double first_deg = 0.0;
   double minimum_m = 0.0;
+  bool has_power = false;  // every aircraft has a power model
 };
+
+bool every_aircraft_has_power(const Scenario& scenario) {
+  return std::all_of(scenario.aircraft.begin(), scenario.aircraft.end(),
+                     [](const AircraftSpec& spec) { return spec.power.has_value(); });
+}
+
+// --max-mean-power-w needs a power model on every aircraft, and at least what level flight at
+// the least-power airspeed within the limits needs: no run can average less (turning and
+// speeding up only add power), so a smaller cap would exclude every candidate.
+void check_power_cap(const Scenario& scenario, const RecommendRequest& request) {
+  if (!request.max_mean_power_w) return;
+  const double cap = *request.max_mean_power_w;
+  for (std::size_t i = 0; i < scenario.aircraft.size(); ++i) {
+    const AircraftSpec& spec = scenario.aircraft[i];
+    if (!spec.power) {
+      throw InputError("--max-mean-power-w", format_value(cap),
+                       fmt::format("needs a power model on every aircraft, and aircraft[{}] has "
+                                   "none: add [[aircraft]] power = {{ mass_kg, wing_area_m2, cd0, "
+                                   "oswald_efficiency, aspect_ratio, air_density_kgpm3, "
+                                   "propulsive_efficiency }} (docs/scenario-files.md)",
+                                   i + 1));
+    }
+    const LevelFlightMinimum least = least_level_flight_power(*spec.power, spec.limits);
+    if (cap < least.electrical_power_w) {
+      throw InputError(
+          "--max-mean-power-w", format_value(cap),
+          fmt::format("below what level flight needs: aircraft[{}] draws at least {:.4g} W "
+                      "(straight and level at {} m/s, its least-power airspeed within "
+                      "speed_limits_mps = [{}, {}]), so no candidate could meet it",
+                      i + 1, least.electrical_power_w, format_value(least.speed_mps),
+                      format_value(spec.limits.min_speed_mps),
+                      format_value(spec.limits.max_speed_mps)));
+    }
+  }
+}
 
 RecommendBase recommend_base(const json& scenario_tree, const std::string& source_name,
                              const RecommendRequest& request) {
@@ -128,7 +170,9 @@ RecommendBase recommend_base(const json& scenario_tree, const std::string& sourc
     throw InputError("aircraft", fmt::format("{} aircraft", scenario.aircraft.size()),
                      "recommend searches the phase separation of a pair: give two [[aircraft]]");
   }
+  check_power_cap(scenario, request);
   RecommendBase base;
+  base.has_power = every_aircraft_has_power(scenario);
   base.minimum_m = scenario.policy.minimum_range_m();
   const Eigen::Vector2d offset = scenario.aircraft[0].position_m - scenario.target.position_m;
   base.first_deg = std::atan2(offset.y(), offset.x()) * 180.0 / std::numbers::pi;
@@ -286,6 +330,11 @@ SweepSpec recommend_spec(const nlohmann::json& scenario_tree, const std::string&
   if (request.criterion == RecommendCriterion::time_to_m) {
     metrics.push_back("time_to_rho_max_s:" + format_value(*request.target_m));
   }
+  // The cost of flying, when the aircraft have power models (else the sweep is as before).
+  if (base.has_power) {
+    metrics.push_back("energy_j");
+    metrics.push_back("mean_power_w");
+  }
   spec["metrics"] = metrics;
   json standoffs = json::array();
   for (const double factor : request.standoff_factors) {
@@ -377,6 +426,16 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   const std::size_t seen1 = metric_index("measured_fraction1");
   const std::size_t seen2 = metric_index("measured_fraction2");
   const bool lower_is_better = minimise(request.criterion);
+  // The cost of flying: present when recommend_spec found power models on both aircraft.
+  const auto has_column = [&](const std::string& name) {
+    return std::find(plan.metric_columns.begin(), plan.metric_columns.end(), name) !=
+           plan.metric_columns.end();
+  };
+  const bool has_power = has_column("energy1_j") && has_column("energy2_j");
+  const std::size_t energy1 = has_power ? metric_index("energy1_j") : 0;
+  const std::size_t energy2 = has_power ? metric_index("energy2_j") : 0;
+  const std::size_t power1 = has_power ? metric_index("mean_power1_w") : 0;
+  const std::size_t power2 = has_power ? metric_index("mean_power2_w") : 0;
   const double horizon_s =
       plan.cases.front().scenario
           ? plan.cases.front().scenario->time.steps * plan.cases.front().scenario->time.step_s
@@ -402,6 +461,10 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
       candidate.uses_separation = find_policy(candidate.policy).uses_separation;
       candidate.value = request.use_mean ? 0.0 : (lower_is_better ? -kInf : kInf);
       candidate.closest_range_m = kInf;
+      if (has_power) {
+        candidate.energy_j = request.use_mean ? 0.0 : -kInf;
+        candidate.max_mean_power_w = -kInf;
+      }
     }
     if (result.status != CaseStatus::ok) {
       ++failed_cases;
@@ -417,6 +480,14 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
           lower_is_better ? std::max(candidate.value, value) : std::min(candidate.value, value);
     }
     ++samples[key];
+    if (has_power) {
+      // The team's energy: worst case = the most, or the mean, over the uncertainty.
+      const double energy = result.metrics[energy1] + result.metrics[energy2];
+      candidate.energy_j = request.use_mean ? candidate.energy_j + energy
+                                            : std::max(candidate.energy_j, energy);
+      candidate.max_mean_power_w = std::max(
+          {candidate.max_mean_power_w, result.metrics[power1], result.metrics[power2]});
+    }
     candidate.closest_range_m =
         std::min({candidate.closest_range_m, result.metrics[range1], result.metrics[range2]});
     candidate.measured_fraction =
@@ -424,7 +495,12 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   }
   std::vector<Candidate> all;
   for (auto& [key, candidate] : candidates) {
-    if (request.use_mean && samples[key] > 0) candidate.value /= samples[key];
+    if (request.use_mean && samples[key] > 0) {
+      candidate.value /= samples[key];
+      if (has_power) candidate.energy_j /= samples[key];
+    }
+    candidate.within_power = !(request.max_mean_power_w && has_power && candidate.ok &&
+                               candidate.max_mean_power_w > *request.max_mean_power_w);
     candidate.respects_minimum =
         candidate.ok && !comes_inside_standoff(candidate.closest_range_m, minimum_standoff_m);
     candidate.sees_target =
@@ -433,7 +509,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
   }
   const auto better = [&](double a, double b) { return lower_is_better ? a < b : a > b; };
   const auto admissible = [](const Candidate& c) {
-    return c.flyable && c.ok && c.respects_minimum && c.sees_target;
+    return c.flyable && c.ok && c.respects_minimum && c.sees_target && c.within_power;
   };
   const std::string visibility_limit =
       fmt::format("--min-measured-fraction {}", format_value(request.min_measured_fraction));
@@ -459,13 +535,31 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
     }
     recommendation.best = all.front();
   }
+  // The trade-off: among the admissible candidates, those no other admissible candidate matches
+  // or beats in both the criterion and the team's energy while beating it in one.
+  if (has_power) {
+    for (Candidate& candidate : all) {
+      if (!admissible(candidate)) continue;
+      candidate.pareto = std::none_of(all.begin(), all.end(), [&](const Candidate& other) {
+        if (&other == &candidate || !admissible(other)) return false;
+        const bool no_worse = !better(candidate.value, other.value) &&
+                              other.energy_j <= candidate.energy_j;
+        return no_worse && (better(other.value, candidate.value) ||
+                            other.energy_j < candidate.energy_j);
+      });
+    }
+    if (recommendation.best) recommendation.best->pareto = all.front().pareto;
+  }
+  recommendation.has_power = has_power;
   recommendation.ranked = all;
 
   // The best of each other policy (references for those that place aircraft).
   std::map<std::string, const Candidate*> best_of;
   for (const Candidate& candidate : all) {
     if (!candidate.ok) continue;
-    if (candidate.flyable && !(candidate.respects_minimum && candidate.sees_target)) continue;
+    if (candidate.flyable &&
+        !(candidate.respects_minimum && candidate.sees_target && candidate.within_power))
+      continue;
     auto& slot = best_of[candidate.policy];
     if (slot == nullptr || better(candidate.value, slot->value)) slot = &candidate;
   }
@@ -520,7 +614,27 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
         continue;
       if (hidden == nullptr || better(candidate.value, hidden->value)) hidden = &candidate;
     }
-    if (hidden != nullptr) {
+    // The power cap binds when a candidate that meets every other constraint would be better
+    // but an aircraft of it draws more than --max-mean-power-w on average.
+    const Candidate* hungry = nullptr;
+    for (const Candidate& candidate : all) {
+      if (!(candidate.flyable && candidate.ok && candidate.respects_minimum &&
+            candidate.sees_target) ||
+          candidate.within_power || !better(candidate.value, best.value))
+        continue;
+      if (hungry == nullptr || better(candidate.value, hungry->value)) hungry = &candidate;
+    }
+    if (hidden == nullptr && hungry != nullptr) {
+      recommendation.binding = fmt::format(
+          "The power cap binds: {}{} at {} m would give {}, but an aircraft of it draws {:.4g} W "
+          "on average (above --max-mean-power-w {} W), so it is not recommended.",
+          hungry->policy,
+          hungry->uses_separation
+              ? fmt::format(" with gamma_des = {} deg", format_value(hungry->separation_deg))
+              : std::string(),
+          format_value(hungry->standoff_m), short_value(request.criterion, hungry->value),
+          hungry->max_mean_power_w, format_value(*request.max_mean_power_w));
+    } else if (hidden != nullptr) {
       recommendation.binding = fmt::format(
           "Visibility binds: {}{} at {} m would give {}, but an aircraft has the target in view "
           "at only {:.3g} % of the epochs (below {}: the sensor's max range or field of regard "
@@ -600,6 +714,27 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
         "sensor.field_of_regard_deg against the standoffs tried, or lower {}.",
         100.0 * best_seen, visibility_limit, "--min-measured-fraction");
     recommendation.binding = "Visibility binds for every candidate tried.";
+  } else if (const Candidate* least = [&]() -> const Candidate* {
+               // Everything else fits but the power cap: the least hungry of those.
+               const Candidate* found = nullptr;
+               for (const Candidate& c : all) {
+                 if (!(c.flyable && c.ok && c.respects_minimum && c.sees_target) || c.within_power)
+                   continue;
+                 if (found == nullptr || c.max_mean_power_w < found->max_mean_power_w) found = &c;
+               }
+               return found;
+             }();
+             least != nullptr) {
+    recommendation.answer = fmt::format(
+        "No candidate stays under --max-mean-power-w {} W: the least hungry one that meets the "
+        "other constraints, {}{} at {} m, draws {:.4g} W on average in an aircraft; raise the "
+        "cap or try other policies or standoffs.",
+        format_value(*request.max_mean_power_w), least->policy,
+        least->uses_separation
+            ? fmt::format(" with gamma_des = {} deg", format_value(least->separation_deg))
+            : std::string(),
+        format_value(least->standoff_m), least->max_mean_power_w);
+    recommendation.binding = "The power cap binds for every candidate that meets the others.";
   } else if (failed_cases == results.size() && !results.empty()) {
     // Nothing ran: the reason, not advice about standoffs.
     const Candidate* first = nullptr;
@@ -658,6 +793,42 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
     within.push_back(c.within_tolerance ? 1.0 : 0.0);
     error.push_back(c.error);
   }
+  // The trade-off's columns, only with power models (a table without them is as before).
+  Table::NumberColumn energy, power, within_power, pareto;
+  for (const Candidate& c : all) {
+    energy.push_back(c.ok ? c.energy_j : std::numeric_limits<double>::quiet_NaN());
+    power.push_back(c.ok ? c.max_mean_power_w : std::numeric_limits<double>::quiet_NaN());
+    within_power.push_back(c.within_power ? 1.0 : 0.0);
+    pareto.push_back(c.pareto ? 1.0 : 0.0);
+  }
+  if (has_power) {
+    std::vector<const Candidate*> front;
+    for (const Candidate& c : all) {
+      if (c.pareto) front.push_back(&c);
+    }
+    std::sort(front.begin(), front.end(),
+              [](const Candidate* a, const Candidate* b) { return a->energy_j < b->energy_j; });
+    recommendation.tradeoff = fmt::format(
+        "Trade-off, {} against the team's energy ({} over the uncertainty): {} of {} admissible "
+        "candidates are not dominated (no other is as good in both and better in one), from the "
+        "least energy up:",
+        column, request.use_mean ? "mean" : "worst case", front.size(),
+        std::count_if(all.begin(), all.end(), admissible));
+    for (const Candidate* c : front) {
+      recommendation.tradeoff += fmt::format(
+          "\n  {}{} at {} m: {}, energy {:.4g} kJ, mean power up to {:.4g} W per aircraft{}",
+          c->policy,
+          c->uses_separation ? fmt::format(" gamma_des = {} deg", format_value(c->separation_deg))
+                             : std::string(),
+          format_value(c->standoff_m), short_value(request.criterion, c->value),
+          c->energy_j / 1000.0, c->max_mean_power_w,
+          recommendation.best && c->policy == recommendation.best->policy &&
+                  c->separation_deg == recommendation.best->separation_deg &&
+                  c->standoff_m == recommendation.best->standoff_m
+              ? " (recommended)"
+              : "");
+    }
+  }
   const std::string value_name = fmt::format("{}_{}", request.use_mean ? "mean" : "worst", column);
   recommendation.table.add("rank", rank)
       .add("policy", policy)
@@ -670,8 +841,14 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
       .add("respects_minimum", respects)
       .add("min_measured_fraction", seen)
       .add("sees_target", sees)
-      .add("within_tolerance", within)
-      .add("error", error);
+      .add("within_tolerance", within);
+  if (has_power) {
+    recommendation.table.add(request.use_mean ? "mean_energy_j" : "worst_energy_j", energy)
+        .add("max_mean_power_w", power)
+        .add("within_power", within_power)
+        .add("pareto", pareto);
+  }
+  recommendation.table.add("error", error);
 
   json record;
   record["answer"] = recommendation.answer;
@@ -694,14 +871,22 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
                               {"high", range.high},
                               {"points", request.vary_points}});
   }
+  if (request.max_mean_power_w) record["max_mean_power_w"] = *request.max_mean_power_w;
+  if (has_power) record["tradeoff"] = recommendation.tradeoff;
   const auto candidate_json = [&](const Candidate& c) {
-    return json{{"policy", c.policy},
-                {"separation_deg", c.uses_separation ? json(c.separation_deg) : json()},
-                {"standoff_m", c.standoff_m},
-                {"flyable", c.flyable},
-                {"value", std::isfinite(c.value) ? json(c.value) : json(format_value(c.value))},
-                {"closest_range_m", c.closest_range_m},
-                {"measured_fraction", c.measured_fraction}};
+    json entry{{"policy", c.policy},
+               {"separation_deg", c.uses_separation ? json(c.separation_deg) : json()},
+               {"standoff_m", c.standoff_m},
+               {"flyable", c.flyable},
+               {"value", std::isfinite(c.value) ? json(c.value) : json(format_value(c.value))},
+               {"closest_range_m", c.closest_range_m},
+               {"measured_fraction", c.measured_fraction}};
+    if (has_power) {
+      entry["energy_j"] = c.energy_j;
+      entry["max_mean_power_w"] = c.max_mean_power_w;
+      entry["pareto"] = c.pareto;
+    }
+    return entry;
   };
   record["recommended"] = recommendation.best ? candidate_json(*recommendation.best) : json();
   record["best_per_policy"] = json::object();

@@ -54,7 +54,7 @@ std::vector<std::string> metric_column_names(const MetricRequest& request, int a
   const std::string unit = request.name.substr(unit_at);  // "_m", "_s", "_deg"
   if (info.per_aircraft) {
     // A fraction has no unit to keep last: measured_fraction → measured_fraction1.
-    const bool unitless = info.unit == "-";
+    const bool unitless = info.unit == "-" || !info.unit_in_name;
     std::vector<std::string> names;
     for (int i = 1; i <= aircraft; ++i) {
       names.push_back(unitless ? fmt::format("{}{}", request.name, i)
@@ -130,6 +130,21 @@ std::size_t fill_metric(const MetricRequest& request, const Scenario& scenario,
     for (int i = 0; i < aircraft_columns; ++i) {
       metrics[column + static_cast<std::size_t>(i)] =
           i >= team ? kNaN : visibility.measured_fraction(i);
+    }
+    return column + static_cast<std::size_t>(aircraft_columns);
+  } else if (name == "energy_j" || name == "mean_power_w" || name == "turn_effort" ||
+             name == "speed_effort") {
+    const std::vector<FlightCost> costs = trajectory_flight_cost(scenario, trajectory);
+    for (int i = 0; i < aircraft_columns; ++i) {
+      double value = kNaN;
+      if (i < team) {
+        const FlightCost& cost = costs[static_cast<std::size_t>(i)];
+        value = name == "energy_j"       ? cost.energy_j
+                : name == "mean_power_w" ? cost.mean_power_w
+                : name == "turn_effort"  ? cost.turn_effort_rad2ps
+                                         : cost.speed_effort_mps;
+      }
+      metrics[column + static_cast<std::size_t>(i)] = value;
     }
     return column + static_cast<std::size_t>(aircraft_columns);
   } else if (name == "max_standoff_violation_m") {
@@ -225,6 +240,19 @@ const std::vector<MetricInfo>& metric_catalog() {
        "fraction of the epochs 1..K at which aircraft i had the target in view (max range and "
        "field of regard; P_d aside, docs/tables.md \"Visibility\")",
        true, false, false},
+      {"energy_j", "J",
+       "electrical energy of aircraft i over the run, the integral of P / eta (drag polar in the "
+       "coordinated turn plus the work of speeding up; docs/flight-cost.md); nan for an aircraft "
+       "without [[aircraft]] power",
+       true, false, false},
+      {"mean_power_w", "W",
+       "mean electrical power of aircraft i, energy_j / duration; nan without [[aircraft]] power",
+       true, false, false},
+      {"turn_effort", "rad^2/s", "integral of the squared turn rate of aircraft i over the run",
+       true, false, false, false},
+      {"speed_effort", "m/s",
+       "integral of |du/dt| of aircraft i: the total change of its airspeed over the run", true,
+       false, false, false},
       {"max_standoff_violation_m", "m",
        "largest depth inside policy.standoff_m reached by any aircraft, max(0, r_des - min r)",
        false, false, false},

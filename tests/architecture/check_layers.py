@@ -17,6 +17,7 @@ import sys
 LAYERS = {
     "error": 0, "version": 0, "parallel": 0,
     "kinematics": 1, "sensing": 1,
+    "flight_cost": 1,  # effort, power and energy of the commands (on kinematics)
     "information": 2,
     "guidance": 3,
     "policies": 4,

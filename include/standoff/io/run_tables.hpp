@@ -2,6 +2,7 @@
 // The tables `standoff simulate` writes, as library functions so that C++ and Python users get
 // exactly what the CLI writes.
 #include <nlohmann/json.hpp>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,13 @@ std::vector<std::string> range_warnings(const Trajectory& trajectory, double sta
 // measured_fraction, in_view_epochs, beyond_max_range_epochs, outside_field_of_regard_epochs,
 // expected_measured_epochs (docs/tables.md, "Visibility").
 nlohmann::json visibility_json(const Visibility& visibility);
+
+// run.json's "flight_cost": one entry per aircraft with duration_s, turn_effort_rad2ps,
+// speed_effort_mps, turn_limit_fraction, min_speed_fraction, max_speed_fraction and, for an
+// aircraft with a power model, energy_j, mean_power_w, max_power_w and the thrust-side
+// parasitic_energy_j, induced_energy_j, acceleration_energy_j; without one, "power" says why
+// these are absent (docs/flight-cost.md).
+nlohmann::json flight_cost_json(std::span<const FlightCost> costs);
 
 // Summary for run.json: min/max γ (deg), min/max r_i (m), placed steps, final η̂, final ρ_max.
 nlohmann::json run_summary(const Trajectory& trajectory, const InformationHistory& history);

@@ -4,6 +4,7 @@
 // (≥ the scenario's standoff_m, which is the user's minimum) × the uncertain parameters, ranked
 // by a criterion at a horizon, worst case (or mean) over the uncertainty.
 #include <nlohmann/json.hpp>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -41,6 +42,11 @@ struct RecommendRequest {
   // in view at this fraction of the epochs or more (Visibility::team_measured_fraction(): the
   // aircraft that saw the least, so a team with one blind aircraft is never recommended).
   double min_measured_fraction = 0.95;
+  // A candidate is admissible only when no aircraft's mean electrical power exceeds this in any
+  // uncertain case (flight_cost.hpp). Needs a power model on every aircraft; below what level
+  // flight needs within the speed limits, nothing could meet it: InputError naming
+  // --max-mean-power-w either way.
+  std::optional<double> max_mean_power_w;
   // A policy that does not keep a separation (info) is tried once per standoff, its aircraft
   // starting 90° apart.
   std::vector<std::string> policies{"gvf", "gvf_rad", "rad", "ideal", "info"};
@@ -82,6 +88,15 @@ struct Candidate {
   double measured_fraction = 1.0;
   bool sees_target = true;
   bool within_tolerance = false; // admissible and within request.tolerance of the best
+  // With power models on both aircraft (else NaN): the team's electrical energy (sum over the
+  // aircraft; worst = largest, or mean, over the uncertainty) and the largest mean power of any
+  // aircraft in any case; whether that is within request.max_mean_power_w (true without a cap),
+  // and whether no other admissible candidate is at least as good in both the criterion and the
+  // energy and better in one (the trade-off's Pareto front).
+  double energy_j = std::numeric_limits<double>::quiet_NaN();
+  double max_mean_power_w = std::numeric_limits<double>::quiet_NaN();
+  bool within_power = true;
+  bool pareto = false;
   std::string error;             // of the first failed case
 };
 
@@ -91,6 +106,10 @@ struct Recommendation {
   std::string answer;             // the plain sentence
   std::string binding;            // which constraint binds, one sentence
   std::string flatness;           // which candidates are within the tolerance of the best
+  // With power models: the criterion against the team's energy, the Pareto candidates named
+  // (one line per candidate of the front); empty without power models.
+  std::string tradeoff;
+  bool has_power = false;         // every aircraft has a power model: energy columns present
   // No candidate that ran reaches request.min_measured_fraction: the CLI exits 2 with `answer`.
   bool nothing_sees_target = false;
   std::size_t failed_cases = 0;   // cases that did not run (their messages are in the table)

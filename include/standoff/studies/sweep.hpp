@@ -45,6 +45,9 @@ struct MetricInfo {
   bool per_aircraft = false;  // one column per aircraft (min_range{i}_m)
   bool takes_threshold = false;
   bool needs_montecarlo = false;
+  // The name ends in its unit (min_range_m → min_range{i}_m); false for a name without one
+  // (turn_effort → turn_effort{i}), whose unit is only documented.
+  bool unit_in_name = true;
 };
 const std::vector<MetricInfo>& metric_catalog();
 
