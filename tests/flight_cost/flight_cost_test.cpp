@@ -91,8 +91,8 @@ TEST(FlightCost, SteadyCoordinatedTurnHasTheClosedFormLoadFactorAndPower) {
   spec.limits.max_speed_mps = 25.0;
   spec.limits.turn_rate_limit_radps = omega;
   const Eigen::MatrixXd speed = Eigen::MatrixXd::Constant(11, 1, v);
-  const Eigen::MatrixXd turn = Eigen::MatrixXd::Constant(11, 1, -omega);  // either sense
-  const FlightCost cost = flight_costs({&spec, 1}, speed, turn, 1.0).front();
+  const Eigen::MatrixXd turn_rate = Eigen::MatrixXd::Constant(11, 1, -omega);  // either sense
+  const FlightCost cost = flight_costs({&spec, 1}, speed, turn_rate, 1.0).front();
   EXPECT_NEAR(cost.turn_effort_rad2ps, omega * omega * 10.0, 1e-13);
   EXPECT_EQ(cost.turn_limit_fraction, 1.0);
   EXPECT_EQ(cost.min_speed_fraction, 0.0);
@@ -115,8 +115,7 @@ TEST(FlightCost, DoublingTheMassMultipliesTheInducedPartByFourExactly) {
 }
 
 TEST(FlightCost, APolicyThatNeverChangesSpeedHasZeroSpeedEffort) {
-  // μ_rad places the aircraft on the circle at constant speed; μ_gvf changes speed to keep the
-  // phase. A hand-made trajectory at constant speed with varying turn rate is the direct case.
+  // A hand-made trajectory at constant speed with a varying turn rate.
   AircraftSpec spec = powered();
   Eigen::MatrixXd speed = Eigen::MatrixXd::Constant(50, 2, 18.0);
   Eigen::MatrixXd turn(50, 2);
@@ -126,34 +125,30 @@ TEST(FlightCost, APolicyThatNeverChangesSpeedHasZeroSpeedEffort) {
     EXPECT_EQ(cost.speed_effort_mps, 0.0);
     EXPECT_EQ(cost.acceleration_energy_j, 0.0);
   }
-  // A policy flying the paper's scenario: gvf changes speed; ideal holds the nominal speed.
+  // Policies flying the paper's scenario: μ_gvf changes speed to keep the phase; μ_rad places
+  // the aircraft on the circle and always commands the nominal speed.
   Scenario scenario;
   scenario.time.steps = 200;
   scenario.target.velocity_mps = {0.0, 0.0};
-  for (int i = 0; i < 2; ++i) {
-    AircraftSpec aircraft = powered();
-    scenario.aircraft.push_back(aircraft);
-  }
   scenario.policy.name = "gvf";
   scenario.policy.standoff_m = 300.0;
   for (int i = 0; i < 2; ++i) {
-    scenario.aircraft[static_cast<std::size_t>(i)] = [&] {
-      AircraftSpec aircraft = powered();
-      const AircraftState start = scenario.on_orbit_start(aircraft, i * std::numbers::pi / 4.0);
-      aircraft.position_m = start.position_m;
-      aircraft.heading_rad = start.heading_rad;
-      return aircraft;
-    }();
+    AircraftSpec aircraft = powered();
+    const AircraftState start = scenario.on_orbit_start(aircraft, i * std::numbers::pi / 4.0);
+    aircraft.position_m = start.position_m;
+    aircraft.heading_rad = start.heading_rad;
+    scenario.aircraft.push_back(aircraft);
   }
   const Trajectory gvf = simulate(scenario);
   const auto gvf_cost = flight_costs(scenario.aircraft, gvf.speed_mps, gvf.turn_rate_radps, 1.0);
   EXPECT_GT(gvf_cost[0].speed_effort_mps + gvf_cost[1].speed_effort_mps, 1.0);  // it does change
-  scenario.policy.name = "ideal";
-  const Trajectory ideal = simulate(scenario);
-  ASSERT_TRUE((ideal.speed_mps.array() == ideal.speed_mps(0, 0)).all());
+  scenario.policy.name = "rad";
+  const Trajectory rad = simulate(scenario);
+  ASSERT_TRUE((rad.speed_mps.array() == rad.speed_mps(0, 0)).all());
   for (const FlightCost& cost :
-       flight_costs(scenario.aircraft, ideal.speed_mps, ideal.turn_rate_radps, 1.0)) {
+       flight_costs(scenario.aircraft, rad.speed_mps, rad.turn_rate_radps, 1.0)) {
     EXPECT_EQ(cost.speed_effort_mps, 0.0);
+    EXPECT_EQ(cost.acceleration_energy_j, 0.0);
   }
 }
 
