@@ -282,7 +282,7 @@ def plot_run_columns(trajectory: Mapping[str, Any], information: Mapping[str, An
         ax_rho.yaxis.set_major_formatter(FuncFormatter(lambda v, _pos: f"{v:g}"))
         ax_rho.yaxis.set_minor_formatter(FuncFormatter(lambda _v, _pos: ""))
     ax_rho.set_ylabel("ρ_max [m]")
-    ax_rho.set_xlabel("t [s]")
+    ax_rho.set_xlabel("t [s]" if ax_cost is None else "")
     if wide and ax_cost is None:
         ax_eta.set_xlabel("t [s]")
     ax_rho.set_title("(e) ρ_max: largest 1σ position error bound")

@@ -59,7 +59,7 @@ def test_the_run_plot_power_matches_run_json_and_panel_f_shows(tmp_path):
         assert np.mean(watts) == pytest.approx(cost["mean_power_w"], rel=1e-12)
         assert np.max(watts) == pytest.approx(cost["max_power_w"], rel=1e-12)
     fig = run_plot.plot_run_directory(out)
-    titles = [ax.get_title() for ax in fig.axes]
+    titles = [ax.get_title(loc="left") for ax in fig.axes]  # the style titles left
     assert any(title.startswith("(f) cost of flying: electrical power") for title in titles)
     legend = " ".join(t.get_text() for ax in fig.axes if ax.get_legend()
                       for t in ax.get_legend().get_texts())
@@ -77,7 +77,7 @@ def test_without_a_flight_cost_the_run_plot_keeps_its_five_panels():
     cost = [{"turn_effort_rad2ps": 0.0, "speed_effort_mps": 0.0}]
     with_cost = run_plot.plot_run_columns(traj, info, standoff_m=300.0, flight_cost=cost)
     assert len(with_cost.axes) == 6
-    assert with_cost.axes[-1].get_title() == "(f) cost of flying: airspeed (no power model)"
+    assert with_cost.axes[-1].get_title(loc="left") == "(f) cost of flying: airspeed (no power model)"
 
 
 def test_pareto_front_by_its_definition():

@@ -35,9 +35,9 @@ TEST(PowerCli, SimulateReportsTheFlightCostPerAircraft) {
     EXPECT_EQ(aircraft["duration_s"].get<double>(), 450.0);
     const double mean = aircraft["mean_power_w"].get<double>();
     EXPECT_NEAR(aircraft["energy_j"].get<double>() / 450.0, mean, 1e-12 * mean);
-    // At least level flight at the slowest speed (15 m/s: 2 × 137.2 W thrust at η = 0.5), and
+    // At least level flight at the slowest speed (15 m/s: 129.2 W thrust / 0.5 = 258.4 W), and
     // μ_gvf changes speed, so it pays for accelerating.
-    EXPECT_GT(mean, 270.0);
+    EXPECT_GT(mean, 258.4);
     EXPECT_GT(aircraft["speed_effort_mps"].get<double>(), 0.0);
     EXPECT_GT(aircraft["acceleration_energy_j"].get<double>(), 0.0);
   }
@@ -65,12 +65,12 @@ TEST(PowerCli, WithoutAPowerModelOnlyTheEffortIsReportedAndSaysWhy) {
 TEST(PowerCli, APowerCapBelowLevelFlightOrWithoutAPowerModelIsAnInputError) {
   const auto dir = scratch_directory("power-cap-bad");
   // Level flight at 16 m/s (the survey pair's slowest speed, above the airframe's 12.6 m/s of
-  // least power) needs 2 × (62.4 + 72.9) W = 270.7 W electrical.
+  // least power) needs (62.4 + 72.9) W / 0.5 = 270.6 W electrical.
   const CliResult low =
       run_cli("recommend " + kSurvey + " --out " + dir.string() + " --max-mean-power-w 200");
   EXPECT_EQ(low.status, 2) << low.output;
   EXPECT_THAT(low.output, HasSubstr("--max-mean-power-w = 200: below what level flight needs: "
-                                    "aircraft[1] draws at least 270.7 W (straight and level at "
+                                    "aircraft[1] draws at least 270.6 W (straight and level at "
                                     "16 m/s"));
   const CliResult plain =
       run_cli("recommend " + kPlain + " --out " + dir.string() + " --max-mean-power-w 500");

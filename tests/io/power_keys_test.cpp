@@ -90,7 +90,7 @@ TEST(PowerKeys, ReadIntoTheAircraftAndWrittenBack) {
 
 TEST(PowerKeys, AMissingOrNonPositiveFieldIsNamedAndLocated) {
   EXPECT_THAT(message_of(scenario(with("cd0", ""))),
-              HasSubstr("s.toml:10:9: aircraft[1].power.cd0: required key is missing"));
+              HasSubstr("s.toml:11:9: aircraft[1].power.cd0: required key is missing"));
   EXPECT_THAT(message_of(scenario(with("mass_kg", "0"))),
               HasSubstr("aircraft[1].power.mass_kg = 0: must be finite and > 0 (aircraft mass"));
   EXPECT_THAT(message_of(scenario(with("wing_area_m2", "-0.5"))),
@@ -99,8 +99,8 @@ TEST(PowerKeys, AMissingOrNonPositiveFieldIsNamedAndLocated) {
               HasSubstr("aircraft[1].power.air_density_kgpm3 = inf: must be finite and > 0"));
   EXPECT_THAT(message_of(scenario(with("aspect_ratio", "\"high\""))),
               HasSubstr("aircraft[1].power.aspect_ratio = \"high\": must be a number"));
-  // Every message of a value is located at that value's line and column.
-  EXPECT_THAT(message_of(scenario(with("mass_kg", "0"))), HasSubstr("s.toml:10:"));
+  // A message of a value is located at that value (line 11, column 21: mass_kg = 0).
+  EXPECT_THAT(message_of(scenario(with("mass_kg", "0"))), HasSubstr("s.toml:11:21: "));
 }
 
 TEST(PowerKeys, AnEfficiencyOutsideZeroToOneIsRefused) {
