@@ -60,10 +60,12 @@ double load_factor(double speed_mps, double turn_rate_radps) {
 
 SteadyFlightPower steady_flight_power(const PowerModel& model, double speed_mps,
                                       double turn_rate_radps) {
-  const double n = load_factor(speed_mps, turn_rate_radps);
+  // n² = 1 + (V ω / g)² directly (load_factor() squared, without its square root).
+  const double bank_tangent = speed_mps * turn_rate_radps / standard_gravity_mps2;
+  const double n_squared = 1.0 + bank_tangent * bank_tangent;
   SteadyFlightPower power;
   power.parasitic_w = parasitic_coefficient(model) * speed_mps * speed_mps * speed_mps;
-  power.induced_w = induced_coefficient(model) * n * n / speed_mps;
+  power.induced_w = induced_coefficient(model) * n_squared / speed_mps;
   return power;
 }
 
