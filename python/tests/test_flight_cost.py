@@ -120,3 +120,29 @@ def test_tradeoff_figure_draws_the_front_and_main_writes_it(tmp_path):
     assert recommend_plot.main([str(tmp_path)]) == 0
     assert (tmp_path / "recommendation_tradeoff.png").stat().st_size > 1000
     assert (tmp_path / "recommendation.png").stat().st_size > 1000
+
+
+core = pytest.mark.skipif(not standoff.HAVE_CORE, reason="standoff._core is not built")
+
+
+@core
+def test_recommend_from_python_takes_the_cap_and_returns_the_tradeoff():
+    example = REPO / "examples" / "recommend_survey_pair_power.toml"
+    grid = dict(horizon_s=60, separations_deg=[60, 90], standoff_factors=[1, 1.05],
+                policies=["gvf", "gvf_rad"], threads=2)
+    result = standoff.recommend(example, **grid)
+    assert result["tradeoff"].startswith("Trade-off, final_rho_max_m against the team's energy")
+    table = result["table"]
+    columns = table if isinstance(table, dict) else {c: table[c].to_numpy() for c in table.columns}
+    assert {"worst_energy_j", "max_mean_power_w", "within_power", "pareto"} <= set(columns)
+    # The front of the Python rule is the C++ one, among the admissible candidates.
+    admissible = (columns["flyable"] == "yes") & (columns["status"] == "ok") & \
+        (columns["respects_minimum"] == 1) & (columns["sees_target"] == 1)
+    front = recommend_plot.pareto_front(columns["worst_final_rho_max_m"][admissible],
+                                        columns["worst_energy_j"][admissible], True)
+    assert front.tolist() == (columns["pareto"][admissible] == 1).tolist()
+    with pytest.raises(ValueError, match="below what level flight needs"):
+        standoff.recommend(example, max_mean_power_w=100.0, **grid)
+    with pytest.raises(ValueError, match="needs a power model on every aircraft"):
+        standoff.recommend(REPO / "examples" / "recommend_survey_pair.toml",
+                           max_mean_power_w=500.0, **grid)

@@ -60,6 +60,13 @@ std::string describe_value(RecommendCriterion criterion, double value, double ho
   return {};
 }
 
+// " with gamma_des = X deg" for a candidate that keeps a separation, "" for one that finds its own.
+std::string with_separation(const Candidate& candidate) {
+  return candidate.uses_separation
+             ? fmt::format(" with gamma_des = {} deg", format_value(candidate.separation_deg))
+             : std::string();
+}
+
 std::string short_value(RecommendCriterion criterion, double value) {
   if (criterion == RecommendCriterion::eta_hat) return fmt::format("{:.3f}", value);
   if (criterion == RecommendCriterion::rho_max) return fmt::format("{:.3g} m", value);
@@ -629,9 +636,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
           "The power cap binds: {}{} at {} m would give {}, but an aircraft of it draws {:.4g} W "
           "on average (above --max-mean-power-w {} W), so it is not recommended.",
           hungry->policy,
-          hungry->uses_separation
-              ? fmt::format(" with gamma_des = {} deg", format_value(hungry->separation_deg))
-              : std::string(),
+          with_separation(*hungry),
           format_value(hungry->standoff_m), short_value(request.criterion, hungry->value),
           hungry->max_mean_power_w, format_value(*request.max_mean_power_w));
     } else if (hidden != nullptr) {
@@ -640,9 +645,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
           "at only {:.3g} % of the epochs (below {}: the sensor's max range or field of regard "
           "hides it), so it is not recommended.",
           hidden->policy,
-          hidden->uses_separation
-              ? fmt::format(" with gamma_des = {} deg", format_value(hidden->separation_deg))
-              : std::string(),
+          with_separation(*hidden),
           format_value(hidden->standoff_m), short_value(request.criterion, hidden->value),
           100.0 * hidden->measured_fraction, visibility_limit);
     } else if (blocked != nullptr && !blocked->ok) {
@@ -730,9 +733,7 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
         "other constraints, {}{} at {} m, draws {:.4g} W on average in an aircraft; raise the "
         "cap or try other policies or standoffs.",
         format_value(*request.max_mean_power_w), least->policy,
-        least->uses_separation
-            ? fmt::format(" with gamma_des = {} deg", format_value(least->separation_deg))
-            : std::string(),
+        with_separation(*least),
         format_value(least->standoff_m), least->max_mean_power_w);
     recommendation.binding = "The power cap binds for every candidate that meets the others.";
   } else if (failed_cases == results.size() && !results.empty()) {

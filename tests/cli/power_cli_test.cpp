@@ -83,33 +83,13 @@ TEST(PowerCli, APowerCapBelowLevelFlightOrWithoutAPowerModelIsAnInputError) {
   EXPECT_THAT(negative.output, HasSubstr("--max-mean-power-w = -5: must be a power in watts > 0"));
 }
 
-// recommendation.csv as columns of text (its error column is last and may hold commas).
-std::map<std::string, std::vector<std::string>> columns_of(const std::string& text) {
-  std::istringstream lines(text);
-  std::string line;
-  std::getline(lines, line);
-  std::vector<std::string> names;
-  std::istringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  std::map<std::string, std::vector<std::string>> columns;
-  while (std::getline(lines, line)) {
-    std::istringstream row(line);
-    std::size_t i = 0;
-    for (std::string field; i < names.size(); ++i) {
-      if (!std::getline(row, field, ',')) field.clear();
-      columns[names[i]].push_back(field);
-    }
-  }
-  return columns;
-}
-
 TEST(PowerCli, RecommendPrintsTheTradeOffAndAppliesTheCap) {
   const auto dir = scratch_directory("power-recommend");
   const CliResult run = run_cli("recommend " + kSurvey + " --out " + dir.string() + kSmallGrid);
   ASSERT_EQ(run.status, 0) << run.output;
   EXPECT_THAT(run.output, HasSubstr("Trade-off, final_rho_max_m against the team's energy"));
   EXPECT_THAT(run.output, HasSubstr("energy_kJ"));
-  auto table = columns_of(read_text_file(dir / "recommendation.csv"));
+  auto table = read_csv(read_text_file(dir / "recommendation.csv"));
   ASSERT_EQ(table.count("pareto"), 1u);
   // The front by the definition: no admissible candidate is as good in both and better in one.
   const std::size_t rows = table["rank"].size();
@@ -141,7 +121,7 @@ TEST(PowerCli, RecommendPrintsTheTradeOffAndAppliesTheCap) {
   const CliResult capped = run_cli("recommend " + kSurvey + " --out " + capped_dir.string() +
                                    kSmallGrid + " --max-mean-power-w " + std::to_string(cap));
   ASSERT_EQ(capped.status, 0) << capped.output;
-  table = columns_of(read_text_file(capped_dir / "recommendation.csv"));
+  table = read_csv(read_text_file(capped_dir / "recommendation.csv"));
   bool excluded = false;
   for (std::size_t r = 0; r < table["rank"].size(); ++r) {
     if (table["status"][r] != "ok") continue;

@@ -25,26 +25,6 @@ const std::string kExample =
 const std::string kSmallGrid =
     " --horizon-s 120 --separations-deg 60 90 120 --standoff-factors 1 1.0125 1.05 --threads 2";
 
-// A CSV without quoted fields as columns of text.
-std::map<std::string, std::vector<std::string>> read_csv(const std::string& text) {
-  std::istringstream lines(text);
-  std::string line;
-  std::getline(lines, line);
-  std::vector<std::string> names;
-  std::istringstream header(line);
-  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
-  std::map<std::string, std::vector<std::string>> columns;
-  while (std::getline(lines, line)) {
-    std::istringstream row(line);
-    std::size_t i = 0;
-    for (std::string field; i < names.size(); ++i) {
-      if (!std::getline(row, field, ',')) field.clear();
-      columns[names[i]].push_back(field);
-    }
-  }
-  return columns;
-}
-
 TEST(RecommendCli, RecommendsTheBestAdmissibleCaseOfItsSweep) {
   const auto dir = scratch_directory("recommend");
   // The figure needs the Python package, which the sanitizer build does not build.

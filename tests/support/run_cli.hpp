@@ -7,8 +7,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 namespace standoff::testing {
 
@@ -44,6 +46,27 @@ inline std::string read_text_file(const std::filesystem::path& path) {
   std::stringstream buffer;
   buffer << stream.rdbuf();
   return buffer.str();
+}
+
+// A CSV whose quoted fields hold no commas, as columns of text keyed by the header's names
+// (a short row's missing fields are empty).
+inline std::map<std::string, std::vector<std::string>> read_csv(const std::string& text) {
+  std::istringstream lines(text);
+  std::string line;
+  std::getline(lines, line);
+  std::vector<std::string> names;
+  std::istringstream header(line);
+  for (std::string name; std::getline(header, name, ',');) names.push_back(name);
+  std::map<std::string, std::vector<std::string>> columns;
+  while (std::getline(lines, line)) {
+    std::istringstream row(line);
+    std::size_t i = 0;
+    for (std::string field; i < names.size(); ++i) {
+      if (!std::getline(row, field, ',')) field.clear();
+      columns[names[i]].push_back(field);
+    }
+  }
+  return columns;
 }
 
 inline int count_lines(const std::string& text) {
