@@ -202,6 +202,21 @@ nlohmann::json print_headline(const Scenario& scenario, const Trajectory& trajec
   return headline;
 }
 
+// One line on stdout with each powered aircraft's mean electrical power and energy
+// (docs/flight-cost.md); nothing for a team without power models, whose output stays as it was.
+void print_flight_cost(const std::vector<FlightCost>& costs) {
+  std::string line;
+  for (std::size_t i = 0; i < costs.size(); ++i) {
+    if (!costs[i].has_power) continue;
+    line += fmt::format("{}{} {:.4g} W ({:.4g} kJ)", line.empty() ? "" : ", ", i + 1,
+                        costs[i].mean_power_w, costs[i].energy_j / 1000.0);
+  }
+  if (!line.empty()) {
+    fmt::print("mean electrical power over {} s (energy): aircraft {}\n",
+               format_value(costs.front().duration_s), line);
+  }
+}
+
 }  // namespace
 
 int render_folder_plot(const std::string& out, const std::string& without) {
@@ -247,9 +262,12 @@ Runner add_simulate_command(CLI::App& app) {
       "                       biases or navigation errors these are the hybrid bound and\n"
       "                       rho_max_noise_only_m stands beside them (docs/error-budget.md)\n"
       "  DIR/run.json         the scenario as resolved, sigma_hat, standoff's version, a summary\n"
-      "                       (min/max range per aircraft, ...), and the warnings printed\n"
+      "                       (min/max range per aircraft, ..., flight_cost: each aircraft's\n"
+      "                       turn and speed effort and, with [[aircraft]] power, its energy\n"
+      "                       and mean power; docs/flight-cost.md), and the warnings printed\n"
       "  DIR/run.png, .svg    with --plot: ground tracks with CRLB ellipses, ranges, gamma,\n"
-      "                       eta_hat and rho_max against time\n"
+      "                       eta_hat and rho_max against time, and the cost of flying\n"
+      "                       (electrical power, or airspeed without a power model)\n"
       "Legal but probably unintended settings (a radian value in a degree key, a run that came\n"
       "inside the standoff, ...) print one 'warning:' line each on stderr; so does an aircraft\n"
       "that has the target out of view at some epochs (how many, lost to the max range, the\n"
@@ -352,6 +370,7 @@ Runner add_simulate_command(CLI::App& app) {
       run["scenario"] = scenario_to_json(scenario);
       run["sigma_hat"] = finite_or_text(scenario.sensor.sigma_hat(scenario.policy.standoff_m));
       run["summary"] = streamed_summary(summary);
+      print_flight_cost(summary.flight_cost);
       run["warnings"] = warnings;
       run["files"] = nlohmann::json::array();
       write_file_atomically(out / "run.json", run.dump(2) + "\n");
@@ -382,7 +401,9 @@ Runner add_simulate_command(CLI::App& app) {
     run["summary"] = run_summary(trajectory, history);
     run["summary"].update(print_headline(scenario, trajectory, history));
     run["summary"]["visibility"] = visibility_json(visibility);
-    run["summary"]["flight_cost"] = flight_cost_json(trajectory_flight_cost(scenario, trajectory));
+    const std::vector<FlightCost> flight_cost = trajectory_flight_cost(scenario, trajectory);
+    print_flight_cost(flight_cost);
+    run["summary"]["flight_cost"] = flight_cost_json(flight_cost);
     if (steered) {
       run["closed_loop"] = {{"seed", arguments->seed},
                             {"estimator", estimator.name},

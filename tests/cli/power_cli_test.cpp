@@ -15,6 +15,7 @@ namespace standoff::testing {
 namespace {
 
 using ::testing::HasSubstr;
+using ::testing::Not;
 
 const std::string kPowered = std::string(STANDOFF_SOURCE_DIR) + "/examples/fig3_gvf_power.toml";
 const std::string kPlain = std::string(STANDOFF_SOURCE_DIR) + "/examples/fig3_gvf.toml";
@@ -28,6 +29,8 @@ TEST(PowerCli, SimulateReportsTheFlightCostPerAircraft) {
   const auto dir = scratch_directory("power-simulate");
   const CliResult run = run_cli("simulate " + kPowered + " --out " + dir.string());
   ASSERT_EQ(run.status, 0) << run.output;
+  EXPECT_THAT(run.output, HasSubstr("mean electrical power over 450 s (energy): aircraft 1 399 W "
+                                    "(179.6 kJ), 2 390.8 W (175.8 kJ)"));
   const auto json = nlohmann::json::parse(read_text_file(dir / "run.json"));
   const auto& cost = json["summary"]["flight_cost"];
   ASSERT_EQ(cost.size(), 2u);
@@ -52,7 +55,9 @@ TEST(PowerCli, SimulateReportsTheFlightCostPerAircraft) {
 
 TEST(PowerCli, WithoutAPowerModelOnlyTheEffortIsReportedAndSaysWhy) {
   const auto dir = scratch_directory("power-plain");
-  ASSERT_EQ(run_cli("simulate " + kPlain + " --out " + dir.string()).status, 0);
+  const CliResult run = run_cli("simulate " + kPlain + " --out " + dir.string());
+  ASSERT_EQ(run.status, 0);
+  EXPECT_THAT(run.output, Not(HasSubstr("electrical power")));  // stdout as before
   const auto json = nlohmann::json::parse(read_text_file(dir / "run.json"));
   const auto& cost = json["summary"]["flight_cost"][0];
   EXPECT_FALSE(cost.contains("energy_j"));
