@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "standoff/error.hpp"
+#include "standoff/flight_cost.hpp"
 #include "standoff/guidance/vector_field.hpp"
 #include "standoff/information/fisher.hpp"
 #include "standoff/policies/registry.hpp"
@@ -235,6 +236,7 @@ void Scenario::validate() const {
                        "needs a [terrain] elevation_file (terrain following flies altitude_m "
                        "above the ground); or altitude_reference = \"site\"");
     }
+    if (spec.power) validate_power_model(*spec.power, prefix + "power");
   }
 
   // --- policy: the shared keys, the policy's own keys and the team size are the registry's.

@@ -19,6 +19,7 @@ LAYERS = {
     "kinematics": 1, "sensing": 1,
     "geodesy": 1,  # the site and its local east-north-up frame (GeographicLib)
     "terrain": 1,  # the elevation grid, line of sight, GDAL's loader (on geodesy)
+    "flight_cost": 1,  # effort, power and energy of the commands (on kinematics)
     "information": 2,
     "guidance": 3,
     "policies": 4,
