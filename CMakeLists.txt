@@ -26,6 +26,10 @@ find_package(SQLite3 REQUIRED)
 find_package(Threads REQUIRED)  # results.sqlite of `standoff sweep` (Debian: libsqlite3-dev)
 # MPI is optional: with it the CLI's sweep distributes cases over the processes of mpirun/srun.
 find_package(MPI COMPONENTS CXX QUIET)
+# NLopt is optional: with it `standoff optimize` computes the optimum (src/optimal/optimizer.cpp);
+# without it the command says "built without NLopt" (exit 3). Debian: libnlopt-dev, libnlopt-cxx-dev.
+find_package(NLopt CONFIG QUIET)
+option(STANDOFF_NLOPT "Build standoff optimize with NLopt (needs libnlopt-dev)" ${NLopt_FOUND})
 option(STANDOFF_MPI "Build standoff sweep with MPI (needs an MPI implementation, e.g. OpenMPI)" ${MPI_CXX_FOUND})
 
 add_library(standoff_warnings INTERFACE)
@@ -60,6 +64,15 @@ endif()
 target_link_libraries(standoff PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json PRIVATE fmt::fmt
                       SQLite::SQLite3 Threads::Threads
                       $<BUILD_INTERFACE:tomlplusplus::tomlplusplus> $<BUILD_INTERFACE:standoff_warnings>)
+if(STANDOFF_NLOPT)
+  if(NOT NLopt_FOUND)
+    message(FATAL_ERROR "STANDOFF_NLOPT=ON but NLopt was not found (install libnlopt-dev)")
+  endif()
+  # Only the optimiser's driver includes nlopt.h; the rest of the library does not know it.
+  set_source_files_properties(${PROJECT_SOURCE_DIR}/src/optimal/optimizer.cpp PROPERTIES
+                              COMPILE_DEFINITIONS STANDOFF_WITH_NLOPT=1)
+  target_link_libraries(standoff PRIVATE NLopt::nlopt)
+endif()
 configure_file(cmake/version.hpp.in ${PROJECT_BINARY_DIR}/include/standoff/version.hpp @ONLY)
 # The paper's printed facts (Table 1, the Sec. IV numbers, the captions) have one copy in the
 # project, python/standoff/paper_facts.json; the paper module compiles it in (paper::paper_facts()).

@@ -21,6 +21,8 @@ packages=(
   pybind11-dev python3-dev python3-numpy python3-matplotlib python3-pytest
   python3-pip python3-venv python3-setuptools
   libsqlite3-dev libopenmpi-dev openmpi-bin
+  # NLopt: the SLSQP/MMA optimiser of `standoff optimize` (docs/optimum.md); optional at build time
+  libnlopt-dev libnlopt-cxx-dev
 )
 # scripts/test.sh --full: Clang's sanitizers and libFuzzer; the browser explorer (web/,
 # scripts/test-web.sh): emscripten compiles the library to WebAssembly, its optimizer needs

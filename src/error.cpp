@@ -72,6 +72,7 @@ std::span<const ErrorKindInfo> error_kinds() {
       {ErrorKind::infeasible, "InfeasibleError", 2, "", "ValueError"},
       {ErrorKind::not_yet, "NotYetError", 3, "not yet: ", "NotImplementedError"},
       {ErrorKind::io, "IoError", 4, "", "OSError"},
+      {ErrorKind::not_converged, "NotConvergedError", 4, "did not converge: ", "RuntimeError"},
       {ErrorKind::unavailable, "UnavailableError", 5, "not available: ", "RuntimeError"},
       {ErrorKind::internal, "InternalError", 1, "internal error: ", "RuntimeError"},
   };
@@ -82,6 +83,7 @@ ErrorKind error_kind(const std::exception& error) {
   if (dynamic_cast<const InfeasibleError*>(&error)) return ErrorKind::infeasible;
   if (dynamic_cast<const NotYetError*>(&error)) return ErrorKind::not_yet;
   if (dynamic_cast<const IoError*>(&error)) return ErrorKind::io;
+  if (dynamic_cast<const NotConvergedError*>(&error)) return ErrorKind::not_converged;
   if (dynamic_cast<const UnavailableError*>(&error)) return ErrorKind::unavailable;
   if (dynamic_cast<const InternalError*>(&error)) return ErrorKind::internal;
   if (dynamic_cast<const Error*>(&error)) return ErrorKind::input;  // InputError, or the base

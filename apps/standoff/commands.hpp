@@ -27,6 +27,7 @@ int render_folder_plot(const std::string& out, const std::string& without);
 Runner add_sweep_command(CLI::App& app);
 Runner add_recommend_command(CLI::App& app);
 Runner add_budget_command(CLI::App& app);
+Runner add_optimize_command(CLI::App& app);
 
 // Refuses an --out folder that holds files other than `own_files` (what `standoff <command>`
 // writes there; a temporary "<file>.tmp-..." counts as its file) unless `force`, so that old and

@@ -39,7 +39,8 @@ int main(int argc, char** argv) {
       "  standoff explore                              the browser explorer on 127.0.0.1\n\n"
       "  standoff sweep examples/sweep_fig11.toml --out out/fig11 --threads 2\n"
       "  standoff recommend examples/recommend_survey_pair.toml --out out/rec --horizon-s 300\n"
-      "  standoff budget examples/camera_pair_budget.toml --out out/budget --plot\n\n"
+      "  standoff budget examples/camera_pair_budget.toml --out out/budget --plot\n"
+      "  standoff optimize examples/fig3_gvf.toml --out out/optimum\n\n"
       "Exit status: 0 done; 2 bad argument, bad input or infeasible request (one line on\n"
       "stderr names the field, the value and what is allowed); 3 capability not built yet;\n"
       "4 a file could not be written or read, or rendering failed (the CSV and JSON tables\n"
@@ -74,6 +75,8 @@ int main(int argc, char** argv) {
        cli::add_recommend_command},
       {"budget", "the error budget: the bound with each bias and navigation error, and all",
        cli::add_budget_command},
+      {"optimize", "the open-loop optimum of the criterion (NLopt): the reference for every policy",
+       cli::add_optimize_command},
   };
   std::map<CLI::App*, cli::Runner> runners;
   for (const Subcommand& subcommand : subcommands) {

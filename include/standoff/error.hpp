@@ -6,6 +6,8 @@
 //                     singular matrix where an inverse is asked for): exit 2
 //   NotYetError       a planned capability that is not built yet: exit 3
 //   IoError           a file or the system failed (cannot write, disk full, SQLite): exit 4
+//   NotConvergedError an optimisation stopped without converging (`standoff optimize`): exit 4,
+//                     with the optimiser's reason; never a silent half-result
 //   UnavailableError  a capability this build or installation lacks (MPI, the Python package,
 //                     a source tree): exit 5
 //   InternalError     a broken invariant, a defect of standoff, never of the input: exit 1
@@ -54,6 +56,12 @@ class IoError : public Error {
   using Error::Error;
 };
 
+// An optimisation stopped at a limit or failed (NLopt's reason in the message): its result is
+// not the optimum, so there is none to return.
+class NotConvergedError : public Error {
+ public:
+  using Error::Error;
+};
 // An invariant of standoff's own code does not hold: a defect to report, never bad input.
 class InternalError : public Error {
  public:
@@ -62,7 +70,7 @@ class InternalError : public Error {
 
 // The kinds above as one table: what the CLI prints before the message, its exit status and
 // the Python exception (docs/design.md shows the same table; tests/error checks both).
-enum class ErrorKind { input, infeasible, not_yet, io, unavailable, internal };
+enum class ErrorKind { input, infeasible, not_yet, io, not_converged, unavailable, internal };
 
 struct ErrorKindInfo {
   ErrorKind kind;

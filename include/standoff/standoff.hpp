@@ -20,6 +20,7 @@
 #include "standoff/io/scenario_file.hpp"
 #include "standoff/io/table.hpp"
 #include "standoff/kinematics.hpp"
+#include "standoff/optimal/optimum.hpp"
 #include "standoff/paper/artifacts.hpp"
 #include "standoff/parallel.hpp"
 #include "standoff/policies/policy.hpp"

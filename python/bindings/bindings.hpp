@@ -20,6 +20,7 @@ void bind_simulation(py::module_& module);
 void bind_paper(py::module_& module);
 void bind_estimation(py::module_& module);
 void bind_studies(py::module_& module);
+void bind_optimal(py::module_& module);
 
 // Python object (dict / list / str / number / bool / None / NumPy scalar or array) → JSON tree,
 // keeping inf and nan as doubles. Throws InputError naming `path` for anything else.

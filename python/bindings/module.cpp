@@ -94,6 +94,7 @@ PyObject* python_exception(standoff::ErrorKind kind) {
       return PyExc_NotImplementedError;
     case standoff::ErrorKind::io:
       return PyExc_OSError;
+    case standoff::ErrorKind::not_converged:
     case standoff::ErrorKind::unavailable:
     case standoff::ErrorKind::internal:
       return PyExc_RuntimeError;
@@ -106,6 +107,7 @@ PyObject* python_exception(standoff::ErrorKind kind) {
   if (type_name == "InfeasibleError") throw standoff::InfeasibleError(message);
   if (type_name == "NotYetError") throw standoff::NotYetError(message);
   if (type_name == "IoError") throw standoff::IoError(message);
+  if (type_name == "NotConvergedError") throw standoff::NotConvergedError(message);
   if (type_name == "UnavailableError") throw standoff::UnavailableError(message);
   if (type_name == "InternalError") throw standoff::InternalError(message);
   throw standoff::InputError("type_name", type_name, "must name a standoff error type");
@@ -147,4 +149,5 @@ PYBIND11_MODULE(_core, module) {
   bind_paper(module);
   bind_estimation(module);
   bind_studies(module);
+  bind_optimal(module);
 }

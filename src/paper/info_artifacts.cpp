@@ -27,23 +27,7 @@
 #include "standoff/simulation.hpp"
 
 namespace standoff::paper {
-namespace {
-
-using setup::kBearingSigmaRad;
-using setup::kDegree;
-using setup::kStandoffM;
-using setup::kSteps;
-using setup::kStepS;
-constexpr int kSeparationStepDeg = 5;
-
-// A scenario of the comparison: the target's and the wind's velocities, and how the team starts.
-struct InfoCase {
-  const char* name;
-  const char* description;
-  Eigen::Vector2d target_velocity_mps;
-  Eigen::Vector2d wind_velocity_mps;
-  bool table1_states;  // the printed initial states of Table 1 (else on the circle at 0°, 90°)
-};
+namespace setup {
 
 const std::vector<InfoCase>& dominance_cases() {
   static const std::vector<InfoCase> cases = {
@@ -95,6 +79,21 @@ Scenario team_scenario(const InfoCase& info_case, const std::string& policy, dou
   }
   return scenario;
 }
+
+}  // namespace setup
+
+namespace {
+
+using setup::kBearingSigmaRad;
+using setup::kDegree;
+using setup::kStandoffM;
+using setup::kSteps;
+using setup::kStepS;
+constexpr int kSeparationStepDeg = 5;
+
+using setup::dominance_cases;
+using setup::InfoCase;
+using setup::team_scenario;
 
 Eigen::VectorXd log_sigma_hats(int n) {
   Eigen::VectorXd sigma_hat(n);

@@ -8,10 +8,30 @@
 #include <nlohmann/json.hpp>
 #include <numbers>
 #include <string>
+#include <vector>
+
+#include <Eigen/Core>
 
 #include "standoff/paper/artifacts.hpp"
+#include "standoff/scenario.hpp"
 
 namespace standoff::paper::setup {
+
+// A scenario of the info comparison (info_artifacts.cpp; also the optimum's table): the target's
+// and the wind's velocities, and how the team starts.
+struct InfoCase {
+  const char* name;
+  const char* description;
+  Eigen::Vector2d target_velocity_mps;
+  Eigen::Vector2d wind_velocity_mps;
+  bool table1_states;  // the printed initial states of Table 1 (else on the circle at 0°, 90°)
+};
+// Table 1, the fast target and the crosswind.
+const std::vector<InfoCase>& dominance_cases();
+// The case under `policy` with the paper's set-up: aircraft i of N on the standoff circle at
+// θ_i = i·start_spacing with the field's heading there (Table 1: the printed initial states).
+Scenario team_scenario(const InfoCase& info_case, const std::string& policy, double separation_rad,
+                       int aircraft_count, double start_spacing_rad);
 
 inline constexpr double kDegree = std::numbers::pi / 180.0;
 inline constexpr double kStandoffM = 300.0;       // r_min

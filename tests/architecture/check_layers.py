@@ -24,6 +24,7 @@ LAYERS = {
     "simulation": 6,
     "io/table": 7, "io/run_tables": 7,
     "analysis": 8,
+    "optimal": 8,  # the open-loop optimum (NLopt): on simulation, policies and information
     "estimation": 8,  # measurement simulation, EKF/UKF/MLE, Monte Carlo (on simulation, tables)
     "paper": 9,  # builds on analysis (Figs. 5-7) and on the tables
     "io/scenario_file": 10, "io/toml_shim": 10,  # the reader and its toml++ patches

@@ -37,6 +37,8 @@ TEST(ErrorKinds, EachTypeHasItsKindExitStatusAndPythonException) {
   check(InfeasibleError("outruns"), {ErrorKind::infeasible, 2, "", "ValueError"});
   check(NotYetError("planned"), {ErrorKind::not_yet, 3, "not yet: ", "NotImplementedError"});
   check(IoError("cannot write"), {ErrorKind::io, 4, "", "OSError"});
+  check(NotConvergedError("MAXEVAL_REACHED"),
+        {ErrorKind::not_converged, 4, "did not converge: ", "RuntimeError"});
   check(UnavailableError("no MPI"), {ErrorKind::unavailable, 5, "not available: ", "RuntimeError"});
   check(InternalError("broken"), {ErrorKind::internal, 1, "internal error: ", "RuntimeError"});
   // the base class counts as bad input; anything that is not a standoff error is a defect
@@ -53,8 +55,8 @@ TEST(ErrorKinds, TheTableHasOneRowPerKindAndDistinctExitStatusesPerCause) {
     EXPECT_EQ(&describe(info.kind), &info) << info.type_name;
     statuses.insert(info.exit_status);
   }
-  EXPECT_EQ(kinds.size(), 6u);
-  EXPECT_EQ(statuses, (std::set<int>{1, 2, 3, 4, 5}));  // input and infeasible share 2
+  EXPECT_EQ(kinds.size(), 7u);
+  EXPECT_EQ(statuses, (std::set<int>{1, 2, 3, 4, 5}));  // input and infeasible share 2, io and not_converged 4
 }
 
 TEST(ErrorKinds, DesignDocListsTheSameTable) {

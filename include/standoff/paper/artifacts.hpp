@@ -8,6 +8,7 @@
 
 #include "standoff/information/fisher.hpp"
 #include "standoff/io/table.hpp"
+#include "standoff/optimal/optimum.hpp"
 #include "standoff/scenario.hpp"
 
 namespace standoff::paper {
@@ -86,5 +87,15 @@ Artifact estimator_efficiency(const ReproduceOptions& options);
 // Beyond the paper: the info policy against the best gvf / gvf_rad (docs/info-policy.md); three
 // tables, info_dominance, info_sensors and info_ranges.
 std::vector<Artifact> info_policy_comparison(const ReproduceOptions& options);
+// Beyond the paper: each policy's criterion against the open-loop optimum (docs/optimum.md) on
+// the info comparison's three scenarios (Table 1, fast target, crosswind) at σ̂ ∈ {0.1, 1, 10}:
+// one row per scenario, σ̂ and policy with the gap in percent and a verdict. Not in the catalog
+// of `reproduce` (nine optimisations); `standoff optimize --compare-policies` writes it.
+// NotYetError without NLopt, NotConvergedError when an optimisation does not converge.
+Artifact optimum_comparison(const OptimumOptions& options,
+                            const std::function<void(const std::string&)>& progress = {});
+// The gap of a policy's criterion to the optimum's, percent: 100 (1 − exp(policy − optimum)) for
+// log det (the share of det J_opt missed), 100 (policy − optimum)/optimum for the bounds.
+double optimum_gap_percent(OptimumCriterion criterion, double policy, double optimum);
 
 }  // namespace standoff::paper
