@@ -106,7 +106,7 @@ void standoff_constraints(unsigned m, double* result, unsigned n, const double* 
   const Eigen::Map<const Eigen::VectorXd> controls(x, n);
   Eigen::MatrixXd jacobian;
   const Eigen::VectorXd values =
-      state.problem->constraint_values(controls, grad ? &jacobian : nullptr);
+      state.problem->aggregated_constraint_values(controls, grad ? &jacobian : nullptr);
   Eigen::Map<Eigen::VectorXd>(result, m) = values;
   if (grad) {
     // NLopt's layout: row-major m × n.
@@ -207,10 +207,11 @@ OptimumResult optimize_trajectories(const Scenario& scenario, const OptimumOptio
     nlopt_set_upper_bounds(optimiser, upper.data());
     nlopt_set_max_objective(optimiser, objective, &state);
     // Constraint tolerance in the constraint's unit (a fraction of r_min).
-    const std::vector<double> tolerances(problem.constraints(),
+    const std::vector<double> tolerances(problem.aggregated_constraints(),
                                          1e-3 * options.constraint_tolerance_m /
                                              problem.minimum_range_m());
-    nlopt_add_inequality_mconstraint(optimiser, static_cast<unsigned>(problem.constraints()),
+    nlopt_add_inequality_mconstraint(optimiser,
+                                     static_cast<unsigned>(problem.aggregated_constraints()),
                                      standoff_constraints, &state, tolerances.data());
     nlopt_set_ftol_rel(optimiser, options.relative_tolerance);
     nlopt_set_maxeval(optimiser, options.max_evaluations);

@@ -125,7 +125,8 @@ double sinc_derivative(double h) {
 // of each row's position to the aircraft's own variables (2 × 2B per row).
 struct OptimumProblem::Pass {
   std::vector<std::vector<AircraftState>> states;          // [aircraft][row]
-  std::vector<std::vector<Eigen::MatrixXd>> sensitivity;   // [aircraft][row], 2 × 2B
+  // [aircraft]: rows 2k, 2k + 1 are ∂(x, y)_k/∂z of the aircraft's own variables (2(K+1) × 2B)
+  std::vector<Eigen::MatrixXd> sensitivity;
   std::vector<Eigen::Vector2d> target_m;                   // [row]
 };
 
@@ -164,6 +165,7 @@ OptimumProblem::OptimumProblem(const Scenario& scenario, const OptimumOptions& o
   }
   // Knots at steps 0, L, 2L, ... until one lies at or beyond the last applied step K − 1.
   blocks_ = (std::max(steps_ - 1, 0) + options.block_steps - 1) / options.block_steps + 1;
+  intervals_ = (steps_ + options.block_steps - 1) / options.block_steps;
   dimension_ = state_dimension(information.model);
   minimum_range_m_ = scenario_.policy.minimum_range_m();
   transition_inverse_ = information.transition().inverse();
@@ -221,8 +223,7 @@ OptimumProblem::Pass OptimumProblem::forward(const Eigen::VectorXd& controls,
     Eigen::MatrixXd sensitivity;  // 3 × 2B: ∂(x, y, ψ)/∂z of the current row
     if (sensitivities) {
       sensitivity.setZero(3, own);
-      pass.sensitivity[i].resize(static_cast<std::size_t>(steps_) + 1);
-      pass.sensitivity[i][0] = sensitivity.topRows(2);
+      pass.sensitivity[i].setZero(2 * (steps_ + 1), own);
     }
     for (int k = 0; k < steps_; ++k) {
       // The command of step k, linear between knots b and b + 1 (weight α on b + 1).
@@ -242,9 +243,8 @@ OptimumProblem::Pass OptimumProblem::forward(const Eigen::VectorXd& controls,
       const double cos_m = std::cos(m), sin_m = std::sin(m);
       const double chord = command.speed_mps * step_s * sinc(h);
       // ∂p'/∂ψ: the chord rotates with the heading.
-      const Eigen::RowVectorXd heading_row = sensitivity.row(2);
-      sensitivity.row(0) += -chord * sin_m * heading_row;
-      sensitivity.row(1) += chord * cos_m * heading_row;
+      sensitivity.row(0) += (-chord * sin_m) * sensitivity.row(2);
+      sensitivity.row(1) += (chord * cos_m) * sensitivity.row(2);
       // ∂/∂u and ∂/∂ω of this step, spread over the variables of knots b and b + 1.
       const double du_sinc = step_s * sinc(h);
       const double dchord_domega = command.speed_mps * step_s * sinc_derivative(h) * 0.5 * step_s;
@@ -256,7 +256,7 @@ OptimumProblem::Pass OptimumProblem::forward(const Eigen::VectorXd& controls,
         sensitivity.col(2 * knot) += (weight * half_speed) * d_speed;
         sensitivity.col(2 * knot + 1) += (weight * turn_limit) * d_rate;
       }
-      pass.sensitivity[i][k + 1] = sensitivity.topRows(2);
+      pass.sensitivity[i].middleRows(2 * (k + 1), 2) = sensitivity.topRows(2);
     }
   }
   return pass;
@@ -349,7 +349,8 @@ double OptimumProblem::score(const Eigen::VectorXd& controls, Eigen::VectorXd* g
       const Eigen::Vector2d ds_dp(block.cwiseProduct(dm_dx[slot]).sum(),
                                   block.cwiseProduct(dm_dy[slot]).sum());
       if (ds_dp.isZero(0.0)) continue;
-      gradient->segment(i * own, own) += pass.sensitivity[i][k].transpose() * ds_dp;
+      gradient->segment(i * own, own).noalias() +=
+          pass.sensitivity[i].middleRows(2 * k, 2).transpose() * ds_dp;
     }
     adjoint = transition_inverse_ * adjoint * transition_inverse_t;
   }
@@ -380,11 +381,37 @@ Eigen::VectorXd OptimumProblem::constraint_values(const Eigen::VectorXd& control
       values(row) = 1.0 - range / minimum_range_m_;
       if (jacobian && range > 0.0) {
         jacobian->block(row, i * own, 1, own) =
-            -(offset / (range * minimum_range_m_)).transpose() * pass.sensitivity[i][k];
+            -(offset / (range * minimum_range_m_)).transpose() *
+            pass.sensitivity[i].middleRows(2 * k, 2);
       }
     }
   }
   return values;
+}
+
+Eigen::VectorXd OptimumProblem::aggregated_constraint_values(const Eigen::VectorXd& controls,
+                                                             Eigen::MatrixXd* jacobian) const {
+  Eigen::MatrixXd full;
+  const Eigen::VectorXd values = constraint_values(controls, jacobian ? &full : nullptr);
+  Eigen::VectorXd aggregated(aggregated_constraints());
+  if (jacobian) jacobian->setZero(aggregated_constraints(), variables());
+  const int spacing = options_.block_steps;
+  for (int i = 0; i < aircraft_; ++i) {
+    for (int b = 0; b < intervals_; ++b) {
+      const int first = i * steps_ + b * spacing;  // epoch b L + 1
+      const int count = std::min(spacing, steps_ - b * spacing);
+      const auto part = values.segment(first, count);
+      const double largest = part.maxCoeff();
+      const Eigen::ArrayXd weights = (kAggregationSharpness * (part.array() - largest)).exp();
+      const double total = weights.sum();
+      const int row = i * intervals_ + b;
+      aggregated(row) = largest + std::log(total) / kAggregationSharpness;
+      if (jacobian) {
+        jacobian->row(row) = (weights / total).matrix().transpose() * full.middleRows(first, count);
+      }
+    }
+  }
+  return aggregated;
 }
 
 double OptimumProblem::violation_m(const Eigen::VectorXd& controls) const {
@@ -479,7 +506,7 @@ Eigen::VectorXd OptimumProblem::controls_from(const Trajectory& flown) const {
       for (int k = 1; k <= steps_; ++k) {
         const Eigen::Vector2d residual =
             pass.states[i][k].position_m - Eigen::Vector2d(flown.x_m(k, i), flown.y_m(k, i));
-        const Eigen::MatrixXd& jacobian = pass.sensitivity[i][k];
+        const auto jacobian = pass.sensitivity[i].middleRows(2 * k, 2);
         normal.noalias() += jacobian.transpose() * jacobian;
         rhs.noalias() -= jacobian.transpose() * residual;
       }

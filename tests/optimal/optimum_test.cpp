@@ -145,6 +145,38 @@ TEST(OptimumProblem, ConstraintJacobianMatchesCentralDifferences) {
   EXPECT_GT(jacobian.block(0, 2, 10, 2).cwiseAbs().maxCoeff(), 0.0);
 }
 
+TEST(OptimumProblem, AggregatedConstraintsBoundTheLargestOfTheirEpochsAndHaveTheirJacobian) {
+  OptimumOptions options;
+  options.block_steps = 7;  // 60 epochs: 8 intervals of 7 and one of 4
+  const OptimumProblem problem(rich_scenario(), options);
+  const Eigen::VectorXd controls = random_controls(problem, 8);
+  const Eigen::VectorXd full = problem.constraint_values(controls);
+  Eigen::MatrixXd jacobian;
+  const Eigen::VectorXd aggregated = problem.aggregated_constraint_values(controls, &jacobian);
+  ASSERT_EQ(aggregated.size(), 2 * 9);
+  for (int i = 0; i < 2; ++i) {
+    for (int b = 0; b < 9; ++b) {
+      const int count = std::min(7, 60 - 7 * b);
+      const double largest = full.segment(i * 60 + 7 * b, count).maxCoeff();
+      EXPECT_GE(aggregated(i * 9 + b), largest);
+      EXPECT_LE(aggregated(i * 9 + b),
+                largest + std::log(count) / OptimumProblem::kAggregationSharpness + 1e-15);
+    }
+  }
+  Eigen::MatrixXd numeric(aggregated.size(), problem.variables());
+  const double h = 1e-7;
+  for (int j = 0; j < problem.variables(); ++j) {
+    Eigen::VectorXd plus = controls, minus = controls;
+    plus(j) += h;
+    minus(j) -= h;
+    numeric.col(j) = (problem.aggregated_constraint_values(plus) -
+                      problem.aggregated_constraint_values(minus)) / (2.0 * h);
+  }
+  // ρ = 1e4 makes the aggregate's curvature ~ρ |∇c|² ≈ 1e4 · 1e-2: central differences with
+  // h = 1e-7 are accurate to ~1e-8 absolute.
+  EXPECT_LT((jacobian - numeric).cwiseAbs().maxCoeff(), 1e-6);
+}
+
 TEST(OptimumProblem, OneStepBlocksReplayAPolicysRunExactly) {
   // With blocks of one step the controls are the policy's own command sequence (gvf saturates
   // its commands, so nothing is clipped), and the forward pass is the simulation's unicycle.

@@ -120,6 +120,16 @@ class OptimumProblem {
   // when `jacobian` is not null.
   Eigen::VectorXd constraint_values(const Eigen::VectorXd& controls,
                                     Eigen::MatrixXd* jacobian = nullptr) const;
+  // The constraints the optimiser sees: per aircraft and interval of L epochs (k = bL + 1 ..
+  // (b+1)L), the smooth maximum of its constraint values (Kreisselmeier–Steinhauser,
+  // max + log Σ exp(ρ(c_k − max))/ρ with ρ = kAggregationSharpness): never below the largest, at
+  // most log(L)/ρ above it (L = 10: 2.3e-4 of r_min, 0.07 m at 300 m), so a point feasible for it
+  // keeps the standoff at every epoch. Ten times fewer constraints make SLSQP's subproblem ~10×
+  // cheaper. Index i·intervals + b; with the Jacobian when `jacobian` is not null.
+  static constexpr double kAggregationSharpness = 1e4;
+  int aggregated_constraints() const { return aircraft_ * intervals_; }
+  Eigen::VectorXd aggregated_constraint_values(const Eigen::VectorXd& controls,
+                                               Eigen::MatrixXd* jacobian = nullptr) const;
   // The largest distance any aircraft comes inside the minimum standoff at k = 1..K, m (0 if
   // none).
   double violation_m(const Eigen::VectorXd& controls) const;
@@ -140,7 +150,7 @@ class OptimumProblem {
   Pass forward(const Eigen::VectorXd& controls, bool sensitivities) const;
   Scenario scenario_;
   OptimumOptions options_;
-  int aircraft_ = 0, blocks_ = 0, steps_ = 0, dimension_ = 2;
+  int aircraft_ = 0, blocks_ = 0, intervals_ = 0, steps_ = 0, dimension_ = 2;
   double minimum_range_m_ = 0.0;
   Eigen::MatrixXd transition_inverse_;  // Φ⁻¹
   Eigen::MatrixXd prior_;               // J_0
