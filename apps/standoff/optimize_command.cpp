@@ -29,7 +29,7 @@ struct OptimizeArguments {
   std::string starts;
   int block_steps = 10;
   int max_evaluations = 3000;
-  double relative_tolerance = 1e-9;
+  double relative_tolerance = 1e-8;
   bool compare = false;
   bool force = false;
 };
@@ -145,7 +145,7 @@ Runner add_optimize_command(CLI::App& app) {
   app.add_option("--max-evaluations", arguments->max_evaluations,
                  "criterion evaluations per start (default 3000)");
   app.add_option("--relative-tolerance", arguments->relative_tolerance,
-                 "stop when the criterion changes by less than this fraction (default 1e-9)");
+                 "stop when the criterion changes by less than this fraction (default 1e-8)");
   app.add_option("--starts", arguments->starts,
                  "comma-separated policies whose commands start the optimiser (default: all)");
   app.add_flag("--compare-policies", arguments->compare,

@@ -65,7 +65,7 @@ void bind_optimal(py::module_& module) {
       },
       py::arg("scenario"), py::arg("criterion") = "log_det", py::arg("block_steps") = 10,
       py::arg("algorithm") = "slsqp", py::arg("max_evaluations") = 3000,
-      py::arg("relative_tolerance") = 1e-9, py::arg("starts") = std::vector<std::string>{},
+      py::arg("relative_tolerance") = 1e-8, py::arg("starts") = std::vector<std::string>{},
       "The open-loop optimum of the scenario's criterion (docs/optimum.md): the airspeed and "
       "turn-rate histories within the limits, no aircraft inside the minimum standoff at any "
       "epoch, that maximise log det J_K (criterion=\"log_det\") or minimise the trace of the "

@@ -262,25 +262,46 @@ TEST(Optimize, NoWorseThanAnyStartAndKeepsTheStandoffAtEveryEpoch) {
 TEST(Optimize, StaticTargetBearingPairReachesTheClosedFormOptimum) {
   // Sec. III: two bearing sensors about a static target gain at most η_D* = (1/(r_min² σ_θ²))²
   // per epoch, at r = r_min and γ = 90° (Eqs. 21–27); over K epochs det J_K <= K² η_D* (Eq. 33:
-  // trace(M_k) <= 2/(r_min² σ_θ²) outside the standoff, and det J <= (trace J / 2)², with
-  // equality only for J isotropic). From the 90° start on the circle the optimum must reach it
-  // (η̂ = 1) and hold γ at 90° and r at r_min.
+  // the trace of each epoch's information is at most 2/(r_min² σ_θ²) outside the standoff, and
+  // det J <= (trace J / 2)², with equality only for J isotropic). On a wide circle (3000 m) over
+  // 60 s each aircraft sweeps at most 0.5 rad, so its own directions cannot make J isotropic:
+  // equality needs Σ_k e^{2iθ₁} + e^{2iθ₂} = 0, i.e. γ = 90° (for a common angular rate). The
+  // start is gvf keeping γ_des = 45° (its phase law pulls it away from 90°); the optimum must
+  // reach the bound with γ at 90° and r at r_min (to the tolerances below).
   if (!optimizer_available()) {
     GTEST_SKIP() << "built without NLopt";
   }
-  Scenario scenario = pair_scenario(120, TargetModel::static_position, {0.0, 0.0});
+  Scenario scenario;
+  scenario.time.steps = 60;
+  scenario.target.velocity_mps.setZero();
+  scenario.estimation.target_model = TargetModel::static_position;
+  scenario.policy.standoff_m = 3000.0;
+  scenario.policy.separation_rad = kPi / 4.0;
   scenario.sensor.range_sigma_m = std::numeric_limits<double>::infinity();
+  scenario.aircraft.resize(2);
+  for (int i = 0; i < 2; ++i) {
+    const AircraftState start = scenario.on_orbit_start(scenario.aircraft[i], i * kPi / 2.0);
+    scenario.aircraft[i].position_m = start.position_m;
+    scenario.aircraft[i].heading_rad = start.heading_rad;
+  }
   OptimumOptions options;
-  options.start_policies = {"gvf", "gvf_rad"};
+  options.start_policies = {"gvf"};
   const OptimumResult result = optimize_trajectories(scenario, options);
-  const double closed_form = std::log(120.0 * 120.0 * eta_d_star(300.0, scenario.sensor));
-  // 1e-4 in log det (η̂ >= 0.9999): the optimiser's tolerance, and the 1 mm the constraint
-  // tolerance lets an aircraft come inside (+7e-6 relative to the bearing information).
-  EXPECT_NEAR(result.criterion_value, closed_form, 1e-4);
+  const double closed_form = std::log(60.0 * 60.0 * eta_d_star(3000.0, scenario.sensor));
+  SCOPED_TRACE(::testing::Message() << "start " << result.starts[0].start_criterion
+                                    << ", bound " << closed_form);
+  // 2.5e-3 in log det (η̂ >= 0.9975): the aggregated constraint may keep an orbit up to
+  // log(10)/1e4 of r_min outside it (2.3e-4 relative), which costs up to 2 · 2 · 2.3e-4 = 9.2e-4
+  // in log det of bearing information; SLSQP stops (FTOL) with the orbits up to 3 m (1e-3)
+  // outside: measured 1.7e-3 below the bound (η̂ = 0.9983), from a start 1.0e-2 below. A mean γ
+  // of 80° would cost log(sin² 80°) = −0.03.
+  EXPECT_NEAR(result.criterion_value, closed_form, 2.5e-3);
+  EXPECT_LE(result.criterion_value, closed_form + 1e-5);  // the bound holds outside r_min − 1 mm
   const Trajectory& flown = result.trajectory;
-  for (int k = 1; k <= 120; ++k) {
-    EXPECT_NEAR(std::abs(flown.gamma_rad(k)), kPi / 2.0, 0.02) << "k = " << k;
-    EXPECT_NEAR(flown.range_m(k, 0), 300.0, 0.5) << "k = " << k;
+  EXPECT_NEAR(flown.gamma_rad.tail(60).cwiseAbs().mean(), kPi / 2.0, 0.01);
+  for (int k = 1; k <= 60; ++k) {
+    EXPECT_NEAR(flown.range_m(k, 0), 3000.0, 5.0) << "k = " << k;
+    EXPECT_NEAR(flown.range_m(k, 1), 3000.0, 5.0) << "k = " << k;
   }
 }
 

@@ -47,7 +47,7 @@ struct OptimumOptions {
   int block_steps = 10;             // steps between control knots L, >= 1
   std::string algorithm = "slsqp";  // NLopt's "slsqp" or "mma"
   int max_evaluations = 3000;       // per start
-  double relative_tolerance = 1e-9;  // on the criterion (NLopt ftol_rel)
+  double relative_tolerance = 1e-8;  // on the criterion (NLopt ftol_rel)
   // A point is feasible when no aircraft is more than this inside the minimum standoff at any
   // epoch, m (round-off of an active constraint; reported as max_violation_m).
   double constraint_tolerance_m = 1e-3;
