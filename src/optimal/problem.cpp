@@ -135,7 +135,7 @@ OptimumProblem::OptimumProblem(const Scenario& scenario, const OptimumOptions& o
   scenario_.validate();
   if (options.block_steps < 1 || options.block_steps > max_time_steps) {
     throw InputError("--block-steps", std::to_string(options.block_steps),
-                     "must be an integer >= 1 (the steps of one piecewise-constant control)");
+                     "must be an integer >= 1 (the steps between two control knots)");
   }
   if (!(options.constraint_tolerance_m >= 0.0) || !std::isfinite(options.constraint_tolerance_m)) {
     throw InputError("constraint_tolerance_m", format_value(options.constraint_tolerance_m),

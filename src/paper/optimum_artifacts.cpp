@@ -47,15 +47,17 @@ Artifact optimum_comparison(const OptimumOptions& options,
         seconds_column.push_back(result.seconds);
         stop_column.push_back(result.stop_reason);
         // A flyable policy is bound by the optimum; one that places its aircraft breaks the
-        // limits and is not. A flyable policy above the optimum means the optimiser is wrong,
-        // unless it bought the excess by coming inside the standoff (the optimum may not).
+        // limits and is not. A flyable policy above the optimum means the optimiser fell short
+        // (a local optimum, the knots), unless it may have bought the excess by coming more than
+        // 0.1 m inside the standoff (the optimum may not; 1 m is worth ~0.7 % of bearing
+        // information per aircraft at 300 m, nothing of the range's).
         std::string verdict = "below the optimum";
         if (start.places_aircraft) {
           verdict = "places aircraft: not bound by the optimum";
         } else if (gap < 0.0) {
-          verdict = start.policy_min_range_m < scenario.policy.minimum_range_m()
+          verdict = start.policy_min_range_m < scenario.policy.minimum_range_m() - 0.1
                         ? "above the optimum: came inside the standoff"
-                        : "above the optimum: the optimiser is wrong";
+                        : "above the optimum: the optimiser fell short";
         }
         verdict_column.push_back(verdict);
       }
