@@ -286,15 +286,18 @@ TEST(Optimize, StaticTargetBearingPairReachesTheClosedFormOptimum) {
   }
   OptimumOptions options;
   options.start_policies = {"gvf"};
+  // Tighter than the default 1e-8: at 1e-8 SLSQP stops with the orbits up to 5 m outside
+  // (1.7e-3 below in log det); the test is of where the optimiser goes, not of when it stops.
+  options.relative_tolerance = 1e-10;
   const OptimumResult result = optimize_trajectories(scenario, options);
   const double closed_form = std::log(60.0 * 60.0 * eta_d_star(3000.0, scenario.sensor));
   SCOPED_TRACE(::testing::Message() << "start " << result.starts[0].start_criterion
                                     << ", bound " << closed_form);
   // 2.5e-3 in log det (η̂ >= 0.9975): the aggregated constraint may keep an orbit up to
   // log(10)/1e4 of r_min outside it (2.3e-4 relative), which costs up to 2 · 2 · 2.3e-4 = 9.2e-4
-  // in log det of bearing information; SLSQP stops (FTOL) with the orbits up to 3 m (1e-3)
-  // outside: measured 1.7e-3 below the bound (η̂ = 0.9983), from a start 1.0e-2 below. A mean γ
-  // of 80° would cost log(sin² 80°) = −0.03.
+  // in log det of bearing information; the rest is where SLSQP stops (at ftol 1e-9 it stopped
+  // 1.7e-3 below the bound, η̂ = 0.9983, with the orbits up to 3 m outside, from a start 1.0e-2
+  // below). A mean γ of 80° would cost log(sin² 80°) = −0.03.
   EXPECT_NEAR(result.criterion_value, closed_form, 2.5e-3);
   EXPECT_LE(result.criterion_value, closed_form + 1e-5);  // the bound holds outside r_min − 1 mm
   const Trajectory& flown = result.trajectory;
