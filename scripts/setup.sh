@@ -26,6 +26,8 @@ packages=(
   # Tests: GDAL makes the terrain tests' rasters and reads the map files (GeoJSON, KML) back;
   # pyproj is the independent conversion of [site] positions.
   python3-gdal python3-pyproj
+  # NLopt: the SLSQP/MMA optimiser of `standoff optimize` (docs/optimum.md); optional at build time
+  libnlopt-dev libnlopt-cxx-dev
 )
 # scripts/test.sh --full: Clang's sanitizers and libFuzzer; the browser explorer (web/,
 # scripts/test-web.sh): emscripten compiles the library to WebAssembly, its optimizer needs

@@ -40,6 +40,7 @@ std::string export_run_map(const std::filesystem::path& run_dir, MapFormat forma
 // with the default export options; InputError when the scenario has no [site].
 std::string simulated_map(const Scenario& scenario, const std::string& scenario_file,
                           MapFormat format);
+Runner add_optimize_command(CLI::App& app);
 
 // Refuses an --out folder that holds files other than `own_files` (what `standoff <command>`
 // writes there; a temporary "<file>.tmp-..." counts as its file) unless `force`, so that old and
