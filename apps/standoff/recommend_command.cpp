@@ -141,8 +141,11 @@ Runner add_recommend_command(CLI::App& app) {
     using namespace studies;
     const RecommendArguments& a = *arguments;
     const Scenario scenario = load_scenario(a.scenario_path);  // located errors first
-    const TomlTree tree =
+    TomlTree tree =
         parse_toml_tree(read_text_file(a.scenario_path, "scenario file"), a.scenario_path);
+    // The sweep and recommended.toml live in DIR: the user's relative files must stay found.
+    make_file_references_absolute(tree.tree,
+                                  std::filesystem::path(a.scenario_path).parent_path());
     RecommendRequest request;
     if (a.horizon_s != 0.0) request.horizon_s = a.horizon_s;
     if (a.criterion == "rho_max") {

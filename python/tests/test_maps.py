@@ -426,6 +426,25 @@ def test_recommend_with_a_site_writes_the_recommended_plan_as_geojson(tmp_path):
     assert [f["geometry"] for f in flown["features"]] == [f["geometry"] for f in mine["features"]]
 
 
+def test_recommend_over_terrain_writes_a_recommended_toml_that_reads_back_anywhere(tmp_path):
+    """The user's elevation_file is relative to their scenario's folder: recommended.toml (in
+    another folder) carries the absolute path, so it flies from any working folder."""
+    out = tmp_path / "rec"
+    # (60 s of the example: each aircraft loses the target behind the ridge for half of it.)
+    _run("recommend", REPO / "examples" / "terrain_ridge.toml", "--out", out, "--horizon-s", 60,
+         "--policies", "gvf", "--separations-deg", 90, "--standoff-factors", 1.1, "--no-plot",
+         "--min-measured-fraction", 0)
+    text = (out / "recommended.toml").read_text()
+    line = next(l for l in text.splitlines() if l.strip().startswith("elevation_file"))
+    path = pathlib.Path(line.split("=", 1)[1].strip().strip("\""))
+    assert path.is_absolute() and path == (REPO / "examples" / "terrain_ridge_dem.tif").resolve()
+    result = subprocess.run([str(_cli()), "simulate", str(out / "recommended.toml"), "--out",
+                             str(tmp_path / "flown")], capture_output=True, text=True,
+                            cwd=tmp_path, timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert (out / "recommended.geojson").exists()
+
+
 def test_recommend_without_a_site_writes_no_map(tmp_path):
     out = tmp_path / "rec"
     _run("recommend", REPO / "examples" / "recommend_survey_pair.toml", "--out", out,

@@ -57,15 +57,16 @@ GeodeticPosition geodetic_of_local(const LocalFrame& frame, double x_m, double y
   // A guess g of the ENU point; its geodetic position p, lifted or lowered to the site's height
   // (s: same latitude and longitude), misses (x, y) by s − (x, y) horizontally. Moving g by
   // minus the miss and to s's up shrinks the miss by about ρ/R per pass (ρ the distance from the
-  // site): 1e-7 m in a handful of passes within hundreds of kilometres.
+  // site): 1e-9 m in a handful of passes within hundreds of kilometres (the map files and
+  // trajectory.csv's lat/lon columns both come from here).
   const Eigen::Vector2d wanted(x_m, y_m);
   Eigen::Vector3d guess(x_m, y_m, 0.0);
   GeodeticPosition position = frame.to_geodetic(guess);
-  for (int pass = 0; pass < 30; ++pass) {
+  for (int pass = 0; pass < 50; ++pass) {
     const Eigen::Vector3d surface =
         frame.to_local({position.latitude_deg, position.longitude_deg, frame.site().height_m});
     const Eigen::Vector2d miss = surface.head<2>() - wanted;
-    if (miss.norm() < 1e-7) break;
+    if (miss.norm() <= 1e-9) break;
     guess << guess.head<2>() - miss, surface.z();
     position = frame.to_geodetic(guess);
   }

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <charconv>
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <fstream>
@@ -76,48 +77,21 @@ std::vector<Eigen::Vector2d> ellipse_ring_m(const Eigen::Vector2d& centre_m,
   return ring;
 }
 
-GeodeticPosition map_geodetic(const LocalFrame& frame, double x_m, double y_m, double height_m) {
-  // g: a guess of the ENU point. Its geodetic position, taken to the site's height (same latitude
-  // and longitude), misses (x, y) by `miss` on the plane; moving g by −miss (and to that
-  // surface's up) shrinks the miss by about ρ/R per pass, ρ the distance from the site.
-  const Eigen::Vector2d wanted(x_m, y_m);
-  Eigen::Vector3d guess(x_m, y_m, 0.0);
-  GeodeticPosition position = frame.to_geodetic(guess);
-  for (int pass = 0; pass < 50; ++pass) {
-    const Eigen::Vector3d surface =
-        frame.to_local({position.latitude_deg, position.longitude_deg, frame.site().height_m});
-    const Eigen::Vector2d miss = surface.head<2>() - wanted;
-    if (miss.norm() <= 1e-9) break;
-    guess << guess.head<2>() - miss, surface.z();
-    position = frame.to_geodetic(guess);
-  }
-  position.height_m = height_m;
-  return position;
-}
-
 namespace {
 
-// Days since 1970-01-01 of a proleptic Gregorian date, and back (H. Hinnant's algorithms).
-std::int64_t days_from_civil(std::int64_t y, unsigned m, unsigned d) {
-  y -= m <= 2;
-  const std::int64_t era = (y >= 0 ? y : y - 399) / 400;
-  const unsigned yoe = static_cast<unsigned>(y - era * 400);
-  const unsigned doy = (153 * (m + (m > 2 ? -3 : 9)) + 2) / 5 + d - 1;
-  const unsigned doe = yoe * 365 + yoe / 4 - yoe / 100 + doy;
-  return era * 146097 + static_cast<std::int64_t>(doe) - 719468;
+// Days since 1970-01-01 of a proleptic Gregorian date, and back: C++20's calendar
+// (std::chrono::year_month_day), which also says whether a date exists (31 April does not).
+std::optional<std::int64_t> days_from_civil(int year, int month, int day) {
+  const std::chrono::year_month_day date{std::chrono::year(year),
+                                         std::chrono::month(static_cast<unsigned>(month)),
+                                         std::chrono::day(static_cast<unsigned>(day))};
+  if (!date.ok()) return std::nullopt;
+  return std::chrono::sys_days(date).time_since_epoch().count();
 }
 
-void civil_from_days(std::int64_t z, std::int64_t& y, unsigned& m, unsigned& d) {
-  z += 719468;
-  const std::int64_t era = (z >= 0 ? z : z - 146096) / 146097;
-  const unsigned doe = static_cast<unsigned>(z - era * 146097);
-  const unsigned yoe = (doe - doe / 1460 + doe / 36524 - doe / 146096) / 365;
-  y = static_cast<std::int64_t>(yoe) + era * 400;
-  const unsigned doy = doe - (365 * yoe + yoe / 4 - yoe / 100);
-  const unsigned mp = (5 * doy + 2) / 153;
-  d = doy - (153 * mp + 2) / 5 + 1;
-  m = mp < 10 ? mp + 3 : mp - 9;
-  y += m <= 2;
+std::chrono::year_month_day civil_from_days(std::int64_t days) {
+  return std::chrono::year_month_day(
+      std::chrono::sys_days(std::chrono::days(static_cast<std::chrono::days::rep>(days))));
 }
 
 constexpr std::int64_t kMicroseconds = 1000000;
@@ -148,12 +122,9 @@ std::int64_t parse_utc_us(std::string_view text) {
       minute < 0 || minute > 59 || second < 0 || second > 59) {
     return fail();
   }
-  std::int64_t y = 0;
-  unsigned m = 0, d = 0;
-  const std::int64_t days = days_from_civil(year, static_cast<unsigned>(month),
-                                            static_cast<unsigned>(day));
-  civil_from_days(days, y, m, d);
-  if (static_cast<int>(d) != day) return fail();  // 31 April, 30 February
+  const std::optional<std::int64_t> day_number = days_from_civil(year, month, day);
+  if (!day_number) return fail();  // 31 April, 30 February
+  const std::int64_t days = *day_number;
   std::int64_t fraction_us = 0;
   const std::size_t rest = 19;
   if (text.size() > 20) {
@@ -181,12 +152,11 @@ std::string utc_after(std::string_view start_utc, double t_s) {
     within += 86400 * kMicroseconds;
     days -= 1;
   }
-  std::int64_t y = 0;
-  unsigned m = 0, d = 0;
-  civil_from_days(days, y, m, d);
+  const std::chrono::year_month_day date = civil_from_days(days);
   const std::int64_t seconds = within / kMicroseconds;
   const std::int64_t micro = within % kMicroseconds;
-  std::string text = fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}", y, m, d, seconds / 3600,
+  std::string text = fmt::format("{:04}-{:02}-{:02}T{:02}:{:02}:{:02}", int(date.year()),
+                                 unsigned(date.month()), unsigned(date.day()), seconds / 3600,
                                  (seconds / 60) % 60, seconds % 60);
   if (micro != 0) {
     std::string fraction = fmt::format("{:06}", micro);
@@ -272,7 +242,7 @@ class Converter {
  public:
   explicit Converter(const Site& site) : frame_(site) {}
   LonLatHeight operator()(const Eigen::Vector3d& point_m) const {
-    const GeodeticPosition p = map_geodetic(frame_, point_m.x(), point_m.y(), point_m.z());
+    const GeodeticPosition p = geodetic_of_local(frame_, point_m.x(), point_m.y(), point_m.z());
     return {p.longitude_deg, p.latitude_deg, p.height_m};
   }
   std::vector<LonLatHeight> path(const std::vector<Eigen::Vector3d>& points,

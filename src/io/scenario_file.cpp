@@ -1508,6 +1508,19 @@ void write_toml_table(std::ostringstream& text, std::string_view header, const j
 
 }  // namespace
 
+void make_file_references_absolute(nlohmann::json& tree, const std::filesystem::path& folder) {
+  if (!tree.is_object()) return;
+  const auto terrain = tree.find("terrain");
+  if (terrain == tree.end() || !terrain->is_object()) return;
+  const auto file = terrain->find("elevation_file");
+  if (file == terrain->end() || !file->is_string()) return;
+  const std::filesystem::path given(file->get<std::string>());
+  if (given.is_absolute()) return;
+  std::error_code error;
+  const std::filesystem::path absolute = std::filesystem::absolute(folder / given, error);
+  *file = (error ? folder / given : absolute).lexically_normal().string();
+}
+
 std::string scenario_to_toml(const Scenario& scenario, std::string_view header) {
   return scenario_tree_to_toml(scenario_to_json(scenario), header);
 }

@@ -25,7 +25,7 @@ namespace {
 
 using json = nlohmann::json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kNever = std::numeric_limits<double>::infinity();  // a time never reached
 constexpr double kDegree = std::numbers::pi / 180.0;
 constexpr std::string_view kSigmaHatKey = "sensor.sigma_hat";
 // Fig. 9's settling threshold (Sec. V.A): ρ_max ≤ 2 m.
@@ -79,7 +79,7 @@ double time_to_rho_max(const InformationHistory& history, double step_s, double 
   for (int j = 0; j < history.epochs(); ++j) {
     if (history.rho_max_m(j) <= threshold_m) return history.epoch(j) * step_s;
   }
-  return kInf;
+  return kNever;
 }
 
 // The time from which ρ_max stays ≤ X to the end (Fig. 9's settling time: for a static target J
@@ -87,7 +87,7 @@ double time_to_rho_max(const InformationHistory& history, double step_s, double 
 double settling_time(const InformationHistory& history, double step_s, double threshold_m) {
   int first = -1;
   for (int j = history.epochs() - 1; j >= 0 && history.rho_max_m(j) <= threshold_m; --j) first = j;
-  return first < 0 ? kInf : history.epoch(first) * step_s;
+  return first < 0 ? kNever : history.epoch(first) * step_s;
 }
 
 // Fills the columns of one metric request at `column` onward; returns the next column.

@@ -175,6 +175,10 @@ class SpecReader {
     }
     if (base->is_object()) {
       spec.base = *base;
+      // An inline base's files are relative to the spec's folder; the cases are parsed elsewhere.
+      make_file_references_absolute(
+          spec.base, base_directory_ ? *base_directory_
+                                     : std::filesystem::path(source_name_).parent_path());
       spec.base_source = fmt::format("{} [base]", source_name_);
       try {
         parse_scenario_json(spec.base, spec.base_source);
@@ -203,6 +207,7 @@ class SpecReader {
     // Check it now as a scenario file, with its own locations (a case's messages have none).
     parse_scenario_toml(text, path.string());
     spec.base = std::move(tree.tree);
+    make_file_references_absolute(spec.base, path.parent_path());  // cases are parsed elsewhere
     spec.base_source = path.string();
   }
 

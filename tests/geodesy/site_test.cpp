@@ -59,7 +59,7 @@ TEST(Site, RefusesALatitudeBeyondThePoles) {
 }
 
 // The plane's horizontal positions: geodetic_of_local() inverts local_of_geodetic() (to the
-// 1e-7 m it converges to), its height is the one given, and a point's latitude/longitude is
+// 1e-9 m it converges to), its height is the one given, and a point's latitude/longitude is
 // that of the ENU point at the site's height (so its ENU up there is the surface's, which
 // lies −ρ²/(2R) below the tangent plane to first order).
 TEST(LocalPlane, GeodeticOfLocalInvertsLocalOfGeodeticFarFromTheSite) {
@@ -71,7 +71,7 @@ TEST(LocalPlane, GeodeticOfLocalInvertsLocalOfGeodeticFarFromTheSite) {
       const GeodeticPosition g = geodetic_of_local(frame, point.x(), point.y(), 432.0);
       EXPECT_EQ(g.height_m, 432.0);
       const Eigen::Vector2d back = local_of_geodetic(frame, g.latitude_deg, g.longitude_deg);
-      EXPECT_LT((back - point).norm(), 2e-7) << point.transpose();
+      EXPECT_LT((back - point).norm(), 2e-9) << point.transpose();
       const Eigen::Vector3d enu =
           frame.to_local({g.latitude_deg, g.longitude_deg, site.height_m});
       const double rho = point.norm();

@@ -106,15 +106,15 @@ TEST(MapGeodetic, PlacesThePlanesPointAtTheSitesHeightWhateverItsOwnHeight) {
     const LocalFrame frame(site);
     for (const Eigen::Vector2d& xy : {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(400.0, -250.0),
                                      Eigen::Vector2d(-30000.0, 52000.0)}) {
-      const GeodeticPosition low = map_geodetic(frame, xy.x(), xy.y(), 0.0);
-      const GeodeticPosition high = map_geodetic(frame, xy.x(), xy.y(), 5000.0);
+      const GeodeticPosition low = geodetic_of_local(frame, xy.x(), xy.y(), 0.0);
+      const GeodeticPosition high = geodetic_of_local(frame, xy.x(), xy.y(), 5000.0);
       EXPECT_EQ(low.latitude_deg, high.latitude_deg);
       EXPECT_EQ(high.height_m, 5000.0);
       const Eigen::Vector3d back =
           frame.to_local({low.latitude_deg, low.longitude_deg, site.height_m});
       EXPECT_NEAR((back.head<2>() - xy).norm(), 0.0, 1e-8) << xy.transpose();
     }
-    const GeodeticPosition origin = map_geodetic(frame, 0.0, 0.0, site.height_m);
+    const GeodeticPosition origin = geodetic_of_local(frame, 0.0, 0.0, site.height_m);
     EXPECT_NEAR(origin.latitude_deg, site.latitude_deg, 1e-12);
     EXPECT_NEAR(origin.longitude_deg, site.longitude_deg, 1e-12);
   }

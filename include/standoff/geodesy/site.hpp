@@ -48,7 +48,7 @@ class LocalFrame {
 // up: the simulation's vertical coordinate is the height in the site's vertical reference). So a
 // horizontal position does not depend on the height, and [site] positions given as latitude and
 // longitude are local_of_geodetic()'s. geodetic_of_local() inverts it by a fixed point (the
-// ENU up of the site-height surface is −(x² + y²)/(2R) to first order), converged to 1e-7 m.
+// ENU up of the site-height surface is −(x² + y²)/(2R) to first order), converged to 1e-9 m.
 GeodeticPosition geodetic_of_local(const LocalFrame& frame, double x_m, double y_m,
                                    double height_m);
 Eigen::Vector2d local_of_geodetic(const LocalFrame& frame, double latitude_deg,

@@ -83,10 +83,8 @@ std::vector<Eigen::Vector2d> ellipse_ring_m(const Eigen::Vector2d& centre_m,
                                             const Eigen::Matrix2d& covariance_m2, double scale,
                                             int vertices);
 
-// The geodetic position of the point (x, y) of the plane at height `height_m` (the convention
-// above): the latitude and longitude whose ENU east and north at the site's height are (x, y),
-// found by a fixed point (the miss shrinks by about ρ/R per pass) to 1e-9 m.
-GeodeticPosition map_geodetic(const LocalFrame& frame, double x_m, double y_m, double height_m);
+// The geodetic position of a point of the plane: geodetic_of_local() (geodesy/site.hpp), the
+// convention above.
 
 // ISO 8601 UTC of start_utc + t_s (microseconds, trailing zeros dropped). InputError naming
 // "start_utc" for a malformed start.

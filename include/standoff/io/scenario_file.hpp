@@ -82,6 +82,12 @@ struct TomlTree {
 // Parses TOML text; broken TOML throws InputError "<source>:<line>:<column>: <description>".
 TomlTree parse_toml_tree(std::string_view text, std::string_view source_name);
 
+// A scenario tree's file references are relative to the folder of the file they were read from
+// ([terrain] elevation_file); a tree that is parsed again elsewhere (a sweep's cases, recommend's
+// recommended.toml) keeps them readable when they are made absolute first, against `folder`.
+// Leaves absolute paths and trees without such references unchanged.
+void make_file_references_absolute(nlohmann::json& tree, const std::filesystem::path& folder);
+
 // The whole content of a text file; InputError naming `what` (e.g. "scenario file") and the path
 // when it is a folder, missing or unreadable.
 std::string read_text_file(const std::filesystem::path& path, std::string_view what);
