@@ -16,7 +16,9 @@
 #include <cstdint>
 #include <fstream>
 #include <limits>
+#include <list>
 #include <memory>
+#include <mutex>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -31,6 +33,43 @@
 
 namespace standoff {
 namespace {
+
+// Loading resamples the raster onto the run's grid (a tenth of a second for the example, more
+// for a large raster), and a sweep parses its base scenario once per case, mostly with the same
+// terrain over the same area: the grids of the last few (file, its size and modification time,
+// site, area) are kept and shared. Only an exact match is reused, so a case's heights never
+// depend on which cases ran before it.
+std::shared_ptr<const ElevationGrid> cached_elevation(const std::filesystem::path& path,
+                                                      const LocalFrame& frame,
+                                                      const LocalArea& area) {
+  struct Entry {
+    std::string key;
+    std::shared_ptr<const ElevationGrid> grid;
+  };
+  static std::mutex mutex;
+  static std::list<Entry> entries;  // most recent first
+  constexpr std::size_t kKept = 8;
+  std::error_code error;
+  const auto size = std::filesystem::file_size(path, error);
+  const auto modified = std::filesystem::last_write_time(path, error);
+  if (error) return std::make_shared<const ElevationGrid>(load_elevation(path, frame, area));
+  const Site& site = frame.site();
+  const std::string key = fmt::format(
+      "{}|{}|{}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}|{:a}", std::filesystem::absolute(path, error).string(),
+      size, modified.time_since_epoch().count(), site.latitude_deg, site.longitude_deg,
+      site.height_m, area.x_min_m, area.x_max_m, area.y_min_m, area.y_max_m);
+  const std::lock_guard<std::mutex> lock(mutex);
+  for (auto entry = entries.begin(); entry != entries.end(); ++entry) {
+    if (entry->key == key) {
+      entries.splice(entries.begin(), entries, entry);
+      return entries.front().grid;
+    }
+  }
+  auto grid = std::make_shared<const ElevationGrid>(load_elevation(path, frame, area));
+  entries.push_front({key, grid});
+  if (entries.size() > kKept) entries.pop_back();
+  return grid;
+}
 
 using json = nlohmann::json;
 
@@ -302,8 +341,8 @@ class Reader {
       scenario.validate();
       // The elevation grid over the area the run needs, once (terrain/elevation.hpp).
       if (scenario.terrain) {
-        scenario.terrain->grid = std::make_shared<const ElevationGrid>(
-            load_elevation(scenario.terrain->path, *frame_, scenario.terrain_area()));
+        scenario.terrain->grid =
+            cached_elevation(scenario.terrain->path, *frame_, scenario.terrain_area());
       }
     } catch (const InputError& error) {
       throw InputError(locate(error.what()));
