@@ -17,10 +17,10 @@ standoff_configure build >/dev/null
 targets=(standoff_cli _core)
 
 # Up-front estimate from what is left to compile: the CPU seconds of these targets' translation
-# units from scratch (the previous landing's ~10 CPU-minutes less this landing's cuts,
-# docs/testing.md; to be calibrated on an idle machine), scaled by the share of compile steps
-# still to do and divided over the cores (a busy machine takes longer).
-full_build_cpu_s=510
+# units from scratch (446 CPU s measured with the unity build, docs/testing.md "Where the build
+# time goes"), scaled by the share of compile steps still to do and divided over the cores (a
+# busy machine takes longer).
+full_build_cpu_s=450
 all_steps=0
 left_steps=0
 while read -r object; do  # every compile step of the targets; "left" when its object is missing
