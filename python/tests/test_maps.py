@@ -430,7 +430,13 @@ def test_recommend_over_terrain_writes_a_recommended_toml_that_reads_back_anywhe
     """The user's elevation_file is relative to their scenario's folder: recommended.toml (in
     another folder) carries the absolute path, so it flies from any working folder."""
     out = tmp_path / "rec"
-    # (60 s of the example: each aircraft loses the target behind the ridge for half of it.)
+    # 60 s of the example: each aircraft loses the target behind the ridge for half of it, and
+    # the default visibility floor (0.95) says so, naming the terrain.
+    refused = _run("recommend", REPO / "examples" / "terrain_ridge.toml", "--out",
+                   tmp_path / "strict", "--horizon-s", 60, "--policies", "gvf",
+                   "--separations-deg", 90, "--standoff-factors", 1.1, "--no-plot", check=False)
+    assert "No candidate sees the target" in refused.stdout + refused.stderr
+    assert "the terrain between the orbits and the target" in refused.stdout + refused.stderr
     _run("recommend", REPO / "examples" / "terrain_ridge.toml", "--out", out, "--horizon-s", 60,
          "--policies", "gvf", "--separations-deg", 90, "--standoff-factors", 1.1, "--no-plot",
          "--min-measured-fraction", 0)

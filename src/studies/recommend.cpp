@@ -711,11 +711,17 @@ Recommendation recommend(const SweepPlan& plan, std::span<const CaseResult> resu
       if (candidate.ok) best_seen = std::max(best_seen, candidate.measured_fraction);
     }
     recommendation.nothing_sees_target = true;
+    // Over terrain the ground may be what hides it (occluded{i} of a simulate run says when).
+    const bool terrain = plan.spec.base.is_object() && plan.spec.base.contains("terrain");
     recommendation.answer = fmt::format(
         "No candidate sees the target: in the best of them an aircraft has it in view at only "
         "{:.3g} % of the epochs (below {}); check sensor.max_range_m (slant range) and "
-        "sensor.field_of_regard_deg against the standoffs tried, or lower {}.",
-        100.0 * best_seen, visibility_limit, "--min-measured-fraction");
+        "sensor.field_of_regard_deg against the standoffs tried{}, or lower {}.",
+        100.0 * best_seen, visibility_limit,
+        terrain ? ", and the terrain between the orbits and the target (occluded{i} in a "
+                  "simulate run's trajectory.csv)"
+                : "",
+        "--min-measured-fraction");
     recommendation.binding = "Visibility binds for every candidate tried.";
   } else if (const Candidate* least = [&]() -> const Candidate* {
                // Everything else fits but the power cap: the least hungry of those.
