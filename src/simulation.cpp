@@ -396,6 +396,14 @@ Trajectory simulate(const Scenario& scenario) {
   return record_trajectory(run, [&run] { return run.advance(); });
 }
 
+void Trajectory::resize_motion(int row_count, int aircraft_count) {
+  time_s.resize(row_count);
+  for (Eigen::MatrixXd* matrix :
+       {&x_m, &y_m, &heading_rad, &speed_mps, &turn_rate_radps, &range_m, &theta_rad}) {
+    matrix->resize(row_count, aircraft_count);
+  }
+}
+
 Trajectory record_trajectory(const Simulation& run, const std::function<bool()>& advance) {
   const Scenario& scenario = run.scenario();
   const int count = static_cast<int>(scenario.aircraft.size());
@@ -403,12 +411,7 @@ Trajectory record_trajectory(const Simulation& run, const std::function<bool()>&
 
   Trajectory trajectory;
   trajectory.step_s = scenario.time.step_s;
-  trajectory.time_s.resize(rows);
-  for (Eigen::MatrixXd* matrix :
-       {&trajectory.x_m, &trajectory.y_m, &trajectory.heading_rad, &trajectory.speed_mps,
-        &trajectory.turn_rate_radps, &trajectory.range_m, &trajectory.theta_rad}) {
-    matrix->resize(rows, count);
-  }
+  trajectory.resize_motion(rows, count);
   // The velocities only for a sensor that measures the range rate (they cost a sine and a
   // cosine per row and aircraft).
   const bool velocities = scenario.sensor.measures_velocity();

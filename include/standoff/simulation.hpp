@@ -84,6 +84,9 @@ struct Trajectory {
   std::optional<Site> site;  // the scenario's [site] (trajectory.csv then has latitudes)
 
   int rows() const { return static_cast<int>(time_s.size()); }
+  // Sizes time_s and the per-aircraft motion matrices (x, y, heading, speed, turn rate, range,
+  // θ) for `rows` rows of `aircraft` aircraft, values unset: what every producer fills.
+  void resize_motion(int rows, int aircraft);
   int aircraft() const { return static_cast<int>(x_m.cols()); }
   // Height of aircraft i above the target, Δh_i = h_i − h_t (without terrain: every row's).
   double height_m(int aircraft) const;

@@ -425,12 +425,7 @@ Trajectory OptimumProblem::trajectory(const Eigen::VectorXd& controls) const {
   const int rows = steps_ + 1;
   Trajectory trajectory;
   trajectory.step_s = scenario_.time.step_s;
-  trajectory.time_s.resize(rows);
-  for (Eigen::MatrixXd* matrix :
-       {&trajectory.x_m, &trajectory.y_m, &trajectory.heading_rad, &trajectory.speed_mps,
-        &trajectory.turn_rate_radps, &trajectory.range_m, &trajectory.theta_rad}) {
-    matrix->resize(rows, aircraft_);
-  }
+  trajectory.resize_motion(rows, aircraft_);
   trajectory.placed.setConstant(rows, aircraft_, false);
   trajectory.target_x_m.resize(rows);
   trajectory.target_y_m.resize(rows);
